@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(evocpg VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Every project target links this to get the warning policy; third-party headers are
+# included as SYSTEM by their imported targets, so they do not trip -Werror.
+add_library(evocpg_warnings INTERFACE)
+target_compile_options(evocpg_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+
+# Bit-identical results across processes and machines need IEEE arithmetic without
+# contraction into FMA (whose use would depend on the target CPU).
+add_library(evocpg_fp INTERFACE)
+target_compile_options(evocpg_fp INTERFACE -ffp-contract=off -fno-fast-math)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+include(CTest)
+
+add_subdirectory(core)
+add_subdirectory(qea)
+add_subdirectory(sim)
+add_subdirectory(experiments)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,21 @@
+add_library(evocpg_core
+  config/config.cpp
+  config/config_error.cpp
+  config/schema.cpp
+  config/value.cpp
+  eval/evaluation.cpp
+  eval/local_evaluator.cpp
+  store/run_store.cpp
+  cpg/matsuoka.cpp
+  cpg/oscillation_analysis.cpp
+  cpg/limit_cycle.cpp
+  cpg/f1.cpp
+  cpg/gait.cpp
+  cpg/feedback.cpp
+  cpg/cpg_controller.cpp
+  cpg/cpg_trace.cpp
+)
+target_include_directories(evocpg_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(evocpg_core
+  PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog Threads::Threads
+  PRIVATE evocpg_warnings evocpg_fp)

@@ -1,0 +1,493 @@
+#include "core/config/config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "core/config/config_error.hpp"
+
+namespace evocpg::config {
+
+namespace {
+
+Location location_of(const YAML::Node& node, const std::string& source) {
+  const YAML::Mark mark = node.Mark();
+  return {source, mark.line + 1, mark.column + 1};
+}
+
+bool is_quoted(const YAML::Node& node) { return node.Tag() == "!"; }
+
+std::string kind_name(const FieldSpec& field) {
+  switch (field.kind) {
+    case Kind::boolean: return "true or false";
+    case Kind::integer: return "an integer";
+    case Kind::real: return "a number";
+    case Kind::text: return "a string";
+    case Kind::choice: {
+      std::string list;
+      for (const auto& c : field.choices) list += (list.empty() ? "" : ", ") + c;
+      return "one of " + list;
+    }
+  }
+  return "a value";
+}
+
+void check_bounds(const FieldSpec& field, double v, const Location& where) {
+  if (field.min && (v < field.min->value || (!field.min->inclusive && v == field.min->value))) {
+    throw ConfigError(where, field.path,
+                      "out of range: " + to_text(Value{v}) + " must be " +
+                          (field.min->inclusive ? ">= " : "> ") + to_text(Value{field.min->value}));
+  }
+  if (field.max && (v > field.max->value || (!field.max->inclusive && v == field.max->value))) {
+    throw ConfigError(where, field.path,
+                      "out of range: " + to_text(Value{v}) + " must be " +
+                          (field.max->inclusive ? "<= " : "< ") + to_text(Value{field.max->value}));
+  }
+}
+
+// Checks a value already of a C++ type against its field (type, range, choices); used for
+// values from YAML and for values set by the optimiser alike.
+Value validated(const FieldSpec& field, const Value& value, const Location& where) {
+  if (std::holds_alternative<std::monostate>(value)) {
+    if (!std::holds_alternative<std::monostate>(field.default_value)) {
+      throw ConfigError(where, field.path, "must not be null; expected " + kind_name(field));
+    }
+    return value;
+  }
+  switch (field.kind) {
+    case Kind::boolean:
+      if (!std::holds_alternative<bool>(value)) break;
+      return value;
+    case Kind::integer: {
+      std::int64_t v = 0;
+      if (const auto* i = std::get_if<std::int64_t>(&value)) {
+        v = *i;
+      } else if (const auto* d = std::get_if<double>(&value);
+                 d && std::isfinite(*d) && std::floor(*d) == *d && std::fabs(*d) < 9e15) {
+        v = static_cast<std::int64_t>(*d);
+      } else {
+        break;
+      }
+      check_bounds(field, static_cast<double>(v), where);
+      return Value{v};
+    }
+    case Kind::real: {
+      double v = 0.0;
+      if (const auto* d = std::get_if<double>(&value)) {
+        v = *d;
+      } else if (const auto* i = std::get_if<std::int64_t>(&value)) {
+        v = static_cast<double>(*i);
+      } else {
+        break;
+      }
+      if (!std::isfinite(v)) throw ConfigError(where, field.path, "must be a finite number");
+      check_bounds(field, v, where);
+      return Value{v};
+    }
+    case Kind::text:
+      if (!std::holds_alternative<std::string>(value)) break;
+      return value;
+    case Kind::choice: {
+      const auto* s = std::get_if<std::string>(&value);
+      if (!s) break;
+      for (const auto& c : field.choices) {
+        if (c == *s) return value;
+      }
+      throw ConfigError(where, field.path, "'" + *s + "' is not " + kind_name(field));
+    }
+  }
+  throw ConfigError(where, field.path,
+                    "wrong type: expected " + kind_name(field) + ", got " + to_text(value));
+}
+
+// The C++ value a YAML scalar spells, typed by what the field expects so that, e.g., a
+// quoted "1.5" is a string and not a number.
+Value value_from_yaml(const FieldSpec& field, const YAML::Node& node, const Location& where) {
+  if (node.IsNull()) return std::monostate{};
+  if (!node.IsScalar()) {
+    throw ConfigError(where, field.path, "wrong type: expected " + kind_name(field) + ", got a " +
+                                             (node.IsMap() ? "map" : "list"));
+  }
+  const std::string& scalar = node.Scalar();
+  if (is_quoted(node) || field.kind == Kind::text || field.kind == Kind::choice) {
+    return scalar;
+  }
+  if (field.kind == Kind::boolean) {
+    if (scalar == "true" || scalar == "True" || scalar == "TRUE") return true;
+    if (scalar == "false" || scalar == "False" || scalar == "FALSE") return false;
+    return scalar;
+  }
+  try {
+    std::size_t used = 0;
+    const long long i = std::stoll(scalar, &used);
+    if (used == scalar.size()) return static_cast<std::int64_t>(i);
+  } catch (const std::exception&) {
+  }
+  try {
+    return node.as<double>();
+  } catch (const YAML::Exception&) {
+    return scalar;
+  }
+}
+
+std::string join(const std::string& prefix, const std::string& key) {
+  return prefix.empty() ? key : prefix + "." + key;
+}
+
+}  // namespace
+
+class ConfigLoader {
+ public:
+  explicit ConfigLoader(Config& config) : config_(config) {}
+
+  void load_document(const std::string& text, const std::string& source) {
+    YAML::Node root;
+    try {
+      root = YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+      throw ConfigError({source, e.mark.line + 1, e.mark.column + 1}, "", e.msg);
+    }
+    if (root.IsNull()) return;
+    if (!root.IsMap()) {
+      throw ConfigError(location_of(root, source), "", "a config must be a map of keys");
+    }
+    visit_map(root, "", source);
+  }
+
+  void apply_override(const std::string& assignment) {
+    const Location where{"command line", 0, 0};
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw ConfigError(where, assignment, "an override must look like key=value");
+    }
+    const std::string key = assignment.substr(0, eq);
+    const std::string text = assignment.substr(eq + 1);
+    YAML::Node node;
+    try {
+      node = YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+      throw ConfigError(where, key, "cannot parse value '" + text + "': " + e.msg);
+    }
+    const std::string prefix = "parameters.";
+    if (key.compare(0, prefix.size(), prefix) == 0) {
+      override_parameter(key.substr(prefix.size()), node, where);
+      return;
+    }
+    const FieldSpec* field = config_.schema_->find(key);
+    if (!field) throw unknown_key(key, where);
+    set(*field, value_from_yaml(*field, node, where), where);
+  }
+
+ private:
+  ConfigError unknown_key(const std::string& path, const Location& where) const {
+    const std::string hint = config_.schema_->closest(path);
+    return ConfigError(where, path,
+                       "unknown key" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+  }
+
+  void set(const FieldSpec& field, const Value& value, const Location& where) {
+    config_.values_[field.path] = {validated(field, value, where), where};
+  }
+
+  void visit_map(const YAML::Node& map, const std::string& prefix, const std::string& source) {
+    std::set<std::string> seen;
+    for (const auto& item : map) {
+      const Location where = location_of(item.first, source);
+      if (!item.first.IsScalar()) throw ConfigError(where, prefix, "keys must be plain names");
+      const std::string key = item.first.Scalar();
+      const std::string path = join(prefix, key);
+      if (!seen.insert(key).second) throw ConfigError(where, path, "duplicate key");
+      if (prefix.empty() && key == "parameters") {
+        parse_parameters(item.second, source);
+        continue;
+      }
+      if (const FieldSpec* field = config_.schema_->find(path)) {
+        set(*field, value_from_yaml(*field, item.second, where), where);
+      } else if (config_.schema_->is_section(path)) {
+        if (!item.second.IsMap()) {
+          throw ConfigError(where, path, "is a section: expected a map of keys");
+        }
+        visit_map(item.second, path, source);
+      } else {
+        throw unknown_key(path, where);
+      }
+    }
+  }
+
+  const FieldSpec& optimizable_field(const std::string& path, const Location& where) const {
+    const FieldSpec* field = config_.schema_->find(path);
+    if (!field) throw unknown_key("parameters." + path, where);
+    if (field->kind != Kind::real) {
+      throw ConfigError(where, "parameters." + path,
+                        "only real-valued keys can be optimised, and " + path + " is " +
+                            kind_name(*field));
+    }
+    return *field;
+  }
+
+  void parse_parameters(const YAML::Node& section, const std::string& source) {
+    if (section.IsNull()) return;
+    if (!section.IsMap()) {
+      throw ConfigError(location_of(section, source), "parameters",
+                        "expected a map from config keys to {min, max, bits}");
+    }
+    for (const auto& item : section) {
+      const Location where = location_of(item.first, source);
+      const std::string path = item.first.Scalar();
+      optimizable_field(path, where);
+      if (!item.second.IsMap()) {
+        throw ConfigError(where, "parameters." + path, "expected a map with min, max and bits");
+      }
+      OptimizedParameter parameter{path, 0.0, 0.0, 16, where};
+      bool has_min = false;
+      bool has_max = false;
+      for (const auto& attribute : item.second) {
+        const Location at = location_of(attribute.first, source);
+        set_parameter_attribute(parameter, attribute.first.Scalar(), attribute.second, at);
+        has_min |= attribute.first.Scalar() == "min";
+        has_max |= attribute.first.Scalar() == "max";
+      }
+      if (!has_min || !has_max) {
+        throw ConfigError(where, "parameters." + path, "needs both min and max");
+      }
+      add_parameter(parameter);
+    }
+  }
+
+  void set_parameter_attribute(OptimizedParameter& parameter, const std::string& attribute,
+                               const YAML::Node& node, const Location& where) {
+    const std::string key = "parameters." + parameter.path + "." + attribute;
+    if (attribute == "min" || attribute == "max") {
+      const FieldSpec as_number{key, Kind::real, 0.0, {}, {}, {}, "", ""};
+      const double v = std::get<double>(validated(as_number, value_from_yaml(as_number, node, where),
+                                                  where));
+      (attribute == "min" ? parameter.min : parameter.max) = v;
+    } else if (attribute == "bits") {
+      const FieldSpec as_bits{key, Kind::integer, std::int64_t{16}, Bound{1}, Bound{32},
+                              {},  "",           ""};
+      parameter.bits = static_cast<int>(
+          std::get<std::int64_t>(validated(as_bits, value_from_yaml(as_bits, node, where), where)));
+    } else {
+      throw ConfigError(where, key, "unknown key (expected min, max or bits)");
+    }
+  }
+
+  void add_parameter(const OptimizedParameter& parameter) {
+    if (!(parameter.min < parameter.max)) {
+      throw ConfigError(parameter.where, "parameters." + parameter.path,
+                        "min must be below max");
+    }
+    const FieldSpec& field = *config_.schema_->find(parameter.path);
+    // The whole interval must be values the key accepts, or a candidate could be invalid.
+    check_bounds(field, parameter.min, parameter.where);
+    check_bounds(field, parameter.max, parameter.where);
+    for (auto& existing : config_.parameters_) {
+      if (existing.path == parameter.path) {
+        existing = parameter;
+        return;
+      }
+    }
+    config_.parameters_.push_back(parameter);
+  }
+
+  void override_parameter(const std::string& rest, const YAML::Node& node, const Location& where) {
+    const auto dot = rest.rfind('.');
+    if (dot == std::string::npos) {
+      throw ConfigError(where, "parameters." + rest,
+                        "override a parameter as parameters.<key>.min|max|bits=value");
+    }
+    const std::string path = rest.substr(0, dot);
+    optimizable_field(path, where);
+    OptimizedParameter parameter{path, 0.0, 1.0, 16, where};
+    bool existed = false;
+    for (const auto& existing : config_.parameters_) {
+      if (existing.path == path) {
+        parameter = existing;
+        parameter.where = where;
+        existed = true;
+      }
+    }
+    if (!existed && rest.substr(dot + 1) != "bits") {
+      const FieldSpec& field = *config_.schema_->find(path);
+      parameter.min = field.min ? field.min->value : 0.0;
+      parameter.max = field.max ? field.max->value : parameter.min + 1.0;
+    }
+    set_parameter_attribute(parameter, rest.substr(dot + 1), node, where);
+    add_parameter(parameter);
+  }
+
+  Config& config_;
+};
+
+Config::Config(const Schema& schema) : schema_(&schema) {
+  for (const auto& field : schema.fields()) {
+    values_[field.path] = {field.default_value, Location{"default", 0, 0}};
+  }
+}
+
+Config Config::defaults(const Schema& schema) { return Config(schema); }
+
+Config Config::parse(const std::string& yaml_text, const std::string& source_name,
+                     const std::vector<std::string>& overrides, const Schema& schema) {
+  Config config(schema);
+  ConfigLoader loader(config);
+  loader.load_document(yaml_text, source_name);
+  for (const auto& assignment : overrides) loader.apply_override(assignment);
+  return config;
+}
+
+Config Config::load(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                    const Schema& schema) {
+  std::ifstream in(file);
+  if (!in) throw ConfigError({file.string(), 0, 0}, "", "cannot open config file");
+  std::stringstream text;
+  text << in.rdbuf();
+  Config config = parse(text.str(), file.string(), overrides, schema);
+  config.base_dir_ = file.parent_path();
+  return config;
+}
+
+const Value& Config::value(std::string_view path) const {
+  const auto it = values_.find(path);
+  if (it == values_.end()) {
+    throw std::logic_error("config key '" + std::string(path) + "' is not in the schema");
+  }
+  return it->second.value;
+}
+
+const Location& Config::where(std::string_view path) const {
+  value(path);
+  return values_.find(path)->second.where;
+}
+
+double Config::real(std::string_view path) const { return std::get<double>(value(path)); }
+
+std::optional<double> Config::optional_real(std::string_view path) const {
+  const Value& v = value(path);
+  if (std::holds_alternative<std::monostate>(v)) return std::nullopt;
+  return std::get<double>(v);
+}
+
+std::int64_t Config::integer(std::string_view path) const {
+  return std::get<std::int64_t>(value(path));
+}
+
+bool Config::boolean(std::string_view path) const { return std::get<bool>(value(path)); }
+
+const std::string& Config::text(std::string_view path) const {
+  return std::get<std::string>(value(path));
+}
+
+Config Config::with_value(std::string_view path, const Value& value) const {
+  const FieldSpec* field = schema_->find(path);
+  const Location where{"optimised parameter", 0, 0};
+  if (!field) throw ConfigError(where, std::string(path), "unknown key");
+  Config copy = *this;
+  copy.values_[field->path] = {validated(*field, value, where), where};
+  return copy;
+}
+
+std::filesystem::path Config::existing_file(std::string_view path) const {
+  const std::filesystem::path given = text(path);
+  const Location& at = where(path);
+  // A path written in a file is relative to that file; one from the command line to the
+  // working directory.
+  std::filesystem::path resolved = given;
+  if (given.is_relative() && at.source != "command line" && at.source != "default") {
+    resolved = std::filesystem::path(at.source).parent_path() / given;
+  }
+  if (!std::filesystem::is_regular_file(resolved)) {
+    throw ConfigError(at, std::string(path), "file not found: " + resolved.string());
+  }
+  return resolved;
+}
+
+std::string Config::canonical() const {
+  std::ostringstream out;
+  for (const auto& [path, entry] : values_) {
+    const FieldSpec* field = schema_->find(path);
+    if (field && !field->affects_results) continue;
+    out << path << ": " << to_text(entry.value) << '\n';
+  }
+  for (const auto& p : parameters_) {
+    out << "parameters." << p.path << ": [" << to_text(Value{p.min}) << ", "
+        << to_text(Value{p.max}) << ", " << p.bits << "]\n";
+  }
+  return out.str();
+}
+
+std::string Config::hash() const {
+  std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a 64
+  for (const unsigned char c : canonical()) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  std::ostringstream out;
+  out << std::hex;
+  out.width(16);
+  out.fill('0');
+  out << h;
+  return out.str();
+}
+
+namespace {
+
+// Dotted keys as a tree, so the effective config prints as the nested YAML a user writes.
+struct YamlTree {
+  std::map<std::string, YamlTree> children;
+  std::optional<Value> leaf;
+};
+
+void emit_entries(YAML::Emitter& out, const YamlTree& tree) {
+  for (const auto& [key, child] : tree.children) {
+    out << YAML::Key << key << YAML::Value;
+    if (!child.leaf) {
+      out << YAML::BeginMap;
+      emit_entries(out, child);
+      out << YAML::EndMap;
+    } else if (const auto* s = std::get_if<std::string>(&*child.leaf)) {
+      out << YAML::DoubleQuoted << *s;
+    } else if (const auto* b = std::get_if<bool>(&*child.leaf)) {
+      out << *b;
+    } else if (std::holds_alternative<std::monostate>(*child.leaf)) {
+      out << YAML::Null;
+    } else {
+      out << to_text(*child.leaf);  // numbers exactly as they read back
+    }
+  }
+}
+
+}  // namespace
+
+std::string Config::to_yaml() const {
+  YamlTree root;
+  for (const auto& [path, entry] : values_) {
+    YamlTree* node = &root;
+    std::stringstream split(path);
+    for (std::string part; std::getline(split, part, '.');) node = &node->children[part];
+    node->leaf = entry.value;
+  }
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  emit_entries(out, root);
+  if (!parameters_.empty()) {
+    out << YAML::Key << "parameters" << YAML::Value << YAML::BeginMap;
+    for (const auto& p : parameters_) {
+      out << YAML::Key << p.path << YAML::Value << YAML::Flow << YAML::BeginMap;
+      out << YAML::Key << "min" << YAML::Value << to_text(Value{p.min});
+      out << YAML::Key << "max" << YAML::Value << to_text(Value{p.max});
+      out << YAML::Key << "bits" << YAML::Value << p.bits;
+      out << YAML::EndMap;
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace evocpg::config

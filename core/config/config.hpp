@@ -1,0 +1,76 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/config/schema.hpp"
+#include "core/config/value.hpp"
+
+namespace evocpg::config {
+
+// An entry of the `parameters:` section: a config key the optimiser sets, binary-coded.
+struct OptimizedParameter {
+  std::string path;
+  double min = 0.0;
+  double max = 1.0;
+  int bits = 16;
+  Location where;
+};
+
+// The effective configuration: the schema's defaults, overlaid by a YAML file, overlaid by
+// `key=value` overrides, every value validated against the schema. Immutable once built;
+// with_value() returns a modified copy (that is how optimised parameters are applied).
+class Config {
+ public:
+  // Throws ConfigError naming file, line and key for anything the schema does not allow.
+  static Config load(const std::filesystem::path& file,
+                     const std::vector<std::string>& overrides = {},
+                     const Schema& schema = evocpg_schema());
+  static Config parse(const std::string& yaml_text, const std::string& source_name,
+                      const std::vector<std::string>& overrides = {},
+                      const Schema& schema = evocpg_schema());
+  static Config defaults(const Schema& schema = evocpg_schema());
+
+  double real(std::string_view path) const;
+  std::optional<double> optional_real(std::string_view path) const;  // nullopt for null
+  std::int64_t integer(std::string_view path) const;
+  bool boolean(std::string_view path) const;
+  const std::string& text(std::string_view path) const;
+  const Value& value(std::string_view path) const;
+  const Location& where(std::string_view path) const;
+
+  const std::vector<OptimizedParameter>& parameters() const { return parameters_; }
+
+  // A copy with `path` set to `value`, validated like a value in a file.
+  Config with_value(std::string_view path, const Value& value) const;
+
+  // A file path held by key `path`, resolved against the directory of the config file that
+  // set it; throws ConfigError (missing file) when it does not exist.
+  std::filesystem::path existing_file(std::string_view path) const;
+
+  // Sorted `key: value` lines of everything that can change a result; equal for equal
+  // configs whatever their files looked like.
+  std::string canonical() const;
+  std::string hash() const;  // 16 hex digits of FNV-1a over canonical()
+  std::string to_yaml() const;  // the effective config, nested, every key present
+
+ private:
+  struct Entry {
+    Value value;
+    Location where;
+  };
+  explicit Config(const Schema& schema);
+
+  const Schema* schema_;
+  std::map<std::string, Entry, std::less<>> values_;
+  std::vector<OptimizedParameter> parameters_;
+  std::filesystem::path base_dir_;
+  friend class ConfigLoader;
+};
+
+}  // namespace evocpg::config

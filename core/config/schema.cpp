@@ -1,0 +1,188 @@
+#include "core/config/schema.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <utility>
+
+namespace evocpg::config {
+
+namespace {
+
+FieldSpec real(std::string path, double def, std::optional<Bound> lo, std::optional<Bound> hi,
+               std::string unit, std::string doc) {
+  return {std::move(path), Kind::real, def, lo, hi, {}, std::move(unit), std::move(doc)};
+}
+FieldSpec nullable_real(std::string path, std::optional<Bound> lo, std::optional<Bound> hi,
+                        std::string unit, std::string doc) {
+  return {std::move(path), Kind::real, std::monostate{}, lo, hi, {}, std::move(unit),
+          std::move(doc)};
+}
+FieldSpec integer(std::string path, std::int64_t def, std::optional<Bound> lo,
+                  std::optional<Bound> hi, std::string doc) {
+  return {std::move(path), Kind::integer, def, lo, hi, {}, "", std::move(doc)};
+}
+FieldSpec boolean(std::string path, bool def, std::string doc) {
+  return {std::move(path), Kind::boolean, def, {}, {}, {}, "", std::move(doc)};
+}
+FieldSpec text(std::string path, std::string def, std::string doc) {
+  return {std::move(path), Kind::text, std::move(def), {}, {}, {}, "", std::move(doc)};
+}
+FieldSpec choice(std::string path, std::string def, std::vector<std::string> choices,
+                 std::string doc) {
+  return {std::move(path), Kind::choice, std::move(def), {}, {}, std::move(choices), "",
+          std::move(doc)};
+}
+
+FieldSpec presentation(FieldSpec field) {
+  field.affects_results = false;
+  return field;
+}
+
+constexpr Bound above(double v) { return {v, false}; }
+constexpr Bound at_least(double v) { return {v, true}; }
+constexpr Bound at_most(double v) { return {v, true}; }
+constexpr Bound below(double v) { return {v, false}; }
+
+std::vector<FieldSpec> all_fields() {
+  return {
+      presentation(text("description", "", "Free text describing the config.")),
+      choice("objective", "f1", {"f1", "dejong1", "dejong2", "dejong3", "dejong4", "knapsack"},
+             "What a candidate is evaluated on: eq 23 (f1), De Jong F1-F4, or 0/1 knapsack."),
+      integer("seed", 1, at_least(0), {},
+              "Run seed: the optimiser's generator and every evaluation's randomness derive "
+              "from it."),
+
+      // Matsuoka network, eqs 1-3 and Tables I-II.
+      real("cpg.tau", 1.0, above(0), {}, "s", "Time constant tau of eq 1; the paper's A_tau."),
+      real("cpg.tau_ratio", 0.5, above(0), at_most(1), "", "tau/tau' (paper: 1/2)."),
+      real("cpg.beta", 2.5, above(0), {}, "", "Self-inhibition weight beta of eq 1."),
+      real("cpg.u0", 1.78, above(0), {}, "", "Tonic input u0 of eq 1 (sets the amplitude)."),
+      real("cpg.w1", 4.718, {}, {}, "", "Free connecting weight w1 of Table I."),
+      real("cpg.w2", -3.907, {}, {}, "", "Free connecting weight w2 of Table I."),
+      real("cpg.dt", 0.001, above(0), at_most(0.1), "s", "Fixed RK4 step of eqs 1-2."),
+
+      // Gait generator, eqs 4-10 and 13-16. The paper gives A_x, A_y, A_z in cm.
+      real("gait.zc", 0.2395, above(0), {}, "m", "Offset Z_c: pelvis-to-ankle height."),
+      real("gait.ax", 0.015, at_least(0), {}, "m", "Sagittal amplitude A_x (eqs 6-7, 15-16)."),
+      real("gait.ay", 0.03, at_least(0), {}, "m", "Lateral amplitude A_y (eq 8)."),
+      real("gait.az", 0.01, at_least(0), {}, "m", "Vertical amplitude A_z (eqs 4-5, 13-14)."),
+      real("gait.a_theta", 0.35, at_least(0), {}, "rad",
+           "Shoulder pitch amplitude A_theta (eqs 9-10)."),
+      real("gait.uz", 0.0, at_least(0), {}, "",
+           "Double-support band u_z of eqs 13-14: double support while |y1-y2| < u_z."),
+      nullable_real("gait.ux", at_least(0), {}, "",
+                    "Band u_x of eqs 15-16; null means equal to gait.uz."),
+
+      // Sensory feedback, eqs 17-22.
+      boolean("feedback.enabled", false, "Feed the FSR signals into eq 1 (eqs 17-22)."),
+      real("feedback.k1", 0.0, {}, {}, "1/N", "Gain of S_v in feed_1 (eq 17)."),
+      real("feedback.k2", 0.0, {}, {}, "1/N", "Gain of S_l in feed_1 (eq 17)."),
+      real("feedback.k3", 0.0, {}, {}, "1/N", "Gain of S_s in feed_3 (eq 19)."),
+      real("feedback.k4", 0.0, {}, {}, "1/N", "Gain of S_v in feed_5 (eq 21)."),
+      real("feedback.k5", 0.0, {}, {}, "1/N", "Gain of S_l in feed_5 (eq 21)."),
+      real("feedback.mass", 5.5, above(0), {}, "kg", "Robot mass m in S_v = F_L + F_R - m g."),
+
+      // f1, eq 23.
+      real("f1.kp", 5.0, at_least(0), {}, "1/s", "Weight k_p of the phase term (paper: 5)."),
+      real("f1.ka", 1.0, at_least(0), {}, "", "Weight k_a of the amplitude terms."),
+      real("f1.transient", 20.0, at_least(0), {}, "s",
+           "Time discarded before measuring, so the Table II start has reached the limit "
+           "cycle."),
+      real("f1.window", 20.0, above(0), {}, "s", "Measured time after the transient."),
+      real("f1.penalty", 100.0, {}, {}, "", "Fitness of a network that does not oscillate."),
+
+      // Quantum-inspired evolutionary algorithm (Han & Kim 2002).
+      integer("qea.population", 10, at_least(1), {}, "Number of Q-bit individuals."),
+      integer("qea.observations", 2, at_least(1), {}, "Observations of each individual."),
+      integer("qea.generations", 100, at_least(0), {},
+              "Generations after the initial one (Han's MAXGENS)."),
+      real("qea.rotation.theta1", 0.0, {}, {}, "pi", "x=0, b=0, f(x) worse than f(B_i)."),
+      real("qea.rotation.theta2", 0.0, {}, {}, "pi", "x=0, b=0, f(x) not worse."),
+      real("qea.rotation.theta3", 0.01, {}, {}, "pi", "x=0, b=1, f(x) worse."),
+      real("qea.rotation.theta4", 0.0, {}, {}, "pi", "x=0, b=1, f(x) not worse."),
+      real("qea.rotation.theta5", -0.01, {}, {}, "pi", "x=1, b=0, f(x) worse."),
+      real("qea.rotation.theta6", 0.0, {}, {}, "pi", "x=1, b=0, f(x) not worse."),
+      real("qea.rotation.theta7", 0.0, {}, {}, "pi", "x=1, b=1, f(x) worse."),
+      real("qea.rotation.theta8", 0.0, {}, {}, "pi", "x=1, b=1, f(x) not worse."),
+      integer("qea.local_group", 3, at_least(1), {}, "Individuals per local-migration group."),
+      integer("qea.local_period", 1, at_least(1), {}, "Generations between local migrations."),
+      integer("qea.global_period", 100, at_least(1), {},
+              "Generations between global migrations."),
+      real("qea.gamma", 0.0, at_least(0), at_most(1), "",
+           "Stop when the mean probability of observing b reaches gamma; 0 disables."),
+      real("qea.h_epsilon", 0.0, at_least(0), below(0.5), "",
+           "H-epsilon gate: keep |alpha|^2, |beta|^2 in [eps, 1-eps]; 0 disables."),
+
+      // Evaluators.
+      presentation(choice("evaluator.kind", "local", {"local"}, "Where candidates are evaluated.")),
+      presentation(integer("evaluator.jobs", 0, at_least(0), {},
+                           "Worker threads of the local evaluator; 0 means every core.")),
+
+      // Benchmark objectives that check the optimiser.
+      boolean("dejong.noise", true, "Gaussian noise of De Jong F4 (seeded per candidate)."),
+      text("knapsack.instance", "",
+           "File of 'weight profit' lines; empty generates Han & Kim's instance."),
+      integer("knapsack.items", 100, at_least(1), {}, "Items of a generated instance."),
+      integer("knapsack.instance_seed", 1, at_least(0), {}, "Seed of a generated instance."),
+      real("knapsack.capacity", 0.0, at_least(0), {}, "",
+           "Knapsack capacity; 0 means half the total weight."),
+
+      // evocpg trace.
+      presentation(real("trace.duration", 10.0, above(0), {}, "s", "Length of a trace.")),
+      presentation(integer("trace.every", 10, at_least(1), {}, "Write every n-th integration step.")),
+  };
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+Schema::Schema(std::vector<FieldSpec> fields) : fields_(std::move(fields)) {}
+
+const FieldSpec* Schema::find(std::string_view path) const {
+  for (const auto& field : fields_) {
+    if (field.path == path) return &field;
+  }
+  return nullptr;
+}
+
+bool Schema::is_section(std::string_view prefix) const {
+  return std::any_of(fields_.begin(), fields_.end(), [&](const FieldSpec& f) {
+    return f.path.size() > prefix.size() && f.path.compare(0, prefix.size(), prefix) == 0 &&
+           f.path[prefix.size()] == '.';
+  });
+}
+
+std::string Schema::closest(std::string_view path) const {
+  std::string best;
+  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  for (const auto& field : fields_) {
+    const std::size_t d = edit_distance(path, field.path);
+    if (d < best_distance) {
+      best_distance = d;
+      best = field.path;
+    }
+  }
+  // A hint that needs more edits than a third of the key is noise.
+  return best_distance * 3 <= path.size() ? best : std::string{};
+}
+
+const Schema& evocpg_schema() {
+  static const Schema schema(all_fields());
+  return schema;
+}
+
+}  // namespace evocpg::config

@@ -1,0 +1,51 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/config/value.hpp"
+
+namespace evocpg::config {
+
+struct Bound {
+  double value;
+  bool inclusive = true;
+};
+
+// One documented config key. Every key a config may hold is declared once, in schema.cpp,
+// with its type, default, range and unit: the single place a user reads what a key means.
+struct FieldSpec {
+  std::string path;  // dotted, e.g. "cpg.tau"
+  Kind kind;
+  Value default_value;  // std::monostate: null allowed and the default
+  std::optional<Bound> min;
+  std::optional<Bound> max;
+  std::vector<std::string> choices;  // for Kind::choice
+  std::string unit;                  // "s", "m", "rad", "" for dimensionless
+  std::string doc;
+  // False for keys that cannot change any result (evaluator placement, trace output), so a
+  // run keeps its identity when it is resumed with another evaluator.
+  bool affects_results = true;
+};
+
+class Schema {
+ public:
+  explicit Schema(std::vector<FieldSpec> fields);
+
+  const FieldSpec* find(std::string_view path) const;
+  const std::vector<FieldSpec>& fields() const { return fields_; }
+  // True when `prefix` names a section (e.g. "cpg") that holds declared keys.
+  bool is_section(std::string_view prefix) const;
+  // The declared key closest to `path` by edit distance, for "did you mean" hints.
+  std::string closest(std::string_view path) const;
+
+ private:
+  std::vector<FieldSpec> fields_;
+};
+
+// The schema of every evocpg config.
+const Schema& evocpg_schema();
+
+}  // namespace evocpg::config

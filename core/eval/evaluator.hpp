@@ -1,0 +1,34 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/eval/evaluation.hpp"
+
+namespace evocpg {
+
+struct Task {
+  std::size_t index = 0;  // position in the batch; results come back in this order
+  std::vector<double> values;
+  std::uint64_t seed = 0;
+};
+
+struct TaskResult {
+  Evaluation evaluation;
+  double wall_time_s = 0.0;
+  std::string worker;  // who computed it, for the record; never part of the result's value
+};
+
+// Evaluates a batch of candidates of one objective. Implementations (a local thread pool,
+// the DDS master) differ in where the work runs, never in what it returns.
+class Evaluator {
+ public:
+  virtual ~Evaluator() = default;
+  virtual std::vector<TaskResult> evaluate(const std::vector<Task>& tasks) = 0;
+  virtual std::string description() const = 0;
+  virtual int workers() const = 0;
+};
+
+}  // namespace evocpg

@@ -1,0 +1,58 @@
+#include "core/eval/local_evaluator.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+namespace evocpg {
+
+TaskResult evaluate_task(const Objective& objective, const Task& task) {
+  const auto start = std::chrono::steady_clock::now();
+  TaskResult result;
+  try {
+    result.evaluation = objective.evaluate(task.values, task.seed);
+    if (std::isnan(result.evaluation.fitness)) {
+      result.evaluation = {objective.failure_fitness(), EvalStatus::failed,
+                           "the objective returned NaN", result.evaluation.metrics};
+    }
+  } catch (const std::exception& e) {
+    result.evaluation = {objective.failure_fitness(), EvalStatus::failed, e.what(), {}};
+  }
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+LocalEvaluator::LocalEvaluator(const Objective& objective, int jobs)
+    : objective_(objective),
+      jobs_(jobs > 0 ? jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))) {}
+
+std::vector<TaskResult> LocalEvaluator::evaluate(const std::vector<Task>& tasks) {
+  std::vector<TaskResult> results(tasks.size());
+  std::atomic<std::size_t> next{0};
+  auto work = [&](int thread_id) {
+    const std::string name = "local/" + std::to_string(thread_id);
+    for (std::size_t i = next++; i < tasks.size(); i = next++) {
+      results[i] = evaluate_task(objective_, tasks[i]);
+      results[i].worker = name;
+    }
+  };
+  const int threads = std::min<int>(jobs_, static_cast<int>(tasks.size()));
+  if (threads <= 1) {
+    work(0);
+    return results;
+  }
+  std::vector<std::jthread> pool;
+  pool.reserve(threads);
+  for (int t = 0; t < threads; ++t) pool.emplace_back(work, t);
+  pool.clear();  // joins every thread
+  return results;
+}
+
+std::string LocalEvaluator::description() const {
+  return "local (" + std::to_string(jobs_) + (jobs_ == 1 ? " thread)" : " threads)");
+}
+
+}  // namespace evocpg

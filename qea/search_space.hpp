@@ -1,0 +1,30 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace evocpg::qea {
+
+// One optimised quantity, binary-coded with `bits` Q-bits (MSB first):
+//   value = min + int(bits) * (max - min) / (2^bits - 1)      (Han's Binary2Double)
+// A binary decision (a knapsack item) is min 0, max 1, bits 1.
+struct ParameterSpec {
+  std::string name;  // a config path such as "cpg.w1", or a benchmark's own name ("x1")
+  double min = 0.0;
+  double max = 1.0;
+  int bits = 16;
+};
+
+struct SearchSpace {
+  std::vector<ParameterSpec> parameters;
+
+  // Throws std::invalid_argument naming the first parameter with bits outside [1, 53] or a
+  // range that is not finite with min <= max.
+  void validate() const;
+  int total_bits() const;
+  // Decodes a full bit string (total_bits() long) into one value per parameter.
+  std::vector<double> decode(const std::vector<std::uint8_t>& bits) const;
+};
+
+}  // namespace evocpg::qea

@@ -1,0 +1,158 @@
+#include "core/config/config.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/config/config_error.hpp"
+
+namespace evocpg::config {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string error_of(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
+  try {
+    Config::parse(yaml, "test.yaml", overrides);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Config, DefaultsComeFromTheSchema) {
+  const Config c = Config::defaults();
+  EXPECT_EQ(c.text("objective"), "f1");
+  EXPECT_DOUBLE_EQ(c.real("cpg.tau_ratio"), 0.5);
+  EXPECT_DOUBLE_EQ(c.real("gait.zc"), 0.2395);
+  EXPECT_FALSE(c.optional_real("gait.ux").has_value());
+  EXPECT_EQ(c.integer("qea.population"), 10);
+}
+
+TEST(Config, NestedAndFlatValuesOverrideDefaults) {
+  const Config c = Config::parse("cpg:\n  tau: 1.7\n  beta: 3\ngait: {uz: 0.4, ux: 0.3}\n", "t");
+  EXPECT_DOUBLE_EQ(c.real("cpg.tau"), 1.7);
+  EXPECT_DOUBLE_EQ(c.real("cpg.beta"), 3.0);  // an integer is a valid real
+  EXPECT_DOUBLE_EQ(*c.optional_real("gait.ux"), 0.3);
+  EXPECT_EQ(c.where("cpg.tau").line, 2);
+}
+
+TEST(Config, UnknownKeyNamesFileLineAndKeyWithAHint) {
+  const std::string e = error_of("seed: 3\ncpg:\n  bta: 2.5\n");
+  EXPECT_THAT(e, HasSubstr("test.yaml:3:3: cpg.bta: unknown key"));
+  EXPECT_THAT(e, HasSubstr("did you mean 'cpg.beta'"));
+  EXPECT_THAT(error_of("nonsense: 1\n"), HasSubstr("test.yaml:1:1: nonsense: unknown key"));
+}
+
+TEST(Config, WrongTypeIsReported) {
+  EXPECT_THAT(error_of("cpg:\n  tau: fast\n"),
+              HasSubstr("test.yaml:2:3: cpg.tau: wrong type: expected a number"));
+  // A quoted number is a string.
+  EXPECT_THAT(error_of("cpg: {tau: \"1.0\"}\n"), HasSubstr("cpg.tau: wrong type"));
+  EXPECT_THAT(error_of("seed: 1.5\n"), HasSubstr("seed: wrong type: expected an integer"));
+  EXPECT_THAT(error_of("feedback: {enabled: 3}\n"), HasSubstr("feedback.enabled: wrong type"));
+  EXPECT_THAT(error_of("cpg: {tau: [1, 2]}\n"), HasSubstr("got a list"));
+  EXPECT_THAT(error_of("cpg: 3\n"), HasSubstr("cpg: is a section"));
+  EXPECT_THAT(error_of("objective: f9\n"), HasSubstr("objective: 'f9' is not one of f1"));
+  EXPECT_THAT(error_of("cpg: {tau: ~}\n"), HasSubstr("cpg.tau: must not be null"));
+}
+
+TEST(Config, OutOfRangeIsReported) {
+  EXPECT_THAT(error_of("cpg:\n  tau: 0\n"),
+              HasSubstr("test.yaml:2:3: cpg.tau: out of range: 0.0 must be > 0.0"));
+  EXPECT_THAT(error_of("cpg: {tau_ratio: 1.5}\n"), HasSubstr("must be <= 1.0"));
+  EXPECT_THAT(error_of("qea: {population: 0}\n"), HasSubstr("qea.population: out of range"));
+  EXPECT_THAT(error_of("cpg: {tau: .inf}\n"), HasSubstr("must be a finite number"));
+}
+
+TEST(Config, SyntaxErrorsCarryTheirPlace) {
+  EXPECT_THAT(error_of("cpg:\n  tau: [1\n"), HasSubstr("test.yaml:"));
+  EXPECT_THAT(error_of("seed: 1\nseed: 2\n"), HasSubstr("test.yaml:2:1: seed: duplicate key"));
+}
+
+TEST(Config, MissingFilesAreReported) {
+  try {
+    Config::load("/nonexistent/evocpg.yaml");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/nonexistent/evocpg.yaml: cannot open config file"));
+  }
+  const auto dir = std::filesystem::temp_directory_path() / "evocpg-config-test";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "knap.yaml";
+  std::ofstream(file) << "objective: knapsack\nknapsack:\n  instance: missing.txt\n";
+  const Config c = Config::load(file);
+  try {
+    c.existing_file("knapsack.instance");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("knap.yaml:3:3: knapsack.instance: file not found"));
+    EXPECT_THAT(e.what(), HasSubstr((dir / "missing.txt").string()));
+  }
+}
+
+TEST(Config, OverridesAreValidatedLikeTheFile) {
+  const Config c = Config::parse("cpg: {tau: 1.0}\n", "t", {"cpg.tau=1.7", "gait.uz=0.4"});
+  EXPECT_DOUBLE_EQ(c.real("cpg.tau"), 1.7);
+  EXPECT_EQ(c.where("cpg.tau").source, "command line");
+  EXPECT_THAT(error_of("", {"cpg.bta=1"}), HasSubstr("command line: cpg.bta: unknown key"));
+  EXPECT_THAT(error_of("", {"cpg.tau=abc"}), HasSubstr("cpg.tau: wrong type"));
+  EXPECT_THAT(error_of("", {"cpg.tau=-1"}), HasSubstr("cpg.tau: out of range"));
+  EXPECT_THAT(error_of("", {"cpg.tau"}), HasSubstr("key=value"));
+}
+
+TEST(Config, ParametersSectionMapsConfigKeys) {
+  const Config c = Config::parse(
+      "parameters:\n  cpg.w1: {min: 0, max: 8, bits: 12}\n  cpg.w2: {min: -8, max: 0}\n", "t",
+      {"parameters.cpg.w2.bits=10"});
+  ASSERT_EQ(c.parameters().size(), 2u);
+  EXPECT_EQ(c.parameters()[0].path, "cpg.w1");
+  EXPECT_EQ(c.parameters()[0].bits, 12);
+  EXPECT_DOUBLE_EQ(c.parameters()[1].min, -8.0);
+  EXPECT_EQ(c.parameters()[1].bits, 10);
+}
+
+TEST(Config, ParametersSectionErrors) {
+  EXPECT_THAT(error_of("parameters:\n  cpg.w3: {min: 0, max: 1}\n"),
+              HasSubstr("test.yaml:2:3: parameters.cpg.w3: unknown key"));
+  EXPECT_THAT(error_of("parameters:\n  cpg.w1: {min: 2, max: 1}\n"),
+              HasSubstr("min must be below max"));
+  EXPECT_THAT(error_of("parameters:\n  cpg.w1: {min: 0, max: 1, bits: 64}\n"),
+              HasSubstr("parameters.cpg.w1.bits: out of range"));
+  EXPECT_THAT(error_of("parameters:\n  cpg.w1: {max: 1}\n"), HasSubstr("needs both min and max"));
+  EXPECT_THAT(error_of("parameters:\n  cpg.w1: {min: 0, max: 1, step: 2}\n"),
+              HasSubstr("parameters.cpg.w1.step: unknown key"));
+  EXPECT_THAT(error_of("parameters:\n  seed: {min: 0, max: 1}\n"),
+              HasSubstr("only real-valued keys can be optimised"));
+  EXPECT_THAT(error_of("parameters:\n  cpg.tau: {min: -1, max: 1}\n"),
+              HasSubstr("cpg.tau: out of range"));
+}
+
+TEST(Config, HashIgnoresFormattingAndPresentationKeys) {
+  const Config a = Config::parse("cpg: {tau: 1.0}\n", "a");
+  const Config b = Config::parse("cpg:\n  tau: 1\nevaluator: {jobs: 3}\ndescription: x\n", "b");
+  EXPECT_EQ(a.hash(), b.hash());
+  const Config c = Config::parse("cpg: {tau: 1.0000000000000002}\n", "c");
+  EXPECT_NE(a.hash(), c.hash());
+  EXPECT_EQ(a.hash().size(), 16u);
+}
+
+TEST(Config, EffectiveYamlReadsBackToTheSameConfig) {
+  const Config a = Config::parse(
+      "cpg: {tau: 0.1}\ngait: {uz: 0.4}\nparameters:\n  cpg.w1: {min: 0.1, max: 8, bits: 9}\n",
+      "a");
+  const Config b = Config::parse(a.to_yaml(), "b");
+  EXPECT_EQ(a.canonical(), b.canonical());
+}
+
+TEST(Config, WithValueValidates) {
+  const Config a = Config::defaults();
+  EXPECT_DOUBLE_EQ(a.with_value("cpg.w1", 3.0).real("cpg.w1"), 3.0);
+  EXPECT_THROW(a.with_value("cpg.tau", -1.0), ConfigError);
+  EXPECT_THROW(a.with_value("cpg.nope", 1.0), ConfigError);
+}
+
+}  // namespace
+}  // namespace evocpg::config
