@@ -20,14 +20,20 @@ Location location_of(const YAML::Node& node, const std::string& source) {
   return {source, mark.line + 1, mark.column + 1};
 }
 
-bool is_quoted(const YAML::Node& node) { return node.Tag() == "!"; }
+bool is_quoted(const YAML::Node& node) {
+  return node.Tag() == "!";
+}
 
 std::string kind_name(const FieldSpec& field) {
   switch (field.kind) {
-    case Kind::boolean: return "true or false";
-    case Kind::integer: return "an integer";
-    case Kind::real: return "a number";
-    case Kind::text: return "a string";
+    case Kind::boolean:
+      return "true or false";
+    case Kind::integer:
+      return "an integer";
+    case Kind::real:
+      return "a number";
+    case Kind::text:
+      return "a string";
     case Kind::choice: {
       std::string list;
       for (const auto& c : field.choices) list += (list.empty() ? "" : ", ") + c;
@@ -110,8 +116,9 @@ Value validated(const FieldSpec& field, const Value& value, const Location& wher
 Value value_from_yaml(const FieldSpec& field, const YAML::Node& node, const Location& where) {
   if (node.IsNull()) return std::monostate{};
   if (!node.IsScalar()) {
-    throw ConfigError(where, field.path, "wrong type: expected " + kind_name(field) + ", got a " +
-                                             (node.IsMap() ? "map" : "list"));
+    throw ConfigError(
+        where, field.path,
+        "wrong type: expected " + kind_name(field) + ", got a " + (node.IsMap() ? "map" : "list"));
   }
   const std::string& scalar = node.Scalar();
   if (is_quoted(node) || field.kind == Kind::text || field.kind == Kind::choice) {
@@ -223,9 +230,9 @@ class ConfigLoader {
     const FieldSpec* field = config_.schema_->find(path);
     if (!field) throw unknown_key("parameters." + path, where);
     if (field->kind != Kind::real) {
-      throw ConfigError(where, "parameters." + path,
-                        "only real-valued keys can be optimised, and " + path + " is " +
-                            kind_name(*field));
+      throw ConfigError(
+          where, "parameters." + path,
+          "only real-valued keys can be optimised, and " + path + " is " + kind_name(*field));
     }
     return *field;
   }
@@ -264,12 +271,12 @@ class ConfigLoader {
     const std::string key = "parameters." + parameter.path + "." + attribute;
     if (attribute == "min" || attribute == "max") {
       const FieldSpec as_number{key, Kind::real, 0.0, {}, {}, {}, "", ""};
-      const double v = std::get<double>(validated(as_number, value_from_yaml(as_number, node, where),
-                                                  where));
+      const double v =
+          std::get<double>(validated(as_number, value_from_yaml(as_number, node, where), where));
       (attribute == "min" ? parameter.min : parameter.max) = v;
     } else if (attribute == "bits") {
-      const FieldSpec as_bits{key, Kind::integer, std::int64_t{16}, Bound{1}, Bound{32},
-                              {},  "",           ""};
+      const FieldSpec as_bits{key, Kind::integer, std::int64_t{16}, Bound{1}, Bound{32}, {}, "",
+                              ""};
       parameter.bits = static_cast<int>(
           std::get<std::int64_t>(validated(as_bits, value_from_yaml(as_bits, node, where), where)));
     } else {
@@ -279,8 +286,7 @@ class ConfigLoader {
 
   void add_parameter(const OptimizedParameter& parameter) {
     if (!(parameter.min < parameter.max)) {
-      throw ConfigError(parameter.where, "parameters." + parameter.path,
-                        "min must be below max");
+      throw ConfigError(parameter.where, "parameters." + parameter.path, "min must be below max");
     }
     const FieldSpec& field = *config_.schema_->find(parameter.path);
     // The whole interval must be values the key accepts, or a candidate could be invalid.
@@ -330,7 +336,9 @@ Config::Config(const Schema& schema) : schema_(&schema) {
   }
 }
 
-Config Config::defaults(const Schema& schema) { return Config(schema); }
+Config Config::defaults(const Schema& schema) {
+  return Config(schema);
+}
 
 Config Config::parse(const std::string& yaml_text, const std::string& source_name,
                      const std::vector<std::string>& overrides, const Schema& schema) {
@@ -365,7 +373,9 @@ const Location& Config::where(std::string_view path) const {
   return values_.find(path)->second.where;
 }
 
-double Config::real(std::string_view path) const { return std::get<double>(value(path)); }
+double Config::real(std::string_view path) const {
+  return std::get<double>(value(path));
+}
 
 std::optional<double> Config::optional_real(std::string_view path) const {
   const Value& v = value(path);
@@ -377,7 +387,9 @@ std::int64_t Config::integer(std::string_view path) const {
   return std::get<std::int64_t>(value(path));
 }
 
-bool Config::boolean(std::string_view path) const { return std::get<bool>(value(path)); }
+bool Config::boolean(std::string_view path) const {
+  return std::get<bool>(value(path));
+}
 
 const std::string& Config::text(std::string_view path) const {
   return std::get<std::string>(value(path));

@@ -56,7 +56,7 @@ class Config {
   // Sorted `key: value` lines of everything that can change a result; equal for equal
   // configs whatever their files looked like.
   std::string canonical() const;
-  std::string hash() const;  // 16 hex digits of FNV-1a over canonical()
+  std::string hash() const;     // 16 hex digits of FNV-1a over canonical()
   std::string to_yaml() const;  // the effective config, nested, every key present
 
  private:

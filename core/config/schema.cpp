@@ -14,8 +14,8 @@ FieldSpec real(std::string path, double def, std::optional<Bound> lo, std::optio
 }
 FieldSpec nullable_real(std::string path, std::optional<Bound> lo, std::optional<Bound> hi,
                         std::string unit, std::string doc) {
-  return {std::move(path), Kind::real, std::monostate{}, lo, hi, {}, std::move(unit),
-          std::move(doc)};
+  return {std::move(path), Kind::real,    std::monostate{}, lo, hi, {},
+          std::move(unit), std::move(doc)};
 }
 FieldSpec integer(std::string path, std::int64_t def, std::optional<Bound> lo,
                   std::optional<Bound> hi, std::string doc) {
@@ -29,8 +29,8 @@ FieldSpec text(std::string path, std::string def, std::string doc) {
 }
 FieldSpec choice(std::string path, std::string def, std::vector<std::string> choices,
                  std::string doc) {
-  return {std::move(path), Kind::choice, std::move(def), {}, {}, std::move(choices), "",
-          std::move(doc)};
+  return {std::move(path),    Kind::choice, std::move(def), {}, {},
+          std::move(choices), "",           std::move(doc)};
 }
 
 FieldSpec presentation(FieldSpec field) {
@@ -38,10 +38,18 @@ FieldSpec presentation(FieldSpec field) {
   return field;
 }
 
-constexpr Bound above(double v) { return {v, false}; }
-constexpr Bound at_least(double v) { return {v, true}; }
-constexpr Bound at_most(double v) { return {v, true}; }
-constexpr Bound below(double v) { return {v, false}; }
+constexpr Bound above(double v) {
+  return {v, false};
+}
+constexpr Bound at_least(double v) {
+  return {v, true};
+}
+constexpr Bound at_most(double v) {
+  return {v, true};
+}
+constexpr Bound below(double v) {
+  return {v, false};
+}
 
 std::vector<FieldSpec> all_fields() {
   return {
@@ -85,10 +93,12 @@ std::vector<FieldSpec> all_fields() {
       // f1, eq 23.
       real("f1.kp", 5.0, at_least(0), {}, "1/s", "Weight k_p of the phase term (paper: 5)."),
       real("f1.ka", 1.0, at_least(0), {}, "", "Weight k_a of the amplitude terms."),
-      real("f1.transient", 20.0, at_least(0), {}, "s",
+      real("f1.duration", 60.0, above(0), {}, "tau",
+           "Simulated time of the free-running network, in units of tau."),
+      real("f1.transient", 20.0, at_least(0), {}, "tau",
            "Time discarded before measuring, so the Table II start has reached the limit "
            "cycle."),
-      real("f1.window", 20.0, above(0), {}, "s", "Measured time after the transient."),
+      real("f1.dt", 0.002, above(0), at_most(0.1), "tau", "RK4 step of the f1 rollout."),
       real("f1.penalty", 100.0, {}, {}, "", "Fitness of a network that does not oscillate."),
 
       // Quantum-inspired evolutionary algorithm (Han & Kim 2002).
@@ -106,8 +116,7 @@ std::vector<FieldSpec> all_fields() {
       real("qea.rotation.theta8", 0.0, {}, {}, "pi", "x=1, b=1, f(x) not worse."),
       integer("qea.local_group", 3, at_least(1), {}, "Individuals per local-migration group."),
       integer("qea.local_period", 1, at_least(1), {}, "Generations between local migrations."),
-      integer("qea.global_period", 100, at_least(1), {},
-              "Generations between global migrations."),
+      integer("qea.global_period", 100, at_least(1), {}, "Generations between global migrations."),
       real("qea.gamma", 0.0, at_least(0), at_most(1), "",
            "Stop when the mean probability of observing b reaches gamma; 0 disables."),
       real("qea.h_epsilon", 0.0, at_least(0), below(0.5), "",
@@ -129,7 +138,8 @@ std::vector<FieldSpec> all_fields() {
 
       // evocpg trace.
       presentation(real("trace.duration", 10.0, above(0), {}, "s", "Length of a trace.")),
-      presentation(integer("trace.every", 10, at_least(1), {}, "Write every n-th integration step.")),
+      presentation(
+          integer("trace.every", 10, at_least(1), {}, "Write every n-th integration step.")),
   };
 }
 

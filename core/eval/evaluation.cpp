@@ -7,11 +7,16 @@ namespace evocpg {
 
 std::string_view to_string(EvalStatus status) {
   switch (status) {
-    case EvalStatus::ok: return "ok";
-    case EvalStatus::no_oscillation: return "no_oscillation";
-    case EvalStatus::physics_diverged: return "physics_diverged";
-    case EvalStatus::invalid: return "invalid";
-    case EvalStatus::failed: return "failed";
+    case EvalStatus::ok:
+      return "ok";
+    case EvalStatus::no_oscillation:
+      return "no_oscillation";
+    case EvalStatus::physics_diverged:
+      return "physics_diverged";
+    case EvalStatus::invalid:
+      return "invalid";
+    case EvalStatus::failed:
+      return "failed";
   }
   return "failed";
 }

@@ -112,7 +112,8 @@ void DirectoryRunStore::commit(const GenerationRecord& generation, const RunSumm
     std::ofstream out(directory_ / "generations.jsonl", std::ios::app);
     out << line.dump() << '\n';
     out.flush();
-    if (!out) throw std::runtime_error("cannot append to " + (directory_ / "generations.jsonl").string());
+    if (!out)
+      throw std::runtime_error("cannot append to " + (directory_ / "generations.jsonl").string());
   }
   write_atomically(directory_ / "state.json", generation.optimizer_state.dump());
   write_atomically(directory_ / "summary.json", to_json(summary).dump(2) + "\n");

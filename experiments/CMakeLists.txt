@@ -1,0 +1,21 @@
+add_library(evocpg_experiments
+  config_views.cpp
+  f1_objective.cpp
+  optimization_run.cpp
+  optimizer_factory.cpp
+  problem.cpp
+  progress.cpp
+)
+target_link_libraries(evocpg_experiments
+  PUBLIC evocpg_core evocpg_qea
+  PRIVATE evocpg_warnings evocpg_fp)
+
+add_executable(evocpg
+  cli/main.cpp
+  cli/config_arguments.cpp
+  cli/eval_command.cpp
+  cli/run_command.cpp
+  cli/show_command.cpp
+  cli/trace_command.cpp
+)
+target_link_libraries(evocpg PRIVATE evocpg_experiments CLI11::CLI11 evocpg_warnings evocpg_fp)

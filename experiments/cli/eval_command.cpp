@@ -1,0 +1,48 @@
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "core/config/config.hpp"
+#include "core/eval/local_evaluator.hpp"
+#include "core/eval/seeding.hpp"
+#include "core/store/run_store.hpp"
+#include "experiments/cli/commands.hpp"
+#include "experiments/problem.hpp"
+
+namespace evocpg::cli {
+
+void add_eval(CLI::App& app, EvalArgs& args) {
+  CLI::App* command =
+      app.add_subcommand("eval", "Evaluate the config's current values once, without optimising");
+  add_config_arguments(*command, args);
+  command->add_flag("--json", args.json,
+                    "Print {\"fitness\", \"status\", \"reason\", \"metrics\"} as JSON");
+  command
+      ->add_option("--values", args.values,
+                   "Evaluate these values of the search space instead (comma separated)")
+      ->delimiter(',');
+}
+
+int eval_command(const EvalArgs& args) {
+  const config::Config config = config::Config::load(args.config, args.overrides);
+  const Problem problem = make_problem(config);
+  std::vector<double> values = args.values.empty() ? current_values(config, problem) : args.values;
+  if (values.size() != problem.space.parameters.size()) {
+    throw UsageError(fmt::format("objective {} takes {} values, {} given (--values)",
+                                 config.text("objective"), problem.space.parameters.size(),
+                                 values.size()));
+  }
+  const Task task{0, values, derive_seed(static_cast<std::uint64_t>(config.integer("seed")), 0, 0)};
+  const TaskResult result = evaluate_task(*problem.objective, task);
+  const Evaluation& e = result.evaluation;
+  if (args.json) {
+    std::cout << store::to_json(e).dump() << '\n';
+    return 0;
+  }
+  fmt::print("fitness  {:.10g}\nstatus   {}\n", e.fitness, to_string(e.status));
+  if (!e.reason.empty()) fmt::print("reason   {}\n", e.reason);
+  for (const auto& [name, value] : e.metrics) fmt::print("  {:<20} {:.10g}\n", name, value);
+  return 0;
+}
+
+}  // namespace evocpg::cli

@@ -1,0 +1,95 @@
+#include "experiments/optimization_run.hpp"
+
+#include <chrono>
+
+#include "core/eval/seeding.hpp"
+
+namespace evocpg {
+
+namespace {
+
+std::string bit_string(const std::vector<std::uint8_t>& bits) {
+  std::string text(bits.size(), '0');
+  for (std::size_t i = 0; i < bits.size(); ++i) text[i] = bits[i] ? '1' : '0';
+  return text;
+}
+
+store::RunSummary summary_of(const qea::Optimizer& optimizer, const Problem& problem,
+                             int generations, std::size_t evaluations, std::string status) {
+  store::RunSummary summary;
+  summary.status = std::move(status);
+  summary.generations = generations;
+  summary.evaluations = evaluations;
+  summary.termination = optimizer.termination_reason();
+  if (optimizer.has_best()) {
+    const qea::Solution best = optimizer.best();
+    summary.has_best = true;
+    summary.best_fitness = best.fitness;
+    for (std::size_t i = 0; i < best.values.size(); ++i) {
+      summary.best_parameters.emplace_back(problem.space.parameters[i].name, best.values[i]);
+    }
+  }
+  return summary;
+}
+
+}  // namespace
+
+store::RunSummary run_optimization(const config::Config& config, const Problem& problem,
+                                   qea::Optimizer& optimizer, Evaluator& evaluator,
+                                   store::RunStore& store, ProgressReporter* progress,
+                                   const std::atomic<bool>& stop) {
+  const auto run_seed = static_cast<std::uint64_t>(config.integer("seed"));
+  int generations = 0;
+  std::size_t evaluations = 0;
+  store.begin(config);
+  while (!optimizer.done()) {
+    const auto start = std::chrono::steady_clock::now();
+    const int generation = optimizer.generation();
+    const std::vector<qea::Candidate>& batch = optimizer.ask();
+
+    std::vector<Task> tasks;
+    tasks.reserve(batch.size());
+    for (const auto& candidate : batch) {
+      tasks.push_back(
+          {candidate.index, candidate.values,
+           derive_seed(run_seed, static_cast<std::uint64_t>(generation), candidate.index)});
+    }
+    std::vector<TaskResult> results = evaluator.evaluate(tasks);
+
+    store::GenerationRecord record;
+    record.generation = generation;
+    std::vector<double> fitness;
+    fitness.reserve(results.size());
+    double sum = 0.0;
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      fitness.push_back(results[i].evaluation.fitness);
+      sum += results[i].evaluation.fitness;
+      record.evaluations.push_back(
+          {generation, batch[i].index, batch[i].values, bit_string(batch[i].bits), results[i]});
+    }
+    optimizer.tell(fitness);
+
+    ++generations;
+    evaluations += results.size();
+    const qea::Solution best = optimizer.best();
+    record.best_fitness = best.fitness;
+    record.best_values = best.values;
+    record.mean_fitness = results.empty() ? 0.0 : sum / static_cast<double>(results.size());
+    record.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    record.optimizer_state = optimizer.save();
+    store.commit(record, summary_of(optimizer, problem, generations, evaluations, "running"));
+    if (progress) {
+      progress->report({generation, best.fitness, record.mean_fitness, results.size(),
+                        record.wall_time_s, evaluator.workers()});
+    }
+    if (stop.load()) break;
+  }
+  if (progress) progress->finish();
+  store::RunSummary summary = summary_of(optimizer, problem, generations, evaluations,
+                                         optimizer.done() ? "finished" : "interrupted");
+  store.finish(summary);
+  return summary;
+}
+
+}  // namespace evocpg

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/config/config.hpp"
+#include "core/eval/objective.hpp"
+#include "qea/optimizer.hpp"
+#include "qea/search_space.hpp"
+
+namespace evocpg {
+
+// Everything the generation loop needs to know about what it optimises: the objective, the
+// space its candidates live in, the direction, and a repair for constrained encodings.
+struct Problem {
+  std::unique_ptr<Objective> objective;
+  qea::SearchSpace space;
+  qea::Repair repair;  // empty unless the encoding has constraints (knapsack)
+  bool minimize = true;
+  // For objectives over config keys: the keys, in the order of the search space.
+  std::vector<std::string> config_paths;
+};
+
+// Builds the problem the config's `objective` names. Throws config::ConfigError for a
+// config that cannot describe it (a benchmark given a `parameters:` section, f1 without one).
+Problem make_problem(const config::Config& config);
+
+// The values of the config's own optimised keys (what `evocpg eval` evaluates).
+std::vector<double> current_values(const config::Config& config, const Problem& problem);
+
+}  // namespace evocpg

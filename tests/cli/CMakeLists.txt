@@ -1,0 +1,2 @@
+evocpg_add_test(cli_tests SOURCES cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(cli_tests evocpg)

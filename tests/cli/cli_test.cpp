@@ -1,0 +1,196 @@
+// The evocpg command as a user runs it: exit codes, messages, outputs and run directories.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("evocpg-cli-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Outcome evocpg(const std::string& arguments) const {
+    const fs::path out = dir_ / "stdout.txt";
+    const fs::path err = dir_ / "stderr.txt";
+    const std::string command = std::string(EVOCPG_BINARY_DIR) + "/experiments/evocpg " +
+                                arguments + " >" + out.string() + " 2>" + err.string();
+    const int status = std::system(command.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  }
+
+  fs::path write(const std::string& name, const std::string& text) const {
+    const fs::path file = dir_ / name;
+    std::ofstream(file) << text;
+    return file;
+  }
+
+  static std::string paper_f1() {
+    return std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/f1.yaml";
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, EverySubcommandHasHelp) {
+  for (const std::string sub : {"run", "eval", "trace", "show"}) {
+    const Outcome o = evocpg(sub + " --help");
+    EXPECT_EQ(o.exit_code, 0) << sub;
+    EXPECT_THAT(o.out, HasSubstr("Usage")) << sub;
+  }
+  EXPECT_EQ(evocpg("--help").exit_code, 0);
+  EXPECT_EQ(evocpg("").exit_code, 2);  // a subcommand is required
+}
+
+TEST_F(Cli, ConfigErrorsNameFileLineAndKeyAndExitWith2) {
+  const fs::path unknown = write("unknown.yaml", "objective: f1\ncpg:\n  bta: 2\n");
+  Outcome o = evocpg("eval " + unknown.string());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr(unknown.string() + ":3:3: cpg.bta: unknown key"));
+
+  const fs::path type = write("type.yaml", "cpg:\n  tau: quick\n");
+  o = evocpg("run " + type.string() + " --out " + (dir_ / "r").string());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr(type.string() + ":2:3: cpg.tau: wrong type"));
+  EXPECT_FALSE(fs::exists(dir_ / "r"));  // nothing started
+
+  const fs::path range = write("range.yaml", "qea:\n  generations: -3\n");
+  o = evocpg("run " + range.string());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr(range.string() + ":2:3: qea.generations: out of range"));
+
+  o = evocpg("eval " + (dir_ / "absent.yaml").string());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("absent.yaml: cannot open config file"));
+
+  const fs::path knapsack =
+      write("knapsack.yaml", "objective: knapsack\nknapsack:\n  instance: items.txt\n");
+  o = evocpg("run " + knapsack.string());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr(knapsack.string() + ":3:3: knapsack.instance: file not found"));
+
+  o = evocpg("eval " + paper_f1() + " cpg.tau=-2");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("command line: cpg.tau: out of range"));
+  o = evocpg("eval " + paper_f1() + " cpg.tua=2");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("command line: cpg.tua: unknown key (did you mean 'cpg.tau'?)"));
+}
+
+TEST_F(Cli, EvalPrintsTheF1MetricsAsJson) {
+  const Outcome o = evocpg("eval " + paper_f1() + " gait.uz=0.4 --json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto j = nlohmann::json::parse(o.out);
+  EXPECT_EQ(j.at("status"), "ok");
+  EXPECT_EQ(j.at("reason"), "");
+  EXPECT_LT(j.at("fitness").get<double>(), 0.05);
+  for (const char* metric :
+       {"period", "phase_lag", "amplitude_12", "amplitude_34", "ds_fraction"}) {
+    EXPECT_TRUE(j.at("metrics").contains(metric)) << metric;
+  }
+  EXPECT_GT(j["metrics"]["ds_fraction"].get<double>(), 0.2);
+}
+
+TEST_F(Cli, EvalReportsANonOscillatingNetworkAsAResult) {
+  const Outcome o = evocpg("eval " + paper_f1() + " cpg.w1=0 cpg.w2=0 cpg.beta=0.1 --json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto j = nlohmann::json::parse(o.out);
+  EXPECT_EQ(j.at("status"), "no_oscillation");
+  EXPECT_DOUBLE_EQ(j.at("fitness").get<double>(), 100.0);
+  EXPECT_NE(j.at("reason"), "");
+}
+
+// The generations of a run without what may differ between evaluators (who computed a
+// result and how long it took).
+nlohmann::json history(const fs::path& run) {
+  nlohmann::json all = nlohmann::json::array();
+  std::ifstream in(run / "generations.jsonl");
+  for (std::string line; std::getline(in, line);) {
+    auto g = nlohmann::json::parse(line);
+    g.erase("wall_time_s");
+    for (auto& e : g["evaluations"]) {
+      e.erase("worker");
+      e.erase("wall_time_s");
+    }
+    all.push_back(g);
+  }
+  return all;
+}
+
+TEST_F(Cli, RunResultsAreBitIdenticalForEveryNumberOfJobs) {
+  const std::string args = "run " + paper_f1() + " qea.generations=4 seed=7 --out ";
+  ASSERT_EQ(evocpg(args + (dir_ / "one").string() + " --jobs 1").exit_code, 0);
+  ASSERT_EQ(evocpg(args + (dir_ / "eight").string() + " --jobs 8").exit_code, 0);
+  const auto one = history(dir_ / "one");
+  ASSERT_EQ(one.size(), 5u);
+  EXPECT_EQ(one.dump(), history(dir_ / "eight").dump());
+  EXPECT_EQ(slurp(dir_ / "one" / "summary.json"), slurp(dir_ / "eight" / "summary.json"));
+}
+
+TEST_F(Cli, ShowSummarisesARunAndRunRefusesToOverwriteIt) {
+  const fs::path run = dir_ / "run";
+  const Outcome r = evocpg("run " + paper_f1() + " qea.generations=2 --out " + run.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("gen    2/2"));
+  EXPECT_THAT(r.err, HasSubstr("eval/s"));
+  EXPECT_THAT(r.err, HasSubstr("ETA"));
+
+  const Outcome s = evocpg("show " + run.string() + " --json");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  const auto j = nlohmann::json::parse(s.out);
+  EXPECT_EQ(j.at("status"), "finished");
+  EXPECT_EQ(j.at("generations"), 3);
+  EXPECT_EQ(j.at("evaluations"), 3 * 10 * 2);
+  EXPECT_TRUE(j.at("best").at("parameters").contains("cpg.w1"));
+  EXPECT_TRUE(j.at("best").at("parameters").contains("cpg.w2"));
+  EXPECT_LT(j["best"]["fitness"].get<double>(), 100.0);
+
+  const Outcome again = evocpg("run " + paper_f1() + " --out " + run.string());
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_THAT(again.err, HasSubstr("already holds a run"));
+  EXPECT_EQ(evocpg("show " + (dir_ / "nothing").string()).exit_code, 2);
+}
+
+TEST_F(Cli, TraceWritesTheDocumentedColumns) {
+  const fs::path csv = dir_ / "trace.csv";
+  const Outcome o = evocpg("trace " + paper_f1() +
+                           " gait.uz=0.4 trace.duration=2 trace.every=10 --csv " + csv.string());
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "t,y1,y2,y3,y4,y5,y6,y7,y8,pzl,pzr,pxl,pxr,py,theta_l,theta_r,ds");
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) ++rows;
+  EXPECT_EQ(rows, 201);  // t = 0, 0.01, ..., 2 s at dt = 1 ms, every 10th step
+}
+
+}  // namespace
