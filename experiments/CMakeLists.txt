@@ -19,3 +19,4 @@ add_executable(evocpg
   cli/trace_command.cpp
 )
 target_link_libraries(evocpg PRIVATE evocpg_experiments CLI11::CLI11 evocpg_warnings evocpg_fp)
+add_subdirectory(bench)

@@ -1,0 +1,63 @@
+// Throughput of the f1 objective (eq 23) and of the optimiser around it. Run:
+//   build/experiments/bench/evocpg_bench --benchmark_filter=F1
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "core/config/config.hpp"
+#include "core/eval/local_evaluator.hpp"
+#include "experiments/optimizer_factory.hpp"
+#include "experiments/problem.hpp"
+
+namespace {
+
+evocpg::config::Config paper_f1_config() {
+  return evocpg::config::Config::load(EVOCPG_SOURCE_DIR "/configs/paper/f1.yaml");
+}
+
+// One f1 evaluation of the paper's weights: 60 tau of the eight-neuron network.
+void BM_F1Evaluation(benchmark::State& state) {
+  const auto config = paper_f1_config();
+  const evocpg::Problem problem = evocpg::make_problem(config);
+  const std::vector<double> values = evocpg::current_values(config, problem);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(problem.objective->evaluate(values, 0));
+  }
+  state.counters["evaluations/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_F1Evaluation)->Unit(benchmark::kMillisecond);
+
+// A whole generation of the paper's f1 process (20 candidates) on N local threads.
+void BM_F1Generation(benchmark::State& state) {
+  const auto config = paper_f1_config();
+  const evocpg::Problem problem = evocpg::make_problem(config);
+  const auto optimizer = evocpg::make_optimizer(config, problem);
+  evocpg::LocalEvaluator evaluator(*problem.objective, static_cast<int>(state.range(0)));
+  std::vector<evocpg::Task> tasks;
+  for (const auto& candidate : optimizer->ask()) tasks.push_back({candidate.index, candidate.values, 0});
+  for (auto _ : state) benchmark::DoNotOptimize(evaluator.evaluate(tasks));
+  state.counters["evaluations/s"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * tasks.size()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_F1Generation)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The optimiser's own cost per generation (ask + tell) on De Jong F2, Han's settings.
+void BM_QeaGenerationOverhead(benchmark::State& state) {
+  const auto config = evocpg::config::Config::parse(
+      "objective: dejong2\nqea: {population: 15, generations: 1000000}\n", "bench");
+  const evocpg::Problem problem = evocpg::make_problem(config);
+  const auto optimizer = evocpg::make_optimizer(config, problem);
+  std::vector<double> fitness;
+  for (auto _ : state) {
+    const auto& batch = optimizer->ask();
+    fitness.clear();
+    for (const auto& c : batch) fitness.push_back(problem.objective->evaluate(c.values, 0).fitness);
+    optimizer->tell(fitness);
+  }
+}
+BENCHMARK(BM_QeaGenerationOverhead)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
