@@ -7,7 +7,7 @@ cpg:
   tau: 1.0        # s, the paper's A_tau (Fig. 7)
   tau_ratio: 0.5  # tau/tau' (paper)
   beta: 2.5       # not in the paper; see experiments/README.md, Interpretation
-  u0: 1.78        # not in the paper; chosen so the paper's weights give unit amplitude
+  u0: 1.7886      # not in the paper; 1/0.5591: the paper's weights then give unit amplitude
 f1:
   kp: 5.0         # paper
   ka: 1.0         # the paper's "1.0" printed as k_r in Sec. IV-A
