@@ -1,0 +1,22 @@
+# sim/ targets
+#
+# Bullet in double precision (bullet-float64): single and double builds are both
+# bit-reproducible run to run, so determinism does not decide; double keeps the solver well
+# conditioned with 0.05-1.4 kg links whose inertias span three orders of magnitude, and matches
+# the doubles of the IK and the controllers, so nothing is rounded at the interface. The
+# single-precision build is only about 10 % faster per step. Bullet stays a PRIVATE dependency:
+# no public header includes it, so users never see BT_USE_DOUBLE_PRECISION (whose mismatch
+# would silently break the ABI).
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+
+add_library(evocpg_sim
+  robot_model.cpp
+  leg_ik.cpp
+  world.cpp
+)
+# Imported targets' include directories are SYSTEM, so Bullet's and urdfdom's headers do not
+# trip -Werror.
+target_link_libraries(evocpg_sim
+  PUBLIC evocpg_core
+  PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM evocpg_warnings evocpg_fp)

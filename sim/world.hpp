@@ -1,0 +1,141 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "sim/robot_model.hpp"
+
+namespace evocpg::sim {
+
+struct SolverSettings {
+  // 1 kHz: slower rates need far more iterations to keep the feet from sliding and sinking,
+  // which costs more than the steps saved.
+  double time_step = 1e-3;  // s
+  // The sequential-impulse sweep count dominates the cost of a step; 20 holds the pose and
+  // the contact forces (see tests/sim/bench_physics.cpp for what 10 and 50 give).
+  int iterations = 20;
+  double contact_erp = 0.2;           // fraction of a rigid contact's penetration removed per step
+  double friction_erp = 0.2;          // same for the friction anchors
+  double joint_erp = 0.2;             // same for joint-limit violations
+  double linear_slop = 1e-5;          // m of penetration tolerated before it is corrected
+  double warmstarting_factor = 0.85;  // share of last step's impulses the solver starts from
+  double gravity = 9.81;              // m/s^2, along -z
+};
+
+// btMultiBodyJointMotor is an implicit velocity servo: each step it asks for the joint
+// velocity  bandwidth * (q_target - q) + velocity_gain * (qdot_target - qdot) + qdot,
+// clamped to the URDF velocity limit, reached with at most effort * dt impulse. Being
+// implicit it stays stable on the light ankle and wrist links where an explicit PD at 1 kHz
+// diverges.
+struct ServoGains {
+  double bandwidth = 50.0;     // 1/s: position error closed with time constant 1 / bandwidth
+  double velocity_gain = 1.0;  // 1 damps all velocity not asked for by the position error
+};
+
+// Soft contact for the FSR pads: rigid pads are statically indeterminate (the load jumps
+// between diagonal pads), a damped spring under each pad spreads it the way the foam of a
+// real sensor does. Heavy damping matters: lightly damped soft feet make the robot rock.
+struct SoftContact {
+  double stiffness = 3e4;  // N/m per contact point
+  double damping = 1e3;    // N s/m per contact point
+};
+
+// Beyond these limits the state is treated as diverged even if it is still finite.
+struct DivergenceLimits {
+  double max_base_speed = 20.0;         // m/s
+  double max_base_angular_speed = 100;  // rad/s
+  double max_joint_speed = 200.0;       // rad/s or m/s
+  double max_distance = 100.0;          // m from the origin
+  double min_base_height = -1.0;        // m: below this it fell through the ground
+};
+
+struct WorldSettings {
+  SolverSettings solver;
+  ServoGains leg_servo{50.0, 1.0};
+  ServoGains upper_body_servo{20.0, 1.0};  // RC servos are softer than harmonic drives
+  std::optional<SoftContact> foot_contact = SoftContact{};  // nullopt: rigid pads
+  double ground_friction = 1.0;  // Coulomb coefficient between any link and the ground
+  // Time constant of the first-order low-pass behind filtered_pad_forces(), like the RC
+  // filter of a real FSR's electronics: per-step contact forces chatter between pads and
+  // between feet, which makes raw "both feet loaded" tests unreliable. 0 disables the filter.
+  double fsr_filter_time_constant = 0.01;  // s
+  // Model joint indices built as rigid joints, locked at their initial position: a joint the
+  // controller never moves costs solver rows (motor and limit) and buys nothing.
+  std::vector<int> frozen_joints;
+  DivergenceLimits divergence;
+};
+
+struct InitialState {
+  std::vector<double> joint_positions;  // indexed by model joint; entries of fixed joints ignored
+  Eigen::Vector2d base_xy = Eigen::Vector2d::Zero();  // pelvis centre over the ground, m
+  double base_yaw = 0.0;                              // rad
+  // The pelvis is placed so that the lowest collision shape floats this far above the ground.
+  double ground_clearance = 1e-4;  // m
+};
+
+struct BaseState {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // pelvis centre, world frame
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  double roll = 0.0;   // rad, about x, from getEulerZYX of the pelvis frame
+  double pitch = 0.0;  // rad, about y
+  double yaw = 0.0;    // rad, about z
+  Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();   // of the pelvis COM, world
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  // world frame
+};
+
+// Normal ground-reaction force on each FSR pad, N, indexed [Side][Pad].
+using PadForces = std::array<std::array<double, kPadCount>, 2>;
+
+// One rollout's physics: a btMultiBodyDynamicsWorld with the robot on a flat ground plane,
+// built fresh for every rollout because Bullet is only bit-reproducible from a fresh world
+// (restoring a used one keeps solver caches and pair orderings). Single-threaded; a World
+// must not be shared between threads, different Worlds may run concurrently.
+class World {
+ public:
+  World(std::shared_ptr<const RobotModel> model, const WorldSettings& settings,
+        const InitialState& initial);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+  World(World&&) = delete;
+  World& operator=(World&&) = delete;
+
+  const RobotModel& model() const;
+  const WorldSettings& settings() const;
+
+  // Position targets for the joint servos; fixed and frozen joints ignore theirs.
+  void set_joint_target(int joint, double position);
+  void set_joint_targets(std::span<const double> positions);  // one per model joint
+
+  // Advances by exactly one physics step of settings().solver.time_step.
+  void step();
+  std::int64_t step_count() const;
+  double time() const;
+
+  BaseState base_state() const;
+  // Pose of a link frame (the URDF link frame, not Bullet's COM frame) in the world.
+  Eigen::Isometry3d link_pose(int link) const;
+  double joint_position(int joint) const;  // frozen joints report their locked position
+  double joint_velocity(int joint) const;
+  std::vector<double> joint_positions() const;
+  // Pad forces of the last step (all zero before the first).
+  const PadForces& pad_forces() const;
+  // The same through the FSR low-pass (settings().fsr_filter_time_constant), starting at 0.
+  const PadForces& filtered_pad_forces() const;
+
+  // Why the state is no longer physical (non-finite or beyond settings().divergence), or
+  // nullopt while it is fine.
+  std::optional<std::string> divergence() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace evocpg::sim

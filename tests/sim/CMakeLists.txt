@@ -1,0 +1,19 @@
+# tests of sim/ are added here
+
+# The URDF conformance test runs urdfdom's own checker when it is installed.
+find_program(EVOCPG_CHECK_URDF check_urdf)
+if(NOT EVOCPG_CHECK_URDF)
+  set(EVOCPG_CHECK_URDF "")
+endif()
+
+evocpg_add_test(sim_robot_model_test SOURCES robot_model_test.cpp LIBS evocpg_sim)
+target_compile_definitions(sim_robot_model_test PRIVATE
+                           EVOCPG_CHECK_URDF_PROGRAM="${EVOCPG_CHECK_URDF}")
+evocpg_add_test(sim_leg_ik_test SOURCES leg_ik_test.cpp LIBS evocpg_sim)
+evocpg_add_test(sim_world_test SOURCES world_test.cpp LIBS evocpg_sim)
+
+# Physics throughput, run by hand (not a ctest case: timings are no pass/fail criterion).
+add_executable(evocpg_sim_bench bench_physics.cpp)
+target_link_libraries(evocpg_sim_bench PRIVATE evocpg_sim benchmark::benchmark
+                                               evocpg_warnings evocpg_fp)
+target_compile_definitions(evocpg_sim_bench PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
