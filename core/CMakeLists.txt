@@ -19,3 +19,4 @@ target_include_directories(evocpg_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(evocpg_core
   PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog Threads::Threads
   PRIVATE evocpg_warnings evocpg_fp)
+add_subdirectory(dist)

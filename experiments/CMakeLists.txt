@@ -19,4 +19,9 @@ add_executable(evocpg
   cli/trace_command.cpp
 )
 target_link_libraries(evocpg PRIVATE evocpg_experiments CLI11::CLI11 evocpg_warnings evocpg_fp)
+if(TARGET evocpg_dist)
+  target_sources(evocpg PRIVATE cli/worker_command.cpp)
+  target_link_libraries(evocpg PRIVATE evocpg_dist)
+  target_compile_definitions(evocpg PRIVATE EVOCPG_WITH_DDS)
+endif()
 add_subdirectory(bench)

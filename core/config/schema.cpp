@@ -123,9 +123,31 @@ std::vector<FieldSpec> all_fields() {
            "H-epsilon gate: keep |alpha|^2, |beta|^2 in [eps, 1-eps]; 0 disables."),
 
       // Evaluators.
-      presentation(choice("evaluator.kind", "local", {"local"}, "Where candidates are evaluated.")),
+      presentation(choice("evaluator.kind", "local", {"local", "dds"},
+                          "Where candidates are evaluated: this process, or `evocpg worker` "
+                          "processes over Cyclone DDS.")),
       presentation(integer("evaluator.jobs", 0, at_least(0), {},
                            "Worker threads of the local evaluator; 0 means every core.")),
+      presentation(integer("evaluator.domain", 0, at_least(0), at_most(230),
+                           "DDS domain id of the master and its workers.")),
+      presentation(text("evaluator.dds_config", "",
+                        "Cyclone DDS XML configuration file; empty uses CYCLONEDDS_URI.")),
+      presentation(integer("evaluator.min_workers", 1, at_least(1), {},
+                           "DDS workers to wait for before the first generation.")),
+      presentation(integer("evaluator.spawn", 0, at_least(0), {},
+                           "Local `evocpg worker` processes the master starts and stops.")),
+      presentation(real("evaluator.lease", 1.0, above(0), {}, "s",
+                        "Liveliness lease of DDS workers: a silent worker's tasks are "
+                        "re-queued after it.")),
+      presentation(integer("evaluator.max_attempts", 3, at_least(1), {},
+                           "Distinct DDS workers a task may be lost on before it is FAILED.")),
+      presentation(real("evaluator.timeout_factor", 10.0, at_least(1), {}, "",
+                        "A DDS worker is hung after this many times the longest evaluation "
+                        "without a result.")),
+      presentation(real("evaluator.timeout_min", 2.0, above(0), {}, "s",
+                        "Lower bound of the hung-worker timeout.")),
+      presentation(real("evaluator.initial_timeout", 60.0, above(0), {}, "s",
+                        "Hung-worker timeout before any evaluation time has been observed.")),
 
       // Benchmark objectives that check the optimiser.
       boolean("dejong.noise", true, "Gaussian noise of De Jong F4 (seeded per candidate)."),

@@ -30,6 +30,11 @@ struct EvalArgs : ConfigArgs {
 struct TraceArgs : ConfigArgs {
   std::string csv;
 };
+struct WorkerArgs {
+  int domain = 0;
+  int slots = 2;
+  int threads = 1;
+};
 struct ShowArgs {
   std::string directory;
   bool json = false;
@@ -39,11 +44,13 @@ void add_run(CLI::App& app, RunArgs& args);
 void add_eval(CLI::App& app, EvalArgs& args);
 void add_trace(CLI::App& app, TraceArgs& args);
 void add_show(CLI::App& app, ShowArgs& args);
+void add_worker(CLI::App& app, WorkerArgs& args);
 
 int run_command(const RunArgs& args);
 int eval_command(const EvalArgs& args);
 int trace_command(const TraceArgs& args);
 int show_command(const ShowArgs& args);
+int worker_command(const WorkerArgs& args);
 
 // Shared by the commands: the config file and its overrides as one positional list.
 void add_config_arguments(CLI::App& command, ConfigArgs& args);

@@ -18,10 +18,14 @@ int main(int argc, char** argv) {
   evocpg::cli::EvalArgs eval;
   evocpg::cli::TraceArgs trace;
   evocpg::cli::ShowArgs show;
+  evocpg::cli::WorkerArgs worker;
   evocpg::cli::add_run(app, run);
   evocpg::cli::add_eval(app, eval);
   evocpg::cli::add_trace(app, trace);
   evocpg::cli::add_show(app, show);
+#ifdef EVOCPG_WITH_DDS
+  evocpg::cli::add_worker(app, worker);
+#endif
 
   try {
     app.parse(argc, argv);
@@ -37,6 +41,9 @@ int main(int argc, char** argv) {
     if (name == "eval") return evocpg::cli::eval_command(eval);
     if (name == "trace") return evocpg::cli::trace_command(trace);
     if (name == "show") return evocpg::cli::show_command(show);
+#ifdef EVOCPG_WITH_DDS
+    if (name == "worker") return evocpg::cli::worker_command(worker);
+#endif
   } catch (const evocpg::config::ConfigError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

@@ -9,6 +9,10 @@
 
 #include "core/config/config.hpp"
 #include "core/eval/local_evaluator.hpp"
+#ifdef EVOCPG_WITH_DDS
+#include "core/dist/dds_evaluator.hpp"
+#include "core/dist/local_worker_processes.hpp"
+#endif
 #include "core/store/run_store.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/optimization_run.hpp"
@@ -28,6 +32,40 @@ void request_stop(int signal) {
     std::signal(signal, SIG_DFL);
     std::raise(signal);
   }
+}
+
+// The evaluator the config's evaluator.kind names, and the local worker processes it
+// asked for (evaluator.spawn), which stop when this goes away.
+struct EvaluatorSetup {
+  std::unique_ptr<Evaluator> evaluator;
+#ifdef EVOCPG_WITH_DDS
+  std::unique_ptr<dist::LocalWorkerProcesses> spawned;
+#endif
+};
+
+EvaluatorSetup make_evaluator(const config::Config& config, const Problem& problem, int jobs) {
+  EvaluatorSetup setup;
+  if (config.text("evaluator.kind") == "local") {
+    setup.evaluator = std::make_unique<LocalEvaluator>(*problem.objective, jobs);
+    return setup;
+  }
+#ifdef EVOCPG_WITH_DDS
+  const dist::DdsEvaluatorOptions options = dist::DdsEvaluatorOptions::from_config(config);
+  setup.evaluator =
+      std::make_unique<dist::DdsEvaluator>(config, problem.objective->failure_fitness(), options);
+  const int spawn = static_cast<int>(config.integer("evaluator.spawn"));
+  if (spawn > 0) {
+    // The children find the master through the same Cyclone configuration.
+    if (!options.dds_config.empty()) setenv("CYCLONEDDS_URI", options.dds_config.c_str(), 1);
+    setup.spawned = std::make_unique<dist::LocalWorkerProcesses>(
+        std::filesystem::read_symlink("/proc/self/exe"),
+        std::vector<std::string>{"worker", "--domain", std::to_string(options.domain)}, spawn);
+  }
+  return setup;
+#else
+  throw UsageError("evaluator.kind=" + config.text("evaluator.kind") +
+                   ": this evocpg was built without Cyclone DDS (install cyclonedds-dev)");
+#endif
 }
 
 std::filesystem::path default_run_directory(const std::string& config_file) {
@@ -59,7 +97,8 @@ int run_command(const RunArgs& args) {
   const Problem problem = make_problem(config);
   const auto optimizer = make_optimizer(config, problem);
   const int jobs = args.jobs >= 0 ? args.jobs : static_cast<int>(config.integer("evaluator.jobs"));
-  LocalEvaluator evaluator(*problem.objective, jobs);
+  EvaluatorSetup setup = make_evaluator(config, problem, jobs);
+  Evaluator& evaluator = *setup.evaluator;
 
   const std::filesystem::path directory =
       args.out.empty() ? default_run_directory(args.config) : std::filesystem::path(args.out);

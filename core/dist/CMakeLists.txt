@@ -1,0 +1,51 @@
+# Distributed evaluation over Cyclone DDS: wire types, the master-side evaluator and the
+# worker loop. Optional: without cyclonedds-dev the rest of evocpg builds unchanged.
+find_package(CycloneDDS QUIET)
+if(NOT CycloneDDS_FOUND)
+  message(STATUS "CycloneDDS not found: evocpg is built without the dds evaluator")
+  return()
+endif()
+
+# idlc generates C; the generated file is compiled as C, everything else stays C++.
+enable_language(C)
+
+idlc_generate(TARGET evocpg_dds_types FILES evocpg.idl WARNINGS no-implicit-extensibility)
+# idlc's target hands its generated source to every consumer; compiling it once here keeps
+# the type descriptors defined once in any binary that links evocpg_dist.
+add_library(evocpg_dds_wire STATIC)
+target_link_libraries(evocpg_dds_wire PRIVATE evocpg_dds_types PUBLIC CycloneDDS::ddsc)
+target_include_directories(evocpg_dds_wire PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+add_dependencies(evocpg_dds_wire evocpg_dds_types_generate)
+
+# Two builds may only share a run when they compute alike: same sources, compiler and CPU
+# architecture (design.md, contract 1). The id is fixed when CMake configures the build.
+find_package(Git QUIET)
+set(EVOCPG_SOURCE_REVISION "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD
+                  OUTPUT_VARIABLE EVOCPG_SOURCE_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE git_status ERROR_QUIET)
+  if(NOT git_status EQUAL 0)
+    set(EVOCPG_SOURCE_REVISION "unknown")
+  endif()
+endif()
+set(EVOCPG_BUILD_ID
+    "evocpg-${PROJECT_VERSION}-${EVOCPG_SOURCE_REVISION}-${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION}-${CMAKE_SYSTEM_PROCESSOR}")
+
+add_library(evocpg_dist
+  dds_evaluator.cpp
+  dds_evaluator_options.cpp
+  dds_event.cpp
+  entity.cpp
+  local_worker_processes.cpp
+  protocol.cpp
+  samples.cpp
+  qos.cpp
+  waitset.cpp
+  dds_worker.cpp
+)
+target_include_directories(evocpg_dist PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(evocpg_dist PRIVATE EVOCPG_BUILD_ID="${EVOCPG_BUILD_ID}")
+target_link_libraries(evocpg_dist
+  PUBLIC evocpg_core evocpg_dds_wire
+  PRIVATE evocpg_warnings evocpg_fp)

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "core/config/config.hpp"
+#include "core/dist/dds_event.hpp"
+
+namespace evocpg::dist {
+
+struct DdsEvaluatorOptions {
+  int domain = 0;
+  std::string dds_config;  // Cyclone XML or file:// URI; empty: CYCLONEDDS_URI
+  int min_workers = 1;     // the first batch waits until this many workers have joined
+  double lease_s = 1.0;    // liveliness lease workers offer: how soon a crash is noticed
+  int max_attempts = 3;    // distinct workers a task may be lost on before it is FAILED
+  // A worker holding tasks that returns nothing for max(timeout_min_s, timeout_factor x the
+  // longest evaluation seen so far) is taken as hung; before any evaluation has been seen the
+  // limit is initial_timeout_s.
+  double timeout_factor = 10.0;
+  double timeout_min_s = 2.0;
+  double initial_timeout_s = 60.0;
+  std::function<void(const DdsEvent&)> on_event;  // called on the evaluating thread
+
+  // The evaluator.* keys of a config; evaluator.dds_config is resolved against the file
+  // that set it.
+  static DdsEvaluatorOptions from_config(const config::Config& config);
+};
+
+}  // namespace evocpg::dist

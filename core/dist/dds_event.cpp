@@ -1,0 +1,31 @@
+#include "core/dist/dds_event.hpp"
+
+namespace evocpg::dist {
+
+std::string_view to_string(DdsEventKind kind) {
+  switch (kind) {
+    case DdsEventKind::worker_joined:
+      return "worker joined";
+    case DdsEventKind::worker_refused:
+      return "worker refused";
+    case DdsEventKind::worker_left:
+      return "worker left";
+    case DdsEventKind::worker_lost:
+      return "worker lost";
+    case DdsEventKind::worker_timed_out:
+      return "worker timed out";
+    case DdsEventKind::task_sent:
+      return "task sent";
+    case DdsEventKind::task_requeued:
+      return "task re-queued";
+    case DdsEventKind::task_failed:
+      return "task failed";
+    case DdsEventKind::result_accepted:
+      return "result accepted";
+    case DdsEventKind::result_dropped:
+      return "result dropped";
+  }
+  return "unknown";
+}
+
+}  // namespace evocpg::dist

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace evocpg::dist {
+
+// What the master did and why, one event at a time: for logs, tests and benchmarks that
+// need to know when a worker joined, a task was re-queued or a result was dropped.
+enum class DdsEventKind {
+  worker_joined,
+  worker_refused,    // protocol version or build differs; never fed
+  worker_left,       // disposed its state: a clean exit
+  worker_lost,       // its liveliness lease expired: crash, kill or lost network
+  worker_timed_out,  // alive but made no progress within the task timeout (hung)
+  task_sent,
+  task_requeued,
+  task_failed,  // lost on evaluator.max_attempts distinct workers
+  result_accepted,
+  result_dropped,  // late, duplicate or from a worker no longer in the run
+};
+
+std::string_view to_string(DdsEventKind kind);
+
+struct DdsEvent {
+  DdsEventKind kind;
+  std::string worker_id;
+  std::uint64_t task_id = 0;
+  std::uint32_t attempt = 0;
+  std::string detail;
+  std::chrono::steady_clock::time_point time;
+};
+
+}  // namespace evocpg::dist

@@ -1,0 +1,334 @@
+#include "core/dist/dds_worker.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <random>
+#include <set>
+#include <thread>
+#include <vector>
+
+#include "core/config/config_error.hpp"
+#include "core/dist/protocol.hpp"
+#include "core/dist/samples.hpp"
+#include "core/dist/waitset.hpp"
+#include "core/eval/local_evaluator.hpp"
+
+namespace evocpg::dist {
+
+namespace {
+
+char* borrow(const std::string& text) {
+  return const_cast<char*>(text.c_str());
+}
+
+std::string host_name() {
+  char name[256] = {};
+  if (gethostname(name, sizeof name - 1) != 0) return "unknown-host";
+  return name;
+}
+
+// Unique across hosts and across pid reuse; partition names must not hold DDS wildcards.
+std::string new_worker_id(const std::string& host) {
+  std::random_device entropy;
+  std::string id = fmt::format("{}-{}-{:08x}", host, static_cast<long>(getpid()), entropy());
+  for (char& c : id) {
+    if (c == '*' || c == '?' || c == '/' || c == '\\') c = '_';
+  }
+  return id;
+}
+
+// Everything this worker holds for one run. Evaluation threads keep it alive while they
+// finish a task, so its entities outlive a run that ends under them.
+struct Session {
+  std::string run_id;
+  std::shared_ptr<const Objective> objective;
+  Entity task_subscriber;
+  Entity task_reader;
+  Entity task_condition;
+  Entity run_publisher;
+  Entity state_writer;
+  Entity result_writer;
+  bool state_written = false;
+  bool master_matched = false;
+};
+
+struct Job {
+  std::shared_ptr<Session> session;
+  std::uint64_t task_id;
+  std::uint32_t attempt;
+  Task task;
+};
+
+}  // namespace
+
+class DdsWorker::Impl {
+ public:
+  Impl(DdsWorkerOptions options, ObjectiveFactory make_objective)
+      : options_(std::move(options)),
+        make_objective_(std::move(make_objective)),
+        host_(host_name()),
+        id_(new_worker_id(host_)),
+        build_(build_id()),
+        participant_(create_participant(options_.domain, options_.dds_config)),
+        topics_(create_topics(participant_.participant.get())),
+        discovery_subscriber_(
+            create_subscriber(participant_.participant.get(), discovery_partition())),
+        announcement_reader_(
+            create_state_reader(discovery_subscriber_.get(), topics_.announcement.get())),
+        announcement_condition_(dds_create_readcondition(announcement_reader_.get(), DDS_ANY_STATE),
+                                "dds_create_readcondition"),
+        stop_(participant_.participant.get()),
+        waitset_(participant_.participant.get()) {
+    waitset_.attach(announcement_condition_.get());
+    waitset_.attach(stop_.get());
+    state_.worker_id = borrow(id_);
+    state_.protocol_version = protocol_version;
+    state_.build_id = borrow(build_);
+    state_.slots = static_cast<std::uint32_t>(options_.slots);
+    state_.pid = static_cast<std::int64_t>(getpid());
+    state_.host = borrow(host_);
+  }
+
+  ~Impl() { stop_threads(); }
+
+  void run() {
+    spdlog::info("worker {}: on DDS domain {}, {} slots, {} threads", id_, options_.domain,
+                 options_.slots, options_.threads);
+    start_threads();
+    while (!stop_.triggered()) {
+      handle_announcements();
+      for (auto& [run_id, session] : sessions_) handle_session(*session);
+      waitset_.wait(std::chrono::seconds(10));
+    }
+    for (auto& [run_id, session] : sessions_) leave(*session);
+    stop_threads();
+    sessions_.clear();
+    spdlog::info("worker {}: stopped", id_);
+  }
+
+  void request_stop() { stop_.trigger(); }
+  const std::string& id() const { return id_; }
+
+ private:
+  // --- runs ----------------------------------------------------------------------------
+
+  void handle_announcements() {
+    take_all<evocpg_dds_RunAnnouncement>(
+        announcement_reader_.get(),
+        [&](const evocpg_dds_RunAnnouncement& announcement, const dds_sample_info_t& info) {
+          if (info.instance_state == DDS_IST_ALIVE) {
+            if (info.valid_data) consider(announcement, info.instance_handle);
+            return;
+          }
+          const auto found = run_of_instance_.find(info.instance_handle);
+          if (found == run_of_instance_.end()) return;
+          const auto session = sessions_.find(found->second);
+          if (session != sessions_.end()) {
+            spdlog::info("worker {}: run {} ended", id_, session->first);
+            leave(*session->second);
+            sessions_.erase(session);
+          }
+          run_of_instance_.erase(found);
+        });
+  }
+
+  void consider(const evocpg_dds_RunAnnouncement& announcement, dds_instance_handle_t instance) {
+    const std::string run_id = announcement.run_id;
+    if (sessions_.contains(run_id) || refused_.contains(run_id)) return;
+    std::shared_ptr<const Objective> objective;
+    std::string refusal;
+    if (announcement.protocol_version != protocol_version) {
+      refusal = fmt::format("protocol version {} differs from this worker's {}",
+                            announcement.protocol_version, protocol_version);
+    } else if (build_ != announcement.build_id) {
+      refusal =
+          fmt::format("build '{}' differs from this worker's '{}'", announcement.build_id, build_);
+    } else {
+      try {
+        const config::Config config = config::Config::parse(
+            announcement.config_yaml, fmt::format("config announced by run {}", run_id));
+        if (config.hash() != announcement.config_hash) {
+          refusal = fmt::format("config hash {} announced, but this build computes {}",
+                                announcement.config_hash, config.hash());
+        } else {
+          objective = make_objective_(config);
+        }
+      } catch (const std::exception& e) {
+        refusal = fmt::format("cannot build its objective: {}", e.what());
+      }
+    }
+    if (!refusal.empty()) {
+      refused_.insert(run_id);
+      spdlog::warn("worker {}: refusing run {}: {}", id_, run_id, refusal);
+      return;
+    }
+    sessions_.emplace(run_id, open_session(run_id, std::move(objective), announcement.lease_s));
+    run_of_instance_[instance] = run_id;
+  }
+
+  std::shared_ptr<Session> open_session(const std::string& run_id,
+                                        std::shared_ptr<const Objective> objective,
+                                        double lease_s) {
+    auto session = std::make_shared<Session>();
+    const dds_entity_t participant = participant_.participant.get();
+    session->run_id = run_id;
+    session->objective = std::move(objective);
+    session->task_subscriber = create_subscriber(participant, worker_partition(run_id, id_));
+    session->task_reader = create_queue_reader(session->task_subscriber.get(), topics_.task.get());
+    session->task_condition =
+        Entity(dds_create_readcondition(session->task_reader.get(), DDS_ANY_STATE),
+               "dds_create_readcondition");
+    session->run_publisher = create_publisher(participant, run_partition(run_id));
+    session->state_writer = create_state_writer(
+        session->run_publisher.get(), topics_.worker_state.get(), to_duration(lease_s), false);
+    session->result_writer =
+        create_queue_writer(session->run_publisher.get(), topics_.result.get());
+    check(dds_set_status_mask(session->task_reader.get(), DDS_SUBSCRIPTION_MATCHED_STATUS),
+          "dds_set_status_mask");
+    check(dds_set_status_mask(session->result_writer.get(), DDS_PUBLICATION_MATCHED_STATUS),
+          "dds_set_status_mask");
+    waitset_.attach(session->task_condition.get());
+    waitset_.attach(session->task_reader.get());
+    waitset_.attach(session->result_writer.get());
+    spdlog::info("worker {}: joining run {}", id_, run_id);
+    return session;
+  }
+
+  void handle_session(Session& session) {
+    dds_publication_matched_status_t results_matched;
+    check(dds_get_publication_matched_status(session.result_writer.get(), &results_matched),
+          "dds_get_publication_matched_status");
+    dds_subscription_matched_status_t tasks_matched;
+    check(dds_get_subscription_matched_status(session.task_reader.get(), &tasks_matched),
+          "dds_get_subscription_matched_status");
+    // The state goes out only once results can reach the master; a volatile sample written
+    // before matching would be lost. When the master drops its task writer (it took this
+    // worker for dead: a long stall or a cut link), writing the state again rejoins.
+    const bool master_dropped_us = session.master_matched && tasks_matched.current_count == 0;
+    if (results_matched.current_count > 0 && (!session.state_written || master_dropped_us)) {
+      check(dds_write(session.state_writer.get(), &state_), "dds_write WorkerState");
+      if (session.state_written) spdlog::info("worker {}: rejoining run {}", id_, session.run_id);
+      session.state_written = true;
+    }
+    session.master_matched = tasks_matched.current_count > 0;
+    take_tasks(session);
+  }
+
+  void take_tasks(Session& session) {
+    std::shared_ptr<Session> shared = sessions_.at(session.run_id);
+    take_all<evocpg_dds_Task>(session.task_reader.get(), [&](const evocpg_dds_Task& sample,
+                                                             const dds_sample_info_t& info) {
+      if (!info.valid_data) return;
+      if (session.run_id != sample.run_id || id_ != sample.worker_id) {
+        spdlog::warn("worker {}: ignoring task {} addressed to {} in run {}", id_, sample.task_id,
+                     sample.worker_id, sample.run_id);
+        return;
+      }
+      enqueue({shared, sample.task_id, sample.attempt, to_task(sample)});
+    });
+  }
+
+  void leave(Session& session) {
+    // Disposing (rather than just deleting) tells the master this is a clean exit.
+    if (session.state_written) dds_dispose(session.state_writer.get(), &state_);
+    waitset_.detach(session.task_condition.get());
+    waitset_.detach(session.task_reader.get());
+    waitset_.detach(session.result_writer.get());
+  }
+
+  // --- evaluation threads --------------------------------------------------------------
+
+  void start_threads() {
+    for (int t = 0; t < std::max(1, options_.threads); ++t) {
+      threads_.emplace_back([this] { evaluate_jobs(); });
+    }
+  }
+
+  void stop_threads() {
+    {
+      std::lock_guard lock(mutex_);
+      stopping_ = true;
+      jobs_.clear();
+    }
+    ready_.notify_all();
+    threads_.clear();  // joins
+  }
+
+  void enqueue(Job job) {
+    {
+      std::lock_guard lock(mutex_);
+      jobs_.push_back(std::move(job));
+    }
+    ready_.notify_one();
+  }
+
+  void evaluate_jobs() {
+    for (;;) {
+      Job job;
+      {
+        std::unique_lock lock(mutex_);
+        ready_.wait(lock, [&] { return stopping_ || !jobs_.empty(); });
+        if (stopping_) return;
+        job = std::move(jobs_.front());
+        jobs_.pop_front();
+      }
+      const TaskResult result = evaluate_task(*job.session->objective, job.task);
+      const ResultMessage message(id_, job.session->run_id, job.task_id, job.attempt, result);
+      const dds_return_t written = dds_write(job.session->result_writer.get(), &message.sample());
+      if (written != DDS_RETCODE_OK) {
+        spdlog::warn("worker {}: sending the result of task {} of run {} failed: {}", id_,
+                     job.task_id, job.session->run_id, dds_strretcode(written));
+      }
+    }
+  }
+
+  DdsWorkerOptions options_;
+  ObjectiveFactory make_objective_;
+  std::string host_;
+  std::string id_;
+  std::string build_;
+  evocpg_dds_WorkerState state_{};
+
+  DomainParticipant participant_;
+  Topics topics_;
+  Entity discovery_subscriber_;
+  Entity announcement_reader_;
+  Entity announcement_condition_;
+  GuardCondition stop_;
+  WaitSet waitset_;
+
+  std::map<std::string, std::shared_ptr<Session>> sessions_;
+  std::map<dds_instance_handle_t, std::string> run_of_instance_;
+  std::set<std::string> refused_;
+
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<Job> jobs_;
+  bool stopping_ = false;
+  std::vector<std::jthread> threads_;
+};
+
+DdsWorker::DdsWorker(DdsWorkerOptions options, ObjectiveFactory make_objective)
+    : impl_(std::make_unique<Impl>(std::move(options), std::move(make_objective))) {}
+
+DdsWorker::~DdsWorker() = default;
+
+void DdsWorker::run() {
+  impl_->run();
+}
+
+void DdsWorker::request_stop() {
+  impl_->request_stop();
+}
+
+const std::string& DdsWorker::id() const {
+  return impl_->id();
+}
+
+}  // namespace evocpg::dist

@@ -1,0 +1,58 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "core/dist/entity.hpp"
+
+namespace evocpg::dist {
+
+// Bumped whenever a wire type or the meaning of a field changes; master and worker must
+// agree on it exactly.
+inline constexpr std::uint32_t protocol_version = 1;
+
+// Identifies the build that computes an evaluation (source revision, compiler, CPU
+// architecture). A worker of another build could compute different bits, so it is refused.
+std::string_view build_id();
+
+// Partitions carry the run id (design.md, contract 5): announcements are in one well-known
+// partition; a run's worker states and results in the run's; a worker's tasks in its own.
+std::string discovery_partition();
+std::string run_partition(std::string_view run_id);
+std::string worker_partition(std::string_view run_id, std::string_view worker_id);
+
+// A participant of `domain`. `dds_config` is Cyclone configuration (XML or a file:// URI);
+// empty means CYCLONEDDS_URI. The returned entities own the domain when one was created.
+struct DomainParticipant {
+  Entity domain;
+  Entity participant;
+};
+DomainParticipant create_participant(int domain, const std::string& dds_config);
+
+// The four topics of evocpg.idl on one participant.
+struct Topics {
+  Entity worker_state;
+  Entity announcement;
+  Entity task;
+  Entity result;
+};
+Topics create_topics(dds_entity_t participant);
+
+// Entity factories with the QoS of design.md's protocol table.
+Entity create_publisher(dds_entity_t participant, const std::string& partition);
+Entity create_subscriber(dds_entity_t participant, const std::string& partition);
+// RELIABLE + KEEP_ALL on both ends: a task or result must never be overwritten or dropped.
+Entity create_queue_writer(dds_entity_t publisher, dds_entity_t topic);
+Entity create_queue_reader(dds_entity_t subscriber, dds_entity_t topic);
+// RELIABLE, KEEP_LAST 1, TRANSIENT_LOCAL, so a late joiner still sees the latest state.
+// `lease` > 0 makes Cyclone declare the writer's instances "no writers" when it falls silent.
+Entity create_state_writer(dds_entity_t publisher, dds_entity_t topic,
+                           std::chrono::nanoseconds lease, bool autodispose);
+Entity create_state_reader(dds_entity_t subscriber, dds_entity_t topic);
+
+// Seconds as a DDS duration.
+std::chrono::nanoseconds to_duration(double seconds);
+
+}  // namespace evocpg::dist

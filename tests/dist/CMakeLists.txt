@@ -1,0 +1,26 @@
+if(NOT TARGET evocpg_dist)
+  return()
+endif()
+
+evocpg_add_test(dist_unit_tests SOURCES protocol_test.cpp
+                LIBS evocpg_dist evocpg_experiments LABEL unit)
+
+# A worker whose objective kills its own process on a marked candidate, like an objective
+# that segfaults would: the only way to make a task fail on every worker that takes it.
+add_executable(dist_crashing_worker crashing_worker.cpp)
+target_link_libraries(dist_crashing_worker PRIVATE evocpg_dist evocpg_experiments evocpg_warnings
+                                                   evocpg_fp)
+
+evocpg_add_test(dist_integration_tests
+                SOURCES failure_policy_test.cpp isolation_test.cpp cli_dds_test.cpp
+                        dds_test_support.cpp
+                LIBS evocpg_dist evocpg_experiments nlohmann_json::nlohmann_json
+                LABEL integration)
+add_dependencies(dist_integration_tests evocpg dist_crashing_worker)
+
+# Benchmarks report numbers and assert nothing; not registered in ctest.
+add_executable(dist_bench dds_bench.cpp dds_test_support.cpp)
+target_link_libraries(dist_bench PRIVATE evocpg_dist evocpg_experiments
+                                         evocpg_warnings evocpg_fp)
+target_compile_definitions(dist_bench PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                              EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -1,0 +1,63 @@
+// `evocpg run CONFIG evaluator.kind=dds` as a user runs it, against the same run with the
+// local evaluator.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tests/dist/dds_test_support.hpp"
+
+namespace evocpg::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The run's history without what may differ between evaluators (who and how fast).
+nlohmann::json history(const fs::path& run) {
+  nlohmann::json generations = nlohmann::json::array();
+  std::istringstream lines(read_text(run / "generations.jsonl"));
+  for (std::string line; std::getline(lines, line);) {
+    nlohmann::json generation = nlohmann::json::parse(line);
+    generation.erase("wall_time_s");
+    for (auto& evaluation : generation["evaluations"]) {
+      evaluation.erase("wall_time_s");
+      evaluation.erase("worker");
+    }
+    generations.push_back(generation);
+  }
+  return generations;
+}
+
+TEST(DdsRun, GivesTheLocalRunsResultBitForBit) {
+  const int domain = use_loopback_domain();
+  const fs::path dir = fs::temp_directory_path() / "evocpg-dist-cli";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string config = std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/f1.yaml";
+  const std::string loopback = std::string(EVOCPG_SOURCE_DIR) + "/configs/dds/loopback.xml";
+  auto run = [&](const std::string& name, const std::vector<std::string>& overrides) {
+    std::vector<std::string> arguments{"run", config, "qea.generations=6"};
+    arguments.insert(arguments.end(), overrides.begin(), overrides.end());
+    arguments.insert(arguments.end(), {"--out", (dir / name).string()});
+    ChildProcess process(evocpg_executable(), arguments, dir / (name + ".log"));
+    const int status = process.wait();
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << name << ":\n"
+                                                               << read_text(dir / (name + ".log"));
+  };
+  run("local", {});
+  run("dds", {"evaluator.kind=dds", "evaluator.spawn=2", "evaluator.min_workers=2",
+              "evaluator.domain=" + std::to_string(domain), "evaluator.dds_config=" + loopback});
+  const nlohmann::json local = history(dir / "local");
+  ASSERT_EQ(local.size(), 7u);
+  EXPECT_EQ(history(dir / "dds"), local);
+  EXPECT_EQ(read_text(dir / "dds" / "config.hash"), read_text(dir / "local" / "config.hash"));
+  const std::string log = read_text(dir / "dds.log");
+  EXPECT_NE(log.find("workers 2"), std::string::npos) << log;
+  EXPECT_NE(log.find(": stopped"), std::string::npos) << "spawned workers were not stopped cleanly";
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace evocpg::testing

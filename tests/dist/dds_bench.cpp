@@ -1,0 +1,100 @@
+// dist_bench: what distributed evaluation costs on this machine, with real `evocpg worker`
+// processes on loopback. Reports numbers; asserts nothing.
+//   throughput: a near-null objective (De Jong F1, ~0.1 us) with 1, 2 and 4 workers
+//   overhead:   one worker, one slot: the full cycle master -> worker -> master per task
+//   requeue:    SIGKILL of a worker holding a task until the master re-queues it
+#include <signal.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+
+#include "core/dist/dds_evaluator.hpp"
+#include "experiments/problem.hpp"
+#include "tests/dist/dds_test_support.hpp"
+
+namespace {
+
+using namespace evocpg;
+using namespace evocpg::testing;
+using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
+
+config::Config null_objective() {
+  return config::Config::load(std::string(EVOCPG_SOURCE_DIR) +
+                              "/configs/benchmarks/dejong_f1.yaml");
+}
+
+void throughput(int workers, int slots, std::size_t tasks_per_batch) {
+  const int domain = use_loopback_domain();
+  const config::Config config = null_objective();
+  dist::DdsEvaluatorOptions options;
+  options.domain = domain;
+  options.min_workers = workers;
+  dist::DdsEvaluator evaluator(config, make_problem(config).objective->failure_fitness(), options);
+  std::vector<ChildProcess> processes;
+  for (int i = 0; i < workers; ++i) {
+    processes.push_back(
+        start_worker(domain, fs::temp_directory_path() / "evocpg-bench.log", slots));
+  }
+  evaluator.evaluate(spread_tasks(config, 500, 0));  // joins, matching, warm caches
+  const std::vector<Task> tasks = spread_tasks(config, tasks_per_batch, 1);
+  const auto start = Clock::now();
+  const std::vector<TaskResult> results = evaluator.evaluate(tasks);
+  const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  double evaluating = 0.0;
+  for (const auto& r : results) evaluating += r.wall_time_s;
+  const double n = static_cast<double>(tasks.size());
+  std::printf(
+      "null objective, %d worker(s), %d slot(s): %8.0f tasks/s, %6.1f us per task "
+      "(%.2f us of it evaluating)\n",
+      workers, slots, n / elapsed, 1e6 * elapsed / n, 1e6 * evaluating / n);
+}
+
+void kill_to_requeue(double lease_s) {
+  const int domain = use_loopback_domain();
+  const config::Config config =
+      config::Config::load(std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/f1.yaml");
+  std::optional<Clock::time_point> killed;
+  std::optional<Clock::time_point> requeued;
+  std::size_t accepted = 0;
+  dist::DdsEvaluatorOptions options;
+  options.domain = domain;
+  options.min_workers = 2;
+  options.lease_s = lease_s;
+  options.on_event = [&](const dist::DdsEvent& event) {
+    if (event.kind == dist::DdsEventKind::result_accepted) ++accepted;
+    if (event.kind == dist::DdsEventKind::task_sent && accepted >= 20 && !killed) {
+      kill(pid_of_worker(event.worker_id), SIGKILL);
+      killed = Clock::now();
+    }
+    if (event.kind == dist::DdsEventKind::task_requeued && killed && !requeued) {
+      requeued = event.time;
+    }
+  };
+  dist::DdsEvaluator evaluator(config, make_problem(config).objective->failure_fitness(), options);
+  std::vector<ChildProcess> processes;
+  for (int i = 0; i < 2; ++i) {
+    processes.push_back(start_worker(domain, fs::temp_directory_path() / "evocpg-bench.log"));
+  }
+  evaluator.evaluate(spread_tasks(config, 200, 0));
+  if (killed && requeued) {
+    std::printf("lease %.2f s: SIGKILL to re-queue %.3f s\n", lease_s,
+                std::chrono::duration<double>(*requeued - *killed).count());
+  } else {
+    std::printf("lease %.2f s: no re-queue observed\n", lease_s);
+  }
+}
+
+}  // namespace
+
+int main() {
+  throughput(1, 1, 5000);
+  for (const int workers : {1, 2, 4}) throughput(workers, 2, 20000);
+  for (const int workers : {1, 2, 4}) throughput(workers, 8, 20000);
+  for (const double lease : {1.0, 0.3}) {
+    for (int repeat = 0; repeat < 3; ++repeat) kill_to_requeue(lease);
+  }
+  return 0;
+}

@@ -1,0 +1,177 @@
+#include "tests/dist/dds_test_support.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "core/eval/local_evaluator.hpp"
+#include "core/eval/seeding.hpp"
+#include "experiments/problem.hpp"
+
+extern char** environ;
+
+namespace evocpg::testing {
+
+int use_loopback_domain() {
+  const std::string uri = "file://" + std::string(EVOCPG_SOURCE_DIR) + "/configs/dds/loopback.xml";
+  setenv("CYCLONEDDS_URI", uri.c_str(), 1);
+  std::random_device entropy;
+  return 1 + static_cast<int>(entropy() % 229);
+}
+
+std::filesystem::path evocpg_executable() {
+  return std::filesystem::path(EVOCPG_BINARY_DIR) / "experiments" / "evocpg";
+}
+
+std::filesystem::path crashing_worker_executable() {
+  return std::filesystem::path(EVOCPG_BINARY_DIR) / "tests" / "dist" / "dist_crashing_worker";
+}
+
+ChildProcess::ChildProcess(const std::filesystem::path& executable,
+                           const std::vector<std::string>& arguments,
+                           const std::filesystem::path& log_file) {
+  std::vector<std::string> words{executable.string()};
+  words.insert(words.end(), arguments.begin(), arguments.end());
+  std::vector<char*> argv;
+  for (std::string& word : words) argv.push_back(word.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 2, log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND,
+                                   0644);
+  posix_spawn_file_actions_adddup2(&actions, 2, 1);
+  const int error = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (error != 0) throw std::runtime_error("cannot start " + words[0] + ": " + strerror(error));
+}
+
+ChildProcess::~ChildProcess() {
+  if (pid_ <= 0) return;
+  kill(pid_, SIGCONT);
+  kill(pid_, SIGKILL);
+  waitpid(pid_, nullptr, 0);
+}
+
+ChildProcess::ChildProcess(ChildProcess&& other) noexcept : pid_(other.pid_) {
+  other.pid_ = -1;
+}
+
+void ChildProcess::signal(int number) const {
+  kill(pid_, number);
+}
+
+int ChildProcess::wait() {
+  int status = 0;
+  waitpid(pid_, &status, 0);
+  pid_ = -1;
+  return status;
+}
+
+ChildProcess start_worker(int domain, const std::filesystem::path& log_file, int slots) {
+  return ChildProcess(
+      evocpg_executable(),
+      {"worker", "--domain", std::to_string(domain), "--slots", std::to_string(slots)}, log_file);
+}
+
+ChildProcess start_crashing_worker(int domain, const std::filesystem::path& log_file, int slots) {
+  return ChildProcess(crashing_worker_executable(),
+                      {"--domain", std::to_string(domain), "--slots", std::to_string(slots)},
+                      log_file);
+}
+
+pid_t pid_of_worker(const std::string& worker_id) {
+  const auto last = worker_id.rfind('-');
+  const auto before = worker_id.rfind('-', last - 1);
+  return static_cast<pid_t>(std::stol(worker_id.substr(before + 1, last - before - 1)));
+}
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+bool wait_for_text(const std::filesystem::path& file, const std::string& text,
+                   std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    if (read_text(file).find(text) != std::string::npos) return true;
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    // A log file offers nothing to wait on; re-reading it every few ms bounds the wait.
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+config::Config paper_f1(const std::vector<std::string>& overrides) {
+  return config::Config::load(std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/f1.yaml", overrides);
+}
+
+config::Config dejong2() {
+  return config::Config::load(std::string(EVOCPG_SOURCE_DIR) +
+                              "/configs/benchmarks/dejong_f2.yaml");
+}
+
+std::vector<Task> spread_tasks(const config::Config& config, std::size_t count,
+                               std::uint64_t generation) {
+  const Problem problem = make_problem(config);
+  const auto run_seed = static_cast<std::uint64_t>(config.integer("seed"));
+  std::vector<Task> tasks(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    tasks[i].index = i;
+    for (const auto& parameter : problem.space.parameters) {
+      // A low-discrepancy walk through each parameter's range, distinct per parameter.
+      const double offset = static_cast<double>(tasks[i].values.size()) * 0.381966;
+      double fraction = static_cast<double>(i) * 0.618034 + offset;
+      fraction -= static_cast<double>(static_cast<long>(fraction));
+      tasks[i].values.push_back(parameter.min + fraction * (parameter.max - parameter.min));
+    }
+    tasks[i].seed = derive_seed(run_seed, generation, i);
+  }
+  return tasks;
+}
+
+std::vector<TaskResult> local_results(const config::Config& config,
+                                      const std::vector<Task>& tasks) {
+  const Problem problem = make_problem(config);
+  LocalEvaluator local(*problem.objective, 1);
+  return local.evaluate(tasks);
+}
+
+std::string differences(const std::vector<TaskResult>& expected,
+                        const std::vector<TaskResult>& actual) {
+  std::ostringstream out;
+  if (expected.size() != actual.size()) {
+    out << expected.size() << " results expected, " << actual.size() << " returned";
+    return out.str();
+  }
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    const Evaluation& e = expected[i].evaluation;
+    const Evaluation& a = actual[i].evaluation;
+    if (std::memcmp(&e.fitness, &a.fitness, sizeof(double)) != 0 || e.status != a.status ||
+        e.reason != a.reason || e.metrics != a.metrics) {
+      out.precision(17);
+      out << "task " << i << ": expected " << e.fitness << " (" << to_string(e.status) << "), got "
+          << a.fitness << " (" << to_string(a.status) << ", '" << a.reason << "', from "
+          << actual[i].worker << ")\n";
+    }
+  }
+  return out.str();
+}
+
+std::size_t count_events(const std::vector<dist::DdsEvent>& events, dist::DdsEventKind kind) {
+  std::size_t n = 0;
+  for (const auto& event : events) n += event.kind == kind ? 1 : 0;
+  return n;
+}
+
+}  // namespace evocpg::testing

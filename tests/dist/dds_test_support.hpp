@@ -1,0 +1,71 @@
+#pragma once
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/config/config.hpp"
+#include "core/dist/dds_event.hpp"
+#include "core/eval/evaluator.hpp"
+
+namespace evocpg::testing {
+
+// Points Cyclone at configs/dds/loopback.xml (inherited by every child process) and returns
+// a random domain id, so concurrent tests never hear each other.
+int use_loopback_domain();
+
+std::filesystem::path evocpg_executable();
+std::filesystem::path crashing_worker_executable();
+
+// A child process, SIGKILLed and reaped when it goes away unless it was waited for.
+class ChildProcess {
+ public:
+  ChildProcess(const std::filesystem::path& executable, const std::vector<std::string>& arguments,
+               const std::filesystem::path& log_file);
+  ~ChildProcess();
+  ChildProcess(ChildProcess&& other) noexcept;
+  ChildProcess& operator=(ChildProcess&&) = delete;
+  ChildProcess(const ChildProcess&) = delete;
+
+  pid_t pid() const { return pid_; }
+  void signal(int number) const;
+  // Waits for the exit; returns its status as waitpid gives it.
+  int wait();
+
+ private:
+  pid_t pid_ = -1;
+};
+
+// `evocpg worker --domain D --slots S`, logging to `log_file`.
+ChildProcess start_worker(int domain, const std::filesystem::path& log_file, int slots = 2);
+ChildProcess start_crashing_worker(int domain, const std::filesystem::path& log_file,
+                                   int slots = 1);
+
+// The pid in a worker id ("<host>-<pid>-<random>").
+pid_t pid_of_worker(const std::string& worker_id);
+
+// Waits until `file` contains `text` or `timeout` passes; true when it does.
+bool wait_for_text(const std::filesystem::path& file, const std::string& text,
+                   std::chrono::milliseconds timeout);
+std::string read_text(const std::filesystem::path& file);
+
+config::Config paper_f1(const std::vector<std::string>& overrides = {});
+config::Config dejong2();
+
+// `count` tasks spread over the config's search space, seeded as the run loop seeds them.
+std::vector<Task> spread_tasks(const config::Config& config, std::size_t count,
+                               std::uint64_t generation = 0);
+
+// What a LocalEvaluator on one thread returns for `tasks`.
+std::vector<TaskResult> local_results(const config::Config& config, const std::vector<Task>& tasks);
+
+// Fitness, status, reason and metrics bit for bit; empty when equal, else what differs.
+std::string differences(const std::vector<TaskResult>& expected,
+                        const std::vector<TaskResult>& actual);
+
+std::size_t count_events(const std::vector<dist::DdsEvent>& events, dist::DdsEventKind kind);
+
+}  // namespace evocpg::testing

@@ -1,0 +1,241 @@
+// The failure policy of design.md (contract 3) with real worker processes on loopback:
+// crashes, hangs, poison tasks and late joiners all leave the results bit-identical to a
+// local evaluation.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <optional>
+
+#include "core/dist/dds_evaluator.hpp"
+#include "experiments/problem.hpp"
+#include "tests/dist/crash_marker.hpp"
+#include "tests/dist/dds_test_support.hpp"
+
+namespace evocpg::testing {
+namespace {
+
+using dist::DdsEvent;
+using dist::DdsEventKind;
+using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
+
+class FailurePolicy : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    domain_ = use_loopback_domain();
+    logs_ = fs::temp_directory_path() /
+            std::string("evocpg-dist-")
+                .append(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(logs_);
+    fs::create_directories(logs_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(logs_);
+  }
+
+  dist::DdsEvaluatorOptions options() {
+    dist::DdsEvaluatorOptions o;
+    o.domain = domain_;
+    o.on_event = [this](const DdsEvent& event) {
+      events_.push_back(event);
+      if (react_) react_(event);
+    };
+    return o;
+  }
+
+  fs::path log(const std::string& name) const { return logs_ / (name + ".log"); }
+
+  int domain_ = 0;
+  fs::path logs_;
+  std::vector<DdsEvent> events_;
+  std::function<void(const DdsEvent&)> react_;
+};
+
+TEST_F(FailurePolicy, RepeatedlySigkilledWorkersLeaveTheResultUnchanged) {
+  const config::Config config = paper_f1();
+  const Problem problem = make_problem(config);
+  dist::DdsEvaluator evaluator(config, problem.objective->failure_fitness(), options());
+  std::vector<ChildProcess> workers;
+  for (int i = 0; i < 3; ++i)
+    workers.push_back(start_worker(domain_, log(std::string("w").append(std::to_string(i)))));
+
+  // Every 40th accepted result, kill the worker that was just sent a task (so it dies
+  // mid-task) and start a replacement.
+  std::size_t accepted = 0;
+  std::string last_sent_to;
+  std::vector<Clock::time_point> kills;
+  int spawned = 3;
+  react_ = [&](const DdsEvent& event) {
+    if (event.kind == DdsEventKind::task_sent) last_sent_to = event.worker_id;
+    if (event.kind != DdsEventKind::result_accepted || ++accepted % 40 != 0) return;
+    kill(pid_of_worker(last_sent_to), SIGKILL);
+    kills.push_back(event.time);
+    workers.push_back(
+        start_worker(domain_, log(std::string("w").append(std::to_string(spawned++)))));
+  };
+  for (std::uint64_t generation = 0; generation < 4; ++generation) {
+    const std::vector<Task> tasks = spread_tasks(config, 60, generation);
+    const std::vector<TaskResult> results = evaluator.evaluate(tasks);
+    EXPECT_EQ(differences(local_results(config, tasks), results), "")
+        << "generation " << generation;
+  }
+  ASSERT_GE(kills.size(), 4u);
+  EXPECT_GE(count_events(events_, DdsEventKind::worker_lost), kills.size() - 1)
+      << "a killed worker was not noticed";
+  EXPECT_GE(count_events(events_, DdsEventKind::task_requeued), kills.size() - 1);
+  EXPECT_EQ(count_events(events_, DdsEventKind::task_failed), 0u);
+  // Each loss is noticed within the 1 s lease plus discovery slack.
+  std::size_t lost_seen = 0;
+  for (std::size_t k = 0; k < kills.size(); ++k) {
+    for (const DdsEvent& event : events_) {
+      if (event.kind == DdsEventKind::worker_lost && event.time > kills[k] &&
+          event.time - kills[k] < std::chrono::milliseconds(2500)) {
+        ++lost_seen;
+        break;
+      }
+    }
+  }
+  EXPECT_GE(lost_seen, kills.size() - 1) << "losses not noticed within the lease";
+}
+
+TEST_F(FailurePolicy, SigstoppedWorkerTimesOutAndItsLateResultIsDropped) {
+  const config::Config config = paper_f1();
+  const Problem problem = make_problem(config);
+  dist::DdsEvaluatorOptions o = options();
+  // A long lease leaves the hang to the timeout derived from observed evaluation times.
+  o.lease_s = 30.0;
+  o.timeout_min_s = 0.3;
+  o.min_workers = 2;
+  dist::DdsEvaluator evaluator(config, problem.objective->failure_fitness(), o);
+  ChildProcess a = start_worker(domain_, log("a"));
+  ChildProcess b = start_worker(domain_, log("b"));
+
+  std::size_t accepted = 0;
+  std::optional<std::string> stopped;
+  react_ = [&](const DdsEvent& event) {
+    if (event.kind == DdsEventKind::result_accepted) ++accepted;
+    if (event.kind == DdsEventKind::task_sent && accepted >= 10 && !stopped) {
+      kill(pid_of_worker(event.worker_id), SIGSTOP);
+      stopped = event.worker_id;
+    }
+  };
+  const std::vector<Task> first = spread_tasks(config, 80, 0);
+  EXPECT_EQ(differences(local_results(config, first), evaluator.evaluate(first)), "");
+  ASSERT_TRUE(stopped.has_value());
+  kill(pid_of_worker(*stopped), SIGCONT);
+
+  const auto of_stopped = [&](DdsEventKind kind) {
+    std::size_t n = 0;
+    for (const auto& e : events_) n += e.kind == kind && e.worker_id == *stopped ? 1 : 0;
+    return n;
+  };
+  EXPECT_EQ(of_stopped(DdsEventKind::worker_timed_out), 1u);
+  EXPECT_GE(of_stopped(DdsEventKind::task_requeued), 1u);
+  EXPECT_EQ(of_stopped(DdsEventKind::worker_lost), 0u) << "the lease, not the timeout, fired";
+
+  // The resumed worker finishes what it held; those results are late and dropped, and it
+  // is fed again afterwards.
+  const std::vector<Task> second = spread_tasks(config, 40, 1);
+  EXPECT_EQ(differences(local_results(config, second), evaluator.evaluate(second)), "");
+  EXPECT_GE(of_stopped(DdsEventKind::result_dropped), 1u);
+  for (const auto& e : events_) {
+    if (e.kind == DdsEventKind::result_dropped) {
+      EXPECT_EQ(e.worker_id, *stopped);
+      EXPECT_NE(e.detail.find("late"), std::string::npos) << e.detail;
+    }
+  }
+}
+
+TEST_F(FailurePolicy, TaskLostOnMaxAttemptsWorkersIsRecordedFailed) {
+  const config::Config config = dejong2();
+  const Problem problem = make_problem(config);
+  dist::DdsEvaluatorOptions o = options();
+  o.lease_s = 0.5;
+  o.min_workers = 4;
+  dist::DdsEvaluator evaluator(config, problem.objective->failure_fitness(), o);
+  std::vector<ChildProcess> workers;
+  for (int i = 0; i < 4; ++i) {
+    workers.push_back(
+        start_crashing_worker(domain_, log(std::string("w").append(std::to_string(i)))));
+  }
+  std::vector<Task> tasks = spread_tasks(config, 12, 0);
+  constexpr std::size_t poisoned = 5;
+  tasks[poisoned].values[0] = crash_marker;
+
+  std::vector<TaskResult> results = evaluator.evaluate(tasks);
+  const Evaluation& failed = results[poisoned].evaluation;
+  EXPECT_EQ(failed.status, EvalStatus::failed);
+  EXPECT_EQ(failed.fitness, problem.objective->failure_fitness());
+  EXPECT_NE(failed.reason.find("lost on 3 workers"), std::string::npos) << failed.reason;
+  EXPECT_EQ(count_events(events_, DdsEventKind::task_failed), 1u);
+  EXPECT_EQ(count_events(events_, DdsEventKind::worker_lost), 3u);
+
+  // Every other task is computed as a local evaluator computes it.
+  std::vector<TaskResult> expected = local_results(config, tasks);
+  expected[poisoned] = results[poisoned];
+  EXPECT_EQ(differences(expected, results), "");
+}
+
+TEST_F(FailurePolicy, WorkerJoiningMidGenerationGetsWorkWithinOneSecond) {
+  const config::Config config = paper_f1();
+  const Problem problem = make_problem(config);
+  dist::DdsEvaluator evaluator(config, problem.objective->failure_fitness(), options());
+  ChildProcess first = start_worker(domain_, log("first"));
+  std::optional<ChildProcess> late;
+  std::string first_id;
+  Clock::time_point started_late;
+  std::optional<Clock::time_point> first_task_of_late;
+  std::size_t accepted = 0;
+  react_ = [&](const DdsEvent& event) {
+    if (event.kind == DdsEventKind::worker_joined && first_id.empty()) first_id = event.worker_id;
+    if (event.kind == DdsEventKind::result_accepted && ++accepted == 10) {
+      started_late = Clock::now();
+      late.emplace(start_worker(domain_, log("late")));
+    }
+    if (event.kind == DdsEventKind::task_sent && late && event.worker_id != first_id &&
+        !first_task_of_late) {
+      first_task_of_late = event.time;
+    }
+  };
+  const std::vector<Task> tasks = spread_tasks(config, 200, 0);
+  EXPECT_EQ(differences(local_results(config, tasks), evaluator.evaluate(tasks)), "");
+  ASSERT_TRUE(first_task_of_late.has_value()) << "the late worker never got a task";
+  const double delay = std::chrono::duration<double>(*first_task_of_late - started_late).count();
+  EXPECT_LT(delay, 1.0) << "from process start to its first task";
+  RecordProperty("late_worker_first_task_s", std::to_string(delay));
+}
+
+TEST_F(FailurePolicy, CleanlyStoppedWorkerHandsBackItsTasksAtOnce) {
+  const config::Config config = paper_f1();
+  const Problem problem = make_problem(config);
+  dist::DdsEvaluatorOptions o = options();
+  o.lease_s = 30.0;  // only the dispose can tell the master this quickly
+  o.min_workers = 2;
+  dist::DdsEvaluator evaluator(config, problem.objective->failure_fitness(), o);
+  ChildProcess a = start_worker(domain_, log("a"));
+  ChildProcess b = start_worker(domain_, log("b"));
+  std::optional<Clock::time_point> terminated;
+  std::size_t accepted = 0;
+  react_ = [&](const DdsEvent& event) {
+    if (event.kind == DdsEventKind::result_accepted && ++accepted == 10) {
+      kill(pid_of_worker(event.worker_id), SIGTERM);
+      terminated = event.time;
+    }
+  };
+  const std::vector<Task> tasks = spread_tasks(config, 80, 0);
+  EXPECT_EQ(differences(local_results(config, tasks), evaluator.evaluate(tasks)), "");
+  ASSERT_TRUE(terminated.has_value());
+  ASSERT_EQ(count_events(events_, DdsEventKind::worker_left), 1u);
+  EXPECT_EQ(count_events(events_, DdsEventKind::worker_lost), 0u);
+  for (const auto& e : events_) {
+    if (e.kind == DdsEventKind::worker_left) {
+      EXPECT_LT(std::chrono::duration<double>(e.time - *terminated).count(), 1.0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace evocpg::testing

@@ -1,0 +1,168 @@
+// Contract 5 of design.md: runs sharing a DDS domain stay apart, and work is only done by
+// workers that compute exactly what the master would.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <thread>
+
+#include "core/dist/dds_evaluator.hpp"
+#include "core/dist/protocol.hpp"
+#include "core/dist/samples.hpp"
+#include "experiments/problem.hpp"
+#include "tests/dist/dds_test_support.hpp"
+
+namespace evocpg::testing {
+namespace {
+
+using dist::DdsEvent;
+using dist::DdsEventKind;
+namespace fs = std::filesystem;
+
+class Isolation : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    domain_ = use_loopback_domain();
+    logs_ = fs::temp_directory_path() /
+            std::string("evocpg-dist-")
+                .append(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(logs_);
+    fs::create_directories(logs_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(logs_);
+  }
+  fs::path log(const std::string& name) const { return logs_ / (name + ".log"); }
+
+  int domain_ = 0;
+  fs::path logs_;
+};
+
+TEST_F(Isolation, TwoRunsOnOneDomainDoNotSeeEachOthersTasks) {
+  // Different objectives: a task or result crossing over would change a fitness.
+  const config::Config f1 = paper_f1();
+  const config::Config dejong = dejong2();
+  dist::DdsEvaluatorOptions options;
+  options.domain = domain_;
+  options.min_workers = 2;
+  dist::DdsEvaluator run_a(f1, make_problem(f1).objective->failure_fitness(), options);
+  dist::DdsEvaluator run_b(dejong, make_problem(dejong).objective->failure_fitness(), options);
+  ASSERT_NE(run_a.run_id(), run_b.run_id());
+  ChildProcess w1 = start_worker(domain_, log("w1"));
+  ChildProcess w2 = start_worker(domain_, log("w2"));
+
+  const std::vector<Task> tasks_a = spread_tasks(f1, 60, 0);
+  const std::vector<Task> tasks_b = spread_tasks(dejong, 60, 0);
+  std::vector<TaskResult> results_a;
+  std::vector<TaskResult> results_b;
+  {
+    std::jthread a([&] { results_a = run_a.evaluate(tasks_a); });
+    std::jthread b([&] { results_b = run_b.evaluate(tasks_b); });
+  }
+  EXPECT_EQ(differences(local_results(f1, tasks_a), results_a), "");
+  EXPECT_EQ(differences(local_results(dejong, tasks_b), results_b), "");
+  EXPECT_EQ(read_text(log("w1")).find("ignoring task"), std::string::npos);
+  EXPECT_EQ(read_text(log("w2")).find("ignoring task"), std::string::npos);
+}
+
+// A process that speaks the protocol on its own, to play a worker or a master of another
+// build.
+struct Impostor {
+  explicit Impostor(int domain)
+      : participant(dist::create_participant(domain, "")),
+        topics(dist::create_topics(participant.participant.get())) {}
+  dist::DomainParticipant participant;
+  dist::Topics topics;
+};
+
+TEST_F(Isolation, WorkerOfAnotherBuildOrProtocolIsRefusedAndNeverFed) {
+  const config::Config config = paper_f1();
+  std::vector<DdsEvent> events;
+  dist::DdsEvaluatorOptions options;
+  options.domain = domain_;
+  options.on_event = [&](const DdsEvent& e) { events.push_back(e); };
+  dist::DdsEvaluator evaluator(config, make_problem(config).objective->failure_fitness(), options);
+
+  Impostor impostor(domain_);
+  dist::Entity publisher = dist::create_publisher(impostor.participant.participant.get(),
+                                                  dist::run_partition(evaluator.run_id()));
+  dist::Entity writer = dist::create_state_writer(
+      publisher.get(), impostor.topics.worker_state.get(), std::chrono::seconds(1), false);
+  std::string other_build = "evocpg-0.0.0-another-build";
+  std::string host = "impostor-host";
+  std::string build_id(dist::build_id());
+  std::string wrong_build_id = "impostor-build";
+  std::string wrong_protocol_id = "impostor-protocol";
+  evocpg_dds_WorkerState state{};
+  state.worker_id = wrong_build_id.data();
+  state.protocol_version = dist::protocol_version;
+  state.build_id = other_build.data();
+  state.slots = 2;
+  state.pid = 1;
+  state.host = host.data();
+  dist::check(dds_write(writer.get(), &state), "dds_write");
+  state.worker_id = wrong_protocol_id.data();
+  state.protocol_version = dist::protocol_version + 1;
+  state.build_id = build_id.data();
+  dist::check(dds_write(writer.get(), &state), "dds_write");
+
+  ChildProcess worker = start_worker(domain_, log("worker"));
+  const auto refused = [&](const std::string& id) {
+    for (const auto& e : events) {
+      if (e.kind == DdsEventKind::worker_refused && e.worker_id == id) return e.detail;
+    }
+    return std::string();
+  };
+  // The impostors' states reach the master at some point while it evaluates.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  for (std::uint64_t generation = 0;
+       (refused(wrong_build_id).empty() || refused(wrong_protocol_id).empty()) &&
+       std::chrono::steady_clock::now() < deadline;
+       ++generation) {
+    const std::vector<Task> tasks = spread_tasks(config, 10, generation);
+    EXPECT_EQ(differences(local_results(config, tasks), evaluator.evaluate(tasks)), "");
+  }
+  EXPECT_NE(refused(wrong_build_id).find("build 'evocpg-0.0.0-another-build' differs"),
+            std::string::npos)
+      << refused(wrong_build_id);
+  EXPECT_NE(refused(wrong_protocol_id).find("protocol version"), std::string::npos)
+      << refused(wrong_protocol_id);
+  for (const auto& e : events) {
+    if (e.kind == DdsEventKind::task_sent) {
+      EXPECT_NE(e.worker_id, wrong_build_id);
+      EXPECT_NE(e.worker_id, wrong_protocol_id);
+    }
+  }
+}
+
+TEST_F(Isolation, WorkerRefusesARunWhoseConfigHashItCannotReproduce) {
+  const config::Config config = paper_f1();
+  Impostor master(domain_);
+  dist::Entity publisher =
+      dist::create_publisher(master.participant.participant.get(), dist::discovery_partition());
+  dist::Entity writer = dist::create_state_writer(publisher.get(), master.topics.announcement.get(),
+                                                  std::chrono::nanoseconds(0), true);
+  std::string run_id = "impostor-run";
+  std::string build_id(dist::build_id());
+  std::string yaml = config.to_yaml();
+  std::string hash = "0123456789abcdef";
+  evocpg_dds_RunAnnouncement announcement{};
+  announcement.run_id = run_id.data();
+  announcement.protocol_version = dist::protocol_version;
+  announcement.build_id = build_id.data();
+  announcement.config_yaml = yaml.data();
+  announcement.config_hash = hash.data();
+  announcement.lease_s = 1.0;
+  dist::check(dds_write(writer.get(), &announcement), "dds_write");
+
+  ChildProcess worker = start_worker(domain_, log("worker"));
+  const std::string expected =
+      "refusing run impostor-run: config hash 0123456789abcdef "
+      "announced, but this build computes " +
+      config.hash();
+  EXPECT_TRUE(wait_for_text(log("worker"), expected, std::chrono::seconds(10)))
+      << read_text(log("worker"));
+  EXPECT_EQ(read_text(log("worker")).find("joining run impostor-run"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace evocpg::testing
