@@ -1,14 +1,18 @@
 add_library(evocpg_experiments
   config_views.cpp
   f1_objective.cpp
+  f2_objective.cpp
   optimization_run.cpp
   optimizer_factory.cpp
   problem.cpp
   progress.cpp
 )
 target_link_libraries(evocpg_experiments
-  PUBLIC evocpg_core evocpg_qea
+  PUBLIC evocpg_core evocpg_qea evocpg_sim
   PRIVATE evocpg_warnings evocpg_fp)
+# The robot the configs walk unless sim.model names another URDF.
+target_compile_definitions(evocpg_experiments
+  PRIVATE EVOCPG_BUILTIN_MODEL="${PROJECT_SOURCE_DIR}/sim/models/hsr_ix.urdf")
 
 add_executable(evocpg
   cli/main.cpp

@@ -46,4 +46,36 @@ cpg::FeedbackGains feedback_gains(const config::Config& config) {
   return g;
 }
 
+sim::WalkSettings walk_settings(const config::Config& config) {
+  sim::WalkSettings s;
+  s.world.solver.time_step = config.real("sim.dt");
+  s.world.solver.iterations = static_cast<int>(config.integer("sim.iterations"));
+  if (config.boolean("sim.soft_contact")) {
+    s.world.foot_contact =
+        sim::SoftContact{config.real("sim.contact_stiffness"), config.real("sim.contact_damping")};
+  } else {
+    s.world.foot_contact.reset();
+  }
+  s.world.ground_friction = config.real("sim.friction");
+  s.world.leg_servo.bandwidth = config.real("sim.leg_bandwidth");
+  s.world.upper_body_servo.bandwidth = config.real("sim.arm_bandwidth");
+  s.world.fsr_filter_time_constant = config.real("sim.fsr_filter");
+  s.freeze_upper_body = config.boolean("sim.freeze_upper_body");
+  s.duration = config.real("walk.duration");
+  s.settle = config.real("walk.settle");
+  s.ramp = config.real("walk.ramp");
+  s.control_period = config.real("cpg.dt");
+  s.feedback_enabled = config.boolean("feedback.enabled");
+  s.gains = feedback_gains(config);
+  s.mass = config.real("feedback.mass");
+  s.sample_period = config.real("walk.sample_period");
+  s.ds_load_threshold = config.real("walk.ds_threshold");
+  s.fall_height = config.real("walk.fall_height");
+  s.fall_tilt = config.real("walk.fall_tilt");
+  s.kp = config.real("f2.kp");
+  s.kr = config.real("f2.kr");
+  s.fall_penalty = config.real("f2.fall_penalty");
+  return s;
+}
+
 }  // namespace evocpg

@@ -5,6 +5,7 @@
 #include "core/cpg/feedback.hpp"
 #include "core/cpg/gait.hpp"
 #include "core/cpg/matsuoka.hpp"
+#include "sim/walk.hpp"
 
 namespace evocpg {
 
@@ -14,5 +15,6 @@ cpg::MatsuokaParams matsuoka_params(const config::Config& config);
 cpg::GaitParams gait_params(const config::Config& config);
 cpg::F1Params f1_params(const config::Config& config);
 cpg::FeedbackGains feedback_gains(const config::Config& config);
+sim::WalkSettings walk_settings(const config::Config& config);
 
 }  // namespace evocpg

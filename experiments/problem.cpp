@@ -5,6 +5,7 @@
 
 #include "core/config/config_error.hpp"
 #include "experiments/f1_objective.hpp"
+#include "experiments/f2_objective.hpp"
 #include "qea/problems/dejong.hpp"
 #include "qea/problems/knapsack.hpp"
 
@@ -107,6 +108,11 @@ Problem make_problem(const config::Config& config) {
   }
   if (name == "f1") {
     problem.objective = std::make_unique<F1Objective>(config, problem.config_paths);
+    problem.minimize = true;
+    return problem;
+  }
+  if (name == "f2") {
+    problem.objective = std::make_unique<F2Objective>(config, problem.config_paths);
     problem.minimize = true;
     return problem;
   }

@@ -14,6 +14,7 @@ add_library(evocpg_sim
   robot_model.cpp
   leg_ik.cpp
   world.cpp
+  walk.cpp
 )
 # Imported targets' include directories are SYSTEM, so Bullet's and urdfdom's headers do not
 # trip -Werror.

@@ -272,7 +272,11 @@ void World::Impl::add_colliders() {
 
   for (int l = 0; l < m.link_count(); ++l) {
     const Link& link = m.link(l);
-    if (link.collisions.empty()) continue;
+    // Every link gets a collider, even one without collision geometry: Bullet assigns a
+    // joint motor or limit to the simulation island of its links' colliders, and a constraint
+    // between two links that have none belongs to no island and is silently never solved
+    // (the hip roll joints, between two housings, would be free). Geometry-less colliders
+    // are added with an empty collision mask, so they never make a contact pair.
     // Children in URDF order, so a contact's child index is the collision index (the feet's
     // FSR pads are found that way).
     auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false,
@@ -307,9 +311,10 @@ void World::Impl::add_colliders() {
   btAlignedObjectArray<btVector3> scratch_vectors;
   body->forwardKinematics(scratch_rotations, scratch_vectors);
   body->updateCollisionObjectWorldTransforms(scratch_rotations, scratch_vectors);
-  for (auto& collider : colliders) {
-    world->addCollisionObject(collider.get(), btBroadphaseProxy::DefaultFilter,
-                              btBroadphaseProxy::StaticFilter);
+  for (std::size_t l = 0; l < colliders.size(); ++l) {
+    const bool has_geometry = !m.link(static_cast<int>(l)).collisions.empty();
+    world->addCollisionObject(colliders[l].get(), btBroadphaseProxy::DefaultFilter,
+                              has_geometry ? btBroadphaseProxy::StaticFilter : 0);
   }
   world->addMultiBody(body.get());
 }

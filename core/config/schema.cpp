@@ -54,8 +54,10 @@ constexpr Bound below(double v) {
 std::vector<FieldSpec> all_fields() {
   return {
       presentation(text("description", "", "Free text describing the config.")),
-      choice("objective", "f1", {"f1", "dejong1", "dejong2", "dejong3", "dejong4", "knapsack"},
-             "What a candidate is evaluated on: eq 23 (f1), De Jong F1-F4, or 0/1 knapsack."),
+      choice("objective", "f1",
+             {"f1", "f2", "dejong1", "dejong2", "dejong3", "dejong4", "knapsack"},
+             "What a candidate is evaluated on: eq 23 (f1, no physics), eq 24 (f2, a walk of "
+             "HSR-IX in Bullet), De Jong F1-F4, or 0/1 knapsack."),
       integer("seed", 1, at_least(0), {},
               "Run seed: the optimiser's generator and every evaluation's randomness derive "
               "from it."),
@@ -100,6 +102,47 @@ std::vector<FieldSpec> all_fields() {
            "cycle."),
       real("f1.dt", 0.002, above(0), at_most(0.1), "tau", "RK4 step of the f1 rollout."),
       real("f1.penalty", 100.0, {}, {}, "", "Fitness of a network that does not oscillate."),
+
+      // The robot in headless Bullet (f2 and its trace).
+      text("sim.model", "", "URDF of the robot; empty is the built-in HSR-IX (sim/models)."),
+      real("sim.dt", 0.001, above(0), at_most(0.01), "s", "Physics step."),
+      integer("sim.iterations", 50, at_least(1), {},
+              "Constraint-solver iterations per step (see experiments/README.md for the "
+              "convergence study behind 50)."),
+      boolean("sim.soft_contact", true,
+              "Damped-spring contact under the FSR pads (rigid pads when false)."),
+      real("sim.contact_stiffness", 3e4, above(0), {}, "N/m", "Pad contact stiffness."),
+      real("sim.contact_damping", 1e3, above(0), {}, "N s/m", "Pad contact damping."),
+      real("sim.friction", 1.0, at_least(0), {}, "", "Coulomb friction with the ground."),
+      real("sim.leg_bandwidth", 50.0, above(0), {}, "1/s",
+           "Position bandwidth of the leg servos (harmonic drives)."),
+      real("sim.arm_bandwidth", 20.0, above(0), {}, "1/s",
+           "Position bandwidth of the upper-body servos (RC servos)."),
+      real("sim.fsr_filter", 0.01, at_least(0), {}, "s",
+           "Time constant of the FSR low-pass (a real sensor's RC filter); 0 disables."),
+      boolean("sim.freeze_upper_body", true,
+              "Build the upper-body joints the gait never moves (all but the shoulder "
+              "pitches) as rigid."),
+
+      // The walk that f2 scores (eq 24).
+      real("walk.duration", 30.0, above(0), {}, "s", "Walking time after the settle."),
+      real("walk.settle", 0.5, at_least(0), {}, "s",
+           "Time holding the CPG's t = 0 pose before the CPG starts."),
+      real("walk.ramp", 0.0, at_least(0), {}, "s",
+           "Time over which the gait's excursions grow from 0 to full size; 0 starts at "
+           "full size."),
+      real("walk.sample_period", 0.01, above(0), {}, "s",
+           "Sampling period of the |pitch| and |roll| sums of eq 24."),
+      real("walk.ds_threshold", 0.1, above(0), below(1), "",
+           "A foot carries load above this share of m g (double support: both do)."),
+      real("walk.fall_height", 0.16, above(0), {}, "m",
+           "A fall: the pelvis centre below this height (standing: 0.2695 m)."),
+      real("walk.fall_tilt", 0.7853981633974483, above(0), {}, "rad",
+           "A fall: the pelvis pitch or roll beyond this (45 degrees)."),
+      real("f2.kp", 5.0, at_least(0), {}, "1/rad", "Weight k_p of the pitch sum (paper: 5)."),
+      real("f2.kr", 1.0, at_least(0), {}, "1/rad", "Weight k_r of the roll sum (paper: 1)."),
+      real("f2.fall_penalty", 1000.0, at_least(0), {}, "",
+           "P of eq 24 for a fall: fall_penalty * (2 - time walked / duration)."),
 
       // Quantum-inspired evolutionary algorithm (Han & Kim 2002).
       integer("qea.population", 10, at_least(1), {}, "Number of Q-bit individuals."),

@@ -193,4 +193,41 @@ TEST_F(Cli, TraceWritesTheDocumentedColumns) {
   EXPECT_EQ(rows, 201);  // t = 0, 0.01, ..., 2 s at dt = 1 ms, every 10th step
 }
 
+// A walk (f2) evaluated in two processes: every metric but the wall times is bit-identical.
+TEST_F(Cli, WalkMetricsAreBitIdenticalAcrossProcesses) {
+  const std::string config = std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/fig7-uz04.yaml";
+  const std::string args = "eval " + config + " walk.duration=1.5 feedback.enabled=true " +
+                           "feedback.k1=0.001 feedback.k5=-0.001 --json";
+  const Outcome first = evocpg(args);
+  const Outcome second = evocpg(args);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  auto a = nlohmann::json::parse(first.out);
+  auto b = nlohmann::json::parse(second.out);
+  for (auto* j : {&a, &b}) {
+    (*j)["metrics"].erase("wall_time");
+    (*j)["metrics"].erase("wall_time_physics");
+  }
+  EXPECT_EQ(a.dump(), b.dump());
+  for (const char* metric :
+       {"fell", "time_walked", "distance_forward", "distance_lateral", "heading_drift",
+        "ds_fraction", "f_p", "f_r", "pitch_abs_mean", "roll_abs_mean", "ik_clamped", "sim_time"}) {
+    EXPECT_TRUE(a.at("metrics").contains(metric)) << metric;
+  }
+}
+
+TEST_F(Cli, WalkTraceAddsAttitudePelvisAndPads) {
+  const fs::path csv = dir_ / "walk.csv";
+  const std::string config = std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/fig7-uz04.yaml";
+  const Outcome o = evocpg("trace " + config + " walk.duration=0.5 --csv " + csv.string());
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header,
+            "t,y1,y2,y3,y4,y5,y6,y7,y8,pzl,pzr,pxl,pxr,py,theta_l,theta_r,ds,pitch,roll,pelvis_x,"
+            "pelvis_y,pelvis_z,fsr_l_fl,fsr_l_fr,fsr_l_bl,fsr_l_br,fsr_r_fl,fsr_r_fr,fsr_r_bl,"
+            "fsr_r_br,contact_l,contact_r");
+}
+
 }  // namespace

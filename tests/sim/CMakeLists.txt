@@ -17,3 +17,4 @@ add_executable(evocpg_sim_bench bench_physics.cpp)
 target_link_libraries(evocpg_sim_bench PRIVATE evocpg_sim benchmark::benchmark
                                                evocpg_warnings evocpg_fp)
 target_compile_definitions(evocpg_sim_bench PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+evocpg_add_test(sim_walk_test SOURCES walk_test.cpp LIBS evocpg_sim LABEL integration)

@@ -223,6 +223,25 @@ TEST(World, ServosTrackTargetsWithinLimits) {
   EXPECT_THROW(world.set_joint_target(shoulder, std::nan("")), std::invalid_argument);
 }
 
+// Every servo must move its own joint: a constraint whose links both lack a collider is in no
+// simulation island and Bullet never solves it (the hip roll joints sit between two
+// geometry-less housings). In free fall nothing but the servo moves a joint.
+TEST(World, EveryServoDrivesItsJointInFreeFall) {
+  const RobotModel& model = *hsr_ix();
+  for (int j = 0; j < model.joint_count(); ++j) {
+    const Joint& joint = model.joint(j);
+    if (!joint.movable()) continue;
+    InitialState initial = walking_ready();
+    initial.ground_clearance = 2.0;
+    World world(hsr_ix(), WorldSettings{}, initial);
+    const double start = initial.joint_positions[static_cast<std::size_t>(j)];
+    const double target = std::clamp(start + 0.2, joint.lower, joint.upper);
+    world.set_joint_target(j, target);
+    for (int i = 0; i < 200; ++i) world.step();
+    EXPECT_NEAR(world.joint_position(j), target, 0.02) << joint.name;
+  }
+}
+
 TEST(World, PadsReadZeroInTheAirAndTheWeightAfterLanding) {
   InitialState initial = walking_ready();
   initial.ground_clearance = 0.05;

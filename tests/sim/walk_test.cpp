@@ -1,0 +1,123 @@
+// The walking rollout (eqs 1-24 on HSR-IX in Bullet): scoring, failure statuses, determinism,
+// and the paper's double-support claim on short walks.
+#include "sim/walk.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/cpg/cpg_controller.hpp"
+
+namespace evocpg::sim {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::shared_ptr<const RobotModel> hsr_ix() {
+  static const auto model = std::make_shared<const RobotModel>(
+      RobotModel::from_file(std::filesystem::path(EVOCPG_SOURCE_DIR) / "sim/models/hsr_ix.urdf"));
+  return model;
+}
+
+// Fig. 7's CPG (A_x = 1.5 cm, A_y = 3 cm, A_z = 1 cm, A_tau = 1) with the given u_z.
+cpg::CpgModel fig7_cpg(double uz) {
+  cpg::GaitParams gait;
+  gait.ax = 0.015;
+  gait.ay = 0.03;
+  gait.az = 0.01;
+  gait.uz = uz;
+  const cpg::CpgModelResult built = cpg::make_cpg_model(cpg::MatsuokaParams{}, gait);
+  EXPECT_TRUE(built.model.has_value()) << built.reason;
+  return *built.model;
+}
+
+WalkSettings short_walk(double seconds) {
+  WalkSettings s;
+  s.world.solver.iterations = 50;
+  s.duration = seconds;
+  return s;
+}
+
+Evaluation without_wall_times(Evaluation e) {
+  e.metrics.erase("wall_time");
+  e.metrics.erase("wall_time_physics");
+  return e;
+}
+
+TEST(Walk, IsBitIdenticalForTheSameInputs) {
+  const cpg::CpgModel cpg = fig7_cpg(0.4);
+  WalkSettings settings = short_walk(2.0);
+  settings.feedback_enabled = true;
+  settings.gains = {0.002, -0.001, 0.001, 0.0005, 0.001};
+  const Evaluation a = without_wall_times(walk(hsr_ix(), cpg, settings).evaluation);
+  const Evaluation b = without_wall_times(walk(hsr_ix(), cpg, settings).evaluation);
+  EXPECT_EQ(a.fitness, b.fitness);
+  EXPECT_EQ(a.metrics, b.metrics);
+  settings.gains.k1 = 0.003;
+  EXPECT_NE(without_wall_times(walk(hsr_ix(), cpg, settings).evaluation).fitness, a.fitness);
+}
+
+// The paper's claim (Fig. 7): u_z = 0.4 walks with more than 20 % double support; u_z = 0 has
+// under 5 % and, on this robot, falls within its first steps.
+TEST(Walk, DoubleSupportBandMakesTheWalk) {
+  const Evaluation banded = walk(hsr_ix(), fig7_cpg(0.4), short_walk(8.0)).evaluation;
+  EXPECT_EQ(banded.status, EvalStatus::ok);
+  EXPECT_EQ(banded.metrics.at("fell"), 0.0);
+  EXPECT_GT(banded.metrics.at("ds_fraction"), 0.20);
+  EXPECT_GT(banded.metrics.at("distance_forward"), 0.8 * banded.metrics.at("distance_commanded"));
+  EXPECT_LT(std::abs(banded.metrics.at("heading_drift")), 5.0);
+  EXPECT_LT(banded.fitness, 1000.0);
+
+  const Evaluation plain = walk(hsr_ix(), fig7_cpg(0.0), short_walk(8.0)).evaluation;
+  EXPECT_LT(plain.metrics.at("ds_fraction"), 0.05);
+  EXPECT_EQ(plain.metrics.at("fell"), 1.0);
+  EXPECT_THAT(plain.reason, HasSubstr("fell after"));
+  // Eq 24's penalty: any fall costs more than the penalty itself.
+  EXPECT_GT(plain.fitness, 1000.0);
+}
+
+TEST(Walk, EquationTwentyFourSumsSampledAttitude) {
+  const Evaluation e = walk(hsr_ix(), fig7_cpg(0.4), short_walk(2.0)).evaluation;
+  const double samples = 2.0 / 0.01;
+  EXPECT_NEAR(e.metrics.at("pitch_abs_mean"), e.metrics.at("f_p") / samples * 180.0 / M_PI, 1e-9);
+  EXPECT_NEAR(e.metrics.at("roll_abs_mean"), e.metrics.at("f_r") / samples * 180.0 / M_PI, 1e-9);
+  EXPECT_DOUBLE_EQ(e.fitness, 5.0 * e.metrics.at("f_p") + 1.0 * e.metrics.at("f_r"));
+  EXPECT_DOUBLE_EQ(e.metrics.at("sim_time"), 2.0);
+}
+
+TEST(Walk, ExplodingPhysicsIsAStatusNotACrash) {
+  WalkSettings settings = short_walk(1.0);
+  settings.world.divergence.max_base_speed = 1e-9;  // any motion counts as a blow-up
+  settings.settle = 0.0;
+  const Evaluation e = walk(hsr_ix(), fig7_cpg(0.4), settings).evaluation;
+  EXPECT_EQ(e.status, EvalStatus::physics_diverged);
+  EXPECT_THAT(e.reason, HasSubstr("base speed"));
+  EXPECT_DOUBLE_EQ(e.fitness, 2.0 * settings.fall_penalty);
+}
+
+TEST(Walk, ControlPeriodMustBeWholePhysicsSteps) {
+  WalkSettings settings = short_walk(1.0);
+  settings.control_period = 0.0015;
+  const Evaluation e = walk(hsr_ix(), fig7_cpg(0.4), settings).evaluation;
+  EXPECT_EQ(e.status, EvalStatus::invalid);
+  EXPECT_THAT(e.reason, HasSubstr("whole number of physics steps"));
+}
+
+TEST(Walk, TraceRecordsEveryControlPeriod) {
+  WalkSettings settings = short_walk(1.0);
+  settings.record_trace = true;
+  const WalkResult r = walk(hsr_ix(), fig7_cpg(0.4), settings);
+  // The settle (0.5 s) and the walk (1 s), one row per 1 ms control period.
+  EXPECT_EQ(r.trace.size(), 1500u);
+  EXPECT_NEAR(r.trace.front().t, -0.499, 1e-12);
+  EXPECT_NEAR(r.trace.back().t, 1.0, 1e-12);
+  double total = 0.0;
+  for (const auto& foot : r.trace.back().pads) {
+    for (double f : foot) total += f;
+  }
+  EXPECT_GT(total, 20.0);  // the FSRs carry the robot
+}
+
+}  // namespace
+}  // namespace evocpg::sim
