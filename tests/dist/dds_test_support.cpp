@@ -174,4 +174,17 @@ std::size_t count_events(const std::vector<dist::DdsEvent>& events, dist::DdsEve
   return n;
 }
 
+void DdsTest::SetUp() {
+  domain_ = use_loopback_domain();
+  logs_ = std::filesystem::temp_directory_path() /
+          std::string("evocpg-dist-")
+              .append(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::remove_all(logs_);
+  std::filesystem::create_directories(logs_);
+}
+
+void DdsTest::TearDown() {
+  if (!HasFailure()) std::filesystem::remove_all(logs_);
+}
+
 }  // namespace evocpg::testing

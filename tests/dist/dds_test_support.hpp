@@ -1,5 +1,6 @@
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/types.h>
 
 #include <chrono>
@@ -16,6 +17,18 @@ namespace evocpg::testing {
 // Points Cyclone at configs/dds/loopback.xml (inherited by every child process) and returns
 // a random domain id, so concurrent tests never hear each other.
 int use_loopback_domain();
+
+// A test on its own loopback domain, with a log directory named after it that is kept when
+// the test fails.
+class DdsTest : public ::testing::Test {
+ protected:
+  void SetUp() override;
+  void TearDown() override;
+  std::filesystem::path log(const std::string& name) const { return logs_ / (name + ".log"); }
+
+  int domain_ = 0;
+  std::filesystem::path logs_;
+};
 
 std::filesystem::path evocpg_executable();
 std::filesystem::path crashing_worker_executable();

@@ -22,20 +22,8 @@ using dist::DdsEventKind;
 using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
 
-class FailurePolicy : public ::testing::Test {
+class FailurePolicy : public DdsTest {
  protected:
-  void SetUp() override {
-    domain_ = use_loopback_domain();
-    logs_ = fs::temp_directory_path() /
-            std::string("evocpg-dist-")
-                .append(::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(logs_);
-    fs::create_directories(logs_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(logs_);
-  }
-
   dist::DdsEvaluatorOptions options() {
     dist::DdsEvaluatorOptions o;
     o.domain = domain_;
@@ -46,10 +34,6 @@ class FailurePolicy : public ::testing::Test {
     return o;
   }
 
-  fs::path log(const std::string& name) const { return logs_ / (name + ".log"); }
-
-  int domain_ = 0;
-  fs::path logs_;
   std::vector<DdsEvent> events_;
   std::function<void(const DdsEvent&)> react_;
 };

@@ -18,23 +18,8 @@ using dist::DdsEvent;
 using dist::DdsEventKind;
 namespace fs = std::filesystem;
 
-class Isolation : public ::testing::Test {
+class Isolation : public DdsTest {
  protected:
-  void SetUp() override {
-    domain_ = use_loopback_domain();
-    logs_ = fs::temp_directory_path() /
-            std::string("evocpg-dist-")
-                .append(::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(logs_);
-    fs::create_directories(logs_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(logs_);
-  }
-  fs::path log(const std::string& name) const { return logs_ / (name + ".log"); }
-
-  int domain_ = 0;
-  fs::path logs_;
 };
 
 TEST_F(Isolation, TwoRunsOnOneDomainDoNotSeeEachOthersTasks) {
