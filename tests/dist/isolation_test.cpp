@@ -18,9 +18,7 @@ using dist::DdsEvent;
 using dist::DdsEventKind;
 namespace fs = std::filesystem;
 
-class Isolation : public DdsTest {
- protected:
-};
+class Isolation : public DdsTest {};
 
 TEST_F(Isolation, TwoRunsOnOneDomainDoNotSeeEachOthersTasks) {
   // Different objectives: a task or result crossing over would change a fitness.
