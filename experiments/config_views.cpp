@@ -60,10 +60,15 @@ sim::WalkSettings walk_settings(const config::Config& config) {
   s.world.leg_servo.bandwidth = config.real("sim.leg_bandwidth");
   s.world.upper_body_servo.bandwidth = config.real("sim.arm_bandwidth");
   s.world.fsr_filter_time_constant = config.real("sim.fsr_filter");
+  s.world.ground_slope = config.real("sim.ground_slope");
   s.freeze_upper_body = config.boolean("sim.freeze_upper_body");
   s.duration = config.real("walk.duration");
   s.settle = config.real("walk.settle");
   s.ramp = config.real("walk.ramp");
+  if (config.real("walk.push_impulse") != 0.0) {
+    s.push = sim::Push{config.real("walk.push_time"), config.real("walk.push_impulse"),
+                       config.real("walk.push_duration")};
+  }
   s.control_period = config.real("cpg.dt");
   s.feedback_enabled = config.boolean("feedback.enabled");
   s.gains = feedback_gains(config);

@@ -169,7 +169,16 @@ WalkResult walk(const std::shared_ptr<const RobotModel>& model, const cpg::CpgMo
       world.set_joint_targets(targets);
     }
     const auto physics_start = std::chrono::steady_clock::now();
+    const double t_control = static_cast<double>(k) * s.control_period;
+    const bool pushed = s.push && s.push->duration > 0.0 && t_control >= s.push->time &&
+                        t_control < s.push->time + s.push->duration;
+    Eigen::Vector3d push_force = Eigen::Vector3d::Zero();
+    if (pushed) {
+      push_force = Eigen::Vector3d(-std::sin(start_state.yaw), std::cos(start_state.yaw), 0.0) *
+                   (s.push->impulse / s.push->duration);
+    }
     for (long i = 0; i < physics_per_control && !diverged; ++i) {
+      if (pushed) world.push_base(push_force);
       world.step();
       diverged = world.divergence();
     }

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/cpg/cpg_controller.hpp"
@@ -11,6 +12,13 @@
 #include "sim/world.hpp"
 
 namespace evocpg::sim {
+
+// A lateral shove of the pelvis during the walk, for robustness trials.
+struct Push {
+  double time = 0.0;      // s after the CPG starts
+  double impulse = 0.0;   // N s, along the robot's +y (to its left) at the start heading
+  double duration = 0.1;  // s over which the impulse is spread (a constant force)
+};
 
 // How a walk is run and scored (eq 24). Everything about the robot is in the RobotModel and
 // everything about the CPG in the CpgModel; this is the experiment around them.
@@ -46,6 +54,7 @@ struct WalkSettings {
   // P of eq 24 for a fall: fall_penalty * (2 - time_walked / duration), so any fall costs
   // more than the fall_penalty and a later fall less than an earlier one.
   double fall_penalty = 1000.0;
+  std::optional<Push> push;
   bool record_trace = false;
 };
 

@@ -153,6 +153,7 @@ struct World::Impl {
   void build_body(const InitialState& initial);
   void add_colliders();
   void add_constraints(const InitialState& initial);
+  double sloped_ground_lift(const InitialState& initial) const;
   void collect_pad_forces();
 };
 
@@ -173,7 +174,9 @@ void World::Impl::configure_world() {
   info.m_linearSlop = s.linear_slop;
   info.m_warmstartingFactor = s.warmstarting_factor;
 
-  auto& plane = shapes.emplace_back(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0));
+  const double slope = settings.ground_slope;
+  auto& plane = shapes.emplace_back(
+      std::make_unique<btStaticPlaneShape>(btVector3(-std::sin(slope), 0, std::cos(slope)), 0));
   ground_motion_state = std::make_unique<btDefaultMotionState>();
   btRigidBody::btRigidBodyConstructionInfo ground_info(0.0, ground_motion_state.get(), plane.get());
   ground = InWorld<btRigidBody>(new btRigidBody(ground_info), RemoveFromWorld{world.get()});
@@ -181,6 +184,15 @@ void World::Impl::configure_world() {
   // Only robot-ground pairs are generated; the robot's links never collide with each other.
   world->addRigidBody(ground.get(), btBroadphaseProxy::StaticFilter,
                       btBroadphaseProxy::DefaultFilter);
+}
+
+// How far the ground under the robot rises above z = 0 on a slope: the plane's height at the
+// pelvis, plus what it gains over 10 cm (the feet reach about 5 cm ahead of and behind the
+// pelvis), so no pad starts inside the ground. The robot settles onto it within the first
+// few milliseconds.
+double World::Impl::sloped_ground_lift(const InitialState& initial) const {
+  const double rise = std::tan(settings.ground_slope);
+  return initial.base_xy.x() * rise + 0.1 * std::fabs(rise);
 }
 
 void World::Impl::build_body(const InitialState& initial) {
@@ -246,7 +258,8 @@ void World::Impl::build_body(const InitialState& initial) {
   const double lowest = collision_vertical_extent(m, poses).lowest;
   Eigen::Isometry3d pelvis = Eigen::Isometry3d::Identity();
   pelvis.translation() =
-      Eigen::Vector3d(initial.base_xy.x(), initial.base_xy.y(), initial.ground_clearance - lowest);
+      Eigen::Vector3d(initial.base_xy.x(), initial.base_xy.y(),
+                      initial.ground_clearance - lowest + sloped_ground_lift(initial));
   pelvis.linear() =
       Eigen::AngleAxisd(initial.base_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   body->setBaseWorldTransform(to_bt(pelvis * root.com_in_link));
@@ -431,6 +444,10 @@ void World::set_joint_targets(std::span<const double> positions) {
   for (std::size_t j = 0; j < positions.size(); ++j) {
     set_joint_target(static_cast<int>(j), positions[j]);
   }
+}
+
+void World::push_base(const Eigen::Vector3d& force) {
+  impl_->body->addBaseForce(btVector3(force.x(), force.y(), force.z()));
 }
 
 void World::step() {

@@ -61,6 +61,9 @@ struct WorldSettings {
   ServoGains upper_body_servo{20.0, 1.0};  // RC servos are softer than harmonic drives
   std::optional<SoftContact> foot_contact = SoftContact{};  // nullopt: rigid pads
   double ground_friction = 1.0;  // Coulomb coefficient between any link and the ground
+  // rad: the ground plane rises along +x by this angle (positive: walking uphill). The
+  // robot is placed high enough that no pad starts inside the slope.
+  double ground_slope = 0.0;
   // Time constant of the first-order low-pass behind filtered_pad_forces(), like the RC
   // filter of a real FSR's electronics: per-step contact forces chatter between pads and
   // between feet, which makes raw "both feet loaded" tests unreliable. 0 disables the filter.
@@ -115,6 +118,9 @@ class World {
 
   // Advances by exactly one physics step of settings().solver.time_step.
   void step();
+  // A force (N, world frame) on the pelvis's centre of mass during the next step only, as
+  // Bullet clears applied forces after every step: a push.
+  void push_base(const Eigen::Vector3d& force);
   std::int64_t step_count() const;
   double time() const;
 

@@ -120,6 +120,8 @@ std::vector<FieldSpec> all_fields() {
            "Position bandwidth of the upper-body servos (RC servos)."),
       real("sim.fsr_filter", 0.01, at_least(0), {}, "s",
            "Time constant of the FSR low-pass (a real sensor's RC filter); 0 disables."),
+      real("sim.ground_slope", 0.0, above(-0.5), below(0.5), "rad",
+           "Slope of the ground along the walking direction (positive: uphill)."),
       boolean("sim.freeze_upper_body", true,
               "Build the upper-body joints the gait never moves (all but the shoulder "
               "pitches) as rigid."),
@@ -131,6 +133,11 @@ std::vector<FieldSpec> all_fields() {
       real("walk.ramp", 0.0, at_least(0), {}, "s",
            "Time over which the gait's excursions grow from 0 to full size; 0 starts at "
            "full size."),
+      real("walk.push_time", 0.0, at_least(0), {}, "s",
+           "When a lateral push starts, after the CPG starts (with walk.push_impulse)."),
+      real("walk.push_impulse", 0.0, {}, {}, "N s",
+           "Impulse of a lateral push on the pelvis, towards the robot's left; 0: none."),
+      real("walk.push_duration", 0.1, above(0), {}, "s", "Time the push is spread over."),
       real("walk.sample_period", 0.01, above(0), {}, "s",
            "Sampling period of the |pitch| and |roll| sums of eq 24."),
       real("walk.ds_threshold", 0.1, above(0), below(1), "",

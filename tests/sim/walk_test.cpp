@@ -86,6 +86,32 @@ TEST(Walk, EquationTwentyFourSumsSampledAttitude) {
   EXPECT_DOUBLE_EQ(e.metrics.at("sim_time"), 2.0);
 }
 
+TEST(Walk, AHardLateralPushFellsTheRobotAndASoftOneDoesNot) {
+  const cpg::CpgModel cpg = fig7_cpg(0.4);
+  WalkSettings settings = short_walk(5.0);
+  const Evaluation unpushed = without_wall_times(walk(hsr_ix(), cpg, settings).evaluation);
+  settings.push = Push{2.0, 0.0, 0.1};  // a push of no impulse changes nothing
+  EXPECT_EQ(without_wall_times(walk(hsr_ix(), cpg, settings).evaluation).metrics, unpushed.metrics);
+  settings.push = Push{2.0, 0.3, 0.1};
+  const Evaluation soft = walk(hsr_ix(), cpg, settings).evaluation;
+  EXPECT_EQ(soft.metrics.at("fell"), 0.0);
+  EXPECT_NE(soft.fitness, unpushed.fitness);
+  settings.push = Push{2.0, 3.0, 0.1};
+  const Evaluation hard = walk(hsr_ix(), cpg, settings).evaluation;
+  EXPECT_EQ(hard.metrics.at("fell"), 1.0);
+  EXPECT_GT(hard.metrics.at("time_walked"), 2.0);  // it fell after the push, not before
+}
+
+TEST(Walk, WalksUpAndDownATwoDegreeSlope) {
+  for (const double slope : {0.0349, -0.0349}) {
+    WalkSettings settings = short_walk(5.0);
+    settings.world.ground_slope = slope;
+    const Evaluation e = walk(hsr_ix(), fig7_cpg(0.4), settings).evaluation;
+    EXPECT_EQ(e.metrics.at("fell"), 0.0) << slope;
+    EXPECT_GT(e.metrics.at("distance_forward"), 0.15) << slope;
+  }
+}
+
 TEST(Walk, ExplodingPhysicsIsAStatusNotACrash) {
   WalkSettings settings = short_walk(1.0);
   settings.world.divergence.max_base_speed = 1e-9;  // any motion counts as a blow-up
