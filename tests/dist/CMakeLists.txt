@@ -13,14 +13,25 @@ target_link_libraries(dist_crashing_worker PRIVATE evocpg_dist evocpg_experiment
 
 evocpg_add_test(dist_integration_tests
                 SOURCES failure_policy_test.cpp isolation_test.cpp cli_dds_test.cpp
-                        dds_test_support.cpp
+                        across_hosts_test.cpp dds_test_support.cpp
                 LIBS evocpg_dist evocpg_experiments nlohmann_json::nlohmann_json
                 LABEL integration)
 add_dependencies(dist_integration_tests evocpg dist_crashing_worker)
 
 # Benchmarks report numbers and assert nothing; not registered in ctest.
 add_executable(dist_bench dds_bench.cpp dds_test_support.cpp)
-target_link_libraries(dist_bench PRIVATE evocpg_dist evocpg_experiments
-                                         evocpg_warnings evocpg_fp)
+target_link_libraries(dist_bench PRIVATE evocpg_dist evocpg_experiments nlohmann_json::nlohmann_json
+                                         GTest::gtest evocpg_warnings evocpg_fp)
 target_compile_definitions(dist_bench PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                               EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# Parallel efficiency of two DDS workers against one local thread on f2 walks.
+if(TARGET benchmark::benchmark)
+  add_executable(dist_efficiency_bench dds_efficiency_bench.cpp dds_test_support.cpp)
+  target_link_libraries(dist_efficiency_bench
+                        PRIVATE evocpg_dist evocpg_experiments nlohmann_json::nlohmann_json
+                                benchmark::benchmark GTest::gtest evocpg_warnings evocpg_fp)
+  target_compile_definitions(dist_efficiency_bench PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                           EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_dependencies(dist_efficiency_bench evocpg)
+endif()

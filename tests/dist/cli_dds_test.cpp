@@ -4,8 +4,6 @@
 #include <sys/wait.h>
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "tests/dist/dds_test_support.hpp"
 
@@ -13,22 +11,6 @@ namespace evocpg::testing {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The run's history without what may differ between evaluators (who and how fast).
-nlohmann::json history(const fs::path& run) {
-  nlohmann::json generations = nlohmann::json::array();
-  std::istringstream lines(read_text(run / "generations.jsonl"));
-  for (std::string line; std::getline(lines, line);) {
-    nlohmann::json generation = nlohmann::json::parse(line);
-    generation.erase("wall_time_s");
-    for (auto& evaluation : generation["evaluations"]) {
-      evaluation.erase("wall_time_s");
-      evaluation.erase("worker");
-    }
-    generations.push_back(generation);
-  }
-  return generations;
-}
 
 TEST(DdsRun, GivesTheLocalRunsResultBitForBit) {
   const int domain = use_loopback_domain();
@@ -49,9 +31,9 @@ TEST(DdsRun, GivesTheLocalRunsResultBitForBit) {
   run("local", {});
   run("dds", {"evaluator.kind=dds", "evaluator.spawn=2", "evaluator.min_workers=2",
               "evaluator.domain=" + std::to_string(domain), "evaluator.dds_config=" + loopback});
-  const nlohmann::json local = history(dir / "local");
+  const nlohmann::json local = run_history(dir / "local");
   ASSERT_EQ(local.size(), 7u);
-  EXPECT_EQ(history(dir / "dds"), local);
+  EXPECT_EQ(run_history(dir / "dds"), local);
   EXPECT_EQ(read_text(dir / "dds" / "config.hash"), read_text(dir / "local" / "config.hash"));
   const std::string log = read_text(dir / "dds.log");
   EXPECT_NE(log.find("workers 2"), std::string::npos) << log;

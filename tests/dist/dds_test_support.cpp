@@ -1,10 +1,14 @@
 #include "tests/dist/dds_test_support.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -74,6 +78,18 @@ int ChildProcess::wait() {
   waitpid(pid_, &status, 0);
   pid_ = -1;
   return status;
+}
+
+std::optional<int> ChildProcess::wait_for(std::chrono::milliseconds timeout) {
+  // A pidfd becomes readable when its process exits. Through syscall(): Debian 12's
+  // <sys/pidfd.h> declares pidfd_open without C linkage.
+  const int descriptor = static_cast<int>(syscall(SYS_pidfd_open, pid_, 0));
+  if (descriptor < 0) throw std::runtime_error(std::string("pidfd_open: ") + strerror(errno));
+  pollfd exited{descriptor, POLLIN, 0};
+  const int ready = poll(&exited, 1, static_cast<int>(timeout.count()));
+  close(descriptor);
+  if (ready <= 0) return std::nullopt;
+  return wait();
 }
 
 ChildProcess start_worker(int domain, const std::filesystem::path& log_file, int slots) {
@@ -166,6 +182,21 @@ std::string differences(const std::vector<TaskResult>& expected,
     }
   }
   return out.str();
+}
+
+nlohmann::json run_history(const std::filesystem::path& run) {
+  nlohmann::json generations = nlohmann::json::array();
+  std::istringstream lines(read_text(run / "generations.jsonl"));
+  for (std::string line; std::getline(lines, line);) {
+    nlohmann::json generation = nlohmann::json::parse(line);
+    generation.erase("wall_time_s");
+    for (auto& evaluation : generation["evaluations"]) {
+      evaluation.erase("wall_time_s");
+      evaluation.erase("worker");
+    }
+    generations.push_back(generation);
+  }
+  return generations;
 }
 
 std::size_t count_events(const std::vector<dist::DdsEvent>& events, dist::DdsEventKind kind) {

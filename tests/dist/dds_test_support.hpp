@@ -5,6 +5,8 @@
 
 #include <chrono>
 #include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +49,8 @@ class ChildProcess {
   void signal(int number) const;
   // Waits for the exit; returns its status as waitpid gives it.
   int wait();
+  // The same, but gives up after `timeout` (the process keeps running): nullopt then.
+  std::optional<int> wait_for(std::chrono::milliseconds timeout);
 
  private:
   pid_t pid_ = -1;
@@ -78,6 +82,10 @@ std::vector<TaskResult> local_results(const config::Config& config, const std::v
 // Fitness, status, reason and metrics bit for bit; empty when equal, else what differs.
 std::string differences(const std::vector<TaskResult>& expected,
                         const std::vector<TaskResult>& actual);
+
+// A run directory's generations.jsonl without what may differ between evaluators (which
+// worker and how fast): equal for two runs exactly when their results are bit-identical.
+nlohmann::json run_history(const std::filesystem::path& run);
 
 std::size_t count_events(const std::vector<dist::DdsEvent>& events, dist::DdsEventKind kind);
 

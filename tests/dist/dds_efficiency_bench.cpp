@@ -1,0 +1,146 @@
+// dist_efficiency_bench: parallel efficiency of distributed evaluation on this machine. The
+// same fixed set of f2 walks (configs/paper/fig8.yaml, walk.duration shortened) evaluated
+// by one in-process LocalEvaluator on one thread, and by two `evocpg worker` processes of
+// one thread each on loopback; efficiency = T_local / (2 x T_dds). Reports; asserts nothing.
+//   dist_efficiency_bench [--walk=SECONDS] [--walks=N] [google benchmark flags]
+#include <benchmark/benchmark.h>
+
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/dist/dds_evaluator.hpp"
+#include "core/eval/local_evaluator.hpp"
+#include "experiments/problem.hpp"
+#include "tests/dist/dds_test_support.hpp"
+
+namespace {
+
+using namespace evocpg;
+using namespace evocpg::testing;
+namespace fs = std::filesystem;
+
+std::string walk_duration = "3";
+std::size_t walks = 16;
+
+config::Config fig8() {
+  return config::Config::load(std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/fig8.yaml",
+                              {"walk.duration=" + walk_duration});
+}
+
+void f2_local(benchmark::State& state) {
+  const config::Config config = fig8();
+  const Problem problem = make_problem(config);
+  const std::vector<Task> tasks = spread_tasks(config, walks, 0);
+  LocalEvaluator evaluator(*problem.objective, 1);
+  for (auto _ : state) benchmark::DoNotOptimize(evaluator.evaluate(tasks));
+  state.counters["walks_per_s"] =
+      benchmark::Counter(static_cast<double>(walks), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// Two workers of one thread each; `slots` tasks held at once per worker (2: one
+// prefetched, which saves a round trip per task but may leave one worker idle at the end).
+void f2_dds(benchmark::State& state) {
+  const int slots = static_cast<int>(state.range(0));
+  const int domain = use_loopback_domain();
+  const config::Config config = fig8();
+  const std::vector<Task> tasks = spread_tasks(config, walks, 0);
+  dist::DdsEvaluatorOptions options;
+  options.domain = domain;
+  options.min_workers = 2;
+  dist::DdsEvaluator evaluator(config, make_problem(config).objective->failure_fitness(), options);
+  std::vector<ChildProcess> workers;
+  for (int i = 0; i < 2; ++i) {
+    workers.emplace_back(
+        evocpg_executable(),
+        std::vector<std::string>{"worker", "--domain", std::to_string(domain), "--slots",
+                                 std::to_string(slots), "--threads", "1"},
+        fs::temp_directory_path() / "evocpg-efficiency-bench.log");
+  }
+  // Joining, matching and each worker's first objective build stay out of the timing.
+  evaluator.evaluate(spread_tasks(config, 2, 1));
+  for (auto _ : state) benchmark::DoNotOptimize(evaluator.evaluate(tasks));
+  state.counters["walks_per_s"] =
+      benchmark::Counter(static_cast<double>(walks), benchmark::Counter::kIsIterationInvariantRate);
+  for (ChildProcess& worker : workers) {
+    worker.signal(SIGTERM);
+    worker.wait();
+  }
+}
+
+// The console report, and the mean wall time of each benchmark's repetitions, from which
+// the efficiency follows once both have run.
+class EfficiencyReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      if (run.run_type != Run::RT_Iteration || run.iterations == 0) continue;
+      const std::string& args = run.run_name.args;
+      Mean& mean = seconds_[run.run_name.function_name + (args.empty() ? "" : "/" + args)];
+      mean.sum += run.real_accumulated_time / static_cast<double>(run.iterations);
+      ++mean.count;
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+
+  void print_efficiency() const {
+    const auto local = seconds_.find("f2_local");
+    if (local == seconds_.end()) return;
+    const double t_local = local->second.value();
+    std::printf("\n%zu f2 walks of %s s: local, 1 thread: %.3f s\n", walks, walk_duration.c_str(),
+                t_local);
+    for (const auto& [name, mean] : seconds_) {
+      if (!name.starts_with("f2_dds")) continue;
+      std::printf("%s (2 workers x 1 thread): %.3f s, efficiency T_local / (2 T_dds) = %.4f\n",
+                  name.c_str(), mean.value(), t_local / (2.0 * mean.value()));
+    }
+  }
+
+ private:
+  struct Mean {
+    double sum = 0.0;
+    int count = 0;
+    double value() const { return sum / count; }
+  };
+  std::map<std::string, Mean> seconds_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<char*> rest;
+  for (int i = 0; i < argc; ++i) {
+    const std::string_view argument(argv[i]);
+    if (argument.starts_with("--walk=")) {
+      walk_duration = std::string(argument.substr(7));
+    } else if (argument.starts_with("--walks=")) {
+      walks = std::stoul(std::string(argument.substr(8)));
+    } else {
+      rest.push_back(argv[i]);
+    }
+  }
+  int count = static_cast<int>(rest.size());
+  benchmark::Initialize(&count, rest.data());
+  // One timed batch per repetition: a batch already lasts many seconds.
+  benchmark::RegisterBenchmark("f2_local", f2_local)
+      ->Iterations(1)
+      ->Repetitions(3)
+      ->Unit(benchmark::kSecond);
+  benchmark::RegisterBenchmark("f2_dds", f2_dds)
+      ->ArgName("slots")
+      ->Arg(1)
+      ->Arg(2)
+      ->Iterations(1)
+      ->Repetitions(3)
+      ->Unit(benchmark::kSecond);
+  EfficiencyReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.print_efficiency();
+  benchmark::Shutdown();
+  return 0;
+}
