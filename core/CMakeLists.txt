@@ -2,10 +2,17 @@ add_library(evocpg_core
   config/config.cpp
   config/config_error.cpp
   config/schema.cpp
+  config/sweep_expansion.cpp
   config/value.cpp
   eval/evaluation.cpp
   eval/local_evaluator.cpp
+  store/run_reader.cpp
   store/run_store.cpp
+  store/sqlite_database.cpp
+  store/sqlite_run_store.cpp
+  store/sqlite_statement.cpp
+  store/sqlite_transaction.cpp
+  store/store_schema.cpp
   cpg/matsuoka.cpp
   cpg/oscillation_analysis.cpp
   cpg/limit_cycle.cpp
@@ -18,5 +25,6 @@ add_library(evocpg_core
 target_include_directories(evocpg_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(evocpg_core
   PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog Threads::Threads
+  SQLite::SQLite3
   PRIVATE evocpg_warnings evocpg_fp)
 add_subdirectory(dist)

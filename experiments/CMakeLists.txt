@@ -4,6 +4,10 @@ add_library(evocpg_experiments
   f2_objective.cpp
   optimization_run.cpp
   optimizer_factory.cpp
+  compare/anytime_statistics.cpp
+  compare/compared_run.cpp
+  compare/comparison_plan.cpp
+  compare/comparison_report.cpp
   problem.cpp
   progress.cpp
 )
@@ -17,9 +21,17 @@ target_compile_definitions(evocpg_experiments
 add_executable(evocpg
   cli/main.cpp
   cli/config_arguments.cpp
+  cli/csv_writer.cpp
   cli/eval_command.cpp
+  cli/experiment_command.cpp
+  cli/evaluator_provider.cpp
+  cli/export_command.cpp
+  cli/resume_command.cpp
+  cli/run_execution.cpp
   cli/run_command.cpp
   cli/show_command.cpp
+  cli/stop_signal.cpp
+  cli/sweep_command.cpp
   cli/trace_command.cpp
 )
 target_link_libraries(evocpg PRIVATE evocpg_experiments CLI11::CLI11 evocpg_warnings evocpg_fp)
@@ -28,4 +40,6 @@ if(TARGET evocpg_dist)
   target_link_libraries(evocpg PRIVATE evocpg_dist)
   target_compile_definitions(evocpg PRIVATE EVOCPG_WITH_DDS)
 endif()
+# `evocpg experiment compare` reads the repository's configs unless --source names another.
+target_compile_definitions(evocpg PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_subdirectory(bench)

@@ -1,6 +1,7 @@
 #include "experiments/optimization_run.hpp"
 
 #include <chrono>
+#include <optional>
 
 #include "core/eval/seeding.hpp"
 
@@ -41,7 +42,13 @@ store::RunSummary run_optimization(const config::Config& config, const Problem& 
   const auto run_seed = static_cast<std::uint64_t>(config.integer("seed"));
   int generations = 0;
   std::size_t evaluations = 0;
-  store.begin(config);
+  if (const std::optional<store::ResumePoint> resume = store.begin(config)) {
+    // Evaluations are deterministic and the optimiser's state is complete, so continuing
+    // from the last committed generation gives the uninterrupted run's history.
+    optimizer.load(resume->optimizer_state);
+    generations = resume->generations;
+    evaluations = resume->evaluations;
+  }
   while (!optimizer.done()) {
     const auto start = std::chrono::steady_clock::now();
     const int generation = optimizer.generation();

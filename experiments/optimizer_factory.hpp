@@ -11,8 +11,18 @@ namespace evocpg {
 
 qea::QeaSettings qea_settings(const config::Config& config, bool minimize);
 
-// The optimiser the config asks for, over the problem's search space.
+// QEA's evaluation budget: qea.population x qea.observations x (qea.generations + 1), the
+// default budget of the other optimisers so that they compare at equal cost.
+int qea_evaluations(const config::Config& config);
+
+// The optimiser the config asks for (optimizer.kind, optimizer.polish), over the problem's
+// search space. Throws config::ConfigError for a combination that cannot work (NLopt or a
+// polish on a binary problem such as the knapsack).
 std::unique_ptr<qea::Optimizer> make_optimizer(const config::Config& config,
                                                const Problem& problem);
+
+// How many generations the optimiser will run at most (for progress reports): NLopt's
+// generations are single evaluations.
+int planned_generations(const config::Config& config);
 
 }  // namespace evocpg

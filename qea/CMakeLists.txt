@@ -3,7 +3,16 @@ add_library(evocpg_qea
   qea_settings.cpp
   rotation_gate.cpp
   qea.cpp
+  fitness_json.cpp
+  point_request_thread.cpp
+  nlopt_handle.cpp
+  nlopt_settings.cpp
+  nlopt_optimizer.cpp
+  random_search.cpp
+  polished_qea.cpp
   problems/dejong.cpp
   problems/knapsack.cpp
 )
-target_link_libraries(evocpg_qea PUBLIC evocpg_core PRIVATE evocpg_warnings evocpg_fp)
+target_link_libraries(evocpg_qea
+  PUBLIC evocpg_core NLopt::nlopt Threads::Threads
+  PRIVATE evocpg_warnings evocpg_fp)

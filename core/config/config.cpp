@@ -172,8 +172,11 @@ class ConfigLoader {
     if (eq == std::string::npos || eq == 0) {
       throw ConfigError(where, assignment, "an override must look like key=value");
     }
-    const std::string key = assignment.substr(0, eq);
-    const std::string text = assignment.substr(eq + 1);
+    apply_assignment(assignment.substr(0, eq), assignment.substr(eq + 1), where);
+  }
+
+  // What an override `key=text` does, wherever the assignment was written.
+  void apply_assignment(const std::string& key, const std::string& text, const Location& where) {
     YAML::Node node;
     try {
       node = YAML::Load(text);
@@ -213,6 +216,10 @@ class ConfigLoader {
         parse_parameters(item.second, source);
         continue;
       }
+      if (prefix.empty() && key == "sweep") {
+        parse_sweep(item.second, source);
+        continue;
+      }
       if (const FieldSpec* field = config_.schema_->find(path)) {
         set(*field, value_from_yaml(*field, item.second, where), where);
       } else if (config_.schema_->is_section(path)) {
@@ -224,6 +231,64 @@ class ConfigLoader {
         throw unknown_key(path, where);
       }
     }
+  }
+
+  // Values stay YAML text here; each is validated when the sweep is expanded, as an
+  // assignment located at its own line.
+  std::vector<SweepAxis> parse_sweep_axes(const YAML::Node& section, const std::string& key,
+                                          const std::string& source) {
+    if (!section.IsMap()) {
+      throw ConfigError(location_of(section, source), key,
+                        "expected a map from config keys to lists of values");
+    }
+    std::vector<SweepAxis> axes;
+    for (const auto& item : section) {
+      const Location where = location_of(item.first, source);
+      SweepAxis axis{item.first.Scalar(), {}, where};
+      if (!item.second.IsSequence() || item.second.size() == 0) {
+        throw ConfigError(where, key + "." + axis.path, "expected a non-empty list of values");
+      }
+      for (const auto& value : item.second) {
+        if (!value.IsScalar()) {
+          throw ConfigError(location_of(value, source), key + "." + axis.path,
+                            "each value must be a single value, not a list or map");
+        }
+        YAML::Emitter out;
+        out << value;
+        axis.values.push_back({out.c_str(), value.Scalar(), location_of(value, source)});
+      }
+      axes.push_back(std::move(axis));
+    }
+    return axes;
+  }
+
+  void parse_sweep(const YAML::Node& section, const std::string& source) {
+    const Location at = location_of(section, source);
+    if (!section.IsMap()) throw ConfigError(at, "sweep", "expected a map with grid and/or zip");
+    std::set<std::string> paths;
+    for (const auto& item : section) {
+      const std::string kind = item.first.Scalar();
+      const Location where = location_of(item.first, source);
+      if (kind != "grid" && kind != "zip") {
+        throw ConfigError(where, "sweep." + kind, "unknown key (expected grid or zip)");
+      }
+      std::vector<SweepAxis> axes = parse_sweep_axes(item.second, "sweep." + kind, source);
+      for (const auto& axis : axes) {
+        if (!paths.insert(axis.path).second) {
+          throw ConfigError(axis.where, "sweep." + kind + "." + axis.path,
+                            "swept twice (in grid and zip)");
+        }
+        if (kind == "zip" && axis.values.size() != axes.front().values.size()) {
+          throw ConfigError(
+              axis.where, "sweep.zip." + axis.path,
+              "zipped lists must have one length: " + std::to_string(axis.values.size()) +
+                  " values here, " + std::to_string(axes.front().values.size()) + " in " +
+                  axes.front().path);
+        }
+      }
+      (kind == "grid" ? config_.sweep_.grid : config_.sweep_.zip) = std::move(axes);
+    }
+    if (config_.sweep_.empty()) throw ConfigError(at, "sweep", "sweeps nothing");
   }
 
   const FieldSpec& optimizable_field(const std::string& path, const Location& where) const {
@@ -343,6 +408,7 @@ Config Config::defaults(const Schema& schema) {
 Config Config::parse(const std::string& yaml_text, const std::string& source_name,
                      const std::vector<std::string>& overrides, const Schema& schema) {
   Config config(schema);
+  config.source_ = source_name;
   ConfigLoader loader(config);
   loader.load_document(yaml_text, source_name);
   for (const auto& assignment : overrides) loader.apply_override(assignment);
@@ -393,6 +459,20 @@ bool Config::boolean(std::string_view path) const {
 
 const std::string& Config::text(std::string_view path) const {
   return std::get<std::string>(value(path));
+}
+
+Config Config::without_sweep() const {
+  Config copy = *this;
+  copy.sweep_ = {};
+  return copy;
+}
+
+Config Config::with_assignment(std::string_view key, const std::string& yaml_value,
+                               const Location& where) const {
+  Config copy = *this;
+  ConfigLoader loader(copy);
+  loader.apply_assignment(std::string(key), yaml_value, where);
+  return copy;
 }
 
 Config Config::with_value(std::string_view path, const Value& value) const {

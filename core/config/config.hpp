@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/config/schema.hpp"
+#include "core/config/sweep.hpp"
 #include "core/config/value.hpp"
 
 namespace evocpg::config {
@@ -45,9 +46,19 @@ class Config {
   const Location& where(std::string_view path) const;
 
   const std::vector<OptimizedParameter>& parameters() const { return parameters_; }
+  // The file (or source name) the config was read from; relative paths in it resolve
+  // against its directory.
+  const std::string& source() const { return source_; }
+  // The `sweep:` section (empty for a config of one run); expand it with expand_sweep().
+  const Sweep& sweep() const { return sweep_; }
+  Config without_sweep() const;
 
   // A copy with `path` set to `value`, validated like a value in a file.
   Config with_value(std::string_view path, const Value& value) const;
+  // A copy with `key` set as an override `key=yaml_value` would set it (parameters.* too),
+  // errors located at `where`.
+  Config with_assignment(std::string_view key, const std::string& yaml_value,
+                         const Location& where) const;
 
   // A file path held by key `path`, resolved against the directory of the config file that
   // set it; throws ConfigError (missing file) when it does not exist.
@@ -69,6 +80,8 @@ class Config {
   const Schema* schema_;
   std::map<std::string, Entry, std::less<>> values_;
   std::vector<OptimizedParameter> parameters_;
+  Sweep sweep_;
+  std::string source_;
   std::filesystem::path base_dir_;
   friend class ConfigLoader;
 };

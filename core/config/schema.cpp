@@ -172,6 +172,34 @@ std::vector<FieldSpec> all_fields() {
       real("qea.h_epsilon", 0.0, at_least(0), below(0.5), "",
            "H-epsilon gate: keep |alpha|^2, |beta|^2 in [eps, 1-eps]; 0 disables."),
 
+      // The optimiser: QEA (qea.*), an NLopt algorithm, random search, or QEA then a polish.
+      choice("optimizer.kind", "qea", {"qea", "nlopt", "random"},
+             "qea: Han & Kim's QEA (qea.*), with optimizer.polish after it if set; nlopt: "
+             "optimizer.algorithm over the parameters' [min, max]; random: uniform bit strings."),
+      choice("optimizer.algorithm", "GN_CRS2_LM",
+             {"GN_CRS2_LM", "GN_ISRES", "GN_ESCH", "GN_DIRECT_L", "GN_DIRECT", "LN_BOBYQA",
+              "LN_NELDERMEAD", "LN_SBPLX", "LN_COBYLA"},
+             "NLopt algorithm of optimizer.kind=nlopt (GN_: global, LN_: local from a random "
+             "start drawn from the seed)."),
+      integer("optimizer.evaluations", 0, at_least(0), {},
+              "Evaluation budget of nlopt and random; 0 means QEA's: qea.population x "
+              "qea.observations x (qea.generations + 1)."),
+      integer("optimizer.population", 0, at_least(0), {},
+              "Population of GN_CRS2_LM, GN_ISRES, GN_ESCH; 0 keeps NLopt's default."),
+      real("optimizer.initial_step", 0.0, at_least(0), at_most(1), "",
+           "Initial step of the LN_ algorithms as a fraction of each parameter's range; 0 "
+           "keeps NLopt's default."),
+      integer("optimizer.batch", 0, at_least(0), {},
+              "Candidates per generation of random search; 0 means qea.population x "
+              "qea.observations."),
+      choice("optimizer.polish", "none", {"none", "LN_BOBYQA", "LN_NELDERMEAD", "LN_SBPLX"},
+             "Local NLopt algorithm that polishes QEA's best solution b after QEA ends "
+             "(optimizer.kind=qea only)."),
+      integer("optimizer.polish_evaluations", 100, at_least(1), {},
+              "Evaluation budget of the polish, on top of QEA's."),
+      real("optimizer.polish_step", 0.01, above(0), at_most(1), "",
+           "Initial step of the polish as a fraction of each parameter's range."),
+
       // Evaluators.
       presentation(choice("evaluator.kind", "local", {"local", "dds"},
                           "Where candidates are evaluated: this process, or `evocpg worker` "

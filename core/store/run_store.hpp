@@ -1,8 +1,8 @@
 #pragma once
 
 #include <cstddef>
-#include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,36 +40,27 @@ struct RunSummary {
   std::string termination;
 };
 
+// Where a previous attempt of a run stopped: everything after its last committed generation.
+struct ResumePoint {
+  int generations = 0;  // committed generations
+  std::size_t evaluations = 0;
+  nlohmann::json optimizer_state;  // as saved after the last committed generation
+};
+
 // Where a run's history goes, one committed generation at a time. The run loop only sees
 // this interface, so the storage format can change without touching it.
 class RunStore {
  public:
   virtual ~RunStore() = default;
-  virtual void begin(const config::Config& config) = 0;
+  // Records (or, continuing a run, checks) the effective config. Returns where the run
+  // stopped when it already has committed generations.
+  virtual std::optional<ResumePoint> begin(const config::Config& config) = 0;
+  // Stores the generation, its evaluations and the optimiser state as one atomic unit.
   virtual void commit(const GenerationRecord& generation, const RunSummary& summary) = 0;
   virtual void finish(const RunSummary& summary) = 0;
 };
 
-// A run directory of plain files: config.yaml (effective config), generations.jsonl (one
-// line per generation with every evaluation), state.json (optimiser state after the last
-// generation) and summary.json (what `evocpg show` prints).
-class DirectoryRunStore final : public RunStore {
- public:
-  explicit DirectoryRunStore(std::filesystem::path directory);
-
-  void begin(const config::Config& config) override;
-  void commit(const GenerationRecord& generation, const RunSummary& summary) override;
-  void finish(const RunSummary& summary) override;
-
-  const std::filesystem::path& directory() const { return directory_; }
-
- private:
-  std::filesystem::path directory_;
-};
-
 nlohmann::json to_json(const RunSummary& summary);
-// Reads DIR/summary.json; throws std::runtime_error naming the file when it is missing or bad.
-RunSummary read_run_summary(const std::filesystem::path& directory);
 nlohmann::json to_json(const Evaluation& evaluation);
 
 }  // namespace evocpg::store

@@ -22,6 +22,7 @@ struct ConfigArgs {
 struct RunArgs : ConfigArgs {
   std::string out;
   int jobs = -1;  // -1: the config's evaluator.jobs
+  bool resume = false;
 };
 struct EvalArgs : ConfigArgs {
   bool json = false;
@@ -39,18 +40,47 @@ struct ShowArgs {
   std::string directory;
   bool json = false;
 };
+struct ResumeArgs {
+  std::string directory;
+  std::vector<std::string> overrides;
+  int jobs = -1;
+};
+struct ExportArgs {
+  std::string directory;
+  std::string csv;
+};
+struct SweepArgs : ConfigArgs {
+  std::string out;
+  int jobs = -1;
+};
+struct ExperimentArgs {
+  std::string out;
+  int seeds = 10;
+  std::string problems;    // comma-separated; empty: all
+  std::string optimizers;  // comma-separated; empty: all
+  int jobs = 0;            // runs side by side; 0: every core
+  std::string source;      // the repository whose configs are compared
+};
 
 void add_run(CLI::App& app, RunArgs& args);
 void add_eval(CLI::App& app, EvalArgs& args);
 void add_trace(CLI::App& app, TraceArgs& args);
 void add_show(CLI::App& app, ShowArgs& args);
 void add_worker(CLI::App& app, WorkerArgs& args);
+void add_resume(CLI::App& app, ResumeArgs& args);
+void add_export(CLI::App& app, ExportArgs& args);
+void add_sweep(CLI::App& app, SweepArgs& args);
+void add_experiment(CLI::App& app, ExperimentArgs& args);
 
 int run_command(const RunArgs& args);
 int eval_command(const EvalArgs& args);
 int trace_command(const TraceArgs& args);
 int show_command(const ShowArgs& args);
 int worker_command(const WorkerArgs& args);
+int resume_command(const ResumeArgs& args);
+int export_command(const ExportArgs& args);
+int sweep_command(const SweepArgs& args);
+int experiment_command(const ExperimentArgs& args);
 
 // Shared by the commands: the config file and its overrides as one positional list.
 void add_config_arguments(CLI::App& command, ConfigArgs& args);

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "core/config/config_error.hpp"
+#include "core/store/bad_store_error.hpp"
 #include "experiments/cli/commands.hpp"
 
 int main(int argc, char** argv) {
@@ -19,10 +20,18 @@ int main(int argc, char** argv) {
   evocpg::cli::TraceArgs trace;
   evocpg::cli::ShowArgs show;
   evocpg::cli::WorkerArgs worker;
+  evocpg::cli::ResumeArgs resume;
+  evocpg::cli::ExportArgs export_args;
+  evocpg::cli::SweepArgs sweep;
+  evocpg::cli::ExperimentArgs experiment;
   evocpg::cli::add_run(app, run);
   evocpg::cli::add_eval(app, eval);
   evocpg::cli::add_trace(app, trace);
   evocpg::cli::add_show(app, show);
+  evocpg::cli::add_resume(app, resume);
+  evocpg::cli::add_export(app, export_args);
+  evocpg::cli::add_sweep(app, sweep);
+  evocpg::cli::add_experiment(app, experiment);
 #ifdef EVOCPG_WITH_DDS
   evocpg::cli::add_worker(app, worker);
 #endif
@@ -41,6 +50,10 @@ int main(int argc, char** argv) {
     if (name == "eval") return evocpg::cli::eval_command(eval);
     if (name == "trace") return evocpg::cli::trace_command(trace);
     if (name == "show") return evocpg::cli::show_command(show);
+    if (name == "resume") return evocpg::cli::resume_command(resume);
+    if (name == "export") return evocpg::cli::export_command(export_args);
+    if (name == "sweep") return evocpg::cli::sweep_command(sweep);
+    if (name == "experiment") return evocpg::cli::experiment_command(experiment);
 #ifdef EVOCPG_WITH_DDS
     if (name == "worker") return evocpg::cli::worker_command(worker);
 #endif
@@ -48,6 +61,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
   } catch (const evocpg::cli::UsageError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const evocpg::store::BadStoreError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {

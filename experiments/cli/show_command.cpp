@@ -2,7 +2,7 @@
 
 #include <iostream>
 
-#include "core/store/run_store.hpp"
+#include "core/store/run_reader.hpp"
 #include "experiments/cli/commands.hpp"
 
 namespace evocpg::cli {
@@ -14,12 +14,7 @@ void add_show(CLI::App& app, ShowArgs& args) {
 }
 
 int show_command(const ShowArgs& args) {
-  store::RunSummary summary;
-  try {
-    summary = store::read_run_summary(args.directory);
-  } catch (const std::runtime_error& e) {
-    throw UsageError(e.what());
-  }
+  const store::RunSummary summary = store::RunReader(args.directory).summary();
   if (args.json) {
     std::cout << store::to_json(summary).dump(2) << '\n';
     return 0;

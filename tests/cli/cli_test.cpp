@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "tests/store/run_history.hpp"
+
 namespace {
 
 using ::testing::HasSubstr;
@@ -61,7 +63,7 @@ class Cli : public ::testing::Test {
 };
 
 TEST_F(Cli, EverySubcommandHasHelp) {
-  for (const std::string sub : {"run", "eval", "trace", "show"}) {
+  for (const std::string sub : {"run", "eval", "trace", "show", "resume", "export", "sweep"}) {
     const Outcome o = evocpg(sub + " --help");
     EXPECT_EQ(o.exit_code, 0) << sub;
     EXPECT_THAT(o.out, HasSubstr("Usage")) << sub;
@@ -128,31 +130,15 @@ TEST_F(Cli, EvalReportsANonOscillatingNetworkAsAResult) {
   EXPECT_NE(j.at("reason"), "");
 }
 
-// The generations of a run without what may differ between evaluators (who computed a
-// result and how long it took).
-nlohmann::json history(const fs::path& run) {
-  nlohmann::json all = nlohmann::json::array();
-  std::ifstream in(run / "generations.jsonl");
-  for (std::string line; std::getline(in, line);) {
-    auto g = nlohmann::json::parse(line);
-    g.erase("wall_time_s");
-    for (auto& e : g["evaluations"]) {
-      e.erase("worker");
-      e.erase("wall_time_s");
-    }
-    all.push_back(g);
-  }
-  return all;
-}
-
 TEST_F(Cli, RunResultsAreBitIdenticalForEveryNumberOfJobs) {
   const std::string args = "run " + paper_f1() + " qea.generations=4 seed=7 --out ";
   ASSERT_EQ(evocpg(args + (dir_ / "one").string() + " --jobs 1").exit_code, 0);
   ASSERT_EQ(evocpg(args + (dir_ / "eight").string() + " --jobs 8").exit_code, 0);
-  const auto one = history(dir_ / "one");
+  const auto one = evocpg::testing::run_history(dir_ / "one");
   ASSERT_EQ(one.size(), 5u);
-  EXPECT_EQ(one.dump(), history(dir_ / "eight").dump());
-  EXPECT_EQ(slurp(dir_ / "one" / "summary.json"), slurp(dir_ / "eight" / "summary.json"));
+  EXPECT_EQ(one.dump(), evocpg::testing::run_history(dir_ / "eight").dump());
+  EXPECT_EQ(evocpg("show " + (dir_ / "one").string() + " --json").out,
+            evocpg("show " + (dir_ / "eight").string() + " --json").out);
 }
 
 TEST_F(Cli, ShowSummarisesARunAndRunRefusesToOverwriteIt) {

@@ -5,7 +5,9 @@
 
 #include <filesystem>
 
+#include "core/store/run_reader.hpp"
 #include "tests/dist/dds_test_support.hpp"
+#include "tests/store/run_history.hpp"
 
 namespace evocpg::testing {
 namespace {
@@ -34,7 +36,8 @@ TEST(DdsRun, GivesTheLocalRunsResultBitForBit) {
   const nlohmann::json local = run_history(dir / "local");
   ASSERT_EQ(local.size(), 7u);
   EXPECT_EQ(run_history(dir / "dds"), local);
-  EXPECT_EQ(read_text(dir / "dds" / "config.hash"), read_text(dir / "local" / "config.hash"));
+  EXPECT_EQ(store::RunReader(dir / "dds").run().config_hash,
+            store::RunReader(dir / "local").run().config_hash);
   const std::string log = read_text(dir / "dds.log");
   EXPECT_NE(log.find("workers 2"), std::string::npos) << log;
   EXPECT_NE(log.find(": stopped"), std::string::npos) << "spawned workers were not stopped cleanly";

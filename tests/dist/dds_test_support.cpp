@@ -184,21 +184,6 @@ std::string differences(const std::vector<TaskResult>& expected,
   return out.str();
 }
 
-nlohmann::json run_history(const std::filesystem::path& run) {
-  nlohmann::json generations = nlohmann::json::array();
-  std::istringstream lines(read_text(run / "generations.jsonl"));
-  for (std::string line; std::getline(lines, line);) {
-    nlohmann::json generation = nlohmann::json::parse(line);
-    generation.erase("wall_time_s");
-    for (auto& evaluation : generation["evaluations"]) {
-      evaluation.erase("wall_time_s");
-      evaluation.erase("worker");
-    }
-    generations.push_back(generation);
-  }
-  return generations;
-}
-
 std::size_t count_events(const std::vector<dist::DdsEvent>& events, dist::DdsEventKind kind) {
   std::size_t n = 0;
   for (const auto& event : events) n += event.kind == kind ? 1 : 0;

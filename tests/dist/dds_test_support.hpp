@@ -83,10 +83,6 @@ std::vector<TaskResult> local_results(const config::Config& config, const std::v
 std::string differences(const std::vector<TaskResult>& expected,
                         const std::vector<TaskResult>& actual);
 
-// A run directory's generations.jsonl without what may differ between evaluators (which
-// worker and how fast): equal for two runs exactly when their results are bit-identical.
-nlohmann::json run_history(const std::filesystem::path& run);
-
 std::size_t count_events(const std::vector<dist::DdsEvent>& events, dist::DdsEventKind kind);
 
 }  // namespace evocpg::testing

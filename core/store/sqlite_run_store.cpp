@@ -1,0 +1,204 @@
+#include "core/store/sqlite_run_store.hpp"
+
+#include <chrono>
+#include <ctime>
+
+#include "core/store/bad_store_error.hpp"
+#include "core/store/sqlite_transaction.hpp"
+#include "core/store/store_schema.hpp"
+
+namespace evocpg::store {
+
+namespace {
+
+std::string utc_now() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+std::string json_numbers(const std::vector<double>& values) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const double v : values) list.push_back(json_number(v));
+  return list.dump();
+}
+
+void use_wal(sqlite::Database& database) {
+  database.execute("PRAGMA journal_mode = WAL");
+  // In WAL mode NORMAL survives any crash of the process; only a power cut may lose the last
+  // generations, which a resume computes again identically.
+  database.execute("PRAGMA synchronous = NORMAL");
+  database.execute("PRAGMA foreign_keys = ON");
+}
+
+}  // namespace
+
+std::unique_ptr<SqliteRunStore> SqliteRunStore::create(const std::filesystem::path& directory) {
+  if (holds_run(directory)) {
+    throw BadStoreError(directory.string() +
+                        " already holds a run; choose another --out, or continue it with "
+                        "--resume (or evocpg resume " +
+                        directory.string() + ")");
+  }
+  return std::unique_ptr<SqliteRunStore>(new SqliteRunStore(directory, std::nullopt));
+}
+
+std::unique_ptr<SqliteRunStore> SqliteRunStore::open(const std::filesystem::path& directory) {
+  return std::unique_ptr<SqliteRunStore>(
+      new SqliteRunStore(directory, open_existing_store(directory)));
+}
+
+SqliteRunStore::SqliteRunStore(std::filesystem::path directory,
+                               std::optional<sqlite::Database> database)
+    : directory_(std::move(directory)), database_(std::move(database)) {}
+
+std::optional<ResumePoint> SqliteRunStore::begin(const config::Config& config) {
+  return database_ ? continue_run(config) : create_run(config);
+}
+
+std::optional<ResumePoint> SqliteRunStore::create_run(const config::Config& config) {
+  // Checked again: another process may have started a run here since create().
+  if (holds_run(directory_)) {
+    throw BadStoreError(directory_.string() + " already holds a run");
+  }
+  std::filesystem::create_directories(directory_);
+  // Built beside its final name and renamed into place, so a run killed while creating its
+  // store leaves either no store or a complete one.
+  const std::filesystem::path building = store_file(directory_).string() + ".new";
+  std::filesystem::remove(building);
+  std::filesystem::remove(building.string() + "-journal");
+  {
+    sqlite::Database database(building, sqlite::Database::Mode::create);
+    nlohmann::json names = nlohmann::json::array();
+    for (const auto& parameter : config.parameters()) names.push_back(parameter.path);
+    sqlite::Transaction transaction(database);
+    create_store_schema(database);
+    sqlite::Statement insert(database,
+                             "INSERT INTO run (id, config_hash, config_yaml, config_source, "
+                             "objective, parameter_names, status, created_at, updated_at) "
+                             "VALUES (1, ?, ?, ?, ?, ?, 'running', ?, ?)");
+    const std::string now = utc_now();
+    insert.bind(1, config.hash())
+        .bind(2, config.to_yaml())
+        .bind(3, config.source())
+        .bind(4, config.text("objective"))
+        .bind(5, names.dump())
+        .bind(6, now)
+        .bind(7, now);
+    insert.run();
+    transaction.commit();
+  }
+  std::filesystem::rename(building, store_file(directory_));
+  database_.emplace(store_file(directory_), sqlite::Database::Mode::read_write);
+  use_wal(*database_);
+  prepare_statements();
+  return std::nullopt;
+}
+
+std::optional<ResumePoint> SqliteRunStore::continue_run(const config::Config& config) {
+  const std::string file = store_file(directory_).string();
+  {
+    sqlite::Statement run(*database_, "SELECT config_hash FROM run");
+    run.step();
+    const std::string stored = run.text(0);
+    if (stored != config.hash()) {
+      throw BadStoreError(file + ": the run was made with config " + stored + ", not " +
+                          config.hash() +
+                          " (a key that changes results differs, or this build reads the "
+                          "config differently)");
+    }
+  }
+  sqlite::Statement last(*database_,
+                         "SELECT generation, optimizer_state FROM generations "
+                         "ORDER BY generation DESC LIMIT 1");
+  std::optional<ResumePoint> point;
+  if (last.step()) {
+    point.emplace();
+    point->generations = static_cast<int>(last.integer(0)) + 1;
+    try {
+      point->optimizer_state = nlohmann::json::parse(last.text(1));
+    } catch (const nlohmann::json::exception& e) {
+      throw BadStoreError(file + ": damaged optimiser state of generation " +
+                          std::to_string(last.integer(0)) + ": " + e.what());
+    }
+    sqlite::Statement count(*database_, "SELECT count(*) FROM evaluations");
+    count.step();
+    point->evaluations = static_cast<std::size_t>(count.integer(0));
+  }
+  // Only now, with the run known to be this one, may the store be written.
+  use_wal(*database_);
+  prepare_statements();
+  return point;
+}
+
+void SqliteRunStore::prepare_statements() {
+  insert_generation_ = std::make_unique<sqlite::Statement>(
+      *database_,
+      "INSERT INTO generations (generation, best_fitness, best_values, mean_fitness, "
+      "evaluations, wall_time_s, optimizer_state, committed_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+  insert_evaluation_ = std::make_unique<sqlite::Statement>(
+      *database_,
+      "INSERT INTO evaluations (generation, candidate, parameter_values, bits, fitness, status, "
+      "reason, metrics, worker, wall_time_s) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  update_run_ = std::make_unique<sqlite::Statement>(
+      *database_,
+      "UPDATE run SET status = ?, termination = ?, best_fitness = ?, best_parameters = ?, "
+      "updated_at = ? WHERE id = 1");
+}
+
+void SqliteRunStore::update_run(const RunSummary& summary) {
+  update_run_->bind(1, summary.status).bind(2, summary.termination).bind(5, utc_now());
+  if (summary.has_best) {
+    nlohmann::json parameters = nlohmann::json::object();
+    for (const auto& [name, value] : summary.best_parameters) {
+      parameters[name] = json_number(value);
+    }
+    update_run_->bind(3, summary.best_fitness).bind(4, parameters.dump());
+  } else {
+    update_run_->bind_null(3).bind_null(4);
+  }
+  update_run_->run();
+}
+
+void SqliteRunStore::commit(const GenerationRecord& generation, const RunSummary& summary) {
+  sqlite::Transaction transaction(*database_);
+  insert_generation_->bind(1, std::int64_t{generation.generation})
+      .bind(2, generation.best_fitness)
+      .bind(3, json_numbers(generation.best_values))
+      .bind(4, generation.mean_fitness)
+      .bind(5, static_cast<std::int64_t>(generation.evaluations.size()))
+      .bind(6, generation.wall_time_s)
+      .bind(7, generation.optimizer_state.dump())
+      .bind(8, utc_now());
+  insert_generation_->run();
+  for (const auto& e : generation.evaluations) {
+    nlohmann::json metrics = nlohmann::json::object();
+    for (const auto& [name, value] : e.result.evaluation.metrics) {
+      metrics[name] = json_number(value);
+    }
+    insert_evaluation_->bind(1, std::int64_t{e.generation})
+        .bind(2, static_cast<std::int64_t>(e.index))
+        .bind(3, json_numbers(e.values))
+        .bind(4, e.bits)
+        .bind(5, e.result.evaluation.fitness)
+        .bind(6, to_string(e.result.evaluation.status))
+        .bind(7, e.result.evaluation.reason)
+        .bind(8, metrics.dump())
+        .bind(9, e.result.worker)
+        .bind(10, e.result.wall_time_s);
+    insert_evaluation_->run();
+  }
+  update_run(summary);
+  transaction.commit();
+}
+
+void SqliteRunStore::finish(const RunSummary& summary) {
+  sqlite::Transaction transaction(*database_);
+  update_run(summary);
+  transaction.commit();
+}
+
+}  // namespace evocpg::store

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <memory>
+
+#include "core/config/config.hpp"
+#include "core/eval/evaluator.hpp"
+#include "experiments/problem.hpp"
+#ifdef EVOCPG_WITH_DDS
+#include "core/dist/local_worker_processes.hpp"
+#endif
+
+namespace evocpg::cli {
+
+// Makes the evaluator each run of a command uses, as evaluator.kind says, and owns what the
+// runs share: the local DDS workers evaluator.spawn asks for, started once and stopped when
+// this goes away, so the runs of a sweep reuse them.
+class EvaluatorProvider {
+ public:
+  // `config` is the first run's: its evaluator.* keys apply to every run. `jobs` < 0 means
+  // the config's evaluator.jobs.
+  EvaluatorProvider(const config::Config& config, int jobs);
+  ~EvaluatorProvider();
+  EvaluatorProvider(const EvaluatorProvider&) = delete;
+  EvaluatorProvider& operator=(const EvaluatorProvider&) = delete;
+
+  std::unique_ptr<Evaluator> make(const config::Config& config, const Problem& problem) const;
+
+ private:
+  int jobs_;
+#ifdef EVOCPG_WITH_DDS
+  std::unique_ptr<dist::LocalWorkerProcesses> spawned_;
+#endif
+};
+
+}  // namespace evocpg::cli

@@ -1,0 +1,44 @@
+#include "experiments/cli/run_execution.hpp"
+
+#include <fmt/format.h>
+
+#include "experiments/cli/stop_signal.hpp"
+#include "experiments/optimization_run.hpp"
+#include "experiments/optimizer_factory.hpp"
+#include "experiments/problem.hpp"
+#include "experiments/progress.hpp"
+
+namespace evocpg::cli {
+
+store::RunSummary execute_run(const config::Config& config, const std::string& label,
+                              const std::filesystem::path& directory, store::RunStore& store,
+                              const EvaluatorProvider& evaluators) {
+  const Problem problem = make_problem(config);
+  const auto optimizer = make_optimizer(config, problem);
+  const std::unique_ptr<Evaluator> evaluator = evaluators.make(config, problem);
+  fmt::print(stderr, "evocpg run: {} ({}), config {}, {} -> {}\n", label, config.text("objective"),
+             config.hash(), evaluator->description(), directory.string());
+  ProgressReporter progress(static_cast<int>(config.integer("qea.generations")) + 1,
+                            ProgressReporter::stderr_is_terminal());
+  const store::RunSummary summary =
+      run_optimization(config, problem, *optimizer, *evaluator, store, &progress, stop_requested);
+
+  fmt::print("run {}: {} after {} generations, {} evaluations\n", directory.string(),
+             summary.status, summary.generations, summary.evaluations);
+  if (summary.has_best) {
+    fmt::print("best fitness {:.10g}", summary.best_fitness);
+    if (summary.best_parameters.size() <= 8) {
+      for (const auto& [name, value] : summary.best_parameters) {
+        fmt::print("  {} = {:.10g}", name, value);
+      }
+    }
+    fmt::print("\n");
+  }
+  return summary;
+}
+
+int exit_status_of(const store::RunSummary& summary) {
+  return summary.status == "interrupted" ? 130 : 0;
+}
+
+}  // namespace evocpg::cli

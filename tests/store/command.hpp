@@ -1,0 +1,41 @@
+#pragma once
+
+#include <sys/types.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace evocpg::testing {
+
+std::filesystem::path evocpg_executable();
+
+// `evocpg ARGS` as a child process, output appended to `log`; killed if still running when
+// this goes away.
+class Command {
+ public:
+  Command(const std::vector<std::string>& arguments, const std::filesystem::path& log);
+  ~Command();
+  Command(const Command&) = delete;
+  Command& operator=(const Command&) = delete;
+
+  // SIGKILL to evocpg, as a crash would; then to the processes it had started.
+  void kill_hard();
+  // Waits for the exit; the exit status, or -1 when it did not exit normally.
+  int wait();
+
+ private:
+  pid_t pid_ = -1;
+  bool reaped_ = false;
+};
+
+// Runs `evocpg ARGS` to completion; its exit status.
+int run_evocpg(const std::vector<std::string>& arguments, const std::filesystem::path& log);
+
+std::string read_text(const std::filesystem::path& file);
+
+// Points Cyclone at configs/dds/loopback.xml for every child and returns a random domain,
+// so concurrent tests never hear each other.
+int use_loopback_domain();
+
+}  // namespace evocpg::testing

@@ -1,0 +1,102 @@
+// A run SIGKILLed at random moments and resumed each time gives the uninterrupted run's
+// history and result bit for bit (design.md, contract 2).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <random>
+#include <thread>
+
+#include "core/store/store_schema.hpp"
+#include "tests/store/command.hpp"
+#include "tests/store/run_history.hpp"
+
+namespace evocpg::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+class KillAndResume : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("evocpg-kill-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+
+  // Runs `config overrides` into `name` uninterrupted, then again into `name`-killed, killing
+  // the master `kills` times at random moments within `window` and resuming it each time;
+  // compares the two.
+  void compare_with_killed_run(const std::string& config, const std::vector<std::string>& overrides,
+                               int kills, std::chrono::milliseconds window) {
+    const fs::path reference = dir_ / "reference";
+    const fs::path killed = dir_ / "killed";
+    std::vector<std::string> run{"run", config};
+    run.insert(run.end(), overrides.begin(), overrides.end());
+    std::vector<std::string> first = run;
+    first.insert(first.end(), {"--out", reference.string()});
+    ASSERT_EQ(run_evocpg(first, dir_ / "reference.log"), 0) << read_text(dir_ / "reference.log");
+
+    std::random_device device;
+    const unsigned seed = device();
+    std::mt19937 random(seed);
+    std::uniform_int_distribution<long> moment(0, window.count());
+    run.insert(run.end(), {"--out", killed.string(), "--resume"});
+    int killed_midway = 0;  // kills that left some but not all generations committed
+    const int total = static_cast<int>(run_history(reference).size());
+    for (int attempt = 0; attempt < kills; ++attempt) {
+      // The first start (and any before the store exists) is `run --resume`; later ones
+      // are `resume DIR`, as a user would continue.
+      const std::vector<std::string> arguments =
+          store::holds_run(killed) ? std::vector<std::string>{"resume", killed.string()} : run;
+      Command command(arguments, dir_ / "killed.log");
+      std::this_thread::sleep_for(std::chrono::milliseconds(moment(random)));
+      command.kill_hard();
+      if (store::holds_run(killed)) {
+        const int committed = run_summary(killed).at("generations").get<int>();
+        killed_midway += committed > 0 && committed < total ? 1 : 0;
+      }
+    }
+    const std::vector<std::string> last =
+        store::holds_run(killed) ? std::vector<std::string>{"resume", killed.string()} : run;
+    ASSERT_EQ(run_evocpg(last, dir_ / "killed.log"), 0) << "random seed " << seed << "\n"
+                                                        << read_text(dir_ / "killed.log");
+
+    const nlohmann::json expected = run_history(reference);
+    const nlohmann::json actual = run_history(killed);
+    ASSERT_EQ(actual.size(), expected.size()) << "random seed " << seed;
+    for (std::size_t g = 0; g < expected.size(); ++g) {
+      EXPECT_EQ(actual[g], expected[g]) << "generation " << g << ", random seed " << seed;
+    }
+    EXPECT_EQ(run_summary(killed), run_summary(reference));
+    // Otherwise the test would not have resumed anything.
+    EXPECT_GE(killed_midway, 1) << "random seed " << seed;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(KillAndResume, LocalEvaluatorGivesTheUninterruptedRunBitForBit) {
+  compare_with_killed_run(std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/f1.yaml",
+                          {"qea.generations=40", "seed=11", "evaluator.jobs=2"}, 5,
+                          std::chrono::milliseconds(1200));
+}
+
+TEST_F(KillAndResume, DdsEvaluatorWithSpawnedWorkersGivesTheUninterruptedRunBitForBit) {
+  const int domain = use_loopback_domain();
+  const std::string loopback = std::string(EVOCPG_SOURCE_DIR) + "/configs/dds/loopback.xml";
+  compare_with_killed_run(
+      std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/f1.yaml",
+      {"qea.generations=30", "seed=5", "evaluator.kind=dds", "evaluator.spawn=2",
+       "evaluator.min_workers=2", "evaluator.domain=" + std::to_string(domain),
+       "evaluator.dds_config=" + loopback},
+      4, std::chrono::milliseconds(2500));
+}
+
+}  // namespace
+}  // namespace evocpg::testing

@@ -1,0 +1,17 @@
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+namespace evocpg::testing {
+
+// Every committed generation of the run in `directory` (optimiser state and evaluations
+// included) without what may differ between machines and evaluators: which worker computed
+// a result, and wall times (the generation's, the evaluation's, metrics named wall_time*).
+// Equal for two runs exactly when their results are bit-identical.
+nlohmann::json run_history(const std::filesystem::path& directory);
+
+// `evocpg show --json` of the run, as the store gives it.
+nlohmann::json run_summary(const std::filesystem::path& directory);
+
+}  // namespace evocpg::testing

@@ -1,0 +1,253 @@
+// The SQLite run store: what a commit holds, how it reads back, and what it refuses.
+#include "core/store/sqlite_run_store.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "core/config/config.hpp"
+#include "core/store/bad_store_error.hpp"
+#include "core/store/run_reader.hpp"
+#include "core/store/store_schema.hpp"
+#include "tests/store/command.hpp"
+#include "tests/store/run_history.hpp"
+
+namespace evocpg::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+config::Config f1_config(const std::vector<std::string>& overrides = {}) {
+  return config::Config::load(std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/f1.yaml", overrides);
+}
+
+store::GenerationRecord generation(int number) {
+  store::GenerationRecord g;
+  g.generation = number;
+  g.best_fitness = 0.1 / (number + 1);
+  g.best_values = {1.0 / 3.0, -2.5};
+  g.mean_fitness = 0.7;
+  g.wall_time_s = 0.01;
+  g.optimizer_state = {{"generation", number + 1}, {"theta", {0.1, 0.2}}};
+  for (std::size_t i = 0; i < 3; ++i) {
+    store::EvaluationRecord e;
+    e.generation = number;
+    e.index = i;
+    e.values = {0.1 * static_cast<double>(i), std::nextafter(1.0, 2.0)};
+    e.bits = "0101";
+    e.result.evaluation.fitness = i == 2 ? HUGE_VAL : 0.5 + static_cast<double>(i);
+    e.result.evaluation.status = i == 2 ? EvalStatus::no_oscillation : EvalStatus::ok;
+    e.result.evaluation.reason = i == 2 ? "settles, \"flat\"" : "";
+    e.result.evaluation.metrics = {{"period", 1.25}, {"odd", NAN}, {"far", -HUGE_VAL}};
+    e.result.worker = "host-1";
+    e.result.wall_time_s = 0.004;
+    g.evaluations.push_back(e);
+  }
+  return g;
+}
+
+store::RunSummary summary(int generations, const std::string& status) {
+  store::RunSummary s;
+  s.status = status;
+  s.generations = generations;
+  s.evaluations = static_cast<std::size_t>(3 * generations);
+  s.has_best = true;
+  s.best_fitness = 0.05;
+  s.best_parameters = {{"cpg.w1", 1.0 / 3.0}, {"cpg.w2", -2.5}};
+  s.termination = status == "finished" ? "generation limit" : "";
+  return s;
+}
+
+class Store : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("evocpg-store-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // A finished run of two generations, its connection closed.
+  void write_run() {
+    auto store = store::SqliteRunStore::create(dir_);
+    EXPECT_FALSE(store->begin(f1_config()).has_value());
+    store->commit(generation(0), summary(1, "running"));
+    store->commit(generation(1), summary(2, "running"));
+    store->finish(summary(2, "finished"));
+  }
+
+  void sql(const std::string& statement) const {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(store::store_file(dir_).c_str(), &db), SQLITE_OK);
+    EXPECT_EQ(sqlite3_exec(db, statement.c_str(), nullptr, nullptr, nullptr), SQLITE_OK)
+        << sqlite3_errmsg(db);
+    sqlite3_close(db);
+  }
+
+  // The error opening the store for resuming gives; the store's bytes must not change.
+  std::string refusal_of_resume(const config::Config& config) const {
+    const std::string before = read_text(store::store_file(dir_));
+    std::string message;
+    try {
+      auto store = store::SqliteRunStore::open(dir_);
+      store->begin(config);
+    } catch (const store::BadStoreError& e) {
+      message = e.what();
+    }
+    EXPECT_EQ(read_text(store::store_file(dir_)), before) << "a refused store was modified";
+    return message;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Store, ReadsBackEveryCommittedValueBitForBit) {
+  write_run();
+  const store::RunReader reader(dir_);
+  EXPECT_EQ(reader.run().config_hash, f1_config().hash());
+  EXPECT_EQ(reader.run().objective, "f1");
+  EXPECT_EQ(reader.run().parameter_names, (std::vector<std::string>{"cpg.w1", "cpg.w2"}));
+  EXPECT_EQ(config::Config::parse(reader.run().config_yaml, "stored").hash(), f1_config().hash());
+
+  const auto history = reader.history();
+  ASSERT_EQ(history.size(), 2u);
+  const store::GenerationRecord expected = generation(1);
+  const store::GenerationRecord& actual = history[1];
+  EXPECT_EQ(actual.best_values, expected.best_values);
+  EXPECT_EQ(actual.best_fitness, expected.best_fitness);
+  EXPECT_EQ(actual.optimizer_state, expected.optimizer_state);
+  ASSERT_EQ(actual.evaluations.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto& a = actual.evaluations[i];
+    const auto& e = expected.evaluations[i];
+    EXPECT_EQ(a.values, e.values);
+    EXPECT_EQ(a.bits, e.bits);
+    EXPECT_EQ(a.result.evaluation.fitness, e.result.evaluation.fitness);
+    EXPECT_EQ(a.result.evaluation.status, e.result.evaluation.status);
+    EXPECT_EQ(a.result.evaluation.reason, e.result.evaluation.reason);
+    EXPECT_EQ(a.result.evaluation.metrics.at("period"), 1.25);
+    EXPECT_TRUE(std::isnan(a.result.evaluation.metrics.at("odd")));
+    EXPECT_EQ(a.result.evaluation.metrics.at("far"), -HUGE_VAL);
+    EXPECT_EQ(a.result.worker, "host-1");
+  }
+  const store::RunSummary s = reader.summary();
+  EXPECT_EQ(s.status, "finished");
+  EXPECT_EQ(s.generations, 2);
+  EXPECT_EQ(s.evaluations, 6u);
+  EXPECT_EQ(s.best_parameters, summary(2, "finished").best_parameters);
+}
+
+TEST_F(Store, IsAVersionedWalDatabase) {
+  write_run();
+  auto store = store::SqliteRunStore::open(dir_);
+  store->begin(f1_config());
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(store::store_file(dir_).c_str(), &db), SQLITE_OK);
+  auto pragma = [db](const char* sql) {
+    sqlite3_stmt* statement = nullptr;
+    sqlite3_prepare_v2(db, sql, -1, &statement, nullptr);
+    sqlite3_step(statement);
+    std::string value(reinterpret_cast<const char*>(sqlite3_column_text(statement, 0)));
+    sqlite3_finalize(statement);
+    return value;
+  };
+  EXPECT_EQ(pragma("PRAGMA journal_mode"), "wal");
+  EXPECT_EQ(pragma("PRAGMA user_version"), std::to_string(store::store_schema_version));
+  EXPECT_EQ(pragma("SELECT count(*) FROM evaluations WHERE generation = 1"), "3");
+  sqlite3_close(db);
+}
+
+TEST_F(Store, ContinuesAfterTheLastCommittedGeneration) {
+  {
+    auto store = store::SqliteRunStore::create(dir_);
+    store->begin(f1_config());
+    store->commit(generation(0), summary(1, "running"));
+    store->commit(generation(1), summary(2, "running"));
+  }  // as if killed: no finish()
+  auto store = store::SqliteRunStore::open(dir_);
+  const auto resume = store->begin(f1_config({"evaluator.jobs=3"}));  // evaluator keys may differ
+  ASSERT_TRUE(resume.has_value());
+  EXPECT_EQ(resume->generations, 2);
+  EXPECT_EQ(resume->evaluations, 6u);
+  EXPECT_EQ(resume->optimizer_state, generation(1).optimizer_state);
+  store->commit(generation(2), summary(3, "running"));
+  EXPECT_EQ(store::RunReader(dir_).summary().generations, 3);
+}
+
+TEST_F(Store, AFailedCommitLeavesNoPartOfTheGeneration) {
+  auto store = store::SqliteRunStore::create(dir_);
+  store->begin(f1_config());
+  store->commit(generation(0), summary(1, "running"));
+  store::GenerationRecord broken = generation(1);
+  broken.evaluations[2].index = 1;  // a duplicate candidate: the insert fails halfway
+  EXPECT_THROW(store->commit(broken, summary(2, "running")), std::runtime_error);
+  const store::RunReader reader(dir_);
+  EXPECT_EQ(reader.history().size(), 1u);
+  EXPECT_EQ(reader.summary().evaluations, 3u);
+}
+
+TEST_F(Store, RefusesToStartASecondRunInTheSameDirectory) {
+  write_run();
+  try {
+    store::SqliteRunStore::create(dir_);
+    FAIL() << "a second run was accepted";
+  } catch (const store::BadStoreError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("already holds a run"));
+  }
+}
+
+TEST_F(Store, RefusesAnotherConfigUntouched) {
+  write_run();
+  EXPECT_THAT(refusal_of_resume(f1_config({"seed=99"})), HasSubstr("the run was made with config"));
+}
+
+TEST_F(Store, RefusesAStoredHashThatNoLongerMatchesUntouched) {
+  write_run();
+  sql("UPDATE run SET config_hash = '0123456789abcdef'");
+  EXPECT_THAT(refusal_of_resume(f1_config()), HasSubstr("0123456789abcdef"));
+}
+
+TEST_F(Store, RefusesANewerSchemaUntouched) {
+  write_run();
+  sql("PRAGMA user_version = " + std::to_string(store::store_schema_version + 1));
+  EXPECT_THAT(refusal_of_resume(f1_config()), HasSubstr("newer evocpg"));
+  EXPECT_THROW(store::RunReader{dir_}, store::BadStoreError);
+}
+
+TEST_F(Store, RefusesATruncatedStoreUntouched) {
+  write_run();
+  const fs::path file = store::store_file(dir_);
+  fs::resize_file(file, fs::file_size(file) / 2);
+  EXPECT_THAT(refusal_of_resume(f1_config()), HasSubstr("damaged"));
+  EXPECT_THROW(store::RunReader{dir_}, store::BadStoreError);
+}
+
+TEST_F(Store, RefusesACorruptedStoreUntouched) {
+  write_run();
+  const fs::path file = store::store_file(dir_);
+  std::string bytes = read_text(file);
+  for (std::size_t i = 4096; i < bytes.size(); i += 7) bytes[i] = static_cast<char>(0xa5);
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+  EXPECT_THAT(refusal_of_resume(f1_config()), HasSubstr("damaged"));
+
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << "not a database at all";
+  EXPECT_THAT(refusal_of_resume(f1_config()), HasSubstr("damaged"));
+}
+
+TEST_F(Store, SaysWhenADirectoryHoldsNoRun) {
+  try {
+    store::RunReader reader(dir_);
+    FAIL() << "read a run from nothing";
+  } catch (const store::BadStoreError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("no run here"));
+  }
+}
+
+}  // namespace
+}  // namespace evocpg::testing
