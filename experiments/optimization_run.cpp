@@ -9,12 +9,6 @@ namespace evocpg {
 
 namespace {
 
-std::string bit_string(const std::vector<std::uint8_t>& bits) {
-  std::string text(bits.size(), '0');
-  for (std::size_t i = 0; i < bits.size(); ++i) text[i] = bits[i] ? '1' : '0';
-  return text;
-}
-
 store::RunSummary summary_of(const qea::Optimizer& optimizer, const Problem& problem,
                              int generations, std::size_t evaluations, std::string status) {
   store::RunSummary summary;
@@ -71,8 +65,8 @@ store::RunSummary run_optimization(const config::Config& config, const Problem& 
     for (std::size_t i = 0; i < results.size(); ++i) {
       fitness.push_back(results[i].evaluation.fitness);
       sum += results[i].evaluation.fitness;
-      record.evaluations.push_back(
-          {generation, batch[i].index, batch[i].values, bit_string(batch[i].bits), results[i]});
+      record.evaluations.push_back({generation, batch[i].index, batch[i].values,
+                                    qea::to_bit_text(batch[i].bits), results[i]});
     }
     optimizer.tell(fitness);
 

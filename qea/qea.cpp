@@ -16,12 +16,6 @@ namespace {
 
 constexpr const char* kStateFormat = "evocpg.qea.v1";
 
-std::string bits_to_string(const std::vector<std::uint8_t>& bits) {
-  std::string text(bits.size(), '0');
-  for (std::size_t k = 0; k < bits.size(); ++k) text[k] = bits[k] ? '1' : '0';
-  return text;
-}
-
 std::vector<std::uint8_t> bits_from_string(const std::string& text, int expected_bits) {
   if (text.size() != static_cast<std::size_t>(expected_bits)) {
     throw std::invalid_argument("Qea::load: bit string of length " + std::to_string(text.size()) +
@@ -290,15 +284,15 @@ Solution Qea::solution_of(const Candidate& candidate, double fitness) const {
 
 nlohmann::json Qea::save() const {
   nlohmann::json batch = nlohmann::json::array();
-  for (const Candidate& candidate : batch_) batch.push_back(bits_to_string(candidate.bits));
+  for (const Candidate& candidate : batch_) batch.push_back(to_bit_text(candidate.bits));
   nlohmann::json stored = nlohmann::json::array();
   for (const Solution& solution : stored_bests_) {
     stored.push_back(
-        {{"bits", bits_to_string(solution.bits)}, {"fitness", fitness_to_json(solution.fitness)}});
+        {{"bits", to_bit_text(solution.bits)}, {"fitness", fitness_to_json(solution.fitness)}});
   }
   nlohmann::json best = nullptr;
   if (has_best_) {
-    best = {{"bits", bits_to_string(best_.bits)}, {"fitness", fitness_to_json(best_.fitness)}};
+    best = {{"bits", to_bit_text(best_.bits)}, {"fitness", fitness_to_json(best_.fitness)}};
   }
   return {{"format", kStateFormat},
           {"settings", settings_to_json(settings_)},

@@ -14,12 +14,6 @@ namespace {
 
 constexpr const char* kStateFormat = "evocpg.random_search/1";
 
-std::string bits_to_string(const std::vector<std::uint8_t>& bits) {
-  std::string text(bits.size(), '0');
-  for (std::size_t i = 0; i < bits.size(); ++i) text[i] = bits[i] ? '1' : '0';
-  return text;
-}
-
 std::vector<std::uint8_t> bits_from_string(const std::string& text, int expected) {
   if (static_cast<int>(text.size()) != expected ||
       text.find_first_not_of("01") != std::string::npos) {
@@ -112,10 +106,10 @@ Solution RandomSearch::best() const {
 
 nlohmann::json RandomSearch::save() const {
   nlohmann::json batch = nlohmann::json::array();
-  for (const Candidate& candidate : batch_) batch.push_back(bits_to_string(candidate.bits));
+  for (const Candidate& candidate : batch_) batch.push_back(to_bit_text(candidate.bits));
   nlohmann::json best = nullptr;
   if (has_best_) {
-    best = {{"bits", bits_to_string(best_.bits)}, {"fitness", fitness_to_json(best_.fitness)}};
+    best = {{"bits", to_bit_text(best_.bits)}, {"fitness", fitness_to_json(best_.fitness)}};
   }
   return {{"format", kStateFormat},
           {"settings", settings_to_json(settings_)},

@@ -75,4 +75,10 @@ std::vector<double> SearchSpace::decode(const std::vector<std::uint8_t>& bits) c
   return values;
 }
 
+std::string to_bit_text(const std::vector<std::uint8_t>& bits) {
+  std::string text(bits.size(), '0');
+  for (std::size_t i = 0; i < bits.size(); ++i) text[i] = bits[i] ? '1' : '0';
+  return text;
+}
+
 }  // namespace evocpg::qea

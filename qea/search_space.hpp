@@ -16,6 +16,9 @@ struct ParameterSpec {
   int bits = 16;
 };
 
+// A bit string as '0'/'1' characters, MSB first: how checkpoints and run stores write it.
+std::string to_bit_text(const std::vector<std::uint8_t>& bits);
+
 struct SearchSpace {
   std::vector<ParameterSpec> parameters;
 
