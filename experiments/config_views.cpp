@@ -61,6 +61,7 @@ sim::WalkSettings walk_settings(const config::Config& config) {
   s.world.upper_body_servo.bandwidth = config.real("sim.arm_bandwidth");
   s.world.fsr_filter_time_constant = config.real("sim.fsr_filter");
   s.world.ground_slope = config.real("sim.ground_slope");
+  s.world.ground_slope_direction = config.real("sim.ground_slope_direction");
   s.freeze_upper_body = config.boolean("sim.freeze_upper_body");
   s.duration = config.real("walk.duration");
   s.settle = config.real("walk.settle");

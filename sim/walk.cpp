@@ -206,7 +206,11 @@ WalkResult walk(const std::shared_ptr<const RobotModel>& model, const cpg::CpgMo
       sample.pelvis = state.position;
       sample.pads = pads;
       sample.loaded = loaded;
-      result.trace.push_back(sample);
+      sample.link_origins.reserve(static_cast<std::size_t>(model->link_count()));
+      for (int link = 0; link < model->link_count(); ++link) {
+        sample.link_origins.push_back(world.link_pose(link).translation());
+      }
+      result.trace.push_back(std::move(sample));
     }
     if (k < 0) continue;
 

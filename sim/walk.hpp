@@ -68,6 +68,9 @@ struct WalkSample {
   Eigen::Vector3d pelvis = Eigen::Vector3d::Zero();  // m, world
   PadForces pads{};                                  // N, filtered as an FSR reports them
   std::array<bool, 2> loaded{};                      // [Side]: foot carries load
+  // m, world: the origin of every link frame, indexed as RobotModel::links(), for drawing
+  // the robot.
+  std::vector<Eigen::Vector3d> link_origins;
 };
 
 struct WalkResult {

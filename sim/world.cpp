@@ -175,8 +175,11 @@ void World::Impl::configure_world() {
   info.m_warmstartingFactor = s.warmstarting_factor;
 
   const double slope = settings.ground_slope;
-  auto& plane = shapes.emplace_back(
-      std::make_unique<btStaticPlaneShape>(btVector3(-std::sin(slope), 0, std::cos(slope)), 0));
+  const double direction = settings.ground_slope_direction;
+  auto& plane = shapes.emplace_back(std::make_unique<btStaticPlaneShape>(
+      btVector3(-std::sin(slope) * std::cos(direction), -std::sin(slope) * std::sin(direction),
+                std::cos(slope)),
+      0));
   ground_motion_state = std::make_unique<btDefaultMotionState>();
   btRigidBody::btRigidBodyConstructionInfo ground_info(0.0, ground_motion_state.get(), plane.get());
   ground = InWorld<btRigidBody>(new btRigidBody(ground_info), RemoveFromWorld{world.get()});
@@ -192,7 +195,10 @@ void World::Impl::configure_world() {
 // few milliseconds.
 double World::Impl::sloped_ground_lift(const InitialState& initial) const {
   const double rise = std::tan(settings.ground_slope);
-  return initial.base_xy.x() * rise + 0.1 * std::fabs(rise);
+  const double direction = settings.ground_slope_direction;
+  const double along =
+      initial.base_xy.x() * std::cos(direction) + initial.base_xy.y() * std::sin(direction);
+  return along * rise + 0.1 * std::fabs(rise);
 }
 
 void World::Impl::build_body(const InitialState& initial) {

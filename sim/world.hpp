@@ -61,9 +61,13 @@ struct WorldSettings {
   ServoGains upper_body_servo{20.0, 1.0};  // RC servos are softer than harmonic drives
   std::optional<SoftContact> foot_contact = SoftContact{};  // nullopt: rigid pads
   double ground_friction = 1.0;  // Coulomb coefficient between any link and the ground
-  // rad: the ground plane rises along +x by this angle (positive: walking uphill). The
+  // rad: the ground plane rises by this angle along ground_slope_direction (positive, with
+  // the default direction: walking uphill). The
   // robot is placed high enough that no pad starts inside the slope.
   double ground_slope = 0.0;
+  // rad: the direction the ground rises towards, from +x towards +y (0: straight ahead,
+  // pi/2: to the robot's left), so a trial can meet a slope from any side.
+  double ground_slope_direction = 0.0;
   // Time constant of the first-order low-pass behind filtered_pad_forces(), like the RC
   // filter of a real FSR's electronics: per-step contact forces chatter between pads and
   // between feet, which makes raw "both feet loaded" tests unreliable. 0 disables the filter.

@@ -121,7 +121,10 @@ std::vector<FieldSpec> all_fields() {
       real("sim.fsr_filter", 0.01, at_least(0), {}, "s",
            "Time constant of the FSR low-pass (a real sensor's RC filter); 0 disables."),
       real("sim.ground_slope", 0.0, above(-0.5), below(0.5), "rad",
-           "Slope of the ground along the walking direction (positive: uphill)."),
+           "Slope of the ground along sim.ground_slope_direction (positive: uphill)."),
+      real("sim.ground_slope_direction", 0.0, at_least(-7.0), at_most(7.0), "rad",
+           "Direction the ground rises towards, from the walking direction towards the "
+           "robot's left (0: uphill ahead, pi: downhill ahead)."),
       boolean("sim.freeze_upper_body", true,
               "Build the upper-body joints the gait never moves (all but the shoulder "
               "pitches) as rigid."),

@@ -112,6 +112,49 @@ TEST(Walk, WalksUpAndDownATwoDegreeSlope) {
   }
 }
 
+// A slope rising behind the robot (direction pi) is the downhill slope of the walking
+// direction, and one rising to a side makes the robot drift down it.
+TEST(Walk, ASlopeRisesTowardsItsDirection) {
+  WalkSettings downhill = short_walk(3.0);
+  downhill.world.ground_slope = -0.0349;
+  WalkSettings behind = short_walk(3.0);
+  behind.world.ground_slope = 0.0349;
+  behind.world.ground_slope_direction = M_PI;
+  const Evaluation a = walk(hsr_ix(), fig7_cpg(0.4), downhill).evaluation;
+  const Evaluation b = walk(hsr_ix(), fig7_cpg(0.4), behind).evaluation;
+  EXPECT_NEAR(a.metrics.at("distance_forward"), b.metrics.at("distance_forward"), 2e-3);
+  EXPECT_NEAR(a.metrics.at("distance_lateral"), b.metrics.at("distance_lateral"), 2e-3);
+
+  WalkSettings left = short_walk(3.0);
+  left.world.ground_slope = 0.0349;
+  left.world.ground_slope_direction = M_PI / 2;  // rising to the robot's left
+  WalkSettings right = left;
+  right.world.ground_slope_direction = -M_PI / 2;
+  const double drift_left =
+      walk(hsr_ix(), fig7_cpg(0.4), left).evaluation.metrics.at("distance_lateral");
+  const double drift_right =
+      walk(hsr_ix(), fig7_cpg(0.4), right).evaluation.metrics.at("distance_lateral");
+  EXPECT_LT(drift_left, drift_right);
+}
+
+// What scripts/animate_walk.py draws: every link's origin, the feet on the ground and the
+// head above the pelvis.
+TEST(Walk, TraceRecordsEveryLinkOrigin) {
+  WalkSettings settings = short_walk(0.5);
+  settings.record_trace = true;
+  const WalkResult result = walk(hsr_ix(), fig7_cpg(0.4), settings);
+  ASSERT_FALSE(result.trace.empty());
+  const RobotModel& model = *hsr_ix();
+  const int left_foot = *model.find_link("l_foot");
+  const int head = *model.find_link("head");
+  for (const WalkSample& sample : result.trace) {
+    ASSERT_EQ(sample.link_origins.size(), static_cast<std::size_t>(model.link_count()));
+    EXPECT_LT(sample.link_origins[static_cast<std::size_t>(left_foot)].z(), 0.06);
+    EXPECT_GT(sample.link_origins[static_cast<std::size_t>(head)].z(),
+              sample.link_origins[0].z() + 0.1);
+  }
+}
+
 TEST(Walk, ExplodingPhysicsIsAStatusNotACrash) {
   WalkSettings settings = short_walk(1.0);
   settings.world.divergence.max_base_speed = 1e-9;  // any motion counts as a blow-up

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <vector>
+
+#include "sim/robot_model.hpp"
+#include "sim/walk.hpp"
+
+namespace evocpg {
+
+// A walk's time series as CSV, every `every`-th sample: the CPG outputs and gait pose (eqs
+// 1-16), the pelvis attitude and position, the eight FSR pads as the controller reads them
+// (filtered), and whether each foot carries load. scripts/plot_walk.py reads it.
+void write_walk_csv(std::ostream& out, const std::vector<sim::WalkSample>& samples,
+                    std::size_t every);
+
+// The robot as a stick figure over time, for scripts/animate_walk.py: every link's name and
+// parent, and per kept sample the time and the world position of every link origin.
+nlohmann::json walk_skeleton(const sim::RobotModel& model,
+                             const std::vector<sim::WalkSample>& samples, std::size_t every);
+
+}  // namespace evocpg
