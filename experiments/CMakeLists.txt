@@ -10,6 +10,7 @@ add_library(evocpg_experiments
   compare/comparison_report.cpp
   problem.cpp
   progress.cpp
+  walk_trace_files.cpp
 )
 target_link_libraries(evocpg_experiments
   PUBLIC evocpg_core evocpg_qea evocpg_sim
@@ -33,6 +34,14 @@ add_executable(evocpg
   cli/stop_signal.cpp
   cli/sweep_command.cpp
   cli/trace_command.cpp
+  cli/paper_experiment_command.cpp
+  paper/animation.cpp
+  paper/fig8.cpp
+  paper/paper_experiment.cpp
+  paper/robustness.cpp
+  paper/table1.cpp
+  paper/walk_figures.cpp
+  paper/walk_summary.cpp
 )
 target_link_libraries(evocpg PRIVATE evocpg_experiments CLI11::CLI11 evocpg_warnings evocpg_fp)
 if(TARGET evocpg_dist)

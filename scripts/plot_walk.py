@@ -4,7 +4,7 @@
   scripts/plot_walk.py fig6 TRACE.csv OUT.png
       Fig. 6: pelvis (COP) vertical, sagittal and lateral trajectories, thick in single
       support and thin in double support (the gait's band |y1 - y2| < u_z).
-  scripts/plot_walk.py fig7 OUT.png LABEL=TRACE.csv [LABEL=TRACE.csv ...]
+  scripts/plot_walk.py fig7 OUT.png [--title=TITLE] LABEL=TRACE.csv [LABEL=TRACE.csv ...]
       Fig. 7/8: pelvis pitch and roll over time for several walks.
 """
 import csv
@@ -66,7 +66,12 @@ def fig6(trace_path, out):
     fig.savefig(out, dpi=120)
 
 
-def fig7(out, labelled_traces):
+def fig7(out, arguments):
+    title = "Pelvis (COP) pitch and roll while walking"
+    if arguments and arguments[0].startswith("--title="):
+        title = arguments[0][len("--title="):]
+        arguments = arguments[1:]
+    labelled_traces = arguments
     fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     for item in labelled_traces:
         label, path = item.rsplit("=", 1)
@@ -79,7 +84,7 @@ def fig7(out, labelled_traces):
     for ax in axes:
         ax.grid(alpha=0.3)
         ax.legend(loc="upper right")
-    fig.suptitle("Pelvis (COP) pitch and roll while walking")
+    fig.suptitle(title)
     fig.tight_layout()
     fig.savefig(out, dpi=120)
 

@@ -30,6 +30,7 @@ struct EvalArgs : ConfigArgs {
 };
 struct TraceArgs : ConfigArgs {
   std::string csv;
+  std::string skeleton;
 };
 struct WorkerArgs {
   int domain = 0;
@@ -62,6 +63,17 @@ struct ExperimentArgs {
   std::string source;      // the repository whose configs are compared
 };
 
+// `experiment table1|fig6|fig7|fig8|robustness|animation|all`: the paper's results.
+struct PaperExperimentArgs {
+  std::string name;  // the chosen subcommand
+  std::string out;
+  int workers = 0;
+  bool dds = false;
+  int seeds = 5;
+  bool full = false;
+  std::string source;
+};
+
 void add_run(CLI::App& app, RunArgs& args);
 void add_eval(CLI::App& app, EvalArgs& args);
 void add_trace(CLI::App& app, TraceArgs& args);
@@ -70,7 +82,7 @@ void add_worker(CLI::App& app, WorkerArgs& args);
 void add_resume(CLI::App& app, ResumeArgs& args);
 void add_export(CLI::App& app, ExportArgs& args);
 void add_sweep(CLI::App& app, SweepArgs& args);
-void add_experiment(CLI::App& app, ExperimentArgs& args);
+void add_experiment(CLI::App& app, ExperimentArgs& args, PaperExperimentArgs& paper);
 
 int run_command(const RunArgs& args);
 int eval_command(const EvalArgs& args);
@@ -81,6 +93,10 @@ int resume_command(const ResumeArgs& args);
 int export_command(const ExportArgs& args);
 int sweep_command(const SweepArgs& args);
 int experiment_command(const ExperimentArgs& args);
+int paper_experiment_command(const PaperExperimentArgs& args);
+
+// The paper's experiments as subcommands of `experiment`.
+void add_paper_experiments(CLI::App& experiment, PaperExperimentArgs& args);
 
 // Shared by the commands: the config file and its overrides as one positional list.
 void add_config_arguments(CLI::App& command, ConfigArgs& args);

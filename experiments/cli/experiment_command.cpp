@@ -89,10 +89,11 @@ void run_all(std::vector<PendingRun> pending, int jobs) {
 
 }  // namespace
 
-void add_experiment(CLI::App& app, ExperimentArgs& args) {
-  CLI::App* experiment =
-      app.add_subcommand("experiment", "Experiments over several configs and optimisers");
+void add_experiment(CLI::App& app, ExperimentArgs& args, PaperExperimentArgs& paper) {
+  CLI::App* experiment = app.add_subcommand(
+      "experiment", "The paper's results, and experiments over several configs and optimisers");
   experiment->require_subcommand(1);
+  add_paper_experiments(*experiment, paper);
   CLI::App* command = experiment->add_subcommand(
       "compare",
       "QEA against NLopt algorithms, QEA+LN_BOBYQA and random search at equal evaluation "

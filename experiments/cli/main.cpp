@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   evocpg::cli::ExportArgs export_args;
   evocpg::cli::SweepArgs sweep;
   evocpg::cli::ExperimentArgs experiment;
+  evocpg::cli::PaperExperimentArgs paper_experiment;
   evocpg::cli::add_run(app, run);
   evocpg::cli::add_eval(app, eval);
   evocpg::cli::add_trace(app, trace);
@@ -31,7 +32,7 @@ int main(int argc, char** argv) {
   evocpg::cli::add_resume(app, resume);
   evocpg::cli::add_export(app, export_args);
   evocpg::cli::add_sweep(app, sweep);
-  evocpg::cli::add_experiment(app, experiment);
+  evocpg::cli::add_experiment(app, experiment, paper_experiment);
 #ifdef EVOCPG_WITH_DDS
   evocpg::cli::add_worker(app, worker);
 #endif
@@ -53,7 +54,11 @@ int main(int argc, char** argv) {
     if (name == "resume") return evocpg::cli::resume_command(resume);
     if (name == "export") return evocpg::cli::export_command(export_args);
     if (name == "sweep") return evocpg::cli::sweep_command(sweep);
-    if (name == "experiment") return evocpg::cli::experiment_command(experiment);
+    if (name == "experiment") {
+      return paper_experiment.name.empty()
+                 ? evocpg::cli::experiment_command(experiment)
+                 : evocpg::cli::paper_experiment_command(paper_experiment);
+    }
 #ifdef EVOCPG_WITH_DDS
     if (name == "worker") return evocpg::cli::worker_command(worker);
 #endif

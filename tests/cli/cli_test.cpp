@@ -63,7 +63,10 @@ class Cli : public ::testing::Test {
 };
 
 TEST_F(Cli, EverySubcommandHasHelp) {
-  for (const std::string sub : {"run", "eval", "trace", "show", "resume", "export", "sweep"}) {
+  for (const std::string sub :
+       {"run", "eval", "trace", "show", "resume", "export", "sweep", "experiment compare",
+        "experiment table1", "experiment fig6", "experiment fig7", "experiment fig8",
+        "experiment robustness", "experiment animation", "experiment all"}) {
     const Outcome o = evocpg(sub + " --help");
     EXPECT_EQ(o.exit_code, 0) << sub;
     EXPECT_THAT(o.out, HasSubstr("Usage")) << sub;
@@ -214,6 +217,67 @@ TEST_F(Cli, WalkTraceAddsAttitudePelvisAndPads) {
             "t,y1,y2,y3,y4,y5,y6,y7,y8,pzl,pzr,pxl,pxr,py,theta_l,theta_r,ds,pitch,roll,pelvis_x,"
             "pelvis_y,pelvis_z,fsr_l_fl,fsr_l_fr,fsr_l_bl,fsr_l_br,fsr_r_fl,fsr_r_fr,fsr_r_bl,"
             "fsr_r_br,contact_l,contact_r");
+}
+
+// `evocpg experiment fig6`: the walk's trace, the figure and its section of summary.json.
+TEST_F(Cli, ExperimentFig6WritesTraceFigureAndSummary) {
+  const fs::path out = dir_ / "paper";
+  const Outcome o = evocpg("experiment fig6 --out " + out.string());
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_TRUE(fs::exists(out / "fig6" / "fig6_walk.csv"));
+  EXPECT_GT(fs::file_size(out / "fig6" / "fig6.png"), 10000U);
+  const nlohmann::json summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  const nlohmann::json& fig6 = summary.at("fig6");
+  EXPECT_FALSE(fig6.at("fell").get<bool>());
+  EXPECT_EQ(fig6.at("uz").get<double>(), 0.4);
+  // Eqs 13-14: the pelvis dips in double support, and it sways from foot to foot.
+  EXPECT_GT(fig6.at("ds_fraction").get<double>(), 0.15);
+  EXPECT_GT(fig6.at("pelvis_vertical_excursion").get<double>(), 0.005);
+  EXPECT_GT(fig6.at("pelvis_lateral_excursion").get<double>(), 0.02);
+}
+
+// A plot that cannot be made is reported with exit status 1 after the numbers are written,
+// and an experiment's section replaces only its own in summary.json.
+TEST_F(Cli, ExperimentKeepsItsNumbersWhenAPlotFails) {
+  const fs::path source = dir_ / "source";
+  fs::create_directories(source / "scripts");
+  fs::create_directory_symlink(fs::path(EVOCPG_SOURCE_DIR) / "configs", source / "configs");
+  const fs::path failing = write("source/scripts/plot_walk.py", "#!/bin/sh\nexit 1\n");
+  fs::permissions(failing, fs::perms::owner_all);
+  const fs::path out = dir_ / "paper";
+  fs::create_directories(out);
+  write("paper/summary.json", R"({"table1": {"kept": true}})");
+  const Outcome o =
+      evocpg("experiment fig6 --out " + out.string() + " --source " + source.string());
+  EXPECT_EQ(o.exit_code, 1);
+  EXPECT_THAT(o.err, HasSubstr("plot_walk.py failed"));
+  EXPECT_TRUE(fs::exists(out / "fig6" / "fig6_walk.csv"));
+  const nlohmann::json summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_TRUE(summary.at("table1").at("kept").get<bool>());
+  EXPECT_TRUE(summary.contains("fig6"));
+}
+
+// Table I's QEA runs live in run stores: a second invocation reads them back instead of
+// optimising again, and reports the same numbers.
+TEST_F(Cli, ExperimentTable1ReusesItsFinishedRuns) {
+  const fs::path out = dir_ / "paper";
+  const std::string command = "experiment table1 --seeds 1 --workers 2 --out " + out.string();
+  const Outcome first = evocpg(command);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_THAT(first.err, HasSubstr("evocpg run:"));
+  const nlohmann::json before = nlohmann::json::parse(slurp(out / "summary.json")).at("table1");
+  const Outcome second = evocpg(command);
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  EXPECT_THAT(second.err, ::testing::Not(HasSubstr("evocpg run:")));
+  const nlohmann::json after = nlohmann::json::parse(slurp(out / "summary.json")).at("table1");
+  EXPECT_EQ(before, after);
+  const nlohmann::json& seed = after.at("qea").at(0);
+  EXPECT_LT(seed.at("f1").get<double>(), 1e-3);
+  EXPECT_NEAR(seed.at("phase_lag_fraction").get<double>(), 0.25, 0.01);
+  // The paper's weights under the same beta and u0.
+  EXPECT_LT(after.at("paper").at("f1").get<double>(), 1e-4);
+  EXPECT_EQ(after.at("landscape").at("points").get<int>(), 33 * 33);
+  EXPECT_GT(fs::file_size(out / "table1" / "table1_f1_landscape.png"), 10000U);
 }
 
 }  // namespace

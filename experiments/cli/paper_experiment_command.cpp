@@ -1,0 +1,105 @@
+// `evocpg experiment table1|fig6|fig7|fig8|robustness|animation|all`: the paper's Table I and
+// Figs 6-8 and the robustness trials, each into its own directory under --out.
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "experiments/cli/commands.hpp"
+#include "experiments/cli/stop_signal.hpp"
+#include "experiments/paper/paper_experiment.hpp"
+
+namespace evocpg::cli {
+
+namespace {
+
+using ExperimentFunction = void (*)(paper::Experiment&);
+
+struct NamedExperiment {
+  const char* name;
+  const char* description;
+  ExperimentFunction run;
+};
+
+// In the order `all` runs them: robustness and animation use Fig. 8's gains.
+const std::vector<NamedExperiment>& experiments() {
+  static const std::vector<NamedExperiment> list = {
+      {"table1",
+       "Table I: w1, w2 by QEA against f1 (eq 23) from several seeds, and the f1 "
+       "landscape",
+       &paper::table1},
+      {"fig6", "Fig. 6: pelvis trajectories of the u_z = 0.4 walk, single and double support",
+       &paper::fig6},
+      {"fig7", "Fig. 7: pelvis pitch and roll for u_z = 0 and 0.4, and a u_z sweep table",
+       &paper::fig7},
+      {"fig8", "Fig. 8: QEA-tuned FSR feedback gains (eq 24) from several seeds, convergence",
+       &paper::fig8},
+      {"robustness",
+       "Survival under lateral pushes and on 2 degree slopes, with and without "
+       "the tuned feedback",
+       &paper::robustness},
+      {"animation", "An animated GIF of the best walk, side and front views", &paper::animation},
+  };
+  return list;
+}
+
+}  // namespace
+
+void add_paper_experiments(CLI::App& experiment, PaperExperimentArgs& args) {
+  args.source = EVOCPG_SOURCE_DIR;
+  std::vector<std::pair<std::string, std::string>> commands;
+  for (const NamedExperiment& named : experiments()) {
+    commands.emplace_back(named.name, named.description);
+  }
+  commands.emplace_back("all", "Every one of them, in this order, into one --out");
+  for (const auto& [name, description] : commands) {
+    CLI::App* command = experiment.add_subcommand(name, description);
+    command->add_option("--out", args.out, "Directory of the results (CSV, PNG, summary.json)")
+        ->required();
+    command
+        ->add_option("--workers", args.workers,
+                     "Local threads, or with --dds the DDS workers to spawn (0: every core; "
+                     "with --dds, only workers started elsewhere)")
+        ->check(CLI::NonNegativeNumber);
+    command->add_flag("--dds", args.dds,
+                      "Optimise over Cyclone DDS workers (evaluator.kind=dds) instead of local "
+                      "threads");
+    command->add_option("--seeds", args.seeds, "QEA seeds 1..N of Table I and Fig. 8")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    command->add_flag("--full", args.full,
+                      "Fig. 8's QEA at the config's budget (620 walks of 30 s a seed) instead of "
+                      "100 walks of 10 s");
+    command->add_option("--source", args.source, "Repository whose configs/ and scripts/ are used")
+        ->capture_default_str();
+    command->callback([&args, name = name] { args.name = name; });
+  }
+}
+
+int paper_experiment_command(const PaperExperimentArgs& args) {
+  const paper::ExperimentOptions options{args.out, args.source, args.workers,
+                                         args.dds, args.seeds,  args.full};
+  install_stop_handlers();
+  const auto started = std::chrono::steady_clock::now();
+  bool plots_failed = false;
+  try {
+    for (const NamedExperiment& named : experiments()) {
+      if (args.name != "all" && args.name != named.name) continue;
+      const auto begun = std::chrono::steady_clock::now();
+      paper::Experiment experiment(options, named.name);
+      named.run(experiment);
+      plots_failed = plots_failed || experiment.plots_failed();
+      fmt::print("{}: {:.0f} s -> {}\n", named.name,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count(),
+                 experiment.file("").string());
+    }
+  } catch (const paper::Interrupted& stopped) {
+    fmt::print(stderr, "evocpg experiment {}: {}\n", args.name, stopped.what());
+    return 130;
+  }
+  fmt::print("experiment {}: {:.0f} s wall, summary in {}/summary.json\n", args.name,
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
+             args.out);
+  return plots_failed ? 1 : 0;
+}
+
+}  // namespace evocpg::cli

@@ -1,0 +1,187 @@
+#include "experiments/paper/paper_experiment.hpp"
+
+#include <fmt/format.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstring>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+#include "core/store/run_reader.hpp"
+#include "core/store/sqlite_run_store.hpp"
+#include "core/store/store_schema.hpp"
+#include "experiments/cli/evaluator_provider.hpp"
+#include "experiments/cli/run_execution.hpp"
+#include "experiments/cli/stop_signal.hpp"
+#include "experiments/f2_objective.hpp"
+#include "experiments/walk_trace_files.hpp"
+
+extern char** environ;
+
+namespace evocpg::paper {
+
+namespace {
+
+// Written next to the target and renamed over it, so a killed experiment never leaves half
+// a summary.
+void write_atomically(const std::filesystem::path& file, const std::string& text) {
+  const std::filesystem::path partial = file.string() + ".partial";
+  {
+    std::ofstream out(partial);
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + partial.string());
+  }
+  std::filesystem::rename(partial, file);
+}
+
+nlohmann::json read_summary(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file)) return nlohmann::json::object();
+  std::ifstream in(file);
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& error) {
+    throw std::runtime_error(file.string() + ": not a summary written by evocpg experiment (" +
+                             error.what() + "); move it away to start again");
+  }
+}
+
+}  // namespace
+
+Experiment::Experiment(ExperimentOptions options, std::string name)
+    : options_(std::move(options)), name_(std::move(name)) {
+  std::filesystem::create_directories(options_.out / name_);
+}
+
+Experiment::~Experiment() = default;
+
+std::filesystem::path Experiment::file(const std::string& file) const {
+  return options_.out / name_ / file;
+}
+
+config::Config Experiment::load(const std::string& config_file,
+                                const std::vector<std::string>& overrides) const {
+  std::vector<std::string> all = overrides;
+  if (options_.dds) {
+    all.push_back("evaluator.kind=dds");
+    all.push_back(fmt::format("evaluator.spawn={}", options_.workers));
+  } else {
+    all.push_back("evaluator.kind=local");
+  }
+  return config::Config::load(options_.source / config_file, all);
+}
+
+store::RunSummary Experiment::optimize(const config::Config& config, const std::string& run) {
+  const std::filesystem::path directory = file(run);
+  if (store::holds_run(directory)) {
+    store::RunSummary summary = store::RunReader(directory).summary();
+    if (summary.status == "finished") return summary;
+  }
+  if (!evaluators_) {
+    evaluators_ = std::make_unique<cli::EvaluatorProvider>(config, options_.dds ? 1 : threads());
+  }
+  const auto store = store::holds_run(directory) ? store::SqliteRunStore::open(directory)
+                                                 : store::SqliteRunStore::create(directory);
+  store::RunSummary summary =
+      cli::execute_run(config, config.source(), directory, *store, *evaluators_);
+  if (summary.status != "finished") {
+    throw Interrupted(fmt::format("{} stopped after {} generations; the same command continues it",
+                                  directory.string(), summary.generations));
+  }
+  return summary;
+}
+
+std::vector<store::GenerationRecord> Experiment::history(const std::string& run) const {
+  return store::RunReader(file(run)).history();
+}
+
+int Experiment::threads() const {
+  if (options_.workers > 0) return options_.workers;
+  return static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+}
+
+void Experiment::parallel(std::size_t count, const std::function<void(std::size_t)>& job) const {
+  std::atomic<std::size_t> next{0};
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  const auto work = [&] {
+    for (std::size_t i = next++; i < count; i = next++) {
+      if (cli::stop_requested.load()) {
+        next = count;
+        break;
+      }
+      try {
+        job(i);
+      } catch (...) {
+        const std::lock_guard lock(error_mutex);
+        if (!error) error = std::current_exception();
+        next = count;
+      }
+    }
+  };
+  const auto thread_count = std::min<std::size_t>(static_cast<std::size_t>(threads()), count);
+  std::vector<std::thread> pool;
+  for (std::size_t t = 0; t < thread_count; ++t) pool.emplace_back(work);
+  for (std::thread& thread : pool) thread.join();
+  if (error) std::rethrow_exception(error);
+  if (cli::stop_requested.load()) throw Interrupted("stopped; the same command starts again");
+}
+
+sim::WalkResult Experiment::walk(const config::Config& config, bool record_trace) const {
+  return F2Objective(config, {}).walk(config, record_trace);
+}
+
+void Experiment::write_trace(const sim::WalkResult& walk, const std::string& name,
+                             int every) const {
+  std::ofstream out(file(name));
+  write_walk_csv(out, walk.trace, static_cast<std::size_t>(every));
+  out.flush();
+  if (!out) throw std::runtime_error("cannot write " + file(name).string());
+}
+
+void Experiment::write_skeleton(const sim::WalkResult& walk, const config::Config& config,
+                                const std::string& name, int every) const {
+  write_atomically(
+      file(name),
+      walk_skeleton(*load_robot(config), walk.trace, static_cast<std::size_t>(every)).dump() +
+          "\n");
+}
+
+void Experiment::plot(const std::string& script, const std::vector<std::string>& arguments) {
+  const std::string program = (options_.source / "scripts" / script).string();
+  std::vector<std::string> words{program};
+  words.insert(words.end(), arguments.begin(), arguments.end());
+  std::vector<char*> argv;
+  for (std::string& word : words) argv.push_back(word.data());
+  argv.push_back(nullptr);
+  pid_t child = 0;
+  int status = 0;
+  const int spawned = posix_spawn(&child, program.c_str(), nullptr, nullptr, argv.data(), environ);
+  if (spawned == 0) waitpid(child, &status, 0);
+  if (spawned != 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    plots_failed_ = true;
+    fmt::print(stderr,
+               "evocpg experiment {}: {} failed ({}); its data is in {} (scripts/setup installs "
+               "python3-matplotlib)\n",
+               name_, script, spawned != 0 ? std::strerror(spawned) : "non-zero exit",
+               file("").string());
+  }
+}
+
+void Experiment::record(const nlohmann::json& section) const {
+  const std::filesystem::path summary_file = options_.out / "summary.json";
+  nlohmann::json summary = read_summary(summary_file);
+  summary[name_] = section;
+  write_atomically(summary_file, summary.dump(2) + "\n");
+}
+
+nlohmann::json Experiment::recorded(const std::string& experiment) const {
+  const nlohmann::json summary = read_summary(options_.out / "summary.json");
+  return summary.contains(experiment) ? summary.at(experiment) : nlohmann::json();
+}
+
+}  // namespace evocpg::paper
