@@ -5,6 +5,8 @@
 //   dist_efficiency_bench [--walk=SECONDS] [--walks=N] [google benchmark flags]
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <array>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -33,12 +35,24 @@ config::Config fig8() {
                               {"walk.duration=" + walk_duration});
 }
 
+// Each walk's own wall time on one thread, from the single-thread local run: what any
+// scheduler of two workers has to pack.
+std::vector<double> task_seconds;
+
 void f2_local(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
   const config::Config config = fig8();
   const Problem problem = make_problem(config);
   const std::vector<Task> tasks = spread_tasks(config, walks, 0);
-  LocalEvaluator evaluator(*problem.objective, 1);
-  for (auto _ : state) benchmark::DoNotOptimize(evaluator.evaluate(tasks));
+  LocalEvaluator evaluator(*problem.objective, threads);
+  for (auto _ : state) {
+    const std::vector<TaskResult> results = evaluator.evaluate(tasks);
+    if (threads == 1) {
+      task_seconds.clear();
+      for (const TaskResult& result : results) task_seconds.push_back(result.wall_time_s);
+    }
+    benchmark::DoNotOptimize(results);
+  }
   state.counters["walks_per_s"] =
       benchmark::Counter(static_cast<double>(walks), benchmark::Counter::kIsIterationInvariantRate);
 }
@@ -75,6 +89,13 @@ void f2_dds(benchmark::State& state) {
 
 // The console report, and the mean wall time of each benchmark's repetitions, from which
 // the efficiency follows once both have run.
+// The end of the last walk when each of two workers takes the next walk as soon as it is free.
+double makespan_on_two(const std::vector<double>& seconds) {
+  std::array<double, 2> busy_until{0.0, 0.0};
+  for (double t : seconds) *std::min_element(busy_until.begin(), busy_until.end()) += t;
+  return std::max(busy_until[0], busy_until[1]);
+}
+
 class EfficiencyReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
@@ -89,11 +110,30 @@ class EfficiencyReporter : public benchmark::ConsoleReporter {
   }
 
   void print_efficiency() const {
-    const auto local = seconds_.find("f2_local");
+    const auto local = seconds_.find("f2_local/threads:1");
     if (local == seconds_.end()) return;
     const double t_local = local->second.value();
     std::printf("\n%zu f2 walks of %s s: local, 1 thread: %.3f s\n", walks, walk_duration.c_str(),
                 t_local);
+    const auto local2 = seconds_.find("f2_local/threads:2");
+    if (local2 != seconds_.end()) {
+      std::printf(
+          "local, 2 threads: %.3f s, efficiency T_local / (2 T) = %.4f (this machine's "
+          "ceiling, no DDS)\n",
+          local2->second.value(), t_local / (2.0 * local2->second.value()));
+    }
+    if (!task_seconds.empty()) {
+      double total = 0.0;
+      for (double t : task_seconds) total += t;
+      std::vector<double> longest_first = task_seconds;
+      std::sort(longest_first.rbegin(), longest_first.rend());
+      std::printf(
+          "walks take %.3f to %.3f s; packing them on 2 workers: in batch order (a pull "
+          "queue) bounds the efficiency at %.4f, longest first at %.4f\n",
+          *std::min_element(task_seconds.begin(), task_seconds.end()), longest_first.front(),
+          total / (2.0 * makespan_on_two(task_seconds)),
+          total / (2.0 * makespan_on_two(longest_first)));
+    }
     for (const auto& [name, mean] : seconds_) {
       if (!name.starts_with("f2_dds")) continue;
       std::printf("%s (2 workers x 1 thread): %.3f s, efficiency T_local / (2 T_dds) = %.4f\n",
@@ -128,6 +168,9 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&count, rest.data());
   // One timed batch per repetition: a batch already lasts many seconds.
   benchmark::RegisterBenchmark("f2_local", f2_local)
+      ->ArgName("threads")
+      ->Arg(1)
+      ->Arg(2)
       ->Iterations(1)
       ->Repetitions(3)
       ->Unit(benchmark::kSecond);
