@@ -71,6 +71,7 @@ struct PaperExperimentArgs {
   bool dds = false;
   int seeds = 5;
   bool full = false;
+  std::vector<std::string> evaluator_settings;
   std::string source;
 };
 

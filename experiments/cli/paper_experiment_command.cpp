@@ -69,6 +69,15 @@ void add_paper_experiments(CLI::App& experiment, PaperExperimentArgs& args) {
     command->add_flag("--full", args.full,
                       "Fig. 8's QEA at the config's budget (620 walks of 30 s a seed) instead of "
                       "100 walks of 10 s");
+    command
+        ->add_option("--evaluator", args.evaluator_settings,
+                     "evaluator.KEY=VALUE for every run, e.g. evaluator.domain=3 or "
+                     "evaluator.dds_config=FILE (repeatable)")
+        ->check([](const std::string& setting) {
+          return setting.starts_with("evaluator.") && setting.find('=') != std::string::npos
+                     ? std::string()
+                     : "expected evaluator.KEY=VALUE, got " + setting;
+        });
     command->add_option("--source", args.source, "Repository whose configs/ and scripts/ are used")
         ->capture_default_str();
     command->callback([&args, name = name] { args.name = name; });
@@ -76,8 +85,8 @@ void add_paper_experiments(CLI::App& experiment, PaperExperimentArgs& args) {
 }
 
 int paper_experiment_command(const PaperExperimentArgs& args) {
-  const paper::ExperimentOptions options{args.out, args.source, args.workers,
-                                         args.dds, args.seeds,  args.full};
+  const paper::ExperimentOptions options{args.out,   args.source, args.workers,           args.dds,
+                                         args.seeds, args.full,   args.evaluator_settings};
   install_stop_handlers();
   const auto started = std::chrono::steady_clock::now();
   bool plots_failed = false;

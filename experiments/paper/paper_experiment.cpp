@@ -72,6 +72,7 @@ config::Config Experiment::load(const std::string& config_file,
   } else {
     all.push_back("evaluator.kind=local");
   }
+  all.insert(all.end(), options_.evaluator_settings.begin(), options_.evaluator_settings.end());
   return config::Config::load(options_.source / config_file, all);
 }
 

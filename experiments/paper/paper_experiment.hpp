@@ -31,6 +31,9 @@ struct ExperimentOptions {
   bool dds = false;              // optimise over DDS (evaluator.kind=dds) instead of locally
   int seeds = 5;                 // QEA runs of Table I and Fig. 8
   bool full = false;             // Fig. 8's QEA at the paper's budget (30 s walks) instead
+  // evaluator.* overrides for every run (DDS domain, Cyclone configuration, timeouts): they
+  // change where the work runs, never a result.
+  std::vector<std::string> evaluator_settings;
 };
 
 // SIGINT/SIGTERM during an experiment: what is committed stays, exit status 130.

@@ -44,5 +44,33 @@ TEST(DdsRun, GivesTheLocalRunsResultBitForBit) {
   fs::remove_all(dir);
 }
 
+// `evocpg experiment --dds`: the same numbers as the local experiment.
+TEST(DdsExperiment, Table1EqualsTheLocalOne) {
+  const int domain = use_loopback_domain();
+  const fs::path dir = fs::temp_directory_path() / "evocpg-dist-experiment";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string loopback = std::string(EVOCPG_SOURCE_DIR) + "/configs/dds/loopback.xml";
+  auto experiment = [&](const std::string& name, const std::vector<std::string>& options) {
+    std::vector<std::string> arguments{"experiment", "table1", "--seeds",
+                                       "1",          "--out",  (dir / name).string()};
+    arguments.insert(arguments.end(), options.begin(), options.end());
+    ChildProcess process(evocpg_executable(), arguments, dir / (name + ".log"));
+    const int status = process.wait();
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << name << ":\n"
+                                                               << read_text(dir / (name + ".log"));
+  };
+  experiment("local", {});
+  experiment("dds", {"--dds", "--workers", "2", "--evaluator",
+                     "evaluator.domain=" + std::to_string(domain), "--evaluator",
+                     "evaluator.dds_config=" + loopback});
+  const nlohmann::json local = nlohmann::json::parse(read_text(dir / "local" / "summary.json"));
+  EXPECT_EQ(nlohmann::json::parse(read_text(dir / "dds" / "summary.json")), local);
+  EXPECT_EQ(run_history(dir / "dds" / "table1" / "runs" / "seed-1"),
+            run_history(dir / "local" / "table1" / "runs" / "seed-1"));
+  EXPECT_NE(read_text(dir / "dds.log").find("workers 2"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace evocpg::testing
