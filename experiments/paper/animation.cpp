@@ -1,18 +1,12 @@
 // Beyond the paper: the best walk of Fig. 8 (QEA-tuned feedback) as an animated GIF, seen
 // from the side and from the front, drawn from the link positions of its trace.
-#include <fmt/format.h>
-
-#include "experiments/cli/csv_writer.hpp"
 #include "experiments/paper/paper_experiment.hpp"
 
 namespace evocpg::paper {
 
 void animation(Experiment& experiment) {
-  const auto gains = tuned_gains(experiment);
-  std::vector<std::string> overrides{"feedback.enabled=true", "walk.duration=8"};
-  for (const auto& [key, value] : gains) {
-    overrides.push_back(fmt::format("{}={}", key, cli::CsvWriter::number(value)));
-  }
+  std::vector<std::string> overrides = feedback_overrides(tuned_gains(experiment));
+  overrides.push_back("walk.duration=8");
   const config::Config config = experiment.load(kFig8Config, overrides);
   const sim::WalkResult walk = experiment.walk(config, true);
   // 40 ms between frames: 25 frames per second of walking.

@@ -39,14 +39,6 @@ Spread spread(const std::vector<double>& values) {
   return s;
 }
 
-std::vector<std::string> gain_overrides(const std::vector<std::pair<std::string, double>>& gains) {
-  std::vector<std::string> overrides{"feedback.enabled=true"};
-  for (const auto& [key, value] : gains) {
-    overrides.push_back(fmt::format("{}={}", key, cli::CsvWriter::number(value)));
-  }
-  return overrides;
-}
-
 nlohmann::json gains_json(const std::vector<std::pair<std::string, double>>& gains) {
   nlohmann::json object = nlohmann::json::object();
   for (const auto& [key, value] : gains) object[key] = value;
@@ -83,7 +75,7 @@ void fig8(Experiment& experiment) {
   experiment.parallel(walks, [&](std::size_t i) {
     if (i < runs.size()) {
       results[i] = experiment.walk(
-          experiment.load(kFig8Config, gain_overrides(runs[i].best_parameters)), false);
+          experiment.load(kFig8Config, feedback_overrides(runs[i].best_parameters)), false);
     } else if (i == runs.size()) {
       results[i] = experiment.walk(experiment.load(kFig8Config, {"feedback.enabled=false"}), true);
     } else {
@@ -100,7 +92,7 @@ void fig8(Experiment& experiment) {
     if (results[i].evaluation.fitness < results[best].evaluation.fitness) best = i;
   }
   const sim::WalkResult tuned = experiment.walk(
-      experiment.load(kFig8Config, gain_overrides(runs[best].best_parameters)), true);
+      experiment.load(kFig8Config, feedback_overrides(runs[best].best_parameters)), true);
   experiment.write_trace(open_loop, "fig8_no_feedback.csv", 10);
   experiment.write_trace(tuned, "fig8_feedback.csv", 10);
 
@@ -172,6 +164,15 @@ void fig8(Experiment& experiment) {
       open_loop.evaluation.fitness, open_loop_f2_optimised_walk,
       optimised_config.real("walk.duration"), seeds, optimised.mean, optimised.sd,
       optimised_config.real("walk.duration"), paper_length.mean, paper_length.sd);
+}
+
+std::vector<std::string> feedback_overrides(
+    const std::vector<std::pair<std::string, double>>& gains) {
+  std::vector<std::string> overrides{"feedback.enabled=true"};
+  for (const auto& [key, value] : gains) {
+    overrides.push_back(fmt::format("{}={}", key, cli::CsvWriter::number(value)));
+  }
+  return overrides;
 }
 
 std::vector<std::pair<std::string, double>> tuned_gains(Experiment& experiment) {

@@ -107,5 +107,8 @@ void animation(Experiment& experiment);
 
 // The tuned feedback gains Fig. 8 recorded in DIR, running fig8 first when there are none.
 std::vector<std::pair<std::string, double>> tuned_gains(Experiment& experiment);
+// Overrides that walk a config with feedback on and these gains.
+std::vector<std::string> feedback_overrides(
+    const std::vector<std::pair<std::string, double>>& gains);
 
 }  // namespace evocpg::paper

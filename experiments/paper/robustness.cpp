@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include "core/eval/random.hpp"
@@ -73,12 +74,8 @@ std::vector<Trial> draw_trials() {
 
 void robustness(Experiment& experiment) {
   const auto gains = tuned_gains(experiment);
-  std::vector<std::string> tuned{"feedback.enabled=true"};
-  for (const auto& [key, value] : gains) {
-    tuned.push_back(fmt::format("{}={}", key, cli::CsvWriter::number(value)));
-  }
   const std::vector<Controller> controllers = {{"no feedback", {"feedback.enabled=false"}},
-                                               {"QEA feedback", tuned}};
+                                               {"QEA feedback", feedback_overrides(gains)}};
   const std::vector<Trial> trials = draw_trials();
 
   std::vector<Evaluation> outcomes(controllers.size() * trials.size());
@@ -116,12 +113,13 @@ void robustness(Experiment& experiment) {
 
   cli::CsvWriter rates(experiment.file("robustness_survival.csv"));
   rates.row({"controller", "condition", "impulse_Ns", "survived", "trials", "survival_rate"});
-  nlohmann::json section = {{"trials", kTrials},
-                            {"walk_duration", kWalkDuration},
-                            {"push_window", {kPushStart, kPushStart + kGaitPeriod}},
-                            {"push_duration", kPushDuration},
-                            {"slope_deg", 2.0},
-                            {"gains", gains.size()}};
+  nlohmann::json section = {
+      {"trials", kTrials},
+      {"walk_duration", kWalkDuration},
+      {"push_window", {kPushStart, kPushStart + kGaitPeriod}},
+      {"push_duration", kPushDuration},
+      {"slope_deg", 2.0},
+      {"gains", nlohmann::json(std::map<std::string, double>(gains.begin(), gains.end()))}};
   for (std::size_t c = 0; c < controllers.size(); ++c) {
     nlohmann::json pushes = nlohmann::json::array();
     for (std::size_t level = 0; level <= kImpulses.size(); ++level) {
