@@ -2,7 +2,10 @@
 // same fixed set of f2 walks (configs/paper/fig8.yaml, walk.duration shortened) evaluated
 // by one in-process LocalEvaluator on one thread, and by two `evocpg worker` processes of
 // one thread each on loopback; efficiency = T_local / (2 x T_dds). Reports; asserts nothing.
-//   dist_efficiency_bench [--walk=SECONDS] [--walks=N] [google benchmark flags]
+// The walks' gains are spread over their ranges, so some fall early and the walks differ in
+// length, as in a generation; --same walks the config's own gains every time (no feedback, no
+// fall), so every walk costs the same and what is lost is the evaluator's own overhead.
+//   dist_efficiency_bench [--walk=SECONDS] [--walks=N] [--same] [google benchmark flags]
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -29,6 +32,17 @@ namespace fs = std::filesystem;
 
 std::string walk_duration = "3";
 std::size_t walks = 16;
+bool same_walks = false;
+
+std::vector<Task> bench_tasks(const config::Config& config, std::size_t count,
+                              std::uint64_t generation) {
+  std::vector<Task> tasks = spread_tasks(config, count, generation);
+  if (same_walks) {
+    const Problem problem = make_problem(config);
+    for (Task& task : tasks) task.values = current_values(config, problem);
+  }
+  return tasks;
+}
 
 config::Config fig8() {
   return config::Config::load(std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/fig8.yaml",
@@ -38,12 +52,15 @@ config::Config fig8() {
 // Each walk's own wall time on one thread, from the single-thread local run: what any
 // scheduler of two workers has to pack.
 std::vector<double> task_seconds;
+// The same walks' wall times as the DDS workers measured them, per slots setting: more than
+// task_seconds means the walks themselves ran slower, not that a worker sat idle.
+std::map<int, double> dds_walk_seconds;
 
 void f2_local(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   const config::Config config = fig8();
   const Problem problem = make_problem(config);
-  const std::vector<Task> tasks = spread_tasks(config, walks, 0);
+  const std::vector<Task> tasks = bench_tasks(config, walks, 0);
   LocalEvaluator evaluator(*problem.objective, threads);
   for (auto _ : state) {
     const std::vector<TaskResult> results = evaluator.evaluate(tasks);
@@ -63,7 +80,7 @@ void f2_dds(benchmark::State& state) {
   const int slots = static_cast<int>(state.range(0));
   const int domain = use_loopback_domain();
   const config::Config config = fig8();
-  const std::vector<Task> tasks = spread_tasks(config, walks, 0);
+  const std::vector<Task> tasks = bench_tasks(config, walks, 0);
   dist::DdsEvaluatorOptions options;
   options.domain = domain;
   options.min_workers = 2;
@@ -78,7 +95,13 @@ void f2_dds(benchmark::State& state) {
   }
   // Joining, matching and each worker's first objective build stay out of the timing.
   evaluator.evaluate(spread_tasks(config, 2, 1));
-  for (auto _ : state) benchmark::DoNotOptimize(evaluator.evaluate(tasks));
+  for (auto _ : state) {
+    const std::vector<TaskResult> results = evaluator.evaluate(tasks);
+    double total = 0.0;
+    for (const TaskResult& result : results) total += result.wall_time_s;
+    dds_walk_seconds[slots] = total;
+    benchmark::DoNotOptimize(results);
+  }
   state.counters["walks_per_s"] =
       benchmark::Counter(static_cast<double>(walks), benchmark::Counter::kIsIterationInvariantRate);
   for (ChildProcess& worker : workers) {
@@ -138,6 +161,16 @@ class EfficiencyReporter : public benchmark::ConsoleReporter {
       if (!name.starts_with("f2_dds")) continue;
       std::printf("%s (2 workers x 1 thread): %.3f s, efficiency T_local / (2 T_dds) = %.4f\n",
                   name.c_str(), mean.value(), t_local / (2.0 * mean.value()));
+      const int slots = std::stoi(name.substr(name.rfind(':') + 1));
+      const auto walked = dds_walk_seconds.find(slots);
+      if (walked != dds_walk_seconds.end() && !task_seconds.empty()) {
+        double local_walks = 0.0;
+        for (double t : task_seconds) local_walks += t;
+        std::printf(
+            "  its walks took %.3f s in the workers (%.3f s on one local thread): %.1f %% "
+            "of the batch time idle on the two workers\n",
+            walked->second, local_walks, 100.0 * (1.0 - walked->second / (2.0 * mean.value())));
+      }
     }
   }
 
@@ -158,6 +191,8 @@ int main(int argc, char** argv) {
     const std::string_view argument(argv[i]);
     if (argument.starts_with("--walk=")) {
       walk_duration = std::string(argument.substr(7));
+    } else if (argument == "--same") {
+      same_walks = true;
     } else if (argument.starts_with("--walks=")) {
       walks = std::stoul(std::string(argument.substr(8)));
     } else {
