@@ -6,6 +6,7 @@ add_library(evocpg_core
   config/value.cpp
   eval/evaluation.cpp
   eval/local_evaluator.cpp
+  eval/parallel_for.cpp
   store/run_reader.cpp
   store/run_store.cpp
   store/sqlite_database.cpp

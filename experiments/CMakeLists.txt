@@ -1,4 +1,5 @@
 add_library(evocpg_experiments
+  atomic_file.cpp
   config_views.cpp
   f1_objective.cpp
   f2_objective.cpp

@@ -3,13 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <sstream>
 #include <thread>
 
+#include "core/eval/parallel_for.hpp"
+#include "experiments/atomic_file.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/compare/compared_run.hpp"
 #include "experiments/compare/comparison_plan.hpp"
@@ -55,36 +56,19 @@ std::filesystem::path trace_file(const std::filesystem::path& out, const std::st
 
 // Each finished run is written at once, so an interrupted comparison continues where it
 // stopped when started again with the same --out.
-void run_all(std::vector<PendingRun> pending, int jobs) {
-  std::atomic<std::size_t> next{0};
+void run_all(const std::vector<PendingRun>& pending, int jobs) {
   std::mutex output;
-  std::exception_ptr error;
-  const auto work = [&] {
-    for (std::size_t i = next++; i < pending.size(); i = next++) {
-      const PendingRun& run = pending[i];
-      try {
-        const compare::RunTrace trace =
-            compare::run_compared(*run.problem, *run.optimizer, run.seed);
-        std::filesystem::create_directories(run.file.parent_path());
-        const std::filesystem::path partial = run.file.string() + ".partial";
-        std::ofstream(partial) << compare::to_json(trace).dump() << "\n";
-        std::filesystem::rename(partial, run.file);
-        const std::lock_guard lock(output);
-        fmt::print(stderr, "[{}/{}] {} {} seed {}: best {:.6g} after {} evaluations, {:.1f} s\n",
-                   i + 1, pending.size(), run.problem->name, run.optimizer->name, run.seed,
-                   trace.best_so_far.empty() ? 0.0 : trace.best_so_far.back(),
-                   trace.best_so_far.size(), trace.wall_time_s);
-      } catch (...) {
-        const std::lock_guard lock(output);
-        if (!error) error = std::current_exception();
-        next = pending.size();
-      }
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int t = 0; t < jobs; ++t) threads.emplace_back(work);
-  for (std::thread& thread : threads) thread.join();
-  if (error) std::rethrow_exception(error);
+  parallel_for(pending.size(), jobs, [&](std::size_t i) {
+    const PendingRun& run = pending[i];
+    const compare::RunTrace trace = compare::run_compared(*run.problem, *run.optimizer, run.seed);
+    std::filesystem::create_directories(run.file.parent_path());
+    write_file_atomically(run.file, compare::to_json(trace).dump() + "\n");
+    const std::lock_guard lock(output);
+    fmt::print(stderr, "[{}/{}] {} {} seed {}: best {:.6g} after {} evaluations, {:.1f} s\n", i + 1,
+               pending.size(), run.problem->name, run.optimizer->name, run.seed,
+               trace.best_so_far.empty() ? 0.0 : trace.best_so_far.back(), trace.best_so_far.size(),
+               trace.wall_time_s);
+  });
 }
 
 }  // namespace
@@ -146,7 +130,7 @@ int experiment_command(const ExperimentArgs& args) {
   fmt::print(stderr, "evocpg experiment compare: {} runs to do on {} threads -> {}\n",
              pending.size(), jobs, out.string());
   std::filesystem::create_directories(out);
-  run_all(std::move(pending), jobs);
+  run_all(pending, jobs);
 
   // What scripts/plot_compare.py needs to title and scale each problem's plot.
   nlohmann::json plot_info = nlohmann::json::array();

@@ -5,15 +5,15 @@
 #include <sys/wait.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cstring>
 #include <fstream>
-#include <mutex>
 #include <thread>
 
+#include "core/eval/parallel_for.hpp"
 #include "core/store/run_reader.hpp"
 #include "core/store/sqlite_run_store.hpp"
 #include "core/store/store_schema.hpp"
+#include "experiments/atomic_file.hpp"
 #include "experiments/cli/evaluator_provider.hpp"
 #include "experiments/cli/run_execution.hpp"
 #include "experiments/cli/stop_signal.hpp"
@@ -25,19 +25,6 @@ extern char** environ;
 namespace evocpg::paper {
 
 namespace {
-
-// Written next to the target and renamed over it, so a killed experiment never leaves half
-// a summary.
-void write_atomically(const std::filesystem::path& file, const std::string& text) {
-  const std::filesystem::path partial = file.string() + ".partial";
-  {
-    std::ofstream out(partial);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + partial.string());
-  }
-  std::filesystem::rename(partial, file);
-}
 
 nlohmann::json read_summary(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file)) return nlohmann::json::object();
@@ -106,29 +93,7 @@ int Experiment::threads() const {
 }
 
 void Experiment::parallel(std::size_t count, const std::function<void(std::size_t)>& job) const {
-  std::atomic<std::size_t> next{0};
-  std::mutex error_mutex;
-  std::exception_ptr error;
-  const auto work = [&] {
-    for (std::size_t i = next++; i < count; i = next++) {
-      if (cli::stop_requested.load()) {
-        next = count;
-        break;
-      }
-      try {
-        job(i);
-      } catch (...) {
-        const std::lock_guard lock(error_mutex);
-        if (!error) error = std::current_exception();
-        next = count;
-      }
-    }
-  };
-  const auto thread_count = std::min<std::size_t>(static_cast<std::size_t>(threads()), count);
-  std::vector<std::thread> pool;
-  for (std::size_t t = 0; t < thread_count; ++t) pool.emplace_back(work);
-  for (std::thread& thread : pool) thread.join();
-  if (error) std::rethrow_exception(error);
+  parallel_for(count, threads(), job, &cli::stop_requested);
   if (cli::stop_requested.load()) throw Interrupted("stopped; the same command starts again");
 }
 
@@ -146,7 +111,7 @@ void Experiment::write_trace(const sim::WalkResult& walk, const std::string& nam
 
 void Experiment::write_skeleton(const sim::WalkResult& walk, const config::Config& config,
                                 const std::string& name, int every) const {
-  write_atomically(
+  write_file_atomically(
       file(name),
       walk_skeleton(*load_robot(config), walk.trace, static_cast<std::size_t>(every)).dump() +
           "\n");
@@ -177,7 +142,7 @@ void Experiment::record(const nlohmann::json& section) const {
   const std::filesystem::path summary_file = options_.out / "summary.json";
   nlohmann::json summary = read_summary(summary_file);
   summary[name_] = section;
-  write_atomically(summary_file, summary.dump(2) + "\n");
+  write_file_atomically(summary_file, summary.dump(2) + "\n");
 }
 
 nlohmann::json Experiment::recorded(const std::string& experiment) const {
