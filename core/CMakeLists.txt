@@ -7,6 +7,7 @@ add_library(evocpg_core
   eval/evaluation.cpp
   eval/local_evaluator.cpp
   eval/parallel_for.cpp
+  store/run_lock.cpp
   store/run_reader.cpp
   store/run_store.cpp
   store/sqlite_database.cpp

@@ -21,7 +21,10 @@ config::Config with_values(const config::Config& base, const std::vector<std::st
 F1Objective::F1Objective(config::Config base, std::vector<std::string> paths)
     : base_(std::move(base)), paths_(std::move(paths)) {}
 
-Evaluation F1Objective::evaluate(std::span<const double> values, std::uint64_t) const {
+// One f1 rollout (Table I's settings) takes about a millisecond, so a cancellation is
+// noticed between evaluations and the rollout itself need not poll.
+Evaluation F1Objective::evaluate(std::span<const double> values, std::uint64_t,
+                                 const Cancellation&) const {
   const config::Config config = with_values(base_, paths_, values);
   return cpg::evaluate_f1(matsuoka_params(config), config.real("gait.uz"), f1_params(config));
 }

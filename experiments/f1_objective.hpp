@@ -14,7 +14,8 @@ class F1Objective final : public Objective {
  public:
   F1Objective(config::Config base, std::vector<std::string> paths);
 
-  Evaluation evaluate(std::span<const double> values, std::uint64_t seed) const override;
+  Evaluation evaluate(std::span<const double> values, std::uint64_t seed,
+                      const Cancellation& cancellation) const override;
   double failure_fitness() const override;
 
  private:

@@ -35,7 +35,8 @@ F2Objective::F2Objective(config::Config base, std::vector<std::string> paths)
   if (std::none_of(paths_.begin(), paths_.end(), changes_cpg)) shared_cpg_ = cpg_model(base_);
 }
 
-sim::WalkResult F2Objective::walk(const config::Config& config, bool record_trace) const {
+sim::WalkResult F2Objective::walk(const config::Config& config, bool record_trace,
+                                  const Cancellation& cancellation) const {
   const cpg::CpgModelResult own = shared_cpg_ ? cpg::CpgModelResult{} : cpg_model(config);
   const cpg::CpgModelResult& built = shared_cpg_ ? *shared_cpg_ : own;
   if (!built.model) {
@@ -43,11 +44,12 @@ sim::WalkResult F2Objective::walk(const config::Config& config, bool record_trac
   }
   sim::WalkSettings settings = walk_settings(config);
   settings.record_trace = record_trace;
-  return sim::walk(robot_, *built.model, settings);
+  return sim::walk(robot_, *built.model, settings, cancellation);
 }
 
-Evaluation F2Objective::evaluate(std::span<const double> values, std::uint64_t) const {
-  return walk(with_values(base_, paths_, values), false).evaluation;
+Evaluation F2Objective::evaluate(std::span<const double> values, std::uint64_t,
+                                 const Cancellation& cancellation) const {
+  return walk(with_values(base_, paths_, values), false, cancellation).evaluation;
 }
 
 double F2Objective::failure_fitness() const {

@@ -21,11 +21,13 @@ class F2Objective final : public Objective {
  public:
   F2Objective(config::Config base, std::vector<std::string> paths);
 
-  Evaluation evaluate(std::span<const double> values, std::uint64_t seed) const override;
+  Evaluation evaluate(std::span<const double> values, std::uint64_t seed,
+                      const Cancellation& cancellation) const override;
   double failure_fitness() const override;
 
   // The walk of a config (no optimised values applied), with its time series if asked.
-  sim::WalkResult walk(const config::Config& config, bool record_trace) const;
+  sim::WalkResult walk(const config::Config& config, bool record_trace,
+                       const Cancellation& cancellation = Cancellation::never()) const;
 
  private:
   config::Config base_;

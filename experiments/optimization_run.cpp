@@ -1,7 +1,9 @@
 #include "experiments/optimization_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
+#include <stdexcept>
 
 #include "core/eval/seeding.hpp"
 
@@ -32,7 +34,7 @@ store::RunSummary summary_of(const qea::Optimizer& optimizer, const Problem& pro
 store::RunSummary run_optimization(const config::Config& config, const Problem& problem,
                                    qea::Optimizer& optimizer, Evaluator& evaluator,
                                    store::RunStore& store, ProgressReporter* progress,
-                                   const std::atomic<bool>& stop) {
+                                   const Cancellation& stop) {
   const auto run_seed = static_cast<std::uint64_t>(config.integer("seed"));
   int generations = 0;
   std::size_t evaluations = 0;
@@ -43,7 +45,7 @@ store::RunSummary run_optimization(const config::Config& config, const Problem& 
     generations = resume->generations;
     evaluations = resume->evaluations;
   }
-  while (!optimizer.done()) {
+  while (!optimizer.done() && !stop.cancelled()) {
     const auto start = std::chrono::steady_clock::now();
     const int generation = optimizer.generation();
     const std::vector<qea::Candidate>& batch = optimizer.ask();
@@ -55,7 +57,19 @@ store::RunSummary run_optimization(const config::Config& config, const Problem& 
           {candidate.index, candidate.values,
            derive_seed(run_seed, static_cast<std::uint64_t>(generation), candidate.index)});
     }
-    std::vector<TaskResult> results = evaluator.evaluate(tasks);
+    std::vector<TaskResult> results;
+    try {
+      results = evaluator.evaluate(tasks, stop);
+    } catch (const Cancelled&) {
+      // The batch is incomplete: nothing of it is committed, and a resume computes this
+      // generation again from the optimiser state committed before it.
+      break;
+    }
+    if (std::any_of(results.begin(), results.end(), [](const TaskResult& result) {
+          return result.evaluation.status == EvalStatus::cancelled;
+        })) {
+      throw std::logic_error(evaluator.description() + " returned an abandoned evaluation");
+    }
 
     store::GenerationRecord record;
     record.generation = generation;
@@ -84,7 +98,6 @@ store::RunSummary run_optimization(const config::Config& config, const Problem& 
       progress->report({generation, best.fitness, record.mean_fitness, results.size(),
                         record.wall_time_s, evaluator.workers()});
     }
-    if (stop.load()) break;
   }
   if (progress) progress->finish();
   store::RunSummary summary = summary_of(optimizer, problem, generations, evaluations,

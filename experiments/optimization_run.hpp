@@ -1,8 +1,7 @@
 #pragma once
 
-#include <atomic>
-
 #include "core/config/config.hpp"
+#include "core/eval/cancellation.hpp"
 #include "core/eval/evaluator.hpp"
 #include "core/store/run_store.hpp"
 #include "experiments/problem.hpp"
@@ -12,12 +11,12 @@
 namespace evocpg {
 
 // The generation loop of design.md: ask the optimiser, evaluate the batch, tell, commit.
-// Continues after the last generation the store holds, if any. Stops after the current
-// generation when `stop` becomes true (the run is then "interrupted" and everything computed
-// so far is committed).
+// Continues after the last generation the store holds, if any. Once `stop` is cancelled the
+// evaluator abandons the current generation, which is not committed; the run is then
+// "interrupted" with every generation before it committed.
 store::RunSummary run_optimization(const config::Config& config, const Problem& problem,
                                    qea::Optimizer& optimizer, Evaluator& evaluator,
                                    store::RunStore& store, ProgressReporter* progress,
-                                   const std::atomic<bool>& stop);
+                                   const Cancellation& stop);
 
 }  // namespace evocpg

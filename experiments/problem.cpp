@@ -17,7 +17,8 @@ class DeJongObjective final : public Objective {
  public:
   DeJongObjective(qea::DeJongFunction function, bool noise) : function_(function), noise_(noise) {}
 
-  Evaluation evaluate(std::span<const double> values, std::uint64_t seed) const override {
+  Evaluation evaluate(std::span<const double> values, std::uint64_t seed,
+                      const Cancellation&) const override {
     return {qea::dejong(function_, values, noise_, seed), EvalStatus::ok, "", {}};
   }
   double failure_fitness() const override { return HUGE_VAL; }
@@ -31,7 +32,8 @@ class KnapsackObjective final : public Objective {
  public:
   explicit KnapsackObjective(qea::KnapsackInstance instance) : instance_(std::move(instance)) {}
 
-  Evaluation evaluate(std::span<const double> values, std::uint64_t) const override {
+  Evaluation evaluate(std::span<const double> values, std::uint64_t,
+                      const Cancellation&) const override {
     std::vector<std::uint8_t> selected(values.size());
     for (std::size_t i = 0; i < values.size(); ++i) selected[i] = values[i] >= 0.5 ? 1 : 0;
     const double weight = qea::total_weight(instance_, selected);

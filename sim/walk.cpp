@@ -102,7 +102,7 @@ double commanded_advance(const cpg::GaitPose& before, const cpg::GaitPose& after
 }  // namespace
 
 WalkResult walk(const std::shared_ptr<const RobotModel>& model, const cpg::CpgModel& cpg_model,
-                const WalkSettings& s) {
+                const WalkSettings& s, const Cancellation& cancellation) {
   const auto wall_start = std::chrono::steady_clock::now();
   WalkResult result;
   Evaluation& e = result.evaluation;
@@ -152,6 +152,15 @@ WalkResult walk(const std::shared_ptr<const RobotModel>& model, const cpg::CpgMo
   BaseState state = world.base_state();
 
   for (long k = -settle_steps; k < walk_steps; ++k) {
+    // One relaxed load per control period, beside a control step and its physics steps.
+    if (cancellation.cancelled()) {
+      result.trace.clear();
+      e = {2.0 * s.fall_penalty,
+           EvalStatus::cancelled,
+           "cancelled at t = " + std::to_string(static_cast<double>(k) * s.control_period) + " s",
+           {}};
+      return result;
+    }
     if (k >= 0) {
       cpg::CpgFeeds feeds{};
       if (s.feedback_enabled) {

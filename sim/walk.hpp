@@ -7,6 +7,7 @@
 
 #include "core/cpg/cpg_controller.hpp"
 #include "core/cpg/feedback.hpp"
+#include "core/eval/cancellation.hpp"
 #include "core/eval/evaluation.hpp"
 #include "sim/robot_model.hpp"
 #include "sim/world.hpp"
@@ -80,8 +81,11 @@ struct WalkResult {
 
 // Rolls the CPG out on the robot: eqs 1-16 -> leg IK -> joint servos, FSR -> eqs 17-22 ->
 // eq 1 when feedback is enabled, and scores the walk with eq 24. A pure function of its
-// arguments; physics blow-ups and falls are statuses of the result, never exceptions.
+// arguments; physics blow-ups and falls are statuses of the result, never exceptions. Once
+// `cancellation` is cancelled the walk stops within one control period and returns status
+// `cancelled` (no metrics, no trace).
 WalkResult walk(const std::shared_ptr<const RobotModel>& model, const cpg::CpgModel& cpg,
-                const WalkSettings& settings);
+                const WalkSettings& settings,
+                const Cancellation& cancellation = Cancellation::never());
 
 }  // namespace evocpg::sim

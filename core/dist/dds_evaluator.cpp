@@ -23,6 +23,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// A cancellation comes from a signal handler, which cannot wake a DDS waitset: the loops that
+// wait look at it at least this often.
+constexpr std::chrono::milliseconds cancellation_poll(100);
+
 std::string random_run_id() {
   std::random_device entropy;
   const std::uint64_t high = entropy();
@@ -103,14 +107,25 @@ class DdsEvaluator::Impl {
     dds_dispose(announcement_writer_.get(), &announcement_);
   }
 
-  std::vector<TaskResult> evaluate(const std::vector<Task>& tasks) {
+  std::vector<TaskResult> evaluate(const std::vector<Task>& tasks,
+                                   const Cancellation& cancellation) {
     start_batch(tasks);
     if (!waited_for_min_workers_) {
-      wait_for_min_workers();
+      wait_for_min_workers(cancellation);
       waited_for_min_workers_ = true;
     }
     auto last_report = Clock::now();
     while (remaining_ > 0) {
+      if (cancellation.cancelled()) {
+        // Nothing more is sent. What the workers still compute for this batch is dropped as
+        // late if it ever arrives, so a later batch starts clean; the workers themselves stop
+        // once the run's announcement is disposed.
+        for (auto& [id, worker] : workers_) {
+          for (Assignment& assignment : worker.inflight) assignment.abandoned = true;
+        }
+        queue_.clear();
+        throw Cancelled();
+      }
       handle_everything();
       if (remaining_ == 0) break;
       const auto now = Clock::now();
@@ -119,7 +134,8 @@ class DdsEvaluator::Impl {
                      remaining_);
         last_report = now;
       }
-      waitset_.wait(time_to_next_deadline(now));
+      waitset_.wait(
+          std::min<std::chrono::nanoseconds>(time_to_next_deadline(now), cancellation_poll));
     }
     return std::move(results_);
   }
@@ -159,9 +175,10 @@ class DdsEvaluator::Impl {
     remaining_ = tasks.size();
   }
 
-  void wait_for_min_workers() {
+  void wait_for_min_workers(const Cancellation& cancellation) {
     auto last_report = Clock::now() - std::chrono::seconds(10);
     for (;;) {
+      if (cancellation.cancelled()) throw Cancelled();
       handle_states();
       refresh_matches();
       const auto ready = std::count_if(workers_.begin(), workers_.end(),
@@ -173,7 +190,7 @@ class DdsEvaluator::Impl {
                      options_.min_workers, options_.domain, ready);
         last_report = now;
       }
-      waitset_.wait(std::chrono::seconds(1));
+      waitset_.wait(cancellation_poll);
     }
   }
 
@@ -490,8 +507,9 @@ DdsEvaluator::DdsEvaluator(const config::Config& config, double failure_fitness,
 
 DdsEvaluator::~DdsEvaluator() = default;
 
-std::vector<TaskResult> DdsEvaluator::evaluate(const std::vector<Task>& tasks) {
-  return impl_->evaluate(tasks);
+std::vector<TaskResult> DdsEvaluator::evaluate(const std::vector<Task>& tasks,
+                                               const Cancellation& cancellation) {
+  return impl_->evaluate(tasks, cancellation);
 }
 
 std::string DdsEvaluator::description() const {

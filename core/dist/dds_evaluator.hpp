@@ -25,7 +25,8 @@ class DdsEvaluator final : public Evaluator {
   DdsEvaluator(const DdsEvaluator&) = delete;
   DdsEvaluator& operator=(const DdsEvaluator&) = delete;
 
-  std::vector<TaskResult> evaluate(const std::vector<Task>& tasks) override;
+  std::vector<TaskResult> evaluate(const std::vector<Task>& tasks,
+                                   const Cancellation& cancellation) override;
   std::string description() const override;
   int workers() const override;  // workers currently in the run; safe from any thread
 

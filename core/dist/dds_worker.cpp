@@ -48,6 +48,9 @@ std::string new_worker_id(const std::string& host) {
 struct Session {
   std::string run_id;
   std::shared_ptr<const Objective> objective;
+  // Cancelled when the run ends or this worker leaves it: its tasks, running or queued, are
+  // abandoned, since nobody would take their results.
+  Cancellation ended;
   Entity task_subscriber;
   Entity task_reader;
   Entity task_condition;
@@ -235,6 +238,7 @@ class DdsWorker::Impl {
   }
 
   void leave(Session& session) {
+    session.ended.cancel();
     // Disposing (rather than just deleting) tells the master this is a clean exit.
     if (session.state_written) dds_dispose(session.state_writer.get(), &state_);
     waitset_.detach(session.task_condition.get());
@@ -278,7 +282,14 @@ class DdsWorker::Impl {
         job = std::move(jobs_.front());
         jobs_.pop_front();
       }
-      const TaskResult result = evaluate_task(*job.session->objective, job.task);
+      const Session& session = *job.session;
+      if (session.ended.cancelled()) continue;
+      const TaskResult result = evaluate_task(*session.objective, job.task, session.ended);
+      if (result.evaluation.status == EvalStatus::cancelled) {
+        spdlog::debug("worker {}: abandoned task {} of run {}, which ended", id_, job.task_id,
+                      session.run_id);
+        continue;
+      }
       const ResultMessage message(id_, job.session->run_id, job.task_id, job.attempt, result);
       const dds_return_t written = dds_write(job.session->result_writer.get(), &message.sample());
       if (written != DDS_RETCODE_OK) {

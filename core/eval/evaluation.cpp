@@ -17,6 +17,8 @@ std::string_view to_string(EvalStatus status) {
       return "invalid";
     case EvalStatus::failed:
       return "failed";
+    case EvalStatus::cancelled:
+      return "cancelled";
   }
   return "failed";
 }

@@ -14,6 +14,9 @@ enum class EvalStatus {
   physics_diverged,  // NaN or exploding simulation state (f2)
   invalid,           // the parameters describe something that cannot be run (e.g. u_z >= A_12)
   failed,            // the objective threw; the reason holds the message
+  // Abandoned before it finished (see Cancellation): not a result. It is never recorded nor
+  // sent, and eval_status_from_string does not accept it.
+  cancelled,
 };
 
 std::string_view to_string(EvalStatus status);

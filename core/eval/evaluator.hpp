@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/eval/cancellation.hpp"
 #include "core/eval/evaluation.hpp"
 
 namespace evocpg {
@@ -26,7 +27,10 @@ struct TaskResult {
 class Evaluator {
  public:
   virtual ~Evaluator() = default;
-  virtual std::vector<TaskResult> evaluate(const std::vector<Task>& tasks) = 0;
+  // Once `cancellation` is cancelled no further task is started and the running ones are
+  // abandoned; the call then throws Cancelled unless every task already had its result.
+  virtual std::vector<TaskResult> evaluate(const std::vector<Task>& tasks,
+                                           const Cancellation& cancellation) = 0;
   virtual std::string description() const = 0;
   virtual int workers() const = 0;
 };

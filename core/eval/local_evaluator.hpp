@@ -12,7 +12,8 @@ class LocalEvaluator final : public Evaluator {
   // jobs == 0 means one thread per hardware core.
   LocalEvaluator(const Objective& objective, int jobs);
 
-  std::vector<TaskResult> evaluate(const std::vector<Task>& tasks) override;
+  std::vector<TaskResult> evaluate(const std::vector<Task>& tasks,
+                                   const Cancellation& cancellation) override;
   std::string description() const override;
   int workers() const override { return jobs_; }
 
@@ -21,7 +22,9 @@ class LocalEvaluator final : public Evaluator {
   int jobs_;
 };
 
-// Runs one task, turning an exception into a `failed` evaluation (never a crash).
-TaskResult evaluate_task(const Objective& objective, const Task& task);
+// Runs one task, turning an exception into a `failed` evaluation (never a crash). An
+// evaluation abandoned through `cancellation` has status `cancelled`.
+TaskResult evaluate_task(const Objective& objective, const Task& task,
+                         const Cancellation& cancellation);
 
 }  // namespace evocpg

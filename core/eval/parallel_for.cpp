@@ -1,6 +1,7 @@
 #include "core/eval/parallel_for.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -9,13 +10,13 @@
 namespace evocpg {
 
 void parallel_for(std::size_t count, int threads, const std::function<void(std::size_t)>& job,
-                  const std::atomic<bool>* stop) {
+                  const Cancellation* stop) {
   std::atomic<std::size_t> next{0};
   std::mutex error_mutex;
   std::exception_ptr error;
   const auto work = [&] {
     for (std::size_t i = next++; i < count; i = next++) {
-      if (stop != nullptr && stop->load()) {
+      if (stop != nullptr && stop->cancelled()) {
         next = count;
         break;
       }

@@ -37,23 +37,27 @@ void use_wal(sqlite::Database& database) {
 }  // namespace
 
 std::unique_ptr<SqliteRunStore> SqliteRunStore::create(const std::filesystem::path& directory) {
+  std::filesystem::create_directories(directory);
+  RunLock lock(directory);
   if (holds_run(directory)) {
     throw BadStoreError(directory.string() +
                         " already holds a run; choose another --out, or continue it with "
                         "--resume (or evocpg resume " +
                         directory.string() + ")");
   }
-  return std::unique_ptr<SqliteRunStore>(new SqliteRunStore(directory, std::nullopt));
+  return std::unique_ptr<SqliteRunStore>(
+      new SqliteRunStore(directory, std::move(lock), std::nullopt));
 }
 
 std::unique_ptr<SqliteRunStore> SqliteRunStore::open(const std::filesystem::path& directory) {
+  RunLock lock(directory);
   return std::unique_ptr<SqliteRunStore>(
-      new SqliteRunStore(directory, open_existing_store(directory)));
+      new SqliteRunStore(directory, std::move(lock), open_existing_store(directory)));
 }
 
-SqliteRunStore::SqliteRunStore(std::filesystem::path directory,
+SqliteRunStore::SqliteRunStore(std::filesystem::path directory, RunLock lock,
                                std::optional<sqlite::Database> database)
-    : directory_(std::move(directory)), database_(std::move(database)) {}
+    : directory_(std::move(directory)), lock_(std::move(lock)), database_(std::move(database)) {}
 
 std::optional<ResumePoint> SqliteRunStore::begin(const config::Config& config) {
   return database_ ? continue_run(config) : create_run(config);

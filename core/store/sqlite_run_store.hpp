@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 
+#include "core/store/run_lock.hpp"
 #include "core/store/run_store.hpp"
 #include "core/store/sqlite_database.hpp"
 #include "core/store/sqlite_statement.hpp"
@@ -17,7 +18,8 @@ namespace evocpg::store {
 class SqliteRunStore final : public RunStore {
  public:
   // A new run in `directory`, created by begin(); throws BadStoreError when the directory
-  // already holds one.
+  // already holds one. Both take the directory's RunLock, held until this goes away: a
+  // directory another process writes to is refused (BadStoreError naming that process).
   static std::unique_ptr<SqliteRunStore> create(const std::filesystem::path& directory);
   // The run already in `directory`, to continue it; throws BadStoreError when there is none
   // or it cannot be read. begin() then refuses a config of another hash.
@@ -30,13 +32,15 @@ class SqliteRunStore final : public RunStore {
   const std::filesystem::path& directory() const { return directory_; }
 
  private:
-  SqliteRunStore(std::filesystem::path directory, std::optional<sqlite::Database> database);
+  SqliteRunStore(std::filesystem::path directory, RunLock lock,
+                 std::optional<sqlite::Database> database);
   std::optional<ResumePoint> create_run(const config::Config& config);
   std::optional<ResumePoint> continue_run(const config::Config& config);
   void prepare_statements();
   void update_run(const RunSummary& summary);
 
   std::filesystem::path directory_;
+  RunLock lock_;                              // released after the database is closed
   std::optional<sqlite::Database> database_;  // none until begin() creates a new run's store
   std::unique_ptr<sqlite::Statement> insert_generation_;
   std::unique_ptr<sqlite::Statement> insert_evaluation_;

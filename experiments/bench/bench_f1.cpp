@@ -21,7 +21,7 @@ void BM_F1Evaluation(benchmark::State& state) {
   const evocpg::Problem problem = evocpg::make_problem(config);
   const std::vector<double> values = evocpg::current_values(config, problem);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(problem.objective->evaluate(values, 0));
+    benchmark::DoNotOptimize(problem.objective->evaluate(values, 0, evocpg::Cancellation::never()));
   }
   state.counters["evaluations/s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -35,8 +35,10 @@ void BM_F1Generation(benchmark::State& state) {
   const auto optimizer = evocpg::make_optimizer(config, problem);
   evocpg::LocalEvaluator evaluator(*problem.objective, static_cast<int>(state.range(0)));
   std::vector<evocpg::Task> tasks;
-  for (const auto& candidate : optimizer->ask()) tasks.push_back({candidate.index, candidate.values, 0});
-  for (auto _ : state) benchmark::DoNotOptimize(evaluator.evaluate(tasks));
+  for (const auto& candidate : optimizer->ask())
+    tasks.push_back({candidate.index, candidate.values, 0});
+  for (auto _ : state)
+    benchmark::DoNotOptimize(evaluator.evaluate(tasks, evocpg::Cancellation::never()));
   state.counters["evaluations/s"] = benchmark::Counter(
       static_cast<double>(state.iterations() * tasks.size()), benchmark::Counter::kIsRate);
 }
@@ -52,7 +54,9 @@ void BM_QeaGenerationOverhead(benchmark::State& state) {
   for (auto _ : state) {
     const auto& batch = optimizer->ask();
     fitness.clear();
-    for (const auto& c : batch) fitness.push_back(problem.objective->evaluate(c.values, 0).fitness);
+    for (const auto& c : batch)
+      fitness.push_back(
+          problem.objective->evaluate(c.values, 0, evocpg::Cancellation::never()).fitness);
     optimizer->tell(fitness);
   }
 }

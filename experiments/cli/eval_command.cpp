@@ -33,7 +33,7 @@ int eval_command(const EvalArgs& args) {
                                  values.size()));
   }
   const Task task{0, values, derive_seed(static_cast<std::uint64_t>(config.integer("seed")), 0, 0)};
-  const TaskResult result = evaluate_task(*problem.objective, task);
+  const TaskResult result = evaluate_task(*problem.objective, task, Cancellation::never());
   const Evaluation& e = result.evaluation;
   if (args.json) {
     std::cout << store::to_json(e).dump() << '\n';

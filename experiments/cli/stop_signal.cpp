@@ -4,12 +4,12 @@
 
 namespace evocpg::cli {
 
-std::atomic<bool> stop_requested{false};
+Cancellation stop_requested;
 
 namespace {
 
 void request_stop(int signal) {
-  if (stop_requested.exchange(true)) {
+  if (stop_requested.cancel()) {
     std::signal(signal, SIG_DFL);
     std::raise(signal);
   }

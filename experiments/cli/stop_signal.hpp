@@ -1,12 +1,13 @@
 #pragma once
 
-#include <atomic>
+#include "core/eval/cancellation.hpp"
 
 namespace evocpg::cli {
 
-// Set by the first SIGINT/SIGTERM once install_stop_handlers() ran: the current generation
-// finishes and is committed. A second signal ends the process at once.
-extern std::atomic<bool> stop_requested;
+// Cancelled by the first SIGINT/SIGTERM once install_stop_handlers() ran: no new task is
+// started, the running ones are abandoned, and the generation they belong to is not
+// committed. A second signal ends the process at once.
+extern Cancellation stop_requested;
 void install_stop_handlers();
 
 }  // namespace evocpg::cli

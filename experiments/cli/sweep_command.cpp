@@ -7,6 +7,7 @@
 
 #include "core/config/config.hpp"
 #include "core/config/sweep_expansion.hpp"
+#include "core/store/run_lock.hpp"
 #include "core/store/run_reader.hpp"
 #include "core/store/sqlite_run_store.hpp"
 #include "core/store/store_schema.hpp"
@@ -104,6 +105,9 @@ int sweep_command(const SweepArgs& args) {
 
   const std::filesystem::path out(args.out);
   std::filesystem::create_directories(out);
+  // One sweep per directory: summary.csv has one writer, and a second sweep would only
+  // compete for the same cores or workers. Spreading a sweep means giving it more workers.
+  const store::RunLock sweep_lock(out);
   for (auto& run : runs) {
     run.summary.status = "pending";
     if (store::holds_run(out / run.name)) run.summary = store::RunReader(out / run.name).summary();
@@ -113,7 +117,7 @@ int sweep_command(const SweepArgs& args) {
   const EvaluatorProvider evaluators(runs.front().point.config, args.jobs);
   install_stop_handlers();
   for (auto& run : runs) {
-    if (stop_requested.load()) break;
+    if (stop_requested.cancelled()) break;
     if (run.summary.status == "finished") continue;
     const std::filesystem::path directory = out / run.name;
     const auto store = store::holds_run(directory) ? store::SqliteRunStore::open(directory)

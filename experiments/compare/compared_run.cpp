@@ -35,7 +35,7 @@ RunTrace run_compared(const ComparedProblem& compared, const ComparedOptimizer& 
           {candidate.index, candidate.values,
            derive_seed(run_seed, static_cast<std::uint64_t>(generation), candidate.index)});
     }
-    const std::vector<TaskResult> results = evaluator.evaluate(tasks);
+    const std::vector<TaskResult> results = evaluator.evaluate(tasks, Cancellation::never());
     std::vector<double> fitness;
     for (const TaskResult& result : results) {
       const double value = result.evaluation.fitness;

@@ -94,7 +94,7 @@ int Experiment::threads() const {
 
 void Experiment::parallel(std::size_t count, const std::function<void(std::size_t)>& job) const {
   parallel_for(count, threads(), job, &cli::stop_requested);
-  if (cli::stop_requested.load()) throw Interrupted("stopped; the same command starts again");
+  if (cli::stop_requested.cancelled()) throw Interrupted("stopped; the same command starts again");
 }
 
 sim::WalkResult Experiment::walk(const config::Config& config, bool record_trace) const {

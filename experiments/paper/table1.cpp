@@ -20,7 +20,7 @@ constexpr double kGridStep = 0.25;
 using cli::CsvWriter;
 
 Evaluation f1_at(const Problem& problem, double w1, double w2) {
-  return evaluate_task(*problem.objective, Task{0, {w1, w2}, 0}).evaluation;
+  return evaluate_task(*problem.objective, Task{0, {w1, w2}, 0}, Cancellation::never()).evaluation;
 }
 
 nlohmann::json describe(const Evaluation& e, double w1, double w2) {

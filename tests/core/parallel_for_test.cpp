@@ -30,13 +30,13 @@ TEST(ParallelFor, RethrowsTheFirstErrorAndStopsHandingOutIndices) {
 }
 
 TEST(ParallelFor, AStopHandsOutNoFurtherIndexAndReturnsNormally) {
-  std::atomic<bool> stop{false};
+  Cancellation stop;
   std::atomic<int> started{0};
   parallel_for(
       1000, 1,
       [&](std::size_t i) {
         ++started;
-        if (i == 5) stop = true;
+        if (i == 5) stop.cancel();
       },
       &stop);
   EXPECT_EQ(started.load(), 6);

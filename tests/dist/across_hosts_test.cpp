@@ -249,7 +249,8 @@ TEST_F(AcrossHosts, CuttingAWorkersLinkRequeuesItsTasksAndLeavesTheResultUnchang
       };
       dist::DdsEvaluator evaluator(config, make_problem(config).objective->failure_fitness(),
                                    options);
-      for (const std::vector<Task>& batch : batches) results.push_back(evaluator.evaluate(batch));
+      for (const std::vector<Task>& batch : batches)
+        results.push_back(evaluator.evaluate(batch, Cancellation::never()));
     } catch (const std::exception& e) {
       error = e.what();
     }

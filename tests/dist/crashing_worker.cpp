@@ -16,9 +16,10 @@ namespace {
 class CrashingObjective final : public evocpg::Objective {
  public:
   explicit CrashingObjective(std::unique_ptr<evocpg::Objective> inner) : inner_(std::move(inner)) {}
-  evocpg::Evaluation evaluate(std::span<const double> values, std::uint64_t seed) const override {
+  evocpg::Evaluation evaluate(std::span<const double> values, std::uint64_t seed,
+                              const evocpg::Cancellation& cancellation) const override {
     if (!values.empty() && values[0] == evocpg::testing::crash_marker) std::abort();
-    return inner_->evaluate(values, seed);
+    return inner_->evaluate(values, seed, cancellation);
   }
   double failure_fitness() const override { return inner_->failure_fitness(); }
 

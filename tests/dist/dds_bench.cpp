@@ -38,10 +38,11 @@ void throughput(int workers, int slots, std::size_t tasks_per_batch) {
     processes.push_back(
         start_worker(domain, fs::temp_directory_path() / "evocpg-bench.log", slots));
   }
-  evaluator.evaluate(spread_tasks(config, 500, 0));  // joins, matching, warm caches
+  evaluator.evaluate(spread_tasks(config, 500, 0),
+                     Cancellation::never());  // joins, matching, warm caches
   const std::vector<Task> tasks = spread_tasks(config, tasks_per_batch, 1);
   const auto start = Clock::now();
-  const std::vector<TaskResult> results = evaluator.evaluate(tasks);
+  const std::vector<TaskResult> results = evaluator.evaluate(tasks, Cancellation::never());
   const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
   double evaluating = 0.0;
   for (const auto& r : results) evaluating += r.wall_time_s;
@@ -78,7 +79,7 @@ void kill_to_requeue(double lease_s) {
   for (int i = 0; i < 2; ++i) {
     processes.push_back(start_worker(domain, fs::temp_directory_path() / "evocpg-bench.log"));
   }
-  evaluator.evaluate(spread_tasks(config, 200, 0));
+  evaluator.evaluate(spread_tasks(config, 200, 0), Cancellation::never());
   if (killed && requeued) {
     std::printf("lease %.2f s: SIGKILL to re-queue %.3f s\n", lease_s,
                 std::chrono::duration<double>(*requeued - *killed).count());

@@ -63,7 +63,7 @@ void f2_local(benchmark::State& state) {
   const std::vector<Task> tasks = bench_tasks(config, walks, 0);
   LocalEvaluator evaluator(*problem.objective, threads);
   for (auto _ : state) {
-    const std::vector<TaskResult> results = evaluator.evaluate(tasks);
+    const std::vector<TaskResult> results = evaluator.evaluate(tasks, Cancellation::never());
     if (threads == 1) {
       task_seconds.clear();
       for (const TaskResult& result : results) task_seconds.push_back(result.wall_time_s);
@@ -94,9 +94,9 @@ void f2_dds(benchmark::State& state) {
         fs::temp_directory_path() / "evocpg-efficiency-bench.log");
   }
   // Joining, matching and each worker's first objective build stay out of the timing.
-  evaluator.evaluate(spread_tasks(config, 2, 1));
+  evaluator.evaluate(spread_tasks(config, 2, 1), Cancellation::never());
   for (auto _ : state) {
-    const std::vector<TaskResult> results = evaluator.evaluate(tasks);
+    const std::vector<TaskResult> results = evaluator.evaluate(tasks, Cancellation::never());
     double total = 0.0;
     for (const TaskResult& result : results) total += result.wall_time_s;
     dds_walk_seconds[slots] = total;

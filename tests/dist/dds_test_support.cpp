@@ -160,7 +160,7 @@ std::vector<TaskResult> local_results(const config::Config& config,
                                       const std::vector<Task>& tasks) {
   const Problem problem = make_problem(config);
   LocalEvaluator local(*problem.objective, 1);
-  return local.evaluate(tasks);
+  return local.evaluate(tasks, Cancellation::never());
 }
 
 std::string differences(const std::vector<TaskResult>& expected,

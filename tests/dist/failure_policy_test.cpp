@@ -62,7 +62,7 @@ TEST_F(FailurePolicy, RepeatedlySigkilledWorkersLeaveTheResultUnchanged) {
   };
   for (std::uint64_t generation = 0; generation < 4; ++generation) {
     const std::vector<Task> tasks = spread_tasks(config, 60, generation);
-    const std::vector<TaskResult> results = evaluator.evaluate(tasks);
+    const std::vector<TaskResult> results = evaluator.evaluate(tasks, Cancellation::never());
     EXPECT_EQ(differences(local_results(config, tasks), results), "")
         << "generation " << generation;
   }
@@ -107,7 +107,9 @@ TEST_F(FailurePolicy, SigstoppedWorkerTimesOutAndItsLateResultIsDropped) {
     }
   };
   const std::vector<Task> first = spread_tasks(config, 80, 0);
-  EXPECT_EQ(differences(local_results(config, first), evaluator.evaluate(first)), "");
+  EXPECT_EQ(
+      differences(local_results(config, first), evaluator.evaluate(first, Cancellation::never())),
+      "");
   ASSERT_TRUE(stopped.has_value());
   kill(pid_of_worker(*stopped), SIGCONT);
 
@@ -123,7 +125,9 @@ TEST_F(FailurePolicy, SigstoppedWorkerTimesOutAndItsLateResultIsDropped) {
   // The resumed worker finishes what it held; those results are late and dropped, and it
   // is fed again afterwards.
   const std::vector<Task> second = spread_tasks(config, 40, 1);
-  EXPECT_EQ(differences(local_results(config, second), evaluator.evaluate(second)), "");
+  EXPECT_EQ(
+      differences(local_results(config, second), evaluator.evaluate(second, Cancellation::never())),
+      "");
   EXPECT_GE(of_stopped(DdsEventKind::result_dropped), 1u);
   for (const auto& e : events_) {
     if (e.kind == DdsEventKind::result_dropped) {
@@ -149,7 +153,7 @@ TEST_F(FailurePolicy, TaskLostOnMaxAttemptsWorkersIsRecordedFailed) {
   constexpr std::size_t poisoned = 5;
   tasks[poisoned].values[0] = crash_marker;
 
-  std::vector<TaskResult> results = evaluator.evaluate(tasks);
+  std::vector<TaskResult> results = evaluator.evaluate(tasks, Cancellation::never());
   const Evaluation& failed = results[poisoned].evaluation;
   EXPECT_EQ(failed.status, EvalStatus::failed);
   EXPECT_EQ(failed.fitness, problem.objective->failure_fitness());
@@ -185,7 +189,9 @@ TEST_F(FailurePolicy, WorkerJoiningMidGenerationGetsWorkWithinOneSecond) {
     }
   };
   const std::vector<Task> tasks = spread_tasks(config, 200, 0);
-  EXPECT_EQ(differences(local_results(config, tasks), evaluator.evaluate(tasks)), "");
+  EXPECT_EQ(
+      differences(local_results(config, tasks), evaluator.evaluate(tasks, Cancellation::never())),
+      "");
   ASSERT_TRUE(first_task_of_late.has_value()) << "the late worker never got a task";
   const double delay = std::chrono::duration<double>(*first_task_of_late - started_late).count();
   EXPECT_LT(delay, 1.0) << "from process start to its first task";
@@ -210,7 +216,9 @@ TEST_F(FailurePolicy, CleanlyStoppedWorkerHandsBackItsTasksAtOnce) {
     }
   };
   const std::vector<Task> tasks = spread_tasks(config, 80, 0);
-  EXPECT_EQ(differences(local_results(config, tasks), evaluator.evaluate(tasks)), "");
+  EXPECT_EQ(
+      differences(local_results(config, tasks), evaluator.evaluate(tasks, Cancellation::never())),
+      "");
   ASSERT_TRUE(terminated.has_value());
   ASSERT_EQ(count_events(events_, DdsEventKind::worker_left), 1u);
   EXPECT_EQ(count_events(events_, DdsEventKind::worker_lost), 0u);

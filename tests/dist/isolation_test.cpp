@@ -38,8 +38,8 @@ TEST_F(Isolation, TwoRunsOnOneDomainDoNotSeeEachOthersTasks) {
   std::vector<TaskResult> results_a;
   std::vector<TaskResult> results_b;
   {
-    std::jthread a([&] { results_a = run_a.evaluate(tasks_a); });
-    std::jthread b([&] { results_b = run_b.evaluate(tasks_b); });
+    std::jthread a([&] { results_a = run_a.evaluate(tasks_a, Cancellation::never()); });
+    std::jthread b([&] { results_b = run_b.evaluate(tasks_b, Cancellation::never()); });
   }
   EXPECT_EQ(differences(local_results(f1, tasks_a), results_a), "");
   EXPECT_EQ(differences(local_results(dejong, tasks_b), results_b), "");
@@ -102,7 +102,9 @@ TEST_F(Isolation, WorkerOfAnotherBuildOrProtocolIsRefusedAndNeverFed) {
        std::chrono::steady_clock::now() < deadline;
        ++generation) {
     const std::vector<Task> tasks = spread_tasks(config, 10, generation);
-    EXPECT_EQ(differences(local_results(config, tasks), evaluator.evaluate(tasks)), "");
+    EXPECT_EQ(
+        differences(local_results(config, tasks), evaluator.evaluate(tasks, Cancellation::never())),
+        "");
   }
   EXPECT_NE(refused(wrong_build_id).find("build 'evocpg-0.0.0-another-build' differs"),
             std::string::npos)

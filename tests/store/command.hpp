@@ -19,6 +19,7 @@ class Command {
   Command(const Command&) = delete;
   Command& operator=(const Command&) = delete;
 
+  pid_t pid() const { return pid_; }
   // SIGKILL to evocpg, as a crash would; then to the processes it had started.
   void kill_hard();
   // Waits for the exit; the exit status, or -1 when it did not exit normally.

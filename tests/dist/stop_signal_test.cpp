@@ -1,0 +1,272 @@
+// The first SIGINT/SIGTERM stops a run at once, whatever it is doing: waiting for DDS workers
+// that never come or are gone, or in the middle of a generation of long walks. The generation
+// in progress is not committed, the run is `interrupted` with exit status 130, and its resume
+// ends as the uninterrupted run, bit for bit.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <thread>
+
+#include "core/dist/dds_evaluator.hpp"
+#include "core/eval/local_evaluator.hpp"
+#include "core/store/run_reader.hpp"
+#include "core/store/store_schema.hpp"
+#include "experiments/problem.hpp"
+#include "tests/dist/dds_test_support.hpp"
+#include "tests/store/run_history.hpp"
+
+namespace evocpg::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using std::chrono::milliseconds;
+using std::chrono::seconds;
+
+const std::string f1_config = std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/f1.yaml";
+const std::string fig8_config = std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/fig8.yaml";
+const std::string loopback = std::string(EVOCPG_SOURCE_DIR) + "/configs/dds/loopback.xml";
+
+// Polls `condition` until it holds or `limit` passes: a store offers nothing to wait on.
+bool eventually(const std::function<bool()>& condition, seconds limit) {
+  const auto deadline = Clock::now() + limit;
+  while (!condition()) {
+    if (Clock::now() > deadline) return false;
+    std::this_thread::sleep_for(milliseconds(10));
+  }
+  return true;
+}
+
+store::RunSummary summary_of(const fs::path& directory) {
+  return store::RunReader(directory).summary();
+}
+
+int committed_generations(const fs::path& directory) {
+  try {
+    return store::holds_run(directory) ? summary_of(directory).generations : 0;
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
+std::size_t occurrences(const std::string& text, const std::string& part) {
+  std::size_t count = 0;
+  for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++count;
+  return count;
+}
+
+class StopSignal : public DdsTest {
+ protected:
+  std::vector<std::string> dds_settings(int min_workers) const {
+    return {"evaluator.kind=dds", "evaluator.min_workers=" + std::to_string(min_workers),
+            "evaluator.domain=" + std::to_string(domain_), "evaluator.dds_config=" + loopback};
+  }
+
+  // `evocpg ARGS` to its end; its exit status (-1 if it did not exit normally).
+  int evocpg(const std::vector<std::string>& arguments, const std::string& name) {
+    ChildProcess process(evocpg_executable(), arguments, log(name));
+    const int status = process.wait();
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+  // Sends `signal` to `run` and waits for its exit: how long that took, and the status.
+  std::pair<Clock::duration, int> stop(ChildProcess& run, int signal) {
+    const auto sent = Clock::now();
+    run.signal(signal);
+    // Far beyond the bound the callers assert, so a slow exit is measured, not cut off.
+    const std::optional<int> status = run.wait_for(seconds(20));
+    const Clock::duration took = Clock::now() - sent;
+    if (!status) return {took, -1};
+    return {took, WIFEXITED(*status) ? WEXITSTATUS(*status) : -1};
+  }
+
+  // The interrupted run in `out`, resumed with two spawned workers, must end as `reference`.
+  void expect_resume_gives(const fs::path& out, const fs::path& reference) {
+    ASSERT_EQ(evocpg({"resume", out.string(), "evaluator.spawn=2"}, "resume"), 0)
+        << read_text(log("resume"));
+    EXPECT_EQ(run_history(out), run_history(reference));
+    EXPECT_EQ(run_summary(out), run_summary(reference));
+  }
+
+  void interrupt_while_no_worker_joined(int signal) {
+    const std::vector<std::string> run{"run", f1_config, "qea.generations=5", "seed=8"};
+    const fs::path reference = logs_ / "reference";
+    std::vector<std::string> local = run;
+    local.insert(local.end(), {"--out", reference.string()});
+    ASSERT_EQ(evocpg(local, "reference"), 0) << read_text(log("reference"));
+
+    const fs::path out = logs_ / "out";
+    std::vector<std::string> dds = run;
+    const std::vector<std::string> settings = dds_settings(2);
+    dds.insert(dds.end(), settings.begin(), settings.end());
+    dds.insert(dds.end(), {"--out", out.string()});
+    ChildProcess waiting(evocpg_executable(), dds, log("run"));
+    ASSERT_TRUE(wait_for_text(log("run"), "waiting for 2 DDS workers", milliseconds(60000)))
+        << read_text(log("run"));
+
+    const auto [took, status] = stop(waiting, signal);
+    EXPECT_EQ(status, 130) << read_text(log("run"));
+    EXPECT_LT(took, seconds(1)) << "exit " << std::chrono::duration<double>(took).count()
+                                << " s after it";
+    ASSERT_NE(status, -1);
+    EXPECT_EQ(summary_of(out).status, "interrupted");
+    EXPECT_EQ(summary_of(out).generations, 0);
+    expect_resume_gives(out, reference);
+  }
+};
+
+TEST_F(StopSignal, SigintEndsADdsRunWaitingForWorkersWithinASecond) {
+  interrupt_while_no_worker_joined(SIGINT);
+}
+
+TEST_F(StopSignal, SigtermEndsADdsRunWaitingForWorkersWithinASecond) {
+  interrupt_while_no_worker_joined(SIGTERM);
+}
+
+TEST_F(StopSignal, SigtermEndsADdsRunWhoseWorkersAreAllGoneWithinASecond) {
+  const std::vector<std::string> run{"run", f1_config, "qea.generations=40", "seed=9"};
+  const fs::path reference = logs_ / "reference";
+  std::vector<std::string> local = run;
+  local.insert(local.end(), {"--out", reference.string()});
+  ASSERT_EQ(evocpg(local, "reference"), 0) << read_text(log("reference"));
+
+  std::vector<ChildProcess> workers;
+  workers.push_back(start_worker(domain_, log("w0")));
+  workers.push_back(start_worker(domain_, log("w1")));
+  const fs::path out = logs_ / "out";
+  std::vector<std::string> dds = run;
+  const std::vector<std::string> settings = dds_settings(2);
+  dds.insert(dds.end(), settings.begin(), settings.end());
+  dds.insert(dds.end(), {"--out", out.string()});
+  ChildProcess master(evocpg_executable(), dds, log("run"));
+  ASSERT_TRUE(eventually([&] { return committed_generations(out) > 0; }, seconds(60)))
+      << read_text(log("run"));
+  for (ChildProcess& worker : workers) {
+    worker.signal(SIGKILL);
+    worker.wait();
+  }
+  // Both losses noticed (each worker's liveliness lease ran out): the master has no worker.
+  ASSERT_TRUE(
+      eventually([&] { return occurrences(read_text(log("run")), " lost (") >= 2; }, seconds(60)))
+      << read_text(log("run"));
+  const int committed = committed_generations(out);
+  ASSERT_LT(committed, 41) << "the run finished before its workers were killed";
+
+  const auto [took, status] = stop(master, SIGTERM);
+  EXPECT_EQ(status, 130) << read_text(log("run"));
+  EXPECT_LT(took, seconds(1)) << "exit " << std::chrono::duration<double>(took).count()
+                              << " s after it";
+  ASSERT_NE(status, -1);
+  EXPECT_EQ(summary_of(out).status, "interrupted");
+  EXPECT_EQ(summary_of(out).generations, committed);
+  expect_resume_gives(out, reference);
+}
+
+// Seconds the walk of `values` (by default the config's own gains) takes on this machine,
+// now; it must walk to the end, not fall.
+double walk_seconds(const config::Config& config, std::vector<double> values = {}) {
+  const Problem problem = make_problem(config);
+  if (values.empty()) values = current_values(config, problem);
+  const auto start = Clock::now();
+  const Evaluation walked = problem.objective->evaluate(values, 0, Cancellation::never());
+  const double took = std::chrono::duration<double>(Clock::now() - start).count();
+  EXPECT_EQ(walked.status, EvalStatus::ok) << walked.reason;
+  EXPECT_EQ(walked.metrics.at("fell"), 0.0) << walked.reason;
+  return took;
+}
+
+TEST_F(StopSignal, SigtermAbandonsAGenerationOfLongWalksWithinTwoSeconds) {
+  constexpr auto bound = seconds(2);
+  // A generation must outlast the bound by far, so that finishing it could not pass the test:
+  // two threads walk population x 2 candidates, each taking what one walk takes here.
+  std::vector<std::string> overrides{"walk.duration=3", "qea.generations=1", "seed=2",
+                                     "qea.observations=2", "evaluator.jobs=2"};
+  const double walk = walk_seconds(config::Config::load(fig8_config, overrides));
+  const int population = static_cast<int>(std::ceil(3.0 * 2.0 / walk));
+  overrides.push_back("qea.population=" + std::to_string(population));
+  std::vector<std::string> run{"run", fig8_config};
+  run.insert(run.end(), overrides.begin(), overrides.end());
+
+  const fs::path reference = logs_ / "reference";
+  std::vector<std::string> whole = run;
+  whole.insert(whole.end(), {"--out", reference.string()});
+  ASSERT_EQ(evocpg(whole, "reference"), 0) << read_text(log("reference"));
+  // Measured, not estimated: walks that fall end early.
+  const double generation_1 = store::RunReader(reference).history().at(1).wall_time_s;
+  ASSERT_GT(generation_1, 1.5 * std::chrono::duration<double>(bound).count())
+      << "a generation too short to tell abandoning it from finishing it";
+
+  const fs::path out = logs_ / "out";
+  run.insert(run.end(), {"--out", out.string()});
+  ChildProcess walking(evocpg_executable(), run, log("run"));
+  // Generation 1 starts as soon as generation 0 is committed.
+  ASSERT_TRUE(eventually([&] { return committed_generations(out) == 1; }, seconds(120)))
+      << read_text(log("run"));
+  const auto [took, status] = stop(walking, SIGTERM);
+  EXPECT_EQ(status, 130) << read_text(log("run"));
+  EXPECT_LT(took, bound) << "exit " << std::chrono::duration<double>(took).count()
+                         << " s after it, in a generation of " << generation_1 << " s";
+  ASSERT_NE(status, -1);
+  EXPECT_EQ(summary_of(out).status, "interrupted");
+  EXPECT_EQ(summary_of(out).generations, 1) << "the interrupted generation was committed";
+  ASSERT_EQ(evocpg({"resume", out.string()}, "resume"), 0) << read_text(log("resume"));
+  EXPECT_EQ(run_history(out), run_history(reference));
+  EXPECT_EQ(run_summary(out), run_summary(reference));
+}
+
+// A run cancelled while a worker walks one of its tasks: the master returns at once, and once
+// the run has ended the worker drops that walk and is free for the next run long before the
+// walk would have finished.
+TEST_F(StopSignal, AWorkerAbandonsTheTaskOfARunThatEnded) {
+  const config::Config long_walk = config::Config::load(fig8_config, {"walk.duration=20"});
+  const config::Config short_walk = config::Config::load(fig8_config, {"walk.duration=0.5"});
+  const std::vector<Task> walked = spread_tasks(long_walk, 1);
+  const double walk = walk_seconds(long_walk, walked[0].values);
+  ChildProcess worker(evocpg_executable(),
+                      {"worker", "--domain", std::to_string(domain_), "--slots", "1"}, log("w"));
+  dist::DdsEvaluatorOptions options;
+  options.domain = domain_;
+  std::optional<Clock::time_point> sent;
+  options.on_event = [&](const dist::DdsEvent& event) {
+    if (event.kind == dist::DdsEventKind::task_sent) sent = event.time;
+  };
+  {
+    const Problem problem = make_problem(long_walk);
+    dist::DdsEvaluator evaluator(long_walk, problem.objective->failure_fitness(), options);
+    Cancellation cancellation;
+    std::optional<Clock::time_point> returned;
+    std::jthread evaluating([&] {
+      EXPECT_THROW(evaluator.evaluate(walked, cancellation), Cancelled);
+      returned = Clock::now();
+    });
+    ASSERT_TRUE(eventually([&] { return sent.has_value(); }, seconds(60)));
+    // Well into the walk, with most of it still to go.
+    std::this_thread::sleep_until(*sent + std::chrono::duration_cast<Clock::duration>(
+                                              std::chrono::duration<double>(walk / 4)));
+    const auto cancelled = Clock::now();
+    cancellation.cancel();
+    evaluating.join();
+    ASSERT_TRUE(returned.has_value());
+    EXPECT_LT(*returned - cancelled, milliseconds(500));
+  }  // the run ends: its announcement is disposed
+  const Clock::time_point walk_would_end =
+      *sent + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(walk));
+
+  options.on_event = nullptr;
+  const Problem problem = make_problem(short_walk);
+  dist::DdsEvaluator next_run(short_walk, problem.objective->failure_fitness(), options);
+  const std::vector<Task> tasks = spread_tasks(short_walk, 1);
+  EXPECT_EQ(differences(local_results(short_walk, tasks),
+                        next_run.evaluate(tasks, Cancellation::never())),
+            "");
+  EXPECT_LT(Clock::now(), walk_would_end)
+      << "the worker finished the ended run's " << walk << " s walk first";
+}
+
+}  // namespace
+}  // namespace evocpg::testing
