@@ -7,12 +7,15 @@ add_library(evocpg_core
   eval/evaluation.cpp
   eval/local_evaluator.cpp
   eval/parallel_for.cpp
+  store/read_only_store.cpp
   store/run_reader.cpp
   store/run_store.cpp
   store/sqlite_database.cpp
   store/sqlite_run_store.cpp
   store/sqlite_statement.cpp
   store/sqlite_transaction.cpp
+  store/store_checksums.cpp
+  store/store_contents.cpp
   store/store_schema.cpp
   cpg/matsuoka.cpp
   cpg/oscillation_analysis.cpp

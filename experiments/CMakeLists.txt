@@ -27,6 +27,7 @@ add_executable(evocpg
   cli/eval_command.cpp
   cli/experiment_command.cpp
   cli/evaluator_provider.cpp
+  cli/check_command.cpp
   cli/export_command.cpp
   cli/resume_command.cpp
   cli/run_execution.cpp

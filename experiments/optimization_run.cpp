@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "core/eval/seeding.hpp"
+#include "core/store/bad_store_error.hpp"
 
 namespace evocpg {
 
@@ -39,7 +40,14 @@ store::RunSummary run_optimization(const config::Config& config, const Problem& 
   if (const std::optional<store::ResumePoint> resume = store.begin(config)) {
     // Evaluations are deterministic and the optimiser's state is complete, so continuing
     // from the last committed generation gives the uninterrupted run's history.
-    optimizer.load(resume->optimizer_state);
+    try {
+      optimizer.load(resume->optimizer_state);
+    } catch (const std::exception& e) {
+      // The store verified as intact, yet holds a state this optimiser cannot continue from.
+      throw store::BadStoreError("damaged run store: table generations, generation " +
+                                 std::to_string(resume->generations - 1) +
+                                 ": column optimizer_state: " + e.what());
+    }
     generations = resume->generations;
     evaluations = resume->evaluations;
   }

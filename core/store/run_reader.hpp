@@ -5,33 +5,27 @@
 #include <vector>
 
 #include "core/store/run_store.hpp"
-#include "core/store/sqlite_database.hpp"
+#include "core/store/store_contents.hpp"
 
 namespace evocpg::store {
 
-// What a run store says about its run as a whole.
-struct StoredRun {
-  std::string config_hash;
-  std::string config_yaml;    // the effective config, every key
-  std::string config_source;  // the file it was loaded from, for relative paths in it
-  std::string objective;
-  std::vector<std::string> parameter_names;  // config keys of the search space, in order
-};
-
-// Reads a run directory's store (for show, export, resume and sweeps) without changing it;
-// the constructor throws BadStoreError for a directory without an intact store.
+// Reads a run directory's store (for show, export, check, resume and sweeps) without changing
+// a byte of the directory, even while a run writes to it: everything in one read transaction,
+// so one consistent snapshot, verified whole (see load_store_contents). The constructor throws
+// BadStoreError for a directory without an intact store.
 class RunReader {
  public:
-  explicit RunReader(const std::filesystem::path& directory);
+  explicit RunReader(const std::filesystem::path& directory, FileCheck check = FileCheck::quick);
 
-  const StoredRun& run() const { return run_; }
-  RunSummary summary() const;
+  const StoredRun& run() const { return contents_.run; }
+  const RunSummary& summary() const { return contents_.summary; }
   // Every committed generation with its evaluations, in order.
-  std::vector<GenerationRecord> history() const;
+  const std::vector<GenerationRecord>& history() const { return contents_.generations; }
+  int schema_version() const { return contents_.schema_version; }
+  bool checksums_verified() const { return contents_.checksums; }
 
  private:
-  sqlite::Database database_;
-  StoredRun run_;
+  StoreContents contents_;
 };
 
 }  // namespace evocpg::store

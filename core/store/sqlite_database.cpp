@@ -2,6 +2,7 @@
 
 #include <sqlite3.h>
 
+#include <cctype>
 #include <utility>
 
 namespace evocpg::store::sqlite {
@@ -14,20 +15,48 @@ bool Error::is_damage() const {
          code_ == SQLITE_IOERR_SHORT_READ;
 }
 
-Database::Database(const std::filesystem::path& file, Mode mode) : file_(file) {
-  int flags = SQLITE_OPEN_NOMUTEX;
+namespace {
+
+int open_flags(Database::Mode mode) {
   switch (mode) {
-    case Mode::read_only:
-      flags |= SQLITE_OPEN_READONLY;
-      break;
-    case Mode::read_write:
-      flags |= SQLITE_OPEN_READWRITE;
-      break;
-    case Mode::create:
-      flags |= SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
-      break;
+    case Database::Mode::read_only:
+      return SQLITE_OPEN_READONLY;
+    case Database::Mode::read_write:
+      return SQLITE_OPEN_READWRITE;
+    case Database::Mode::create:
+      return SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
   }
-  const int code = sqlite3_open_v2(file.c_str(), &db_, flags, nullptr);
+  return SQLITE_OPEN_READONLY;
+}
+
+// A file: URI of an absolute path, every byte but unreserved ones and '/' percent-encoded.
+std::string file_uri(const std::filesystem::path& file) {
+  static constexpr char digits[] = "0123456789ABCDEF";
+  std::string uri = "file:";
+  for (const unsigned char c : std::filesystem::absolute(file).string()) {
+    if (std::isalnum(c) || c == '/' || c == '-' || c == '.' || c == '_' || c == '~') {
+      uri += static_cast<char>(c);
+    } else {
+      uri += '%';
+      uri += digits[c >> 4];
+      uri += digits[c & 0xf];
+    }
+  }
+  return uri;
+}
+
+}  // namespace
+
+Database::Database(const std::filesystem::path& file, Mode mode)
+    : Database(file.string(), open_flags(mode), file) {}
+
+Database Database::read_only(const std::filesystem::path& file, const std::string& parameters) {
+  return Database(file_uri(file) + "?" + parameters, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, file);
+}
+
+Database::Database(const std::string& name, int flags, const std::filesystem::path& file)
+    : file_(file) {
+  const int code = sqlite3_open_v2(name.c_str(), &db_, flags | SQLITE_OPEN_NOMUTEX, nullptr);
   if (code != SQLITE_OK) {
     const std::string message = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(code);
     close();

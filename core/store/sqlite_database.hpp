@@ -27,6 +27,8 @@ class Database {
   enum class Mode { read_only, read_write, create };
 
   Database(const std::filesystem::path& file, Mode mode);
+  // Read-only, with URI query parameters (such as "immutable=1" or "readonly_shm=1").
+  static Database read_only(const std::filesystem::path& file, const std::string& parameters);
   ~Database();
   Database(Database&& other) noexcept;
   Database& operator=(Database&& other) noexcept;
@@ -42,6 +44,7 @@ class Database {
   void check(int code, const std::string& doing) const;
 
  private:
+  Database(const std::string& name, int flags, const std::filesystem::path& file);
   void close() noexcept;
 
   sqlite3* db_ = nullptr;

@@ -4,6 +4,7 @@
 #include <ctime>
 
 #include "core/store/bad_store_error.hpp"
+#include "core/store/run_reader.hpp"
 #include "core/store/sqlite_transaction.hpp"
 #include "core/store/store_schema.hpp"
 
@@ -47,16 +48,27 @@ std::unique_ptr<SqliteRunStore> SqliteRunStore::create(const std::filesystem::pa
 }
 
 std::unique_ptr<SqliteRunStore> SqliteRunStore::open(const std::filesystem::path& directory) {
-  return std::unique_ptr<SqliteRunStore>(
-      new SqliteRunStore(directory, open_existing_store(directory)));
+  // Verified whole through a read-only connection first, so a store refused here, or by
+  // begin() for another config, is left exactly as it was.
+  const RunReader reader(directory);
+  StoredState stored;
+  stored.config_hash = reader.run().config_hash;
+  stored.schema_version = reader.schema_version();
+  if (!reader.history().empty()) {
+    const GenerationRecord& last = reader.history().back();
+    stored.resume.emplace();
+    stored.resume->generations = last.generation + 1;
+    stored.resume->evaluations = reader.summary().evaluations;
+    stored.resume->optimizer_state = last.optimizer_state;
+  }
+  return std::unique_ptr<SqliteRunStore>(new SqliteRunStore(directory, std::move(stored)));
 }
 
-SqliteRunStore::SqliteRunStore(std::filesystem::path directory,
-                               std::optional<sqlite::Database> database)
-    : directory_(std::move(directory)), database_(std::move(database)) {}
+SqliteRunStore::SqliteRunStore(std::filesystem::path directory, std::optional<StoredState> stored)
+    : directory_(std::move(directory)), stored_(std::move(stored)) {}
 
 std::optional<ResumePoint> SqliteRunStore::begin(const config::Config& config) {
-  return database_ ? continue_run(config) : create_run(config);
+  return stored_ ? continue_run(config) : create_run(config);
 }
 
 std::optional<ResumePoint> SqliteRunStore::create_run(const config::Config& config) {
@@ -89,6 +101,7 @@ std::optional<ResumePoint> SqliteRunStore::create_run(const config::Config& conf
         .bind(6, now)
         .bind(7, now);
     insert.run();
+    store_run_checksum(database);
     transaction.commit();
   }
   std::filesystem::rename(building, store_file(directory_));
@@ -100,38 +113,22 @@ std::optional<ResumePoint> SqliteRunStore::create_run(const config::Config& conf
 
 std::optional<ResumePoint> SqliteRunStore::continue_run(const config::Config& config) {
   const std::string file = store_file(directory_).string();
-  {
-    sqlite::Statement run(*database_, "SELECT config_hash FROM run");
-    run.step();
-    const std::string stored = run.text(0);
-    if (stored != config.hash()) {
-      throw BadStoreError(file + ": the run was made with config " + stored + ", not " +
-                          config.hash() +
-                          " (a key that changes results differs, or this build reads the "
-                          "config differently)");
-    }
-  }
-  sqlite::Statement last(*database_,
-                         "SELECT generation, optimizer_state FROM generations "
-                         "ORDER BY generation DESC LIMIT 1");
-  std::optional<ResumePoint> point;
-  if (last.step()) {
-    point.emplace();
-    point->generations = static_cast<int>(last.integer(0)) + 1;
-    try {
-      point->optimizer_state = nlohmann::json::parse(last.text(1));
-    } catch (const nlohmann::json::exception& e) {
-      throw BadStoreError(file + ": damaged optimiser state of generation " +
-                          std::to_string(last.integer(0)) + ": " + e.what());
-    }
-    sqlite::Statement count(*database_, "SELECT count(*) FROM evaluations");
-    count.step();
-    point->evaluations = static_cast<std::size_t>(count.integer(0));
+  if (stored_->config_hash != config.hash()) {
+    throw BadStoreError(file + ": the run was made with config " + stored_->config_hash + ", not " +
+                        config.hash() +
+                        " (a key that changes results differs, or this build reads the "
+                        "config differently)");
   }
   // Only now, with the run known to be this one, may the store be written.
+  database_.emplace(store_file(directory_), sqlite::Database::Mode::read_write);
   use_wal(*database_);
+  if (stored_->schema_version < store_schema_version) {
+    sqlite::Transaction transaction(*database_);
+    upgrade_store_schema(*database_);
+    transaction.commit();
+  }
   prepare_statements();
-  return point;
+  return stored_->resume;
 }
 
 void SqliteRunStore::prepare_statements() {
@@ -161,6 +158,7 @@ void SqliteRunStore::update_run(const RunSummary& summary) {
     update_run_->bind_null(3).bind_null(4);
   }
   update_run_->run();
+  store_run_checksum(*database_);
 }
 
 void SqliteRunStore::commit(const GenerationRecord& generation, const RunSummary& summary) {
@@ -191,6 +189,7 @@ void SqliteRunStore::commit(const GenerationRecord& generation, const RunSummary
         .bind(10, e.result.wall_time_s);
     insert_evaluation_->run();
   }
+  store_generation_checksum(*database_, generation.generation);
   update_run(summary);
   transaction.commit();
 }

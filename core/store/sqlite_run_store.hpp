@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "core/store/run_store.hpp"
 #include "core/store/sqlite_database.hpp"
@@ -30,14 +31,22 @@ class SqliteRunStore final : public RunStore {
   const std::filesystem::path& directory() const { return directory_; }
 
  private:
-  SqliteRunStore(std::filesystem::path directory, std::optional<sqlite::Database> database);
+  // What open() verified of an existing run: enough to refuse another config and continue.
+  struct StoredState {
+    std::string config_hash;
+    int schema_version = 0;
+    std::optional<ResumePoint> resume;
+  };
+
+  SqliteRunStore(std::filesystem::path directory, std::optional<StoredState> stored);
   std::optional<ResumePoint> create_run(const config::Config& config);
   std::optional<ResumePoint> continue_run(const config::Config& config);
   void prepare_statements();
   void update_run(const RunSummary& summary);
 
   std::filesystem::path directory_;
-  std::optional<sqlite::Database> database_;  // none until begin() creates a new run's store
+  std::optional<StoredState> stored_;         // none for a new run
+  std::optional<sqlite::Database> database_;  // none until begin() opens or creates the store
   std::unique_ptr<sqlite::Statement> insert_generation_;
   std::unique_ptr<sqlite::Statement> insert_evaluation_;
   std::unique_ptr<sqlite::Statement> update_run_;

@@ -15,6 +15,8 @@ namespace evocpg::store::sqlite {
 // columns from 0, as in the C API; reset() makes it ready to run again with new bindings.
 class Statement {
  public:
+  enum class Type { integer, real, text, blob, null };
+
   Statement(const Database& database, std::string_view sql);
   ~Statement();
   Statement(const Statement&) = delete;
@@ -31,6 +33,7 @@ class Statement {
   void run();
   void reset();
 
+  Type type(int column) const;  // the stored value's type, before any conversion
   bool is_null(int column) const;
   double real(int column) const;  // NULL reads as NaN
   std::int64_t integer(int column) const;

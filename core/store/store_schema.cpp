@@ -1,10 +1,13 @@
 #include "core/store/store_schema.hpp"
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/store/bad_store_error.hpp"
 #include "core/store/sqlite_statement.hpp"
+#include "core/store/store_checksums.hpp"
 
 namespace evocpg::store {
 
@@ -23,7 +26,8 @@ CREATE TABLE run (
   best_fitness    REAL,
   best_parameters TEXT,
   created_at      TEXT NOT NULL,
-  updated_at      TEXT NOT NULL
+  updated_at      TEXT NOT NULL,
+  checksum        TEXT NOT NULL DEFAULT ''
 );
 CREATE TABLE generations (
   generation      INTEGER PRIMARY KEY,
@@ -33,7 +37,8 @@ CREATE TABLE generations (
   evaluations     INTEGER NOT NULL,
   wall_time_s     REAL NOT NULL,
   optimizer_state TEXT NOT NULL,
-  committed_at    TEXT NOT NULL
+  committed_at    TEXT NOT NULL,
+  checksum        TEXT NOT NULL DEFAULT ''
 );
 CREATE TABLE evaluations (
   generation       INTEGER NOT NULL REFERENCES generations (generation),
@@ -49,11 +54,6 @@ CREATE TABLE evaluations (
   PRIMARY KEY (generation, candidate)
 ) WITHOUT ROWID;
 )sql";
-
-int pragma_integer(const sqlite::Database& database, const std::string& pragma) {
-  sqlite::Statement statement(database, "PRAGMA " + pragma);
-  return statement.step() ? static_cast<int>(statement.integer(0)) : 0;
-}
 
 }  // namespace
 
@@ -71,43 +71,30 @@ void create_store_schema(sqlite::Database& database) {
   database.execute("PRAGMA user_version = " + std::to_string(store_schema_version));
 }
 
-sqlite::Database open_existing_store(const std::filesystem::path& run_directory) {
-  const std::filesystem::path file = store_file(run_directory);
-  if (!std::filesystem::is_regular_file(file)) {
-    throw BadStoreError(run_directory.string() + ": no run here (" + file.filename().string() +
-                        " not found)");
+void upgrade_store_schema(sqlite::Database& database) {
+  database.execute(
+      "ALTER TABLE run ADD COLUMN checksum TEXT NOT NULL DEFAULT '';"
+      "ALTER TABLE generations ADD COLUMN checksum TEXT NOT NULL DEFAULT ''");
+  std::vector<std::int64_t> generations;
+  {
+    sqlite::Statement select(database, "SELECT generation FROM generations");
+    while (select.step()) generations.push_back(select.integer(0));
   }
-  try {
-    sqlite::Database database(file, sqlite::Database::Mode::read_write);
-    // Whole-file check first: a truncated or overwritten store must be refused before
-    // anything reads (or, resuming, writes) a half-valid history.
-    sqlite::Statement check(database, "PRAGMA quick_check");
-    std::string problems;
-    while (check.step()) {
-      const std::string line = check.text(0);
-      if (line != "ok") problems += (problems.empty() ? "" : "; ") + line;
-    }
-    if (!problems.empty()) {
-      throw BadStoreError(file.string() + ": damaged run store: " + problems);
-    }
-    if (pragma_integer(database, "application_id") != store_application_id) {
-      throw BadStoreError(file.string() + ": not an evocpg run store");
-    }
-    const int version = pragma_integer(database, "user_version");
-    if (version > store_schema_version) {
-      throw BadStoreError(file.string() + ": written by a newer evocpg (store schema " +
-                          std::to_string(version) + "; this build reads up to " +
-                          std::to_string(store_schema_version) + ")");
-    }
-    sqlite::Statement run(database, "SELECT count(*) FROM run");
-    if (!run.step() || run.integer(0) != 1) {
-      throw BadStoreError(file.string() + ": the store holds no run record");
-    }
-    return database;
-  } catch (const sqlite::Error& e) {
-    if (e.is_damage()) throw BadStoreError(std::string("damaged run store: ") + e.what());
-    throw;
-  }
+  for (const std::int64_t generation : generations) store_generation_checksum(database, generation);
+  store_run_checksum(database);
+  database.execute("PRAGMA user_version = " + std::to_string(store_schema_version));
+}
+
+void store_generation_checksum(sqlite::Database& database, std::int64_t generation) {
+  sqlite::Statement update(database, "UPDATE generations SET checksum = ? WHERE generation = ?");
+  update.bind(1, generation_checksum(database, generation)).bind(2, generation);
+  update.run();
+}
+
+void store_run_checksum(sqlite::Database& database) {
+  sqlite::Statement update(database, "UPDATE run SET checksum = ?");
+  update.bind(1, run_checksum(database));
+  update.run();
 }
 
 nlohmann::json json_number(double value) {
@@ -118,8 +105,10 @@ nlohmann::json json_number(double value) {
 
 double number_from_json(const nlohmann::json& value) {
   if (value.is_null()) return NAN;
-  if (value.is_string()) return value.get<std::string>() == "-inf" ? -HUGE_VAL : HUGE_VAL;
-  return value.get<double>();
+  if (value.is_number()) return value.get<double>();
+  if (value == "inf") return HUGE_VAL;
+  if (value == "-inf") return -HUGE_VAL;
+  throw std::invalid_argument(value.dump() + " is not a number");
 }
 
 }  // namespace evocpg::store

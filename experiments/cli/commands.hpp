@@ -41,6 +41,9 @@ struct ShowArgs {
   std::string directory;
   bool json = false;
 };
+struct CheckArgs {
+  std::string directory;
+};
 struct ResumeArgs {
   std::string directory;
   std::vector<std::string> overrides;
@@ -80,6 +83,7 @@ void add_eval(CLI::App& app, EvalArgs& args);
 void add_trace(CLI::App& app, TraceArgs& args);
 void add_show(CLI::App& app, ShowArgs& args);
 void add_worker(CLI::App& app, WorkerArgs& args);
+void add_check(CLI::App& app, CheckArgs& args);
 void add_resume(CLI::App& app, ResumeArgs& args);
 void add_export(CLI::App& app, ExportArgs& args);
 void add_sweep(CLI::App& app, SweepArgs& args);
@@ -90,6 +94,7 @@ int eval_command(const EvalArgs& args);
 int trace_command(const TraceArgs& args);
 int show_command(const ShowArgs& args);
 int worker_command(const WorkerArgs& args);
+int check_command(const CheckArgs& args);
 int resume_command(const ResumeArgs& args);
 int export_command(const ExportArgs& args);
 int sweep_command(const SweepArgs& args);

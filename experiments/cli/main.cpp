@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   evocpg::cli::EvalArgs eval;
   evocpg::cli::TraceArgs trace;
   evocpg::cli::ShowArgs show;
+  evocpg::cli::CheckArgs check;
   evocpg::cli::WorkerArgs worker;
   evocpg::cli::ResumeArgs resume;
   evocpg::cli::ExportArgs export_args;
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   evocpg::cli::add_eval(app, eval);
   evocpg::cli::add_trace(app, trace);
   evocpg::cli::add_show(app, show);
+  evocpg::cli::add_check(app, check);
   evocpg::cli::add_resume(app, resume);
   evocpg::cli::add_export(app, export_args);
   evocpg::cli::add_sweep(app, sweep);
@@ -51,6 +53,7 @@ int main(int argc, char** argv) {
     if (name == "eval") return evocpg::cli::eval_command(eval);
     if (name == "trace") return evocpg::cli::trace_command(trace);
     if (name == "show") return evocpg::cli::show_command(show);
+    if (name == "check") return evocpg::cli::check_command(check);
     if (name == "resume") return evocpg::cli::resume_command(resume);
     if (name == "export") return evocpg::cli::export_command(export_args);
     if (name == "sweep") return evocpg::cli::sweep_command(sweep);

@@ -1,6 +1,7 @@
 # Helpers for tests that run evocpg and compare what its run stores hold.
-add_library(evocpg_store_test_support STATIC command.cpp run_history.cpp)
-target_link_libraries(evocpg_store_test_support PUBLIC evocpg_core PRIVATE evocpg_warnings evocpg_fp)
+add_library(evocpg_store_test_support STATIC command.cpp run_history.cpp store_files.cpp)
+target_link_libraries(evocpg_store_test_support PUBLIC evocpg_core SQLite::SQLite3
+                      PRIVATE evocpg_warnings evocpg_fp)
 target_compile_definitions(evocpg_store_test_support PRIVATE
   EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
@@ -10,6 +11,11 @@ evocpg_add_test(store_tests SOURCES sqlite_run_store_test.cpp sweep_expansion_te
 evocpg_add_test(store_cli_tests SOURCES kill_resume_test.cpp store_cli_test.cpp sweep_test.cpp
                 LIBS evocpg_store_test_support LABEL integration)
 add_dependencies(store_cli_tests evocpg)
+
+# Damaged stores, read-only readers and consistent snapshots, through the command line.
+evocpg_add_test(store_integrity_tests SOURCES store_integrity_test.cpp
+                LIBS evocpg_store_test_support LABEL integration)
+add_dependencies(store_integrity_tests evocpg)
 
 # The CI smoke optimisation: f2 over DDS with spawned workers, kill-and-resume included.
 evocpg_add_test(smoke_tests SOURCES smoke_test.cpp LIBS evocpg_store_test_support LABEL smoke)

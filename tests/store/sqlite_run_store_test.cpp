@@ -15,6 +15,7 @@
 #include "core/store/store_schema.hpp"
 #include "tests/store/command.hpp"
 #include "tests/store/run_history.hpp"
+#include "tests/store/store_files.hpp"
 
 namespace evocpg::testing {
 namespace {
@@ -57,7 +58,7 @@ store::RunSummary summary(int generations, const std::string& status) {
   s.generations = generations;
   s.evaluations = static_cast<std::size_t>(3 * generations);
   s.has_best = true;
-  s.best_fitness = 0.05;
+  s.best_fitness = generation(generations - 1).best_fitness;  // the run's best is the last's
   s.best_parameters = {{"cpg.w1", 1.0 / 3.0}, {"cpg.w2", -2.5}};
   s.termination = status == "finished" ? "generation limit" : "";
   return s;
@@ -80,6 +81,11 @@ class Store : public ::testing::Test {
     store->commit(generation(0), summary(1, "running"));
     store->commit(generation(1), summary(2, "running"));
     store->finish(summary(2, "finished"));
+  }
+
+  void write_run_fresh() {
+    fs::remove_all(dir_);
+    write_run();
   }
 
   void sql(const std::string& statement) const {
@@ -207,10 +213,71 @@ TEST_F(Store, RefusesAnotherConfigUntouched) {
   EXPECT_THAT(refusal_of_resume(f1_config({"seed=99"})), HasSubstr("the run was made with config"));
 }
 
-TEST_F(Store, RefusesAStoredHashThatNoLongerMatchesUntouched) {
+TEST_F(Store, RefusesAnEditedRunRecordUntouched) {
   write_run();
   sql("UPDATE run SET config_hash = '0123456789abcdef'");
-  EXPECT_THAT(refusal_of_resume(f1_config()), HasSubstr("0123456789abcdef"));
+  EXPECT_THAT(refusal_of_resume(f1_config()), HasSubstr("table run: checksum mismatch"));
+}
+
+// A store of schema 1, as evocpg wrote it before checksums: the same tables without them.
+void downgrade_to_schema_1(const fs::path& file) {
+  run_sql(file,
+          "ALTER TABLE run DROP COLUMN checksum; ALTER TABLE generations DROP COLUMN checksum; "
+          "PRAGMA user_version = 1");
+}
+
+TEST_F(Store, ReadsASchema1StoreAndGivesItChecksumsWhenResumed) {
+  {
+    auto store = store::SqliteRunStore::create(dir_);
+    store->begin(f1_config());
+    store->commit(generation(0), summary(1, "running"));
+    store->commit(generation(1), summary(2, "running"));
+  }
+  const fs::path file = store::store_file(dir_);
+  downgrade_to_schema_1(file);
+  const std::string before = read_text(file);
+  {
+    const store::RunReader reader(dir_, store::FileCheck::full);
+    EXPECT_EQ(reader.schema_version(), 1);
+    EXPECT_FALSE(reader.checksums_verified());
+    EXPECT_EQ(reader.history().size(), 2u);
+  }
+  EXPECT_EQ(read_text(file), before) << "reading changed a schema-1 store";
+
+  auto store = store::SqliteRunStore::open(dir_);
+  const auto resume = store->begin(f1_config());
+  ASSERT_TRUE(resume.has_value());
+  EXPECT_EQ(resume->generations, 2);
+  store->commit(generation(2), summary(3, "running"));
+  const store::RunReader reader(dir_);
+  EXPECT_EQ(reader.schema_version(), store::store_schema_version);
+  EXPECT_TRUE(reader.checksums_verified());
+  EXPECT_EQ(reader.history().size(), 3u);
+}
+
+TEST_F(Store, ASchema1StoreIsStillVerifiedRowByRow) {
+  write_run();
+  const fs::path file = store::store_file(dir_);
+  downgrade_to_schema_1(file);
+  run_sql(file, "DELETE FROM evaluations WHERE generation = 1 AND candidate = 1");
+  EXPECT_THAT(refusal_of_resume(f1_config()),
+              HasSubstr("table evaluations, generation 1: candidate 1 is missing"));
+}
+
+TEST_F(Store, EveryCommittedValueIsUnderAChecksum) {
+  write_run();
+  const fs::path file = store::store_file(dir_);
+  for (const std::string edit :
+       {"UPDATE evaluations SET worker = 'host-2' WHERE generation = 0 AND candidate = 2",
+        "UPDATE evaluations SET wall_time_s = 0.005 WHERE generation = 1 AND candidate = 0",
+        "UPDATE generations SET committed_at = '2000-01-01T00:00:00Z' WHERE generation = 0",
+        "UPDATE generations SET mean_fitness = 0.75 WHERE generation = 1",
+        "UPDATE run SET termination = 'converged'"}) {
+    write_run_fresh();
+    run_sql(file, edit);
+    EXPECT_THAT(refusal_of_resume(f1_config()), HasSubstr("checksum mismatch")) << edit;
+    EXPECT_THROW(store::RunReader{dir_}, store::BadStoreError) << edit;
+  }
 }
 
 TEST_F(Store, RefusesANewerSchemaUntouched) {

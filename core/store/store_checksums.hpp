@@ -1,0 +1,33 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "core/store/sqlite_database.hpp"
+#include "core/store/sqlite_statement.hpp"
+
+namespace evocpg::store {
+
+// FNV-1a (64 bits) over rows as SQLite returns them: each value's type, then its bytes (an
+// integer's 8 bytes, a real's IEEE bits, a text's length and bytes). Every step of FNV-1a is
+// a bijection of its state, so a change of any one value of equal length always changes the
+// checksum, and any other change does but with a chance of 2^-64.
+class RowChecksum {
+ public:
+  // Columns 0 .. columns-1 of the statement's current row.
+  void add_row(const sqlite::Statement& row, int columns);
+  std::string hex() const;
+
+ private:
+  void add_bytes(const void* data, std::size_t size);
+
+  std::uint64_t state_ = 0xcbf29ce484222325ULL;
+};
+
+// The checksum of a generation: its row in `generations` (all but the checksum), then its
+// evaluations' rows in candidate order. Written at commit, verified on every read.
+std::string generation_checksum(const sqlite::Database& database, std::int64_t generation);
+// The checksum of the run record (all its columns but the checksum).
+std::string run_checksum(const sqlite::Database& database);
+
+}  // namespace evocpg::store

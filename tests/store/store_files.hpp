@@ -1,0 +1,25 @@
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace evocpg::testing {
+
+// Every file of a directory (not recursive) with its bytes, to show that a command changed,
+// added or removed nothing in it.
+std::map<std::string, std::string> directory_contents(const std::filesystem::path& directory);
+
+// Runs `statements` on a database file with the SQLite library, as a user with sqlite3 would;
+// throws std::runtime_error with SQLite's message when they fail.
+void run_sql(const std::filesystem::path& database, const std::string& statements);
+
+// Runs `program ARGS` to completion as the unprivileged user `nobody` (setpriv), output
+// appended to `log`; its exit status, or -1 when it did not exit normally.
+int run_as_nobody(const std::vector<std::string>& arguments, const std::filesystem::path& log);
+
+// The rows of a CSV file without quoting (evocpg's numeric columns), header first.
+std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& file);
+
+}  // namespace evocpg::testing
