@@ -268,8 +268,8 @@ void read_evaluations(const sqlite::Database& database, StoreContents& contents,
     const Where table(file, "table evaluations");
     const std::int64_t generation = integer_at(row, 0, "generation", table);
     if (generation < 0 || generation >= static_cast<std::int64_t>(contents.generations.size())) {
-      table.damaged("an evaluation of generation " + std::to_string(generation) +
-                    " has no generation row");
+      Where(file, "table generations, generation " + std::to_string(generation))
+          .damaged("the row is missing, yet table evaluations holds evaluations of it");
     }
     GenerationRecord& owner = contents.generations[static_cast<std::size_t>(generation)];
     const Where in_generation(file, "table evaluations, generation " + std::to_string(generation));

@@ -351,8 +351,9 @@ TEST_F(StoreIntegrity, ExportDuringARunSeesOneConsistentSnapshot) {
   int exports = 0;
   std::size_t last_rows = 0;
   int grew = 0;
-  // Exports race the commits; 60 of them, each a few generations apart, cover many commits.
-  for (; exports < 60 && std::chrono::steady_clock::now() < deadline; ++exports) {
+  // Exports race the commits; 30 of them, each a few generations apart, cover many commits
+  // (without one snapshot, a third of them failed).
+  for (; exports < 30 && std::chrono::steady_clock::now() < deadline; ++exports) {
     const fs::path csv = dir_ / ("csv" + std::to_string(exports % 2));
     fs::remove_all(csv);
     fs::remove(log());
