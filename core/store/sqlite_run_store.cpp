@@ -122,11 +122,6 @@ std::optional<ResumePoint> SqliteRunStore::continue_run(const config::Config& co
   // Only now, with the run known to be this one, may the store be written.
   database_.emplace(store_file(directory_), sqlite::Database::Mode::read_write);
   use_wal(*database_);
-  if (stored_->schema_version < store_schema_version) {
-    sqlite::Transaction transaction(*database_);
-    upgrade_store_schema(*database_);
-    transaction.commit();
-  }
   prepare_statements();
   return stored_->resume;
 }
@@ -161,8 +156,16 @@ void SqliteRunStore::update_run(const RunSummary& summary) {
   store_run_checksum(*database_);
 }
 
+void SqliteRunStore::upgrade_if_older() {
+  // Deferred to the first write, so a resume refused before it leaves the store as it was.
+  if (!stored_ || stored_->schema_version >= store_schema_version) return;
+  upgrade_store_schema(*database_);
+  stored_->schema_version = store_schema_version;
+}
+
 void SqliteRunStore::commit(const GenerationRecord& generation, const RunSummary& summary) {
   sqlite::Transaction transaction(*database_);
+  upgrade_if_older();
   insert_generation_->bind(1, std::int64_t{generation.generation})
       .bind(2, generation.best_fitness)
       .bind(3, json_numbers(generation.best_values))
@@ -196,6 +199,7 @@ void SqliteRunStore::commit(const GenerationRecord& generation, const RunSummary
 
 void SqliteRunStore::finish(const RunSummary& summary) {
   sqlite::Transaction transaction(*database_);
+  upgrade_if_older();
   update_run(summary);
   transaction.commit();
 }

@@ -43,6 +43,7 @@ class SqliteRunStore final : public RunStore {
   std::optional<ResumePoint> continue_run(const config::Config& config);
   void prepare_statements();
   void update_run(const RunSummary& summary);
+  void upgrade_if_older();
 
   std::filesystem::path directory_;
   std::optional<StoredState> stored_;         // none for a new run

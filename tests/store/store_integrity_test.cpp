@@ -229,6 +229,21 @@ TEST_F(StoreIntegrity, DamagedRowsAndTablesAreRefusedNamingWhere) {
   }
 }
 
+// Checksums catch an edited state; a schema-1 store has none, so the optimiser's own refusal
+// of the state must be the bad store it is.
+TEST_F(StoreIntegrity, AStateTheOptimizerCannotLoadIsRefused) {
+  const fs::path run = finished_run();
+  run_sql(run / "run.sqlite",
+          "ALTER TABLE run DROP COLUMN checksum; ALTER TABLE generations DROP COLUMN checksum; "
+          "PRAGMA user_version = 1; UPDATE run SET status = 'interrupted'; "
+          "UPDATE generations SET optimizer_state = '{}' WHERE generation = 3");
+  const auto before = directory_contents(run);
+  EXPECT_EQ(evocpg({"resume", run.string()}), 2) << read_text(log());
+  EXPECT_THAT(read_text(log()),
+              HasSubstr("table generations, generation 3: column optimizer_state"));
+  EXPECT_EQ(directory_contents(run), before);
+}
+
 TEST_F(StoreIntegrity, AnUnreadableStoreIsRefused) {
   const fs::path run = finished_run();
   fs::permissions(run / "run.sqlite", fs::perms::none);
