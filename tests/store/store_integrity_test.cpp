@@ -296,7 +296,12 @@ TEST_F(StoreIntegrity, ReadersChangeNoByteOfAFinishedOrKilledRun) {
   const fs::path finished = finished_run("finished");
   const fs::path killed = killed_run(dir_, 5);
   ASSERT_TRUE(fs::exists(killed / "run.sqlite-wal")) << "the killed run left no -wal";
-  for (const fs::path& run : {finished, killed}) {
+  // Its -wal without the -shm, as a copy of the files that matter would leave it.
+  const fs::path without_shm = dir_ / "without-shm";
+  fs::create_directories(without_shm);
+  fs::copy_file(killed / "run.sqlite", without_shm / "run.sqlite");
+  fs::copy_file(killed / "run.sqlite-wal", without_shm / "run.sqlite-wal");
+  for (const fs::path& run : {finished, killed, without_shm}) {
     const auto before = directory_contents(run);
     for (const std::vector<std::string>& arguments :
          {std::vector<std::string>{"show", run.string()},
