@@ -4,6 +4,7 @@
 #include <ctime>
 
 #include "core/store/bad_store_error.hpp"
+#include "core/store/run_reader.hpp"
 #include "core/store/sqlite_transaction.hpp"
 #include "core/store/store_schema.hpp"
 
@@ -50,17 +51,33 @@ std::unique_ptr<SqliteRunStore> SqliteRunStore::create(const std::filesystem::pa
 }
 
 std::unique_ptr<SqliteRunStore> SqliteRunStore::open(const std::filesystem::path& directory) {
+  // A directory without a run gets no lock file: the reader's refusal leaves it as it was.
+  if (!holds_run(directory)) RunReader{directory};
   RunLock lock(directory);
+  // Verified whole through a read-only connection first (under the lock, so no other writer
+  // commits meanwhile), so a store refused here, or by begin() for another config, is left
+  // exactly as it was.
+  const RunReader reader(directory);
+  StoredState stored;
+  stored.config_hash = reader.run().config_hash;
+  stored.schema_version = reader.schema_version();
+  if (!reader.history().empty()) {
+    const GenerationRecord& last = reader.history().back();
+    stored.resume.emplace();
+    stored.resume->generations = last.generation + 1;
+    stored.resume->evaluations = reader.summary().evaluations;
+    stored.resume->optimizer_state = last.optimizer_state;
+  }
   return std::unique_ptr<SqliteRunStore>(
-      new SqliteRunStore(directory, std::move(lock), open_existing_store(directory)));
+      new SqliteRunStore(directory, std::move(lock), std::move(stored)));
 }
 
 SqliteRunStore::SqliteRunStore(std::filesystem::path directory, RunLock lock,
-                               std::optional<sqlite::Database> database)
-    : directory_(std::move(directory)), lock_(std::move(lock)), database_(std::move(database)) {}
+                               std::optional<StoredState> stored)
+    : directory_(std::move(directory)), lock_(std::move(lock)), stored_(std::move(stored)) {}
 
 std::optional<ResumePoint> SqliteRunStore::begin(const config::Config& config) {
-  return database_ ? continue_run(config) : create_run(config);
+  return stored_ ? continue_run(config) : create_run(config);
 }
 
 std::optional<ResumePoint> SqliteRunStore::create_run(const config::Config& config) {
@@ -93,6 +110,7 @@ std::optional<ResumePoint> SqliteRunStore::create_run(const config::Config& conf
         .bind(6, now)
         .bind(7, now);
     insert.run();
+    store_run_checksum(database);
     transaction.commit();
   }
   std::filesystem::rename(building, store_file(directory_));
@@ -104,38 +122,17 @@ std::optional<ResumePoint> SqliteRunStore::create_run(const config::Config& conf
 
 std::optional<ResumePoint> SqliteRunStore::continue_run(const config::Config& config) {
   const std::string file = store_file(directory_).string();
-  {
-    sqlite::Statement run(*database_, "SELECT config_hash FROM run");
-    run.step();
-    const std::string stored = run.text(0);
-    if (stored != config.hash()) {
-      throw BadStoreError(file + ": the run was made with config " + stored + ", not " +
-                          config.hash() +
-                          " (a key that changes results differs, or this build reads the "
-                          "config differently)");
-    }
-  }
-  sqlite::Statement last(*database_,
-                         "SELECT generation, optimizer_state FROM generations "
-                         "ORDER BY generation DESC LIMIT 1");
-  std::optional<ResumePoint> point;
-  if (last.step()) {
-    point.emplace();
-    point->generations = static_cast<int>(last.integer(0)) + 1;
-    try {
-      point->optimizer_state = nlohmann::json::parse(last.text(1));
-    } catch (const nlohmann::json::exception& e) {
-      throw BadStoreError(file + ": damaged optimiser state of generation " +
-                          std::to_string(last.integer(0)) + ": " + e.what());
-    }
-    sqlite::Statement count(*database_, "SELECT count(*) FROM evaluations");
-    count.step();
-    point->evaluations = static_cast<std::size_t>(count.integer(0));
+  if (stored_->config_hash != config.hash()) {
+    throw BadStoreError(file + ": the run was made with config " + stored_->config_hash + ", not " +
+                        config.hash() +
+                        " (a key that changes results differs, or this build reads the "
+                        "config differently)");
   }
   // Only now, with the run known to be this one, may the store be written.
+  database_.emplace(store_file(directory_), sqlite::Database::Mode::read_write);
   use_wal(*database_);
   prepare_statements();
-  return point;
+  return stored_->resume;
 }
 
 void SqliteRunStore::prepare_statements() {
@@ -165,10 +162,19 @@ void SqliteRunStore::update_run(const RunSummary& summary) {
     update_run_->bind_null(3).bind_null(4);
   }
   update_run_->run();
+  store_run_checksum(*database_);
+}
+
+void SqliteRunStore::upgrade_if_older() {
+  // Deferred to the first write, so a resume refused before it leaves the store as it was.
+  if (!stored_ || stored_->schema_version >= store_schema_version) return;
+  upgrade_store_schema(*database_);
+  stored_->schema_version = store_schema_version;
 }
 
 void SqliteRunStore::commit(const GenerationRecord& generation, const RunSummary& summary) {
   sqlite::Transaction transaction(*database_);
+  upgrade_if_older();
   insert_generation_->bind(1, std::int64_t{generation.generation})
       .bind(2, generation.best_fitness)
       .bind(3, json_numbers(generation.best_values))
@@ -195,12 +201,14 @@ void SqliteRunStore::commit(const GenerationRecord& generation, const RunSummary
         .bind(10, e.result.wall_time_s);
     insert_evaluation_->run();
   }
+  store_generation_checksum(*database_, generation.generation);
   update_run(summary);
   transaction.commit();
 }
 
 void SqliteRunStore::finish(const RunSummary& summary) {
   sqlite::Transaction transaction(*database_);
+  upgrade_if_older();
   update_run(summary);
   transaction.commit();
 }
