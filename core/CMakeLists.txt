@@ -1,9 +1,11 @@
 add_library(evocpg_core
   config/config.cpp
   config/config_error.cpp
+  config/count_limit.cpp
   config/schema.cpp
   config/sweep_expansion.cpp
   config/value.cpp
+  config/yaml_key_path.cpp
   eval/evaluation.cpp
   eval/local_evaluator.cpp
   eval/parallel_for.cpp

@@ -6,14 +6,18 @@
 #include <fstream>
 #include <map>
 #include <optional>
-#include <set>
 #include <sstream>
 
 #include "core/config/config_error.hpp"
+#include "core/config/count_limit.hpp"
+#include "core/config/yaml_key_path.hpp"
 
 namespace evocpg::config {
 
 namespace {
+
+// A config is a page of keys; anything larger is not one (and /dev/zero never ends).
+constexpr std::uintmax_t kMaxConfigBytes = 1 << 20;
 
 Location location_of(const YAML::Node& node, const std::string& source) {
   const YAML::Mark mark = node.Mark();
@@ -95,20 +99,25 @@ Value validated(const FieldSpec& field, const Value& value, const Location& wher
       check_bounds(field, v, where);
       return Value{v};
     }
-    case Kind::text:
-      if (!std::holds_alternative<std::string>(value)) break;
+    case Kind::text: {
+      const auto* s = std::get_if<std::string>(&value);
+      if (!s) break;
+      if (const auto problem = utf8_error(*s)) {
+        throw ConfigError(where, field.path, "not valid UTF-8 text: " + *problem);
+      }
       return value;
+    }
     case Kind::choice: {
       const auto* s = std::get_if<std::string>(&value);
       if (!s) break;
       for (const auto& c : field.choices) {
         if (c == *s) return value;
       }
-      throw ConfigError(where, field.path, "'" + *s + "' is not " + kind_name(field));
+      throw ConfigError(where, field.path, shown(value) + " is not " + kind_name(field));
     }
   }
   throw ConfigError(where, field.path,
-                    "wrong type: expected " + kind_name(field) + ", got " + to_text(value));
+                    "wrong type: expected " + kind_name(field) + ", got " + shown(value));
 }
 
 // The C++ value a YAML scalar spells, typed by what the field expects so that, e.g., a
@@ -157,11 +166,17 @@ class ConfigLoader {
     try {
       root = YAML::Load(text);
     } catch (const YAML::ParserException& e) {
-      throw ConfigError({source, e.mark.line + 1, e.mark.column + 1}, "", e.msg);
+      throw ConfigError({source, e.mark.line + 1, e.mark.column + 1},
+                        key_path_at_syntax_error(text), e.msg);
     }
-    if (root.IsNull()) return;
+    if (root.IsNull()) {
+      throw ConfigError({source, 0, 0}, "",
+                        "a config must be a mapping of keys; this one is empty");
+    }
     if (!root.IsMap()) {
-      throw ConfigError(location_of(root, source), "", "a config must be a map of keys");
+      throw ConfigError(location_of(root, source), "",
+                        std::string("a config must be a mapping of keys, not a ") +
+                            (root.IsSequence() ? "list" : "single value"));
     }
     visit_map(root, "", source);
   }
@@ -181,7 +196,7 @@ class ConfigLoader {
     try {
       node = YAML::Load(text);
     } catch (const YAML::ParserException& e) {
-      throw ConfigError(where, key, "cannot parse value '" + text + "': " + e.msg);
+      throw ConfigError(where, key, "cannot parse value \"" + shown_text(text) + "\": " + e.msg);
     }
     const std::string prefix = "parameters.";
     if (key.compare(0, prefix.size(), prefix) == 0) {
@@ -204,14 +219,24 @@ class ConfigLoader {
     config_.values_[field.path] = {validated(field, value, where), where};
   }
 
+  // yaml-cpp keeps every entry of a mapping, a repeated key too, and `cpg.tau` beside
+  // `cpg: {tau}` is the same key twice: each key path may be written once per document.
+  void note_written(const std::string& path, const Location& where) {
+    const auto [first, inserted] = written_.emplace(path, where);
+    if (!inserted) {
+      throw ConfigError(where, path, "duplicate key (also at " + describe(first->second) + ")");
+    }
+  }
+
+  static std::string key_text(const YAML::Node& key) { return key.IsScalar() ? key.Scalar() : ""; }
+
   void visit_map(const YAML::Node& map, const std::string& prefix, const std::string& source) {
-    std::set<std::string> seen;
     for (const auto& item : map) {
       const Location where = location_of(item.first, source);
       if (!item.first.IsScalar()) throw ConfigError(where, prefix, "keys must be plain names");
       const std::string key = item.first.Scalar();
       const std::string path = join(prefix, key);
-      if (!seen.insert(key).second) throw ConfigError(where, path, "duplicate key");
+      note_written(path, where);
       if (prefix.empty() && key == "parameters") {
         parse_parameters(item.second, source);
         continue;
@@ -244,7 +269,8 @@ class ConfigLoader {
     std::vector<SweepAxis> axes;
     for (const auto& item : section) {
       const Location where = location_of(item.first, source);
-      SweepAxis axis{item.first.Scalar(), {}, where};
+      SweepAxis axis{key_text(item.first), {}, where};
+      note_written(key + "." + axis.path, where);
       if (!item.second.IsSequence() || item.second.size() == 0) {
         throw ConfigError(where, key + "." + axis.path, "expected a non-empty list of values");
       }
@@ -265,18 +291,20 @@ class ConfigLoader {
   void parse_sweep(const YAML::Node& section, const std::string& source) {
     const Location at = location_of(section, source);
     if (!section.IsMap()) throw ConfigError(at, "sweep", "expected a map with grid and/or zip");
-    std::set<std::string> paths;
+    std::map<std::string, Location> swept;
     for (const auto& item : section) {
-      const std::string kind = item.first.Scalar();
+      const std::string kind = key_text(item.first);
       const Location where = location_of(item.first, source);
       if (kind != "grid" && kind != "zip") {
         throw ConfigError(where, "sweep." + kind, "unknown key (expected grid or zip)");
       }
+      note_written("sweep." + kind, where);
       std::vector<SweepAxis> axes = parse_sweep_axes(item.second, "sweep." + kind, source);
       for (const auto& axis : axes) {
-        if (!paths.insert(axis.path).second) {
-          throw ConfigError(axis.where, "sweep." + kind + "." + axis.path,
-                            "swept twice (in grid and zip)");
+        if (const auto [first, inserted] = swept.emplace(axis.path, axis.where); !inserted) {
+          throw ConfigError(
+              axis.where, "sweep." + kind + "." + axis.path,
+              "swept twice, in grid and zip (also at " + describe(first->second) + ")");
         }
         if (kind == "zip" && axis.values.size() != axes.front().values.size()) {
           throw ConfigError(
@@ -310,8 +338,9 @@ class ConfigLoader {
     }
     for (const auto& item : section) {
       const Location where = location_of(item.first, source);
-      const std::string path = item.first.Scalar();
+      const std::string path = key_text(item.first);
       optimizable_field(path, where);
+      note_written("parameters." + path, where);
       if (!item.second.IsMap()) {
         throw ConfigError(where, "parameters." + path, "expected a map with min, max and bits");
       }
@@ -320,9 +349,11 @@ class ConfigLoader {
       bool has_max = false;
       for (const auto& attribute : item.second) {
         const Location at = location_of(attribute.first, source);
-        set_parameter_attribute(parameter, attribute.first.Scalar(), attribute.second, at);
-        has_min |= attribute.first.Scalar() == "min";
-        has_max |= attribute.first.Scalar() == "max";
+        const std::string name = key_text(attribute.first);
+        set_parameter_attribute(parameter, name, attribute.second, at);
+        note_written("parameters." + path + "." + name, at);
+        has_min |= name == "min";
+        has_max |= name == "max";
       }
       if (!has_min || !has_max) {
         throw ConfigError(where, "parameters." + path, "needs both min and max");
@@ -393,6 +424,7 @@ class ConfigLoader {
   }
 
   Config& config_;
+  std::map<std::string, Location> written_;  // key paths of the document, where first written
 };
 
 Config::Config(const Schema& schema) : schema_(&schema) {
@@ -412,16 +444,45 @@ Config Config::parse(const std::string& yaml_text, const std::string& source_nam
   ConfigLoader loader(config);
   loader.load_document(yaml_text, source_name);
   for (const auto& assignment : overrides) loader.apply_override(assignment);
+  check_count_limits(config);
   return config;
 }
 
+namespace {
+
+// The text of a config file: a regular file (a directory, a FIFO or a device is refused
+// before it is opened, so nothing blocks or reads forever) of at most kMaxConfigBytes.
+std::string read_config_file(const std::filesystem::path& file) {
+  const Location at{file.string(), 0, 0};
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(file, error);
+  if (!std::filesystem::exists(status)) throw ConfigError(at, "", "cannot open config file");
+  if (std::filesystem::is_directory(status)) {
+    throw ConfigError(at, "", "is a directory; a config is a YAML file");
+  }
+  if (!std::filesystem::is_regular_file(status)) {
+    throw ConfigError(at, "", "is not a regular file; a config is a YAML file");
+  }
+  const std::string too_large = "larger than " + std::to_string(kMaxConfigBytes >> 20) +
+                                " MiB; a config is a YAML file of keys";
+  if (std::filesystem::file_size(file, error) > kMaxConfigBytes)
+    throw ConfigError(at, "", too_large);
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ConfigError(at, "", "cannot open config file");
+  std::string text(kMaxConfigBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw ConfigError(at, "", "cannot read config file");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  // It may have grown since its size was read.
+  if (text.size() > kMaxConfigBytes) throw ConfigError(at, "", too_large);
+  return text;
+}
+
+}  // namespace
+
 Config Config::load(const std::filesystem::path& file, const std::vector<std::string>& overrides,
                     const Schema& schema) {
-  std::ifstream in(file);
-  if (!in) throw ConfigError({file.string(), 0, 0}, "", "cannot open config file");
-  std::stringstream text;
-  text << in.rdbuf();
-  Config config = parse(text.str(), file.string(), overrides, schema);
+  Config config = parse(read_config_file(file), file.string(), overrides, schema);
   config.base_dir_ = file.parent_path();
   return config;
 }

@@ -45,6 +45,7 @@ class Config {
   const Value& value(std::string_view path) const;
   const Location& where(std::string_view path) const;
 
+  const Schema& schema() const { return *schema_; }
   const std::vector<OptimizedParameter>& parameters() const { return parameters_; }
   // The file (or source name) the config was read from; relative paths in it resolve
   // against its directory.
@@ -56,7 +57,8 @@ class Config {
   // A copy with `path` set to `value`, validated like a value in a file.
   Config with_value(std::string_view path, const Value& value) const;
   // A copy with `key` set as an override `key=yaml_value` would set it (parameters.* too),
-  // errors located at `where`.
+  // errors located at `where`. The counts the schema bounds are not checked (a value may
+  // only be valid beside the next assignment): check_count_limits() the result.
   Config with_assignment(std::string_view key, const std::string& yaml_value,
                          const Location& where) const;
 

@@ -7,7 +7,7 @@ namespace evocpg::config {
 namespace {
 std::string message(const Location& where, const std::string& key, const std::string& problem) {
   std::string text = describe(where) + ": ";
-  if (!key.empty()) text += key + ": ";
+  if (!key.empty()) text += shown_text(key) + ": ";
   return text + problem;
 }
 }  // namespace

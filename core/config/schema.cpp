@@ -51,6 +51,19 @@ constexpr Bound below(double v) {
   return {v, false};
 }
 
+// Bounds of the keys that become counts of steps, samples or items. Each keeps its count
+// well inside the integers the code counts in and a run finite; count_limits() bounds the
+// counts that several keys make together.
+constexpr double kMinStep = 1e-6;          // s or tau: far below every time scale modelled
+constexpr double kOneDay = 86400.0;        // s: the longest walk, trace or timeout
+constexpr double kMaxF1Time = 1e5;         // tau: 1.7e4 periods of the network at tau = 1
+constexpr double kMaxBatch = 1e5;          // candidates of one generation
+constexpr double kMaxEvaluations = 1e9;    // evaluations of one run (counted in int)
+constexpr double kMaxControlSteps = 1e8;   // a day's walk at the paper's 1 ms control period
+constexpr double kMaxPhysicsSteps = 1e9;   // of one walk
+constexpr double kMaxStoredSamples = 1e7;  // kept in memory by one evaluation or trace
+constexpr double kMaxQbits = 1e7;          // Q-bit angles of one population
+
 std::vector<FieldSpec> all_fields() {
   return {
       presentation(text("description", "", "Free text describing the config.")),
@@ -69,7 +82,7 @@ std::vector<FieldSpec> all_fields() {
       real("cpg.u0", 1.7886, above(0), {}, "", "Tonic input u0 of eq 1 (sets the amplitude)."),
       real("cpg.w1", 4.718, {}, {}, "", "Free connecting weight w1 of Table I."),
       real("cpg.w2", -3.907, {}, {}, "", "Free connecting weight w2 of Table I."),
-      real("cpg.dt", 0.001, above(0), at_most(0.1), "s", "Fixed RK4 step of eqs 1-2."),
+      real("cpg.dt", 0.001, at_least(kMinStep), at_most(0.1), "s", "Fixed RK4 step of eqs 1-2."),
 
       // Gait generator, eqs 4-10 and 13-16. The paper gives A_x, A_y, A_z in cm.
       real("gait.zc", 0.2395, above(0), {}, "m", "Offset Z_c: pelvis-to-ankle height."),
@@ -95,18 +108,18 @@ std::vector<FieldSpec> all_fields() {
       // f1, eq 23.
       real("f1.kp", 5.0, at_least(0), {}, "1/s", "Weight k_p of the phase term (paper: 5)."),
       real("f1.ka", 1.0, at_least(0), {}, "", "Weight k_a of the amplitude terms."),
-      real("f1.duration", 60.0, above(0), {}, "tau",
+      real("f1.duration", 60.0, above(0), at_most(kMaxF1Time), "tau",
            "Simulated time of the free-running network, in units of tau."),
-      real("f1.transient", 20.0, at_least(0), {}, "tau",
+      real("f1.transient", 20.0, at_least(0), at_most(kMaxF1Time), "tau",
            "Time discarded before measuring, so the Table II start has reached the limit "
            "cycle."),
-      real("f1.dt", 0.002, above(0), at_most(0.1), "tau", "RK4 step of the f1 rollout."),
+      real("f1.dt", 0.002, at_least(kMinStep), at_most(0.1), "tau", "RK4 step of the f1 rollout."),
       real("f1.penalty", 100.0, {}, {}, "", "Fitness of a network that does not oscillate."),
 
       // The robot in headless Bullet (f2 and its trace).
       text("sim.model", "", "URDF of the robot; empty is the built-in HSR-IX (sim/models)."),
-      real("sim.dt", 0.001, above(0), at_most(0.01), "s", "Physics step."),
-      integer("sim.iterations", 50, at_least(1), {},
+      real("sim.dt", 0.001, at_least(kMinStep), at_most(0.01), "s", "Physics step."),
+      integer("sim.iterations", 50, at_least(1), at_most(10000),
               "Constraint-solver iterations per step (see experiments/README.md for the "
               "convergence study behind 50)."),
       boolean("sim.soft_contact", true,
@@ -130,8 +143,9 @@ std::vector<FieldSpec> all_fields() {
               "pitches) as rigid."),
 
       // The walk that f2 scores (eq 24).
-      real("walk.duration", 30.0, above(0), {}, "s", "Walking time after the settle."),
-      real("walk.settle", 0.5, at_least(0), {}, "s",
+      real("walk.duration", 30.0, above(0), at_most(kOneDay), "s",
+           "Walking time after the settle."),
+      real("walk.settle", 0.5, at_least(0), at_most(kOneDay), "s",
            "Time holding the CPG's t = 0 pose before the CPG starts."),
       real("walk.ramp", 0.0, at_least(0), {}, "s",
            "Time over which the gait's excursions grow from 0 to full size; 0 starts at "
@@ -141,7 +155,7 @@ std::vector<FieldSpec> all_fields() {
       real("walk.push_impulse", 0.0, {}, {}, "N s",
            "Impulse of a lateral push on the pelvis, towards the robot's left; 0: none."),
       real("walk.push_duration", 0.1, above(0), {}, "s", "Time the push is spread over."),
-      real("walk.sample_period", 0.01, above(0), {}, "s",
+      real("walk.sample_period", 0.01, above(0), at_most(kOneDay), "s",
            "Sampling period of the |pitch| and |roll| sums of eq 24."),
       real("walk.ds_threshold", 0.1, above(0), below(1), "",
            "A foot carries load above this share of m g (double support: both do)."),
@@ -155,9 +169,9 @@ std::vector<FieldSpec> all_fields() {
            "P of eq 24 for a fall: fall_penalty * (2 - time walked / duration)."),
 
       // Quantum-inspired evolutionary algorithm (Han & Kim 2002).
-      integer("qea.population", 10, at_least(1), {}, "Number of Q-bit individuals."),
-      integer("qea.observations", 2, at_least(1), {}, "Observations of each individual."),
-      integer("qea.generations", 100, at_least(0), {},
+      integer("qea.population", 10, at_least(1), at_most(10000), "Number of Q-bit individuals."),
+      integer("qea.observations", 2, at_least(1), at_most(100), "Observations of each individual."),
+      integer("qea.generations", 100, at_least(0), at_most(1e8),
               "Generations after the initial one (Han's MAXGENS)."),
       real("qea.rotation.theta1", 0.0, {}, {}, "pi", "x=0, b=0, f(x) worse than f(B_i)."),
       real("qea.rotation.theta2", 0.0, {}, {}, "pi", "x=0, b=0, f(x) not worse."),
@@ -167,9 +181,12 @@ std::vector<FieldSpec> all_fields() {
       real("qea.rotation.theta6", 0.0, {}, {}, "pi", "x=1, b=0, f(x) not worse."),
       real("qea.rotation.theta7", 0.0, {}, {}, "pi", "x=1, b=1, f(x) worse."),
       real("qea.rotation.theta8", 0.0, {}, {}, "pi", "x=1, b=1, f(x) not worse."),
-      integer("qea.local_group", 3, at_least(1), {}, "Individuals per local-migration group."),
-      integer("qea.local_period", 1, at_least(1), {}, "Generations between local migrations."),
-      integer("qea.global_period", 100, at_least(1), {}, "Generations between global migrations."),
+      integer("qea.local_group", 3, at_least(1), at_most(10000),
+              "Individuals per local-migration group."),
+      integer("qea.local_period", 1, at_least(1), at_most(1e8),
+              "Generations between local migrations."),
+      integer("qea.global_period", 100, at_least(1), at_most(1e8),
+              "Generations between global migrations."),
       real("qea.gamma", 0.0, at_least(0), at_most(1), "",
            "Stop when the mean probability of observing b reaches gamma; 0 disables."),
       real("qea.h_epsilon", 0.0, at_least(0), below(0.5), "",
@@ -184,21 +201,21 @@ std::vector<FieldSpec> all_fields() {
               "LN_NELDERMEAD", "LN_SBPLX", "LN_COBYLA"},
              "NLopt algorithm of optimizer.kind=nlopt (GN_: global, LN_: local from a random "
              "start drawn from the seed)."),
-      integer("optimizer.evaluations", 0, at_least(0), {},
+      integer("optimizer.evaluations", 0, at_least(0), at_most(kMaxEvaluations),
               "Evaluation budget of nlopt and random; 0 means QEA's: qea.population x "
               "qea.observations x (qea.generations + 1)."),
-      integer("optimizer.population", 0, at_least(0), {},
+      integer("optimizer.population", 0, at_least(0), at_most(kMaxBatch),
               "Population of GN_CRS2_LM, GN_ISRES, GN_ESCH; 0 keeps NLopt's default."),
       real("optimizer.initial_step", 0.0, at_least(0), at_most(1), "",
            "Initial step of the LN_ algorithms as a fraction of each parameter's range; 0 "
            "keeps NLopt's default."),
-      integer("optimizer.batch", 0, at_least(0), {},
+      integer("optimizer.batch", 0, at_least(0), at_most(kMaxBatch),
               "Candidates per generation of random search; 0 means qea.population x "
               "qea.observations."),
       choice("optimizer.polish", "none", {"none", "LN_BOBYQA", "LN_NELDERMEAD", "LN_SBPLX"},
              "Local NLopt algorithm that polishes QEA's best solution b after QEA ends "
              "(optimizer.kind=qea only)."),
-      integer("optimizer.polish_evaluations", 100, at_least(1), {},
+      integer("optimizer.polish_evaluations", 100, at_least(1), at_most(kMaxEvaluations),
               "Evaluation budget of the polish, on top of QEA's."),
       real("optimizer.polish_step", 0.01, above(0), at_most(1), "",
            "Initial step of the polish as a fraction of each parameter's range."),
@@ -207,42 +224,88 @@ std::vector<FieldSpec> all_fields() {
       presentation(choice("evaluator.kind", "local", {"local", "dds"},
                           "Where candidates are evaluated: this process, or `evocpg worker` "
                           "processes over Cyclone DDS.")),
-      presentation(integer("evaluator.jobs", 0, at_least(0), {},
+      presentation(integer("evaluator.jobs", 0, at_least(0), at_most(1024),
                            "Worker threads of the local evaluator; 0 means every core.")),
       presentation(integer("evaluator.domain", 0, at_least(0), at_most(230),
                            "DDS domain id of the master and its workers.")),
       presentation(text("evaluator.dds_config", "",
                         "Cyclone DDS XML configuration file; empty uses CYCLONEDDS_URI.")),
-      presentation(integer("evaluator.min_workers", 1, at_least(1), {},
+      presentation(integer("evaluator.min_workers", 1, at_least(1), at_most(10000),
                            "DDS workers to wait for before the first generation.")),
-      presentation(integer("evaluator.spawn", 0, at_least(0), {},
+      presentation(integer("evaluator.spawn", 0, at_least(0), at_most(256),
                            "Local `evocpg worker` processes the master starts and stops.")),
-      presentation(real("evaluator.lease", 1.0, above(0), {}, "s",
+      presentation(real("evaluator.lease", 1.0, above(0), at_most(3600), "s",
                         "Liveliness lease of DDS workers: a silent worker's tasks are "
                         "re-queued after it.")),
-      presentation(integer("evaluator.max_attempts", 3, at_least(1), {},
+      presentation(integer("evaluator.max_attempts", 3, at_least(1), at_most(1000),
                            "Distinct DDS workers a task may be lost on before it is FAILED.")),
-      presentation(real("evaluator.timeout_factor", 10.0, at_least(1), {}, "",
+      presentation(real("evaluator.timeout_factor", 10.0, at_least(1), at_most(1000), "",
                         "A DDS worker is hung after this many times the longest evaluation "
                         "without a result.")),
-      presentation(real("evaluator.timeout_min", 2.0, above(0), {}, "s",
+      presentation(real("evaluator.timeout_min", 2.0, above(0), at_most(kOneDay), "s",
                         "Lower bound of the hung-worker timeout.")),
-      presentation(real("evaluator.initial_timeout", 60.0, above(0), {}, "s",
+      presentation(real("evaluator.initial_timeout", 60.0, above(0), at_most(kOneDay), "s",
                         "Hung-worker timeout before any evaluation time has been observed.")),
 
       // Benchmark objectives that check the optimiser.
       boolean("dejong.noise", true, "Gaussian noise of De Jong F4 (seeded per candidate)."),
       text("knapsack.instance", "",
            "File of 'weight profit' lines; empty generates Han & Kim's instance."),
-      integer("knapsack.items", 100, at_least(1), {}, "Items of a generated instance."),
+      integer("knapsack.items", 100, at_least(1), at_most(10000), "Items of a generated instance."),
       integer("knapsack.instance_seed", 1, at_least(0), {}, "Seed of a generated instance."),
       real("knapsack.capacity", 0.0, at_least(0), {}, "",
            "Knapsack capacity; 0 means half the total weight."),
 
       // evocpg trace.
-      presentation(real("trace.duration", 10.0, above(0), {}, "s", "Length of a trace.")),
       presentation(
-          integer("trace.every", 10, at_least(1), {}, "Write every n-th integration step.")),
+          real("trace.duration", 10.0, above(0), at_most(kOneDay), "s", "Length of a trace.")),
+      presentation(integer("trace.every", 10, at_least(1), at_most(1e9),
+                           "Write every n-th integration step.")),
+  };
+}
+
+CountTerm sum_of(std::vector<std::string> keys, double offset = 0.0) {
+  return {.summed = std::move(keys), .offset = offset, .divides = false};
+}
+CountTerm over(std::string key) {
+  return {.summed = {std::move(key)}, .offset = 0.0, .divides = true};
+}
+CountLimit at_most_count(std::string what, std::vector<CountTerm> terms, double max) {
+  return {.what = std::move(what),
+          .terms = std::move(terms),
+          .min = {},
+          .max = max,
+          .when_key = {},
+          .when_value = {}};
+}
+
+std::vector<CountLimit> all_count_limits() {
+  const CountTerm walk_time = sum_of({"walk.settle", "walk.duration"});
+  CountLimit knapsack_qbits =
+      at_most_count("Q-bits of a knapsack population",
+                    {sum_of({"qea.population"}), sum_of({"knapsack.items"})}, kMaxQbits);
+  knapsack_qbits.when_key = "objective";
+  knapsack_qbits.when_value = "knapsack";
+  // With no sample, eq 24's sums are 0: a perfect fitness for any walk that stands.
+  CountLimit samples = at_most_count("samples of eq 24's sums in a walk",
+                                     {sum_of({"walk.duration"}), over("walk.sample_period")}, 0.0);
+  samples.max.reset();
+  samples.min = 1.0;
+  return {
+      at_most_count("control steps of a walk", {walk_time, over("cpg.dt")}, kMaxControlSteps),
+      at_most_count("physics steps of a walk", {walk_time, over("sim.dt")}, kMaxPhysicsSteps),
+      samples,
+      at_most_count("steps of the f1 rollout", {sum_of({"f1.duration"}), over("f1.dt")},
+                    kMaxStoredSamples),
+      at_most_count("rows of a trace", {sum_of({"trace.duration"}), over("cpg.dt")},
+                    kMaxStoredSamples),
+      at_most_count("candidates per generation",
+                    {sum_of({"qea.population"}), sum_of({"qea.observations"})}, kMaxBatch),
+      at_most_count("evaluations of a QEA run",
+                    {sum_of({"qea.population"}), sum_of({"qea.observations"}),
+                     sum_of({"qea.generations"}, 1.0)},
+                    kMaxEvaluations),
+      knapsack_qbits,
   };
 }
 
@@ -263,7 +326,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 }  // namespace
 
-Schema::Schema(std::vector<FieldSpec> fields) : fields_(std::move(fields)) {}
+Schema::Schema(std::vector<FieldSpec> fields, std::vector<CountLimit> count_limits)
+    : fields_(std::move(fields)), count_limits_(std::move(count_limits)) {}
 
 const FieldSpec* Schema::find(std::string_view path) const {
   for (const auto& field : fields_) {
@@ -294,7 +358,7 @@ std::string Schema::closest(std::string_view path) const {
 }
 
 const Schema& evocpg_schema() {
-  static const Schema schema(all_fields());
+  static const Schema schema(all_fields(), all_count_limits());
   return schema;
 }
 

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/config/count_limit.hpp"
 #include "core/config/value.hpp"
 
 namespace evocpg::config {
@@ -32,10 +33,11 @@ struct FieldSpec {
 
 class Schema {
  public:
-  explicit Schema(std::vector<FieldSpec> fields);
+  explicit Schema(std::vector<FieldSpec> fields, std::vector<CountLimit> count_limits = {});
 
   const FieldSpec* find(std::string_view path) const;
   const std::vector<FieldSpec>& fields() const { return fields_; }
+  const std::vector<CountLimit>& count_limits() const { return count_limits_; }
   // True when `prefix` names a section (e.g. "cpg") that holds declared keys.
   bool is_section(std::string_view prefix) const;
   // The declared key closest to `path` by edit distance, for "did you mean" hints.
@@ -43,6 +45,7 @@ class Schema {
 
  private:
   std::vector<FieldSpec> fields_;
+  std::vector<CountLimit> count_limits_;
 };
 
 // The schema of every evocpg config.

@@ -1,5 +1,7 @@
 #include "core/config/sweep_expansion.hpp"
 
+#include "core/config/count_limit.hpp"
+
 namespace evocpg::config {
 
 std::vector<std::string> swept_paths(const Sweep& sweep) {
@@ -34,6 +36,7 @@ std::vector<SweepPoint> expand_sweep(const Config& base) {
     for (const auto& axis : sweep.zip) zipped.push_back(&axis);
     extend(zipped, sweep.zip.front().values.size());
   }
+  for (const auto& point : points) check_count_limits(point.config);
   return points;
 }
 

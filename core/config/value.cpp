@@ -36,4 +36,54 @@ std::string to_text(const Value& value) {
       value);
 }
 
+namespace {
+
+constexpr std::size_t kShownCharacters = 80;
+
+bool is_continuation_byte(char c) {
+  return (static_cast<unsigned char>(c) & 0xC0) == 0x80;
+}
+
+std::string quoted_json(std::string_view text) {
+  return nlohmann::json(std::string(text))
+      .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+// `quoted` cut after kShownCharacters code points (it is valid UTF-8 by now).
+std::string cut(std::string quoted) {
+  std::size_t characters = 0;
+  for (std::size_t i = 0; i < quoted.size(); ++i) {
+    if (is_continuation_byte(quoted[i])) continue;
+    if (characters++ == kShownCharacters) {
+      quoted.resize(i);
+      return quoted + "…";
+    }
+  }
+  return quoted;
+}
+
+}  // namespace
+
+std::string shown_text(std::string_view text) {
+  const std::string quoted = quoted_json(text);
+  return cut(quoted.substr(1, quoted.size() - 2));
+}
+
+std::string shown(const Value& value) {
+  if (const auto* text = std::get_if<std::string>(&value)) return '"' + shown_text(*text) + '"';
+  return to_text(value);
+}
+
+std::optional<std::string> utf8_error(std::string_view text) {
+  try {
+    (void)nlohmann::json(std::string(text)).dump();
+    return std::nullopt;
+  } catch (const nlohmann::json::type_error& e) {
+    // "[json.exception.type_error.316] invalid UTF-8 byte at index 3: 0xFF"
+    const std::string what = e.what();
+    const auto end_of_id = what.find("] ");
+    return end_of_id == std::string::npos ? what : what.substr(end_of_id + 2);
+  }
+}
+
 }  // namespace evocpg::config

@@ -32,6 +32,15 @@ int eval_command(const EvalArgs& args) {
                                  config.text("objective"), problem.space.parameters.size(),
                                  values.size()));
   }
+  // An objective is defined on its search space only: outside it a walk or a network can be
+  // one no config would accept (a negative time constant), and NaN compares as nothing.
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const qea::ParameterSpec& parameter = problem.space.parameters[i];
+    if (!(values[i] >= parameter.min && values[i] <= parameter.max)) {
+      throw UsageError(fmt::format("--values: value {} of {} is {}, outside its range [{}, {}]",
+                                   i + 1, parameter.name, values[i], parameter.min, parameter.max));
+    }
+  }
   const Task task{0, values, derive_seed(static_cast<std::uint64_t>(config.integer("seed")), 0, 0)};
   const TaskResult result = evaluate_task(*problem.objective, task);
   const Evaluation& e = result.evaluation;

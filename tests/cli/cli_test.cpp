@@ -1,6 +1,7 @@
 // The evocpg command as a user runs it: exit codes, messages, outputs and run directories.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -278,6 +279,108 @@ TEST_F(Cli, ExperimentTable1ReusesItsFinishedRuns) {
   EXPECT_LT(after.at("paper").at("f1").get<double>(), 1e-4);
   EXPECT_EQ(after.at("landscape").at("points").get<int>(), 33 * 33);
   EXPECT_GT(fs::file_size(out / "table1" / "table1_f1_landscape.png"), 10000U);
+}
+
+// Keys that become counts of steps or samples: values the schema's ranges once let through
+// gave a perfect fitness (a step count overflowed to 0), per-step sampling, or a walk that
+// never ends.
+TEST_F(Cli, HugeWalkTimesAreRejectedWithTheirKey) {
+  const std::string config = std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/fig7-uz04.yaml";
+  for (const std::string key : {"walk.duration", "walk.sample_period", "walk.settle"}) {
+    const std::string value = key == "walk.settle" ? "1e308" : "1e16";
+    const Outcome o = evocpg("eval " + config + " " + key + "=" + value + " --json");
+    EXPECT_EQ(o.exit_code, 2) << key << ": " << o.out << o.err;
+    EXPECT_THAT(o.err, HasSubstr("command line: " + key + ": out of range")) << key;
+    EXPECT_EQ(o.out, "") << key;
+  }
+  // Each key within its range, but together too many steps, or no sample of eq 24.
+  Outcome o = evocpg("eval " + config + " walk.duration=86400 cpg.dt=1e-6 sim.dt=1e-6 --json");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("command line: walk.duration: too many control steps of a walk"));
+  o = evocpg("eval " + config + " walk.sample_period=100 --json");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("command line: walk.sample_period: too few samples"));
+}
+
+TEST_F(Cli, AbsurdPopulationsAreRejectedBeforeAnythingIsAllocated) {
+  const fs::path run = dir_ / "run";
+  Outcome o = evocpg("run " + paper_f1() + " qea.population=1000000000 --out " + run.string());
+  EXPECT_EQ(o.exit_code, 2) << o.err;
+  EXPECT_THAT(o.err, HasSubstr("command line: qea.population: out of range"));
+  o = evocpg("run " + paper_f1() + " qea.population=5000 qea.observations=100 --out " +
+             run.string());
+  EXPECT_EQ(o.exit_code, 2) << o.err;
+  EXPECT_THAT(o.err, HasSubstr("too many candidates per generation"));
+  EXPECT_FALSE(fs::exists(run));
+}
+
+// Only a regular file of keys is a config: what is not one is refused at once, naming it.
+TEST_F(Cli, WhatIsNotAConfigFileIsRefused) {
+  const fs::path fifo = dir_ / "fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {dir_.string(), "is a directory"},
+      {write("empty.yaml", "").string(), "a config must be a mapping of keys"},
+      {write("comments.yaml", "# nothing\n").string(), "a config must be a mapping of keys"},
+      {write("list.yaml", "- seed\n").string(), "a config must be a mapping of keys, not a list"},
+      {"/dev/null", "is not a regular file"},
+      {"/dev/zero", "is not a regular file"},
+      {fifo.string(), "is not a regular file"},
+      {write("big.yaml", "# " + std::string(1 << 20, 'x') + "\nseed: 1\n").string(),
+       "larger than 1 MiB"},
+  };
+  for (const auto& [file, problem] : cases) {
+    const Outcome o = evocpg("eval " + file);
+    EXPECT_EQ(o.exit_code, 2) << file << ": " << o.out;
+    EXPECT_THAT(o.err, HasSubstr("error: " + file + ":")) << file;
+    EXPECT_THAT(o.err, HasSubstr(problem)) << file;
+  }
+}
+
+TEST_F(Cli, DuplicateKeysNameBothPlaces) {
+  const fs::path dotted = write("dotted.yaml", "cpg.tau: 1.5\nseed: 2\ncpg: {tau: 1.0}\n");
+  Outcome o = evocpg("eval " + dotted.string());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr(dotted.string() + ":3:7: cpg.tau: duplicate key (also at " +
+                               dotted.string() + ":1:1)"));
+  const fs::path twice = write("twice.yaml", "cpg:\n  tau: 1.0\ncpg:\n  beta: 2.0\n");
+  o = evocpg("eval " + twice.string());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr(twice.string() + ":3:1: cpg: duplicate key (also at " +
+                               twice.string() + ":1:1)"));
+}
+
+TEST_F(Cli, LongValuesAreCutInErrors) {
+  const std::string almost_a_megabyte(1000000, 'x');
+  const fs::path file = write("long.yaml", "objective: " + almost_a_megabyte + "\n");
+  const Outcome o = evocpg("eval " + file.string());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr(file.string() + ":1:1: objective: \"xxxx"));
+  EXPECT_LT(o.err.size(), 600u);
+}
+
+// Text is hashed and stored as JSON, which holds UTF-8 only.
+TEST_F(Cli, BytesThatAreNotUtf8AreBadInput) {
+  const fs::path file = write("latin1.yaml", "description: caf\xe9\nobjective: f1\n");
+  Outcome o = evocpg("eval " + file.string());
+  EXPECT_EQ(o.exit_code, 2) << o.err;
+  EXPECT_THAT(o.err, HasSubstr(file.string() + ":1:1: description: not valid UTF-8"));
+  o = evocpg("eval " + paper_f1() + " \"$(printf 'sim.model=caf\\351')\"");
+  EXPECT_EQ(o.exit_code, 2) << o.err;
+  EXPECT_THAT(o.err, HasSubstr("command line: sim.model: not valid UTF-8"));
+}
+
+TEST_F(Cli, EvalValuesOutsideTheSearchSpaceAreRefused) {
+  for (const std::string values : {"9,-1", "nan,-1", "1,inf"}) {
+    const Outcome o = evocpg("eval " + paper_f1() + " --values " + values);
+    EXPECT_EQ(o.exit_code, 2) << values << ": " << o.out;
+    EXPECT_THAT(o.err, HasSubstr(values[0] == '1' ? "cpg.w2" : "cpg.w1")) << values;
+    EXPECT_THAT(o.err, HasSubstr("outside its range")) << values;
+  }
+  const Outcome o = evocpg("eval " + paper_f1() + " --values 1");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("takes 2 values, 1 given"));
+  EXPECT_EQ(evocpg("eval " + paper_f1() + " --values 4.718,-3.907").exit_code, 0);
 }
 
 }  // namespace

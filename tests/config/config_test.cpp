@@ -55,7 +55,7 @@ TEST(Config, WrongTypeIsReported) {
   EXPECT_THAT(error_of("feedback: {enabled: 3}\n"), HasSubstr("feedback.enabled: wrong type"));
   EXPECT_THAT(error_of("cpg: {tau: [1, 2]}\n"), HasSubstr("got a list"));
   EXPECT_THAT(error_of("cpg: 3\n"), HasSubstr("cpg: is a section"));
-  EXPECT_THAT(error_of("objective: f9\n"), HasSubstr("objective: 'f9' is not one of f1"));
+  EXPECT_THAT(error_of("objective: f9\n"), HasSubstr("objective: \"f9\" is not one of f1"));
   EXPECT_THAT(error_of("cpg: {tau: ~}\n"), HasSubstr("cpg.tau: must not be null"));
 }
 
@@ -97,10 +97,11 @@ TEST(Config, OverridesAreValidatedLikeTheFile) {
   const Config c = Config::parse("cpg: {tau: 1.0}\n", "t", {"cpg.tau=1.7", "gait.uz=0.4"});
   EXPECT_DOUBLE_EQ(c.real("cpg.tau"), 1.7);
   EXPECT_EQ(c.where("cpg.tau").source, "command line");
-  EXPECT_THAT(error_of("", {"cpg.bta=1"}), HasSubstr("command line: cpg.bta: unknown key"));
-  EXPECT_THAT(error_of("", {"cpg.tau=abc"}), HasSubstr("cpg.tau: wrong type"));
-  EXPECT_THAT(error_of("", {"cpg.tau=-1"}), HasSubstr("cpg.tau: out of range"));
-  EXPECT_THAT(error_of("", {"cpg.tau"}), HasSubstr("key=value"));
+  EXPECT_THAT(error_of("seed: 1\n", {"cpg.bta=1"}),
+              HasSubstr("command line: cpg.bta: unknown key"));
+  EXPECT_THAT(error_of("seed: 1\n", {"cpg.tau=abc"}), HasSubstr("cpg.tau: wrong type"));
+  EXPECT_THAT(error_of("seed: 1\n", {"cpg.tau=-1"}), HasSubstr("cpg.tau: out of range"));
+  EXPECT_THAT(error_of("seed: 1\n", {"cpg.tau"}), HasSubstr("key=value"));
 }
 
 TEST(Config, ParametersSectionMapsConfigKeys) {
