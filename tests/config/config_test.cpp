@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/config/config_error.hpp"
+#include "core/config/sweep_expansion.hpp"
 
 namespace evocpg::config {
 namespace {
@@ -153,6 +154,102 @@ TEST(Config, WithValueValidates) {
   EXPECT_DOUBLE_EQ(a.with_value("cpg.w1", 3.0).real("cpg.w1"), 3.0);
   EXPECT_THROW(a.with_value("cpg.tau", -1.0), ConfigError);
   EXPECT_THROW(a.with_value("cpg.nope", 1.0), ConfigError);
+}
+
+TEST(Config, AKeyWrittenTwiceNamesBothPlaces) {
+  EXPECT_THAT(error_of("cpg.tau: 1.5\ncpg: {tau: 1.0}\n"),
+              HasSubstr("test.yaml:2:7: cpg.tau: duplicate key (also at test.yaml:1:1)"));
+  EXPECT_THAT(error_of("cpg:\n  tau: 1.0\ncpg:\n  beta: 2.0\n"),
+              HasSubstr("test.yaml:3:1: cpg: duplicate key (also at test.yaml:1:1)"));
+  EXPECT_THAT(error_of("parameters:\n  cpg.w1: {min: 0, max: 8}\n  cpg.w1: {min: 1, max: 2}\n"),
+              HasSubstr("test.yaml:3:3: parameters.cpg.w1: duplicate key (also at test.yaml:2:3)"));
+  EXPECT_THAT(
+      error_of("parameters:\n  cpg.w1: {min: 0, max: 8, max: 4}\n"),
+      HasSubstr("test.yaml:2:28: parameters.cpg.w1.max: duplicate key (also at test.yaml:2:20)"));
+  // Distinct keys of one section, nested and dotted, are no duplicate.
+  EXPECT_EQ(error_of("cpg.tau: 1.5\ncpg: {beta: 2.0}\n"), "no error");
+}
+
+TEST(Config, ASyntaxErrorNamesTheKeyItIsIn) {
+  EXPECT_THAT(error_of("seed: 1\ncpg:\n  tau: [1, {a: ]\n"), HasSubstr(": cpg.tau: "));
+  EXPECT_THAT(error_of("parameters:\n  cpg.w1: {min: 0, max: \"8}\n"),
+              HasSubstr(": parameters.cpg.w1: "));
+  const std::string deep = "gait:\n  uz: " + std::string(3000, '[') + std::string(3000, ']') + "\n";
+  EXPECT_THAT(error_of(deep), HasSubstr(": gait.uz: "));
+  EXPECT_THAT(error_of("cpg:\n  tau: 1\n  beta: *nowhere\n"), HasSubstr(": cpg.beta: "));
+}
+
+TEST(Config, AConfigIsAMappingOfKeys) {
+  EXPECT_THAT(error_of(""), HasSubstr("test.yaml: a config must be a mapping of keys"));
+  EXPECT_THAT(error_of("# only a comment\n"), HasSubstr("a config must be a mapping of keys"));
+  EXPECT_THAT(error_of("- seed\n"), HasSubstr("a config must be a mapping of keys, not a list"));
+  EXPECT_THAT(error_of("seed\n"), HasSubstr("not a single value"));
+}
+
+TEST(Config, OnlyARegularFileOfAtMostAMebibyteIsRead) {
+  const auto dir = std::filesystem::temp_directory_path() / "evocpg-config-files";
+  std::filesystem::create_directories(dir);
+  auto error_loading = [](const std::filesystem::path& file) -> std::string {
+    try {
+      Config::load(file);
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_THAT(error_loading(dir), HasSubstr(dir.string() + ": is a directory"));
+  EXPECT_THAT(error_loading("/dev/zero"), HasSubstr("/dev/zero: is not a regular file"));
+  const auto big = dir / "big.yaml";
+  std::ofstream(big) << "seed: 1\n# " << std::string(1 << 20, 'x') << "\n";
+  EXPECT_THAT(error_loading(big), HasSubstr("big.yaml: larger than 1 MiB"));
+  const auto small = dir / "small.yaml";
+  std::ofstream(small) << "seed: 4\n";
+  EXPECT_EQ(Config::load(small).integer("seed"), 4);
+}
+
+TEST(Config, TextMustBeUtf8) {
+  EXPECT_THAT(error_of("description: caf\xe9\n"),
+              HasSubstr("test.yaml:1:1: description: not valid UTF-8 text: "));
+  EXPECT_THAT(error_of("seed: 1\n", {"sim.model=\xff"}),
+              HasSubstr("command line: sim.model: not valid UTF-8"));
+  // What is not UTF-8 is shown replaced, never passed on.
+  EXPECT_THAT(error_of("objective: f\xff\n"), HasSubstr("objective: \"f\xef\xbf\xbd\" is not"));
+  EXPECT_EQ(Config::parse("description: caf\xc3\xa9\n", "t").text("description"), "caf\xc3\xa9");
+}
+
+TEST(Config, EchoedValuesAreCut) {
+  const std::string e = error_of("objective: " + std::string(100000, 'y') + "\n");
+  EXPECT_THAT(e, HasSubstr("objective: \"" + std::string(80, 'y') + "\xe2\x80\xa6\" is not"));
+  EXPECT_LT(e.size(), 300u);
+  const std::string key = error_of(std::string(100000, 'k') + ": 1\n");
+  EXPECT_LT(key.size(), 300u);
+}
+
+TEST(Config, CountsOfSeveralKeysAreBoundedAtLoad) {
+  EXPECT_THAT(error_of("walk: {duration: 86400}\ncpg: {dt: 1.0e-6}\n"),
+              HasSubstr("test.yaml:1:8: walk.duration: too many control steps of a walk"));
+  // An optimised key counts at the end of its range that is worst for the bound.
+  EXPECT_THAT(error_of("cpg: {dt: 1.0e-5}\nparameters:\n  walk.duration: {min: 1, max: 86400}\n"),
+              HasSubstr("test.yaml:3:3: walk.duration: too many control steps of a walk: "
+                        "(walk.settle 0.5 + walk.duration 86400.0 (parameter max)) / cpg.dt"));
+  EXPECT_THAT(error_of("parameters:\n  walk.sample_period: {min: 0.01, max: 60}\n"),
+              HasSubstr("walk.sample_period: too few samples of eq 24's sums"));
+  EXPECT_THAT(error_of("qea: {population: 10000, observations: 100}\n"),
+              HasSubstr("too many candidates per generation"));
+  EXPECT_THAT(error_of("objective: knapsack\nknapsack: {items: 10000}\nqea: {population: 10000}\n"),
+              HasSubstr("test.yaml:3:7: qea.population: too many Q-bits of a knapsack population"));
+  EXPECT_EQ(error_of("knapsack: {items: 10000}\nqea: {population: 10000}\n"), "no error");
+  // A sweep point is checked once all its assignments are made.
+  const Config sweep = Config::parse(
+      "parameters:\n  cpg.w1: {min: 0, max: 8}\nsweep:\n  zip:\n    walk.duration: [10, 86400]\n"
+      "    cpg.dt: [1.0e-6, 0.001]\n",
+      "sweep.yaml");
+  EXPECT_EQ(expand_sweep(sweep).size(), 2u);
+  const Config over = Config::parse(
+      "parameters:\n  cpg.w1: {min: 0, max: 8}\nsweep:\n  grid:\n    walk.duration: [10, 86400]\n"
+      "    cpg.dt: [1.0e-6, 0.001]\n",
+      "sweep.yaml");
+  EXPECT_THROW(expand_sweep(over), ConfigError);
 }
 
 }  // namespace
