@@ -1,5 +1,6 @@
 #include "core/config/config.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -165,6 +166,12 @@ class ConfigLoader {
     YAML::Node root;
     try {
       root = YAML::Load(text);
+    } catch (const YAML::DeepRecursion& e) {
+      // yaml-cpp's own message for this is "bad file".
+      throw ConfigError({source, e.mark.line + 1, e.mark.column + 1},
+                        key_path_at_syntax_error(text),
+                        "lists or mappings nested too deeply (the parser stops at depth " +
+                            std::to_string(e.depth()) + ")");
     } catch (const YAML::ParserException& e) {
       throw ConfigError({source, e.mark.line + 1, e.mark.column + 1},
                         key_path_at_syntax_error(text), e.msg);

@@ -13,10 +13,12 @@ namespace {
 // Follows yaml-cpp's parse events and keeps the keys of the mappings the parser is inside.
 class KeyPathTracker final : public YAML::EventHandler {
  public:
+  // Between two entries (the innermost mapping expects a key) the error follows the last
+  // entry read, so that key is named.
   std::string path() const {
     std::string out;
     for (const Frame& frame : frames_) {
-      if (!frame.is_map || frame.expecting_key || frame.key.empty()) continue;
+      if (!frame.is_map || frame.key.empty()) continue;
       out += (out.empty() ? "" : ".") + frame.key;
     }
     return out;
@@ -65,7 +67,11 @@ class KeyPathTracker final : public YAML::EventHandler {
 
   void close() {
     if (!frames_.empty()) frames_.pop_back();
-    if (!frames_.empty()) on_leaf(frames_.back().expecting_key ? "" : frames_.back().key);
+    if (frames_.empty() || !frames_.back().is_map) return;
+    Frame& map = frames_.back();
+    // A collection that was a key leaves the key unnamed; one that was a value ends its entry.
+    if (map.expecting_key) map.key.clear();
+    map.expecting_key = !map.expecting_key;
   }
 
   std::vector<Frame> frames_;

@@ -173,9 +173,11 @@ TEST(Config, AKeyWrittenTwiceNamesBothPlaces) {
 TEST(Config, ASyntaxErrorNamesTheKeyItIsIn) {
   EXPECT_THAT(error_of("seed: 1\ncpg:\n  tau: [1, {a: ]\n"), HasSubstr(": cpg.tau: "));
   EXPECT_THAT(error_of("parameters:\n  cpg.w1: {min: 0, max: \"8}\n"),
-              HasSubstr(": parameters.cpg.w1: "));
+              HasSubstr(": parameters.cpg.w1.max: "));
   const std::string deep = "gait:\n  uz: " + std::string(3000, '[') + std::string(3000, ']') + "\n";
-  EXPECT_THAT(error_of(deep), HasSubstr(": gait.uz: "));
+  EXPECT_THAT(error_of(deep), HasSubstr(": gait.uz: lists or mappings nested too deeply"));
+  // A block under a key that already has its value: the error is in that key's entry.
+  EXPECT_THAT(error_of("seed: 1\ncpg: {a: 1}\n  tau: 1.0\n"), HasSubstr("test.yaml:3:3: cpg: "));
   EXPECT_THAT(error_of("cpg:\n  tau: 1\n  beta: *nowhere\n"), HasSubstr(": cpg.beta: "));
 }
 
