@@ -19,6 +19,24 @@ target_compile_options(evocpg_warnings INTERFACE -Wall -Wextra -Wpedantic -Werro
 add_library(evocpg_fp INTERFACE)
 target_compile_options(evocpg_fp INTERFACE -ffp-contract=off -fno-fast-math)
 
+# Checking builds (scripts/test --sanitize, --tsan): every target, tests included, is built
+# with the sanitizers, so a finding anywhere stops the process that made it. Undefined
+# behaviour is not recovered from, or it would only be logged and the test would pass.
+set(EVOCPG_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, address,undefined or thread")
+option(EVOCPG_FUZZ "Build the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
+if(EVOCPG_SANITIZE)
+  add_compile_options(-fsanitize=${EVOCPG_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -gline-tables-only)
+  add_link_options(-fsanitize=${EVOCPG_SANITIZE})
+endif()
+if(EVOCPG_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "EVOCPG_FUZZ needs clang (libFuzzer): configure with CMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage feedback from the code under test, not only from the harnesses.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)

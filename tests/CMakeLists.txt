@@ -1,11 +1,17 @@
 include(GoogleTest)
 
-# evocpg_add_test(NAME SOURCES... LIBS... [LABEL label]) — one GoogleTest binary, each TEST a
-# ctest case carrying the label (unit, integration or slow).
+# evocpg_add_test(NAME SOURCES... LIBS... [LABEL label] [THREADED]) — one GoogleTest binary,
+# each TEST a ctest case carrying the label (unit, integration or slow). THREADED marks tests
+# of code that shares data between threads (the local evaluator's pool, the DDS master and
+# worker): in a ThreadSanitizer build (EVOCPG_SANITIZE=thread) they are labelled `tsan`
+# instead, and that build runs only them.
 function(evocpg_add_test name)
-  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "THREADED" "LABEL" "SOURCES;LIBS" ${ARGN})
   if(NOT T_LABEL)
     set(T_LABEL unit)
+  endif()
+  if(T_THREADED AND EVOCPG_SANITIZE STREQUAL "thread")
+    set(T_LABEL tsan)
   endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock evocpg_warnings evocpg_fp)
@@ -22,3 +28,6 @@ add_subdirectory(sim)
 add_subdirectory(cli)
 add_subdirectory(dist)
 add_subdirectory(store)
+if(EVOCPG_FUZZ)
+  add_subdirectory(fuzz)
+endif()

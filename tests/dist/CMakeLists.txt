@@ -3,7 +3,7 @@ if(NOT TARGET evocpg_dist)
 endif()
 
 evocpg_add_test(dist_unit_tests SOURCES protocol_test.cpp
-                LIBS evocpg_dist evocpg_experiments LABEL unit)
+                LIBS evocpg_dist evocpg_experiments LABEL unit THREADED)
 
 # A worker whose objective kills its own process on a marked candidate, like an objective
 # that segfaults would: the only way to make a task fail on every worker that takes it.
@@ -16,7 +16,7 @@ evocpg_add_test(dist_integration_tests
                         across_hosts_test.cpp dds_test_support.cpp
                 LIBS evocpg_dist evocpg_experiments evocpg_store_test_support
                      nlohmann_json::nlohmann_json
-                LABEL integration)
+                LABEL integration THREADED)
 add_dependencies(dist_integration_tests evocpg dist_crashing_worker)
 
 # Benchmarks report numbers and assert nothing; not registered in ctest.

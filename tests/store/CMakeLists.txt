@@ -8,7 +8,7 @@ evocpg_add_test(store_tests SOURCES sqlite_run_store_test.cpp sweep_expansion_te
                 LIBS evocpg_store_test_support SQLite::SQLite3)
 
 evocpg_add_test(store_cli_tests SOURCES kill_resume_test.cpp store_cli_test.cpp sweep_test.cpp
-                LIBS evocpg_store_test_support LABEL integration)
+                LIBS evocpg_store_test_support LABEL integration THREADED)
 add_dependencies(store_cli_tests evocpg)
 
 # The CI smoke optimisation: f2 over DDS with spawned workers, kill-and-resume included.
