@@ -24,6 +24,8 @@ target_compile_options(evocpg_fp INTERFACE -ffp-contract=off -fno-fast-math)
 # behaviour is not recovered from, or it would only be logged and the test would pass.
 set(EVOCPG_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, address,undefined or thread")
 option(EVOCPG_FUZZ "Build the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
+# Benchmarks assert nothing; the checking builds leave them out to build faster.
+option(EVOCPG_BENCHMARKS "Build the benchmarks" ON)
 if(EVOCPG_SANITIZE)
   add_compile_options(-fsanitize=${EVOCPG_SANITIZE} -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -gline-tables-only)

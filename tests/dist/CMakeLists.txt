@@ -19,6 +19,10 @@ evocpg_add_test(dist_integration_tests
                 LABEL integration THREADED)
 add_dependencies(dist_integration_tests evocpg dist_crashing_worker)
 
+if(NOT EVOCPG_BENCHMARKS)
+  return()
+endif()
+
 # Benchmarks report numbers and assert nothing; not registered in ctest.
 add_executable(dist_bench dds_bench.cpp dds_test_support.cpp)
 target_link_libraries(dist_bench PRIVATE evocpg_dist evocpg_experiments nlohmann_json::nlohmann_json
