@@ -17,5 +17,12 @@
            detected sooner, by the evaluator.lease of their state writer. -->
       <LeaseDuration>5 s</LeaseDuration>
     </Discovery>
+    <!-- A deleted writer whose data a crashed peer never acknowledged lingers this long (1 s by
+         default, per writer): a master interrupted after its workers died would wait for dead
+         readers before it exits. Live peers acknowledge at once, and a worker learns that a
+         run ended from the master's participant leaving as well. -->
+    <Internal>
+      <WriterLingerDuration>0 s</WriterLingerDuration>
+    </Internal>
   </Domain>
 </CycloneDDS>

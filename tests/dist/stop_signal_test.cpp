@@ -225,7 +225,8 @@ TEST_F(StopSignal, SigtermAbandonsAGenerationOfLongWalksWithinTwoSeconds) {
 TEST_F(StopSignal, AWorkerAbandonsTheTaskOfARunThatEnded) {
   const config::Config long_walk = config::Config::load(fig8_config, {"walk.duration=20"});
   const config::Config short_walk = config::Config::load(fig8_config, {"walk.duration=0.5"});
-  const std::vector<Task> walked = spread_tasks(long_walk, 1);
+  // The config's own gains: a walk to the end (other gains may fall early).
+  const std::vector<Task> walked{{0, current_values(long_walk, make_problem(long_walk)), 0}};
   const double walk = walk_seconds(long_walk, walked[0].values);
   ChildProcess worker(evocpg_executable(),
                       {"worker", "--domain", std::to_string(domain_), "--slots", "1"}, log("w"));
@@ -260,10 +261,12 @@ TEST_F(StopSignal, AWorkerAbandonsTheTaskOfARunThatEnded) {
   options.on_event = nullptr;
   const Problem problem = make_problem(short_walk);
   dist::DdsEvaluator next_run(short_walk, problem.objective->failure_fitness(), options);
-  const std::vector<Task> tasks = spread_tasks(short_walk, 1);
-  EXPECT_EQ(differences(local_results(short_walk, tasks),
-                        next_run.evaluate(tasks, Cancellation::never())),
-            "");
+  const std::vector<Task> tasks{{0, current_values(short_walk, problem), 0}};
+  const std::vector<TaskResult> results = next_run.evaluate(tasks, Cancellation::never());
+  // Wall times aside (they are metrics of an f2 walk), the local result.
+  const Evaluation expected = local_results(short_walk, tasks).at(0).evaluation;
+  EXPECT_EQ(results.at(0).evaluation.fitness, expected.fitness);
+  EXPECT_EQ(results.at(0).evaluation.status, expected.status);
   EXPECT_LT(Clock::now(), walk_would_end)
       << "the worker finished the ended run's " << walk << " s walk first";
 }
