@@ -286,8 +286,8 @@ class DdsWorker::Impl {
       if (session.ended.cancelled()) continue;
       const TaskResult result = evaluate_task(*session.objective, job.task, session.ended);
       if (result.evaluation.status == EvalStatus::cancelled) {
-        spdlog::debug("worker {}: abandoned task {} of run {}, which ended", id_, job.task_id,
-                      session.run_id);
+        spdlog::info("worker {}: abandoned task {} of run {}, which ended", id_, job.task_id,
+                     session.run_id);
         continue;
       }
       const ResultMessage message(id_, job.session->run_id, job.task_id, job.attempt, result);

@@ -269,6 +269,7 @@ TEST_F(StopSignal, AWorkerAbandonsTheTaskOfARunThatEnded) {
   EXPECT_EQ(results.at(0).evaluation.status, expected.status);
   EXPECT_LT(Clock::now(), walk_would_end)
       << "the worker finished the ended run's " << walk << " s walk first";
+  EXPECT_NE(read_text(log("w")).find("abandoned task"), std::string::npos) << read_text(log("w"));
 }
 
 }  // namespace
