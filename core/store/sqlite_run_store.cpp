@@ -50,6 +50,8 @@ std::unique_ptr<SqliteRunStore> SqliteRunStore::create(const std::filesystem::pa
 }
 
 std::unique_ptr<SqliteRunStore> SqliteRunStore::open(const std::filesystem::path& directory) {
+  // A directory without a run gets no lock file: the refusal below leaves it as it was.
+  if (!holds_run(directory)) open_existing_store(directory);
   RunLock lock(directory);
   return std::unique_ptr<SqliteRunStore>(
       new SqliteRunStore(directory, std::move(lock), open_existing_store(directory)));
