@@ -35,9 +35,16 @@ if(EVOCPG_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "EVOCPG_FUZZ needs clang (libFuzzer): configure with CMAKE_CXX_COMPILER=clang++")
   endif()
-  # Coverage feedback from the code under test, not only from the harnesses.
-  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
+# evocpg_fuzz_coverage(SOURCES...): coverage feedback for the fuzz harnesses in the readers they
+# fuzz (config, run store, URDF, knapsack instance, optimiser state), in a fuzz build only. The
+# numerics (CPG, physics) stay uninstrumented, so the sanitizer suite built in the same tree
+# runs at ASan speed rather than an order of magnitude slower.
+function(evocpg_fuzz_coverage)
+  if(EVOCPG_FUZZ)
+    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+  endif()
+endfunction()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

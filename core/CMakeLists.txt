@@ -34,4 +34,6 @@ target_link_libraries(evocpg_core
   PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog Threads::Threads
   SQLite::SQLite3
   PRIVATE evocpg_warnings evocpg_fp)
+file(GLOB evocpg_core_readers CONFIGURE_DEPENDS config/*.cpp store/*.cpp)
+evocpg_fuzz_coverage(${evocpg_core_readers})
 add_subdirectory(dist)

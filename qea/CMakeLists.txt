@@ -13,6 +13,7 @@ add_library(evocpg_qea
   problems/dejong.cpp
   problems/knapsack.cpp
 )
+evocpg_fuzz_coverage(qea.cpp problems/knapsack.cpp)
 target_link_libraries(evocpg_qea
   PUBLIC evocpg_core NLopt::nlopt Threads::Threads
   PRIVATE evocpg_warnings evocpg_fp)

@@ -16,6 +16,7 @@ add_library(evocpg_sim
   world.cpp
   walk.cpp
 )
+evocpg_fuzz_coverage(robot_model.cpp)
 # Imported targets' include directories are SYSTEM, so Bullet's and urdfdom's headers do not
 # trip -Werror.
 target_link_libraries(evocpg_sim

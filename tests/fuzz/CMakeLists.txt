@@ -21,6 +21,7 @@ function(evocpg_add_fuzzer harness)
   set(target fuzz_${harness})
   add_executable(${target} ${harness}_fuzzer.cpp)
   target_link_libraries(${target} PRIVATE ${F_LIBS} evocpg_fuzz_support evocpg_warnings evocpg_fp)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 
   set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/${harness}/corpus)
