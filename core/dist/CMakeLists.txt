@@ -40,6 +40,7 @@ add_library(evocpg_dist
   local_worker_processes.cpp
   protocol.cpp
   samples.cpp
+  task_losses.cpp
   qos.cpp
   waitset.cpp
   dds_worker.cpp

@@ -15,6 +15,7 @@
 
 #include "core/dist/protocol.hpp"
 #include "core/dist/samples.hpp"
+#include "core/dist/task_losses.hpp"
 #include "core/dist/waitset.hpp"
 
 namespace evocpg::dist {
@@ -42,6 +43,7 @@ struct Assignment {
   std::uint64_t task_id = 0;  // not a batch index: abandoned ones outlive their batch
   std::uint32_t attempt = 0;
   bool abandoned = false;
+  bool started = false;  // the worker announced it began evaluating this one
 };
 
 struct RemoteWorker {
@@ -63,9 +65,8 @@ struct RemoteWorker {
 };
 
 struct TaskProgress {
-  std::uint32_t attempts = 0;
-  std::set<std::string> lost_on;
-  std::string losses;  // "worker: why" for every loss, the FAILED reason
+  std::uint32_t sendings = 0;  // the wire's attempt number of the latest sending
+  TaskLosses losses;
   bool done = false;
 };
 
@@ -86,13 +87,17 @@ class DdsEvaluator::Impl {
                                                  std::chrono::nanoseconds(0), true)),
         run_subscriber_(create_subscriber(participant_.participant.get(), run_partition(run_id_))),
         state_reader_(create_state_reader(run_subscriber_.get(), topics_.worker_state.get())),
+        started_reader_(create_queue_reader(run_subscriber_.get(), topics_.task_started.get())),
         result_reader_(create_queue_reader(run_subscriber_.get(), topics_.result.get())),
         state_condition_(dds_create_readcondition(state_reader_.get(), DDS_ANY_STATE),
                          "dds_create_readcondition"),
+        started_condition_(dds_create_readcondition(started_reader_.get(), DDS_ANY_STATE),
+                           "dds_create_readcondition"),
         result_condition_(dds_create_readcondition(result_reader_.get(), DDS_ANY_STATE),
                           "dds_create_readcondition"),
         waitset_(participant_.participant.get()) {
     waitset_.attach(state_condition_.get());
+    waitset_.attach(started_condition_.get());
     waitset_.attach(result_condition_.get());
     announce(config);
   }
@@ -178,9 +183,12 @@ class DdsEvaluator::Impl {
   }
 
   void handle_everything() {
+    // Start notices and results before worker losses: what a lost worker said before it
+    // went decides which of its tasks it had started.
+    handle_start_notices();
+    handle_results();
     handle_states();
     refresh_matches();
-    handle_results();
     handle_timeouts();
     dispatch();
     live_workers_.store(static_cast<int>(workers_.size()));
@@ -264,7 +272,7 @@ class DdsEvaluator::Impl {
     std::size_t requeued = 0;
     for (const Assignment& assignment : worker.inflight) {
       if (assignment.abandoned) continue;
-      requeue(index_of(assignment.task_id), id, detail);
+      requeue(index_of(assignment.task_id), id, assignment.started, detail);
       ++requeued;
     }
     spdlog::log(why == DdsEventKind::worker_left ? spdlog::level::info : spdlog::level::warn,
@@ -278,30 +286,30 @@ class DdsEvaluator::Impl {
 
   // --- tasks ---------------------------------------------------------------------------
 
-  void requeue(std::size_t task, const std::string& worker_id, const std::string& why) {
+  // `started`: whether the worker had announced it began the task; only then is the loss
+  // an attempt against the task.
+  void requeue(std::size_t task, const std::string& worker_id, bool started,
+               const std::string& why) {
     TaskProgress& progress = progress_[task];
     if (progress.done) return;
-    progress.lost_on.insert(worker_id);
-    progress.losses += fmt::format("{}{}: {}", progress.losses.empty() ? "" : "; ", worker_id, why);
+    const bool attempt_lost = progress.losses.record(worker_id, started, why);
     const std::uint64_t task_id = first_task_id_ + task;
-    if (static_cast<int>(progress.lost_on.size()) >= options_.max_attempts) {
+    if (attempt_lost && progress.losses.exhausted(options_.max_attempts)) {
       TaskResult& result = results_[task];
       result.evaluation = {
-          failure_fitness_,
-          EvalStatus::failed,
-          fmt::format("lost on {} workers: {}", progress.lost_on.size(), progress.losses),
-          {}};
+          failure_fitness_, EvalStatus::failed, progress.losses.failure_reason(), {}};
       result.worker = "";
       progress.done = true;
       --remaining_;
       spdlog::warn("run {}: task {} FAILED: {}", run_id_, task_id, result.evaluation.reason);
-      emit(DdsEventKind::task_failed, worker_id, task_id, progress.attempts,
+      emit(DdsEventKind::task_failed, worker_id, task_id, progress.sendings,
            result.evaluation.reason);
       return;
     }
     // To the front: a generation ends with its slowest task, so retries go first.
     queue_.push_front(task);
-    emit(DdsEventKind::task_requeued, worker_id, task_id, progress.attempts, why);
+    emit(attempt_lost ? DdsEventKind::task_requeued : DdsEventKind::task_returned, worker_id,
+         task_id, progress.sendings, why);
   }
 
   void dispatch() {
@@ -324,7 +332,7 @@ class DdsEvaluator::Impl {
   bool send(RemoteWorker& worker, std::size_t task) {
     const Task& source = (*batch_)[task];
     TaskProgress& progress = progress_[task];
-    const std::uint32_t attempt = progress.attempts + 1;
+    const std::uint32_t attempt = progress.sendings + 1;
     evocpg_dds_Task sample{};
     sample.worker_id = borrow(worker.id);
     sample.run_id = borrow(run_id_);
@@ -344,14 +352,36 @@ class DdsEvaluator::Impl {
       worker.suspended = true;
       return false;
     }
-    progress.attempts = attempt;
+    progress.sendings = attempt;
     if (!worker.owes_progress()) worker.last_progress = Clock::now();
     worker.inflight.push_back({sample.task_id, attempt, false});
     emit(DdsEventKind::task_sent, worker.id, sample.task_id, attempt, "");
     return true;
   }
 
-  // --- results -------------------------------------------------------------------------
+  // --- start notices and results ---------------------------------------------------------
+
+  void handle_start_notices() {
+    take_all<evocpg_dds_TaskStarted>(
+        started_reader_.get(),
+        [&](const evocpg_dds_TaskStarted& sample, const dds_sample_info_t& info) {
+          if (info.valid_data) handle_start_notice(sample);
+        });
+  }
+
+  // A notice of an assignment no longer in flight (answered, abandoned, of a worker that
+  // left) changes nothing: that assignment has been settled already.
+  void handle_start_notice(const evocpg_dds_TaskStarted& sample) {
+    const auto found = workers_.find(sample.worker_id);
+    if (found == workers_.end()) return;
+    for (Assignment& assignment : found->second.inflight) {
+      if (assignment.task_id != sample.task_id || assignment.attempt != sample.attempt) continue;
+      if (assignment.abandoned || assignment.started) return;
+      assignment.started = true;
+      emit(DdsEventKind::task_started, found->first, sample.task_id, sample.attempt, "");
+      return;
+    }
+  }
 
   void handle_results() {
     take_all<evocpg_dds_Result>(
@@ -386,7 +416,7 @@ class DdsEvaluator::Impl {
     try {
       results_[task] = to_task_result(sample);
     } catch (const std::invalid_argument& e) {
-      requeue(task, worker_id, std::string("unreadable result: ") + e.what());
+      requeue(task, worker_id, true, std::string("unreadable result: ") + e.what());
       return;
     }
     longest_evaluation_s_ = std::max(longest_evaluation_s_, sample.wall_time_s);
@@ -426,7 +456,7 @@ class DdsEvaluator::Impl {
       for (Assignment& assignment : worker.inflight) {
         if (assignment.abandoned) continue;
         assignment.abandoned = true;
-        requeue(index_of(assignment.task_id), id, why);
+        requeue(index_of(assignment.task_id), id, assignment.started, why);
       }
     }
   }
@@ -462,8 +492,10 @@ class DdsEvaluator::Impl {
   Entity announcement_writer_;
   Entity run_subscriber_;
   Entity state_reader_;
+  Entity started_reader_;
   Entity result_reader_;
   Entity state_condition_;
+  Entity started_condition_;
   Entity result_condition_;
   WaitSet waitset_;
 

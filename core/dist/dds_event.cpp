@@ -16,8 +16,12 @@ std::string_view to_string(DdsEventKind kind) {
       return "worker timed out";
     case DdsEventKind::task_sent:
       return "task sent";
+    case DdsEventKind::task_started:
+      return "task started";
     case DdsEventKind::task_requeued:
       return "task re-queued";
+    case DdsEventKind::task_returned:
+      return "task returned";
     case DdsEventKind::task_failed:
       return "task failed";
     case DdsEventKind::result_accepted:

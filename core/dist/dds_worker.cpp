@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <map>
@@ -53,7 +54,11 @@ struct Session {
   Entity task_condition;
   Entity run_publisher;
   Entity state_writer;
+  Entity started_writer;
   Entity result_writer;
+  std::chrono::nanoseconds lease{0};
+  // Set once the master has acknowledged a start notice, i.e. has matched the notice writer.
+  std::atomic<bool> notices_reach_master = false;
   bool state_written = false;
   bool master_matched = false;
 };
@@ -179,6 +184,7 @@ class DdsWorker::Impl {
     const dds_entity_t participant = participant_.participant.get();
     session->run_id = run_id;
     session->objective = std::move(objective);
+    session->lease = to_duration(lease_s);
     session->task_subscriber = create_subscriber(participant, worker_partition(run_id, id_));
     session->task_reader = create_queue_reader(session->task_subscriber.get(), topics_.task.get());
     session->task_condition =
@@ -187,14 +193,19 @@ class DdsWorker::Impl {
     session->run_publisher = create_publisher(participant, run_partition(run_id));
     session->state_writer = create_state_writer(
         session->run_publisher.get(), topics_.worker_state.get(), to_duration(lease_s), false);
+    session->started_writer =
+        create_queue_writer(session->run_publisher.get(), topics_.task_started.get());
     session->result_writer =
         create_queue_writer(session->run_publisher.get(), topics_.result.get());
     check(dds_set_status_mask(session->task_reader.get(), DDS_SUBSCRIPTION_MATCHED_STATUS),
+          "dds_set_status_mask");
+    check(dds_set_status_mask(session->started_writer.get(), DDS_PUBLICATION_MATCHED_STATUS),
           "dds_set_status_mask");
     check(dds_set_status_mask(session->result_writer.get(), DDS_PUBLICATION_MATCHED_STATUS),
           "dds_set_status_mask");
     waitset_.attach(session->task_condition.get());
     waitset_.attach(session->task_reader.get());
+    waitset_.attach(session->started_writer.get());
     waitset_.attach(session->result_writer.get());
     spdlog::info("worker {}: joining run {}", id_, run_id);
     return session;
@@ -204,14 +215,20 @@ class DdsWorker::Impl {
     dds_publication_matched_status_t results_matched;
     check(dds_get_publication_matched_status(session.result_writer.get(), &results_matched),
           "dds_get_publication_matched_status");
+    dds_publication_matched_status_t notices_matched;
+    check(dds_get_publication_matched_status(session.started_writer.get(), &notices_matched),
+          "dds_get_publication_matched_status");
     dds_subscription_matched_status_t tasks_matched;
     check(dds_get_subscription_matched_status(session.task_reader.get(), &tasks_matched),
           "dds_get_subscription_matched_status");
-    // The state goes out only once results can reach the master; a volatile sample written
-    // before matching would be lost. When the master drops its task writer (it took this
-    // worker for dead: a long stall or a cut link), writing the state again rejoins.
+    // The state goes out only once start notices and results can reach the master; a
+    // volatile sample written before matching would be lost. When the master drops its task
+    // writer (it took this worker for dead: a long stall or a cut link), writing the state
+    // again rejoins.
     const bool master_dropped_us = session.master_matched && tasks_matched.current_count == 0;
-    if (results_matched.current_count > 0 && (!session.state_written || master_dropped_us)) {
+    const bool master_hears_us =
+        results_matched.current_count > 0 && notices_matched.current_count > 0;
+    if (master_hears_us && (!session.state_written || master_dropped_us)) {
       check(dds_write(session.state_writer.get(), &state_), "dds_write WorkerState");
       if (session.state_written) spdlog::info("worker {}: rejoining run {}", id_, session.run_id);
       session.state_written = true;
@@ -239,6 +256,7 @@ class DdsWorker::Impl {
     if (session.state_written) dds_dispose(session.state_writer.get(), &state_);
     waitset_.detach(session.task_condition.get());
     waitset_.detach(session.task_reader.get());
+    waitset_.detach(session.started_writer.get());
     waitset_.detach(session.result_writer.get());
   }
 
@@ -278,6 +296,7 @@ class DdsWorker::Impl {
         job = std::move(jobs_.front());
         jobs_.pop_front();
       }
+      announce_start(job);
       const TaskResult result = evaluate_task(*job.session->objective, job.task);
       const ResultMessage message(id_, job.session->run_id, job.task_id, job.attempt, result);
       const dds_return_t written = dds_write(job.session->result_writer.get(), &message.sample());
@@ -285,6 +304,35 @@ class DdsWorker::Impl {
         spdlog::warn("worker {}: sending the result of task {} of run {} failed: {}", id_,
                      job.task_id, job.session->run_id, dds_strretcode(written));
       }
+    }
+  }
+
+  // Only a task the master knows was started counts as an attempt against it when this
+  // worker dies, so the notice must be on the wire before the evaluation can crash the
+  // process. Cyclone sends a sample from within dds_write (the writer has no latency
+  // budget), and the flush covers a Cyclone config that batches writes: once both return,
+  // the datagram is the kernel's and outlives this process. But the master drops data of a
+  // writer it has not discovered yet, and discovery runs separately in each direction, so
+  // the first notice of a run waits for the master's acknowledgement (one heartbeat period,
+  // ~100 ms): from then on the master is known to accept them. The wait is bounded by the
+  // run's lease, so a master that stopped answering cannot stall the worker.
+  void announce_start(const Job& job) {
+    Session& session = *job.session;
+    evocpg_dds_TaskStarted notice{};
+    notice.worker_id = borrow(id_);
+    notice.run_id = borrow(session.run_id);
+    notice.task_id = job.task_id;
+    notice.attempt = job.attempt;
+    const dds_entity_t writer = session.started_writer.get();
+    dds_return_t status = dds_write(writer, &notice);
+    dds_write_flush(writer);
+    if (status == DDS_RETCODE_OK && !session.notices_reach_master) {
+      status = dds_wait_for_acks(writer, session.lease.count());
+      if (status == DDS_RETCODE_OK) session.notices_reach_master = true;
+    }
+    if (status != DDS_RETCODE_OK) {
+      spdlog::warn("worker {}: announcing the start of task {} of run {} failed: {}", id_,
+                   job.task_id, session.run_id, dds_strretcode(status));
     }
   }
 

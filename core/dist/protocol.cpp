@@ -42,6 +42,9 @@ Topics create_topics(dds_entity_t participant) {
              "dds_create_topic RunAnnouncement"),
       Entity(dds_create_topic(participant, &evocpg_dds_Task_desc, "evocpg_Task", nullptr, nullptr),
              "dds_create_topic Task"),
+      Entity(dds_create_topic(participant, &evocpg_dds_TaskStarted_desc, "evocpg_TaskStarted",
+                              nullptr, nullptr),
+             "dds_create_topic TaskStarted"),
       Entity(
           dds_create_topic(participant, &evocpg_dds_Result_desc, "evocpg_Result", nullptr, nullptr),
           "dds_create_topic Result"),

@@ -11,14 +11,16 @@ namespace evocpg::dist {
 
 // Bumped whenever a wire type or the meaning of a field changes; master and worker must
 // agree on it exactly.
-inline constexpr std::uint32_t protocol_version = 1;
+// 2: workers announce each task they start (TaskStarted) before evaluating it.
+inline constexpr std::uint32_t protocol_version = 2;
 
 // Identifies the build that computes an evaluation (source revision, compiler, CPU
 // architecture). A worker of another build could compute different bits, so it is refused.
 std::string_view build_id();
 
 // Partitions carry the run id (design.md, contract 5): announcements are in one well-known
-// partition; a run's worker states and results in the run's; a worker's tasks in its own.
+// partition; a run's worker states, start notices and results in the run's; a worker's tasks
+// in its own.
 std::string discovery_partition();
 std::string run_partition(std::string_view run_id);
 std::string worker_partition(std::string_view run_id, std::string_view worker_id);
@@ -31,11 +33,12 @@ struct DomainParticipant {
 };
 DomainParticipant create_participant(int domain, const std::string& dds_config);
 
-// The four topics of evocpg.idl on one participant.
+// The topics of evocpg.idl on one participant.
 struct Topics {
   Entity worker_state;
   Entity announcement;
   Entity task;
+  Entity task_started;
   Entity result;
 };
 Topics create_topics(dds_entity_t participant);

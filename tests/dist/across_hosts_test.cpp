@@ -286,7 +286,9 @@ TEST_F(AcrossHosts, CuttingAWorkersLinkRequeuesItsTasksAndLeavesTheResultUnchang
       if (of_victim && !lost) lost = event;
     }
     if (event.kind == DdsEventKind::worker_left) ADD_FAILURE() << event.worker_id << " left";
-    if (event.kind == DdsEventKind::task_requeued && of_victim) ++requeued;
+    const bool back_in_queue =
+        event.kind == DdsEventKind::task_requeued || event.kind == DdsEventKind::task_returned;
+    if (back_in_queue && of_victim) ++requeued;
     if (event.kind == DdsEventKind::result_accepted && of_victim && lost) ++accepted_after_loss;
   }
   EXPECT_EQ(joined.size(), 2u);

@@ -69,7 +69,9 @@ void kill_to_requeue(double lease_s) {
       kill(pid_of_worker(event.worker_id), SIGKILL);
       killed = Clock::now();
     }
-    if (event.kind == dist::DdsEventKind::task_requeued && killed && !requeued) {
+    const bool back_in_queue = event.kind == dist::DdsEventKind::task_requeued ||
+                               event.kind == dist::DdsEventKind::task_returned;
+    if (back_in_queue && killed && !requeued) {
       requeued = event.time;
     }
   };

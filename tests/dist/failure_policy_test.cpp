@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 
 #include "core/dist/dds_evaluator.hpp"
 #include "experiments/problem.hpp"
@@ -69,7 +70,11 @@ TEST_F(FailurePolicy, RepeatedlySigkilledWorkersLeaveTheResultUnchanged) {
   ASSERT_GE(kills.size(), 4u);
   EXPECT_GE(count_events(events_, DdsEventKind::worker_lost), kills.size() - 1)
       << "a killed worker was not noticed";
-  EXPECT_GE(count_events(events_, DdsEventKind::task_requeued), kills.size() - 1);
+  // A worker killed just after a task was sent may not have started it yet: that task goes
+  // back without counting as an attempt.
+  EXPECT_GE(count_events(events_, DdsEventKind::task_requeued) +
+                count_events(events_, DdsEventKind::task_returned),
+            kills.size() - 1);
   EXPECT_EQ(count_events(events_, DdsEventKind::task_failed), 0u);
   // Each loss is noticed within the 1 s lease plus discovery slack.
   std::size_t lost_seen = 0;
@@ -117,7 +122,9 @@ TEST_F(FailurePolicy, SigstoppedWorkerTimesOutAndItsLateResultIsDropped) {
     return n;
   };
   EXPECT_EQ(of_stopped(DdsEventKind::worker_timed_out), 1u);
-  EXPECT_GE(of_stopped(DdsEventKind::task_requeued), 1u);
+  // Stopped right after a send, it may not have started that task: it goes back without
+  // counting as an attempt.
+  EXPECT_GE(of_stopped(DdsEventKind::task_requeued) + of_stopped(DdsEventKind::task_returned), 1u);
   EXPECT_EQ(of_stopped(DdsEventKind::worker_lost), 0u) << "the lease, not the timeout, fired";
 
   // The resumed worker finishes what it held; those results are late and dropped, and it
@@ -160,6 +167,64 @@ TEST_F(FailurePolicy, TaskLostOnMaxAttemptsWorkersIsRecordedFailed) {
   // Every other task is computed as a local evaluator computes it.
   std::vector<TaskResult> expected = local_results(config, tasks);
   expected[poisoned] = results[poisoned];
+  EXPECT_EQ(differences(expected, results), "");
+}
+
+// Two poison tasks and one worker at a time with two slots: each worker starts one poison
+// and dies on it with the other still queued behind it. Only the started task may count the
+// crash against itself, so each poison is lost on max_attempts workers of its own, and every
+// crash is blamed on exactly one task.
+TEST_F(FailurePolicy, CrashCountsOnlyAgainstTheTaskTheWorkerHadStarted) {
+  const config::Config config = dejong2();
+  const Problem problem = make_problem(config);
+  dist::DdsEvaluatorOptions o = options();
+  o.lease_s = 0.5;
+  dist::DdsEvaluator evaluator(config, problem.objective->failure_fitness(), o);
+  std::vector<ChildProcess> workers;
+  const auto start_next = [&] {
+    workers.push_back(start_crashing_worker(
+        domain_, log(std::string("w").append(std::to_string(workers.size()))), 2));
+  };
+  start_next();
+  // Replacing each lost worker at once keeps exactly one in the run. Past twice the crashes
+  // the policy allows, a worker that computes the markers like any value ends the batch, so
+  // a policy that never fails a poison task shows as a wrong result instead of a hang.
+  const std::size_t crashes_allowed = 2 * static_cast<std::size_t>(o.max_attempts);
+  react_ = [&](const DdsEvent& event) {
+    if (event.kind != DdsEventKind::worker_lost) return;
+    if (workers.size() <= crashes_allowed) {
+      start_next();
+    } else {
+      workers.push_back(start_worker(domain_, log("computes-markers"), 2));
+    }
+  };
+  std::vector<Task> tasks = spread_tasks(config, 10, 0);
+  const std::vector<std::size_t> poisoned{0, 1};
+  for (const std::size_t p : poisoned) tasks[p].values[0] = crash_marker;
+
+  const std::vector<TaskResult> results = evaluator.evaluate(tasks);
+  std::set<std::string> blamed;
+  for (const std::size_t p : poisoned) {
+    const Evaluation& failed = results[p].evaluation;
+    EXPECT_EQ(failed.status, EvalStatus::failed) << "task " << p;
+    EXPECT_NE(failed.reason.find("lost on 3 workers"), std::string::npos) << failed.reason;
+    for (const DdsEvent& event : events_) {
+      if (event.kind == DdsEventKind::worker_lost &&
+          failed.reason.find(event.worker_id) != std::string::npos) {
+        EXPECT_TRUE(blamed.insert(event.worker_id).second)
+            << event.worker_id
+            << " is blamed for both poison tasks: " << results[0].evaluation.reason << " | "
+            << results[1].evaluation.reason;
+      }
+    }
+  }
+  EXPECT_EQ(blamed.size(), 2 * static_cast<std::size_t>(o.max_attempts));
+  EXPECT_EQ(count_events(events_, DdsEventKind::worker_lost),
+            2 * static_cast<std::size_t>(o.max_attempts));
+  EXPECT_EQ(count_events(events_, DdsEventKind::task_failed), poisoned.size());
+
+  std::vector<TaskResult> expected = local_results(config, tasks);
+  for (const std::size_t p : poisoned) expected[p] = results[p];
   EXPECT_EQ(differences(expected, results), "");
 }
 
