@@ -13,7 +13,7 @@ target_link_libraries(dist_crashing_worker PRIVATE evocpg_dist evocpg_experiment
 
 evocpg_add_test(dist_integration_tests
                 SOURCES failure_policy_test.cpp isolation_test.cpp cli_dds_test.cpp
-                        across_hosts_test.cpp dds_test_support.cpp
+                        across_hosts_test.cpp churn_test.cpp churn.cpp dds_test_support.cpp
                 LIBS evocpg_dist evocpg_experiments evocpg_store_test_support
                      nlohmann_json::nlohmann_json
                 LABEL integration)

@@ -1,0 +1,162 @@
+#include "tests/dist/churn.hpp"
+
+#include <signal.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+namespace evocpg::testing {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using std::chrono::milliseconds;
+
+}  // namespace
+
+milliseconds ChurnSchedule::length() const {
+  milliseconds end{0};
+  for (const ChurnEvent& event : events) {
+    end = std::max(
+        end, event.at + (event.kind == ChurnEvent::Kind::stop ? stop_length : milliseconds(0)));
+  }
+  return end;
+}
+
+std::string ChurnSchedule::describe() const {
+  std::ostringstream out;
+  out << "churn schedule, seed " << seed << " (EVOCPG_CHURN_SEED=" << seed << " replays it), "
+      << events.size() << " events over " << length().count() << " ms:\n";
+  for (const ChurnEvent& event : events) {
+    out << "  " << event.at.count() << " ms: "
+        << (event.kind == ChurnEvent::Kind::kill
+                ? "SIGKILL worker "
+                : "SIGSTOP for " + std::to_string(stop_length.count()) + " ms worker ")
+        << event.worker << "\n";
+  }
+  return out.str();
+}
+
+ChurnSchedule make_churn_schedule(unsigned seed, const ChurnShape& shape) {
+  if (shape.workers < 2) throw std::invalid_argument("churn needs at least two workers");
+  std::mt19937 random(seed);
+  std::uniform_int_distribution<long> gap(shape.min_gap.count(), shape.max_gap.count());
+  // The stops fall in the first half, so a run that outlasts half the schedule has them.
+  std::vector<std::size_t> order(std::max<std::size_t>(shape.events / 2, shape.stops));
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::shuffle(order.begin(), order.end(), random);
+  order.resize(std::min(shape.stops, order.size()));
+
+  ChurnSchedule schedule;
+  schedule.seed = seed;
+  schedule.stop_length = shape.stop_length;
+  milliseconds at{0};
+  for (std::size_t i = 0; i < shape.events; ++i) {
+    at += milliseconds(gap(random));
+    std::vector<std::size_t> running;
+    for (std::size_t w = 0; w < shape.workers; ++w) {
+      const bool stopped =
+          std::any_of(schedule.events.begin(), schedule.events.end(), [&](const ChurnEvent& e) {
+            return e.kind == ChurnEvent::Kind::stop && e.worker == w &&
+                   at < e.at + shape.stop_length;
+          });
+      if (!stopped) running.push_back(w);
+    }
+    std::uniform_int_distribution<std::size_t> pick(0, running.size() - 1);
+    const bool stop = std::find(order.begin(), order.end(), i) != order.end();
+    schedule.events.push_back(
+        {at, stop ? ChurnEvent::Kind::stop : ChurnEvent::Kind::kill, running[pick(random)]});
+  }
+  return schedule;
+}
+
+long environment_integer(const char* name, long fallback) {
+  const char* text = std::getenv(name);
+  if (text == nullptr || *text == '\0') return fallback;
+  char* end = nullptr;
+  const long value = std::strtol(text, &end, 10);
+  if (*end != '\0') throw std::invalid_argument(std::string(name) + " is not an integer: " + text);
+  return value;
+}
+
+unsigned churn_seed() {
+  const long seed = environment_integer("EVOCPG_CHURN_SEED", -1);
+  if (seed >= 0) return static_cast<unsigned>(seed);
+  std::random_device entropy;
+  return entropy();
+}
+
+WorkerPool::WorkerPool(int domain, std::filesystem::path logs, std::size_t size)
+    : domain_(domain), logs_(std::move(logs)), workers_(size), stopped_(size, false) {
+  for (std::size_t slot = 0; slot < size; ++slot) workers_[slot].emplace(start(slot));
+}
+
+ChildProcess WorkerPool::start(std::size_t slot) {
+  const std::string name = "worker" + std::to_string(slot) + "-" + std::to_string(started_++);
+  return start_worker(domain_, logs_ / (name + ".log"));
+}
+
+void WorkerPool::kill_and_replace(std::size_t slot) {
+  workers_[slot]->signal(SIGKILL);
+  workers_[slot]->wait();
+  stopped_[slot] = false;
+  workers_[slot].emplace(start(slot));
+}
+
+void WorkerPool::stop(std::size_t slot) {
+  workers_[slot]->signal(SIGSTOP);
+  stopped_[slot] = true;
+}
+
+void WorkerPool::resume(std::size_t slot) {
+  workers_[slot]->signal(SIGCONT);
+  stopped_[slot] = false;
+}
+
+void WorkerPool::resume_all() {
+  for (std::size_t slot = 0; slot < workers_.size(); ++slot) {
+    if (stopped_[slot]) resume(slot);
+  }
+}
+
+ChurnPlayed play_churn(const ChurnSchedule& schedule, WorkerPool& pool, ChildProcess& process) {
+  struct Action {
+    milliseconds at;
+    const ChurnEvent* event;  // null: the end of a stop
+    std::size_t worker;
+  };
+  std::vector<Action> actions;
+  for (const ChurnEvent& event : schedule.events) {
+    actions.push_back({event.at, &event, event.worker});
+    if (event.kind == ChurnEvent::Kind::stop) {
+      actions.push_back({event.at + schedule.stop_length, nullptr, event.worker});
+    }
+  }
+  std::stable_sort(actions.begin(), actions.end(),
+                   [](const Action& a, const Action& b) { return a.at < b.at; });
+  ChurnPlayed played;
+  const auto start = Clock::now();
+  for (const Action& action : actions) {
+    const auto wait = std::chrono::duration_cast<milliseconds>(start + action.at - Clock::now());
+    // Waiting on the process, not sleeping: its exit ends the churn at once.
+    played.exit_status = process.wait_for(std::max(wait, milliseconds(0)));
+    if (played.exit_status) break;
+    if (action.event == nullptr) {
+      pool.resume(action.worker);
+      continue;
+    }
+    if (action.event->kind == ChurnEvent::Kind::kill) {
+      pool.kill_and_replace(action.worker);
+    } else {
+      pool.stop(action.worker);
+    }
+    ++played.events;
+  }
+  pool.resume_all();
+  return played;
+}
+
+}  // namespace evocpg::testing

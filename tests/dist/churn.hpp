@@ -1,0 +1,83 @@
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tests/dist/dds_test_support.hpp"
+
+namespace evocpg::testing {
+
+// What a flaky cluster does to its workers: SIGKILLs at random moments, each killed worker
+// replaced at once, and SIGSTOPs that freeze one for a while. A seed fixes the whole
+// schedule, so a failure can be replayed (EVOCPG_CHURN_SEED).
+struct ChurnEvent {
+  enum class Kind { kill, stop };
+  std::chrono::milliseconds at;  // from the start of the schedule
+  Kind kind = Kind::kill;
+  std::size_t worker = 0;  // slot in the WorkerPool
+};
+
+struct ChurnSchedule {
+  unsigned seed = 0;
+  std::chrono::milliseconds stop_length{0};  // how long a stopped worker stays stopped
+  std::vector<ChurnEvent> events;
+
+  std::chrono::milliseconds length() const;
+  // One line per event, with the seed that reproduces it.
+  std::string describe() const;
+};
+
+struct ChurnShape {
+  std::size_t events = 20;
+  std::size_t workers = 3;
+  std::chrono::milliseconds min_gap{500};
+  std::chrono::milliseconds max_gap{2000};
+  std::size_t stops = 1;  // of the events, this many are SIGSTOPs, in the first half
+  std::chrono::milliseconds stop_length{5000};
+};
+
+// The events of `shape`, drawn from `seed`; a stopped worker is never killed while stopped.
+ChurnSchedule make_churn_schedule(unsigned seed, const ChurnShape& shape);
+
+// EVOCPG_CHURN_SEED when set, else a fresh random seed.
+unsigned churn_seed();
+
+// An integer from the environment variable `name`, or `fallback` when it is not set.
+long environment_integer(const char* name, long fallback);
+
+// `size` `evocpg worker` processes on `domain`, one per slot, logging under `logs`.
+class WorkerPool {
+ public:
+  WorkerPool(int domain, std::filesystem::path logs, std::size_t size);
+
+  // SIGKILL, reap, and start a replacement in the same slot at once.
+  void kill_and_replace(std::size_t slot);
+  void stop(std::size_t slot);
+  void resume(std::size_t slot);
+  void resume_all();
+  std::size_t size() const { return workers_.size(); }
+
+ private:
+  ChildProcess start(std::size_t slot);
+
+  int domain_;
+  std::filesystem::path logs_;
+  std::vector<std::optional<ChildProcess>> workers_;
+  std::vector<bool> stopped_;
+  std::size_t started_ = 0;
+};
+
+// Plays `schedule` on `pool` from now, until its last event (and the end of the last stop)
+// or until `process` exits, whichever is first. Returns how many events were played and,
+// when the process exited, its wait status.
+struct ChurnPlayed {
+  std::size_t events = 0;
+  std::optional<int> exit_status;
+};
+ChurnPlayed play_churn(const ChurnSchedule& schedule, WorkerPool& pool, ChildProcess& process);
+
+}  // namespace evocpg::testing

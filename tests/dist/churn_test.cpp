@@ -1,0 +1,114 @@
+// Worker churn during a DDS run (a SIGKILL every 0.5-2 s, each killed worker replaced at
+// once, one 5 s SIGSTOP) leaves the run's history bit-identical to the local run's: no task
+// is charged for a worker's death unless that worker had started it.
+#include "tests/dist/churn.hpp"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "tests/dist/dds_test_support.hpp"
+#include "tests/store/run_history.hpp"
+
+namespace evocpg::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The progress line evocpg prints once generation `generation` of `of` is committed.
+std::string progress_line(std::size_t generation, long of) {
+  char line[64];
+  std::snprintf(line, sizeof line, "gen %4zu/%ld ", generation, of);
+  return line;
+}
+
+// What differs between two generations of run_history, evaluation by evaluation: the full
+// JSON of a generation is too long to read in a failure message.
+std::string generation_differences(const nlohmann::json& expected, const nlohmann::json& actual) {
+  std::string out;
+  const auto& want = expected["evaluations"];
+  const auto& got = actual["evaluations"];
+  for (std::size_t i = 0; i < std::max(want.size(), got.size()); ++i) {
+    if (i < want.size() && i < got.size() && want[i] == got[i]) continue;
+    out +=
+        "  candidate " + std::to_string(i) + ": expected " +
+        (i < want.size() ? want[i]["status"].dump() + " " + want[i]["fitness"].dump() : "nothing") +
+        ", got " +
+        (i < got.size() ? got[i]["status"].dump() + " " + got[i]["fitness"].dump() + " " +
+                              got[i]["reason"].dump()
+                        : "nothing") +
+        "\n";
+  }
+  if (out.empty()) out = "  the evaluations are equal; the optimiser's state differs\n";
+  return out;
+}
+
+class WorkerChurn : public DdsTest {};
+
+// The DDS run lasts exactly as long as the churn: it is given more generations than it can
+// reach and SIGKILLed when the schedule is over, which loses at most the generation under
+// way. Every generation it committed must equal the local run's of the same config.
+TEST_F(WorkerChurn, KillsAndAStopDuringAnF1RunLeaveItsHistoryUnchanged) {
+  const ChurnShape shape;
+  const ChurnSchedule schedule = make_churn_schedule(churn_seed(), shape);
+  std::printf("%s", schedule.describe().c_str());
+  RecordProperty("churn_seed", std::to_string(schedule.seed));
+  constexpr long generations = 1000000;
+  const std::vector<std::string> run{"run",
+                                     std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/f1.yaml",
+                                     "qea.generations=" + std::to_string(generations)};
+  const auto arguments = [&](std::vector<std::string> extra, const std::string& out) {
+    std::vector<std::string> all = run;
+    all.insert(all.end(), extra.begin(), extra.end());
+    all.insert(all.end(), {"--out", (logs_ / out).string()});
+    return all;
+  };
+
+  // The reference runs beside the DDS run: the churn is timed, the reference is not.
+  ChildProcess local(evocpg_executable(), arguments({}, "local"), log("local"));
+  WorkerPool pool(domain_, logs_, shape.workers);
+  ChildProcess master(
+      evocpg_executable(),
+      arguments(
+          {"evaluator.kind=dds", "evaluator.min_workers=" + std::to_string(shape.workers),
+           "evaluator.domain=" + std::to_string(domain_),
+           "evaluator.dds_config=" + std::string(EVOCPG_SOURCE_DIR) + "/configs/dds/loopback.xml"},
+          "dds"),
+      log("master"));
+  // The churn starts with the first committed generation: before that the master waits for
+  // its workers, and that wait is not what is tested here.
+  ASSERT_TRUE(wait_for_text(log("master"), progress_line(0, generations), std::chrono::minutes(2)))
+      << read_text(log("master"));
+  const ChurnPlayed played = play_churn(schedule, pool, master);
+  ASSERT_FALSE(played.exit_status.has_value()) << "the DDS run ended during the churn:\n"
+                                               << read_text(log("master"));
+  master.signal(SIGKILL);
+  master.wait();
+  ASSERT_EQ(played.events, schedule.events.size());
+
+  const nlohmann::json actual = run_history(logs_ / "dds");
+  ASSERT_GE(actual.size(), 2u) << "no generation was committed during the churn";
+  ASSERT_TRUE(wait_for_text(log("local"), progress_line(actual.size() - 1, generations),
+                            std::chrono::minutes(5)))
+      << "the local run did not reach generation " << actual.size() - 1;
+  local.signal(SIGKILL);
+  local.wait();
+  const nlohmann::json expected = run_history(logs_ / "local");
+  ASSERT_GE(expected.size(), actual.size());
+  for (std::size_t g = 0; g < actual.size(); ++g) {
+    ASSERT_TRUE(actual[g] == expected[g])
+        << "generation " << g << " differs from the local run's:\n"
+        << generation_differences(expected[g], actual[g]) << schedule.describe();
+  }
+  std::printf(
+      "%zu churn events; the %zu generations committed under churn (%zu evaluations) "
+      "equal the local run's\n",
+      played.events, actual.size(), actual.size() * actual[0]["evaluations"].size());
+}
+
+}  // namespace
+}  // namespace evocpg::testing
