@@ -14,7 +14,8 @@ namespace evocpg::dist {
 // run (effective config and its hash) and sends each task to an `evocpg worker` that has
 // joined, at most `slots` at a time per worker, so faster workers pull more. Workers that
 // crash, hang or leave have their tasks re-queued; a task lost on max_attempts distinct
-// workers is FAILED with the objective's failure fitness. Results come back in task order
+// workers that had started it (each worker announces a task before evaluating it) is FAILED
+// with the objective's failure fitness. Results come back in task order
 // and, evaluations being pure, bit-identical to LocalEvaluator's.
 class DdsEvaluator final : public Evaluator {
  public:

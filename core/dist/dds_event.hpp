@@ -19,7 +19,7 @@ enum class DdsEventKind {
   task_started,   // the worker announced that it begins evaluating the task
   task_requeued,  // lost on a worker that had started it: an attempt against the task
   task_returned,  // lost on a worker that had not started it: back to the queue, no attempt
-  task_failed,    // lost on evaluator.max_attempts distinct workers
+  task_failed,    // lost on evaluator.max_attempts distinct workers that had started it
   result_accepted,
   result_dropped,  // late, duplicate or from a worker no longer in the run
 };

@@ -19,6 +19,18 @@ evocpg_add_test(dist_integration_tests
                 LABEL integration)
 add_dependencies(dist_integration_tests evocpg dist_crashing_worker)
 
+# The soak test: EVOCPG_SOAK_SECONDS (1200) of worker churn and master kills; label slow.
+add_executable(dist_soak_tests soak_test.cpp churn.cpp dds_test_support.cpp)
+target_link_libraries(dist_soak_tests
+                      PRIVATE evocpg_dist evocpg_experiments evocpg_store_test_support
+                              nlohmann_json::nlohmann_json GTest::gtest_main evocpg_warnings
+                              evocpg_fp)
+target_compile_definitions(dist_soak_tests PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                   EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(dist_soak_tests evocpg)
+# Past ctest's default 1500 s limit: the soak itself takes 20 minutes, its reference after it.
+gtest_discover_tests(dist_soak_tests PROPERTIES LABELS slow TIMEOUT 3600 DISCOVERY_TIMEOUT 60)
+
 # Benchmarks report numbers and assert nothing; not registered in ctest.
 add_executable(dist_bench dds_bench.cpp dds_test_support.cpp)
 target_link_libraries(dist_bench PRIVATE evocpg_dist evocpg_experiments nlohmann_json::nlohmann_json

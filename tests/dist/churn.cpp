@@ -28,8 +28,8 @@ milliseconds ChurnSchedule::length() const {
 
 std::string ChurnSchedule::describe() const {
   std::ostringstream out;
-  out << "churn schedule, seed " << seed << " (EVOCPG_CHURN_SEED=" << seed << " replays it), "
-      << events.size() << " events over " << length().count() << " ms:\n";
+  out << "churn schedule of seed " << seed << ", " << events.size() << " events over "
+      << length().count() << " ms:\n";
   for (const ChurnEvent& event : events) {
     out << "  " << event.at.count() << " ms: "
         << (event.kind == ChurnEvent::Kind::kill

@@ -27,7 +27,7 @@ struct ChurnSchedule {
   std::vector<ChurnEvent> events;
 
   std::chrono::milliseconds length() const;
-  // One line per event, with the seed that reproduces it.
+  // One line per event, after the seed that draws the schedule.
   std::string describe() const;
 };
 

@@ -7,7 +7,6 @@
 #include <signal.h>
 #include <sys/wait.h>
 
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -19,34 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The progress line evocpg prints once generation `generation` of `of` is committed.
-std::string progress_line(std::size_t generation, long of) {
-  char line[64];
-  std::snprintf(line, sizeof line, "gen %4zu/%ld ", generation, of);
-  return line;
-}
-
-// What differs between two generations of run_history, evaluation by evaluation: the full
-// JSON of a generation is too long to read in a failure message.
-std::string generation_differences(const nlohmann::json& expected, const nlohmann::json& actual) {
-  std::string out;
-  const auto& want = expected["evaluations"];
-  const auto& got = actual["evaluations"];
-  for (std::size_t i = 0; i < std::max(want.size(), got.size()); ++i) {
-    if (i < want.size() && i < got.size() && want[i] == got[i]) continue;
-    out +=
-        "  candidate " + std::to_string(i) + ": expected " +
-        (i < want.size() ? want[i]["status"].dump() + " " + want[i]["fitness"].dump() : "nothing") +
-        ", got " +
-        (i < got.size() ? got[i]["status"].dump() + " " + got[i]["fitness"].dump() + " " +
-                              got[i]["reason"].dump()
-                        : "nothing") +
-        "\n";
-  }
-  if (out.empty()) out = "  the evaluations are equal; the optimiser's state differs\n";
-  return out;
-}
-
 class WorkerChurn : public DdsTest {};
 
 // The DDS run lasts exactly as long as the churn: it is given more generations than it can
@@ -55,7 +26,7 @@ class WorkerChurn : public DdsTest {};
 TEST_F(WorkerChurn, KillsAndAStopDuringAnF1RunLeaveItsHistoryUnchanged) {
   const ChurnShape shape;
   const ChurnSchedule schedule = make_churn_schedule(churn_seed(), shape);
-  std::printf("%s", schedule.describe().c_str());
+  std::printf("EVOCPG_CHURN_SEED=%u replays this %s", schedule.seed, schedule.describe().c_str());
   RecordProperty("churn_seed", std::to_string(schedule.seed));
   constexpr long generations = 1000000;
   const std::vector<std::string> run{"run",

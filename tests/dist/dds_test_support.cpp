@@ -8,7 +8,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -188,6 +190,31 @@ std::size_t count_events(const std::vector<dist::DdsEvent>& events, dist::DdsEve
   std::size_t n = 0;
   for (const auto& event : events) n += event.kind == kind ? 1 : 0;
   return n;
+}
+
+std::string progress_line(std::size_t generation, long of) {
+  char line[64];
+  std::snprintf(line, sizeof line, "gen %4zu/%ld ", generation, of);
+  return line;
+}
+
+std::string generation_differences(const nlohmann::json& expected, const nlohmann::json& actual) {
+  std::string out;
+  const auto& want = expected["evaluations"];
+  const auto& got = actual["evaluations"];
+  for (std::size_t i = 0; i < std::max(want.size(), got.size()); ++i) {
+    if (i < want.size() && i < got.size() && want[i] == got[i]) continue;
+    out +=
+        "  candidate " + std::to_string(i) + ": expected " +
+        (i < want.size() ? want[i]["status"].dump() + " " + want[i]["fitness"].dump() : "nothing") +
+        ", got " +
+        (i < got.size() ? got[i]["status"].dump() + " " + got[i]["fitness"].dump() + " " +
+                              got[i]["reason"].dump()
+                        : "nothing") +
+        "\n";
+  }
+  if (out.empty()) out = "  the evaluations are equal; the optimiser's state differs\n";
+  return out;
 }
 
 void DdsTest::SetUp() {

@@ -85,4 +85,11 @@ std::string differences(const std::vector<TaskResult>& expected,
 
 std::size_t count_events(const std::vector<dist::DdsEvent>& events, dist::DdsEventKind kind);
 
+// The progress line `evocpg run` prints once generation `generation` of `of` is committed.
+std::string progress_line(std::size_t generation, long of);
+
+// What differs between two generations of run_history, evaluation by evaluation: the full
+// JSON of a generation is too long to read in a failure message.
+std::string generation_differences(const nlohmann::json& expected, const nlohmann::json& actual);
+
 }  // namespace evocpg::testing
