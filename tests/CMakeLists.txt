@@ -1,12 +1,12 @@
 include(GoogleTest)
 
-# evocpg_add_test(NAME SOURCES... LIBS... [LABEL label] [THREADED]) — one GoogleTest binary,
+# evocpg_add_test(NAME SOURCES... LIBS... [LABEL label] [TIMEOUT seconds] [THREADED]) — one GoogleTest binary,
 # each TEST a ctest case carrying the label (unit, integration or slow). THREADED marks tests
 # of code that shares data between threads (the local evaluator's pool, the DDS master and
 # worker): in a ThreadSanitizer build (EVOCPG_SANITIZE=thread) they are labelled `tsan`
 # instead, and that build runs only them.
 function(evocpg_add_test name)
-  cmake_parse_arguments(T "THREADED" "LABEL" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "THREADED" "LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
   if(NOT T_LABEL)
     set(T_LABEL unit)
   endif()
@@ -17,7 +17,11 @@ function(evocpg_add_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock evocpg_warnings evocpg_fp)
   target_compile_definitions(${name} PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
+  set(properties LABELS ${T_LABEL})
+  if(T_TIMEOUT)
+    list(APPEND properties TIMEOUT ${T_TIMEOUT})
+  endif()
+  gtest_discover_tests(${name} PROPERTIES ${properties} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(config)

@@ -2,7 +2,7 @@ if(NOT TARGET evocpg_dist)
   return()
 endif()
 
-evocpg_add_test(dist_unit_tests SOURCES protocol_test.cpp
+evocpg_add_test(dist_unit_tests SOURCES protocol_test.cpp task_losses_test.cpp
                 LIBS evocpg_dist evocpg_experiments LABEL unit THREADED)
 
 # A worker whose objective kills its own process on a marked candidate, like an objective
@@ -13,11 +13,20 @@ target_link_libraries(dist_crashing_worker PRIVATE evocpg_dist evocpg_experiment
 
 evocpg_add_test(dist_integration_tests
                 SOURCES failure_policy_test.cpp isolation_test.cpp cli_dds_test.cpp
-                        across_hosts_test.cpp stop_signal_test.cpp dds_test_support.cpp
+                        across_hosts_test.cpp stop_signal_test.cpp churn_test.cpp churn.cpp
+                        dds_test_support.cpp
                 LIBS evocpg_dist evocpg_experiments evocpg_store_test_support
                      nlohmann_json::nlohmann_json
                 LABEL integration THREADED)
 add_dependencies(dist_integration_tests evocpg dist_crashing_worker)
+
+# The soak test: EVOCPG_SOAK_SECONDS (1200) of worker churn and master kills, then the local
+# reference; past ctest's default 1500 s limit.
+evocpg_add_test(dist_soak_tests SOURCES soak_test.cpp churn.cpp dds_test_support.cpp
+                LIBS evocpg_dist evocpg_experiments evocpg_store_test_support
+                     nlohmann_json::nlohmann_json
+                LABEL slow TIMEOUT 3600)
+add_dependencies(dist_soak_tests evocpg)
 
 if(NOT EVOCPG_BENCHMARKS)
   return()
