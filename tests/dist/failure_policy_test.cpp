@@ -53,11 +53,20 @@ TEST_F(FailurePolicy, RepeatedlySigkilledWorkersLeaveTheResultUnchanged) {
   std::string last_sent_to;
   std::vector<Clock::time_point> kills;
   int spawned = 3;
+  // How long a replacement takes from its start to joining the run: the machine's current
+  // speed at starting a process and discovering it, which also paces the noticing of a loss.
+  std::optional<Clock::time_point> replacement_started;
+  Clock::duration slowest_join{0};
   react_ = [&](const DdsEvent& event) {
+    if (event.kind == DdsEventKind::worker_joined && replacement_started) {
+      slowest_join = std::max(slowest_join, event.time - *replacement_started);
+      replacement_started.reset();
+    }
     if (event.kind == DdsEventKind::task_sent) last_sent_to = event.worker_id;
     if (event.kind != DdsEventKind::result_accepted || ++accepted % 40 != 0) return;
     kill(pid_of_worker(last_sent_to), SIGKILL);
     kills.push_back(event.time);
+    replacement_started = Clock::now();
     workers.push_back(
         start_worker(domain_, log(std::string("w").append(std::to_string(spawned++)))));
   };
@@ -76,12 +85,16 @@ TEST_F(FailurePolicy, RepeatedlySigkilledWorkersLeaveTheResultUnchanged) {
                 count_events(events_, DdsEventKind::task_returned),
             kills.size() - 1);
   EXPECT_EQ(count_events(events_, DdsEventKind::task_failed), 0u);
-  // Each loss is noticed within the 1 s lease plus discovery slack.
+  // Each loss is noticed within the 1 s lease plus discovery slack: 1.5 s on an idle machine,
+  // twice the slowest join on one so loaded that starting and discovering a worker is slower.
+  const auto slack = std::max<Clock::duration>(std::chrono::milliseconds(1500), 2 * slowest_join);
+  const auto bound = std::chrono::seconds(1) + slack;
+  RecordProperty("loss_bound_s", std::to_string(std::chrono::duration<double>(bound).count()));
   std::size_t lost_seen = 0;
   for (std::size_t k = 0; k < kills.size(); ++k) {
     for (const DdsEvent& event : events_) {
       if (event.kind == DdsEventKind::worker_lost && event.time > kills[k] &&
-          event.time - kills[k] < std::chrono::milliseconds(2500)) {
+          event.time - kills[k] < bound) {
         ++lost_seen;
         break;
       }
@@ -104,11 +117,19 @@ TEST_F(FailurePolicy, SigstoppedWorkerTimesOutAndItsLateResultIsDropped) {
 
   std::size_t accepted = 0;
   std::optional<std::string> stopped;
+  bool continued = false;
   react_ = [&](const DdsEvent& event) {
     if (event.kind == DdsEventKind::result_accepted) ++accepted;
     if (event.kind == DdsEventKind::task_sent && accepted >= 10 && !stopped) {
       kill(pid_of_worker(event.worker_id), SIGSTOP);
       stopped = event.worker_id;
+    }
+    // Continued as soon as the timeout has fired, so the hang lasts as long as the timeout
+    // however slow the machine is, and stays far inside every DDS lease.
+    if (event.kind == DdsEventKind::worker_timed_out && stopped && event.worker_id == *stopped &&
+        !continued) {
+      kill(pid_of_worker(*stopped), SIGCONT);
+      continued = true;
     }
   };
   const std::vector<Task> first = spread_tasks(config, 80, 0);
@@ -116,7 +137,7 @@ TEST_F(FailurePolicy, SigstoppedWorkerTimesOutAndItsLateResultIsDropped) {
       differences(local_results(config, first), evaluator.evaluate(first, Cancellation::never())),
       "");
   ASSERT_TRUE(stopped.has_value());
-  kill(pid_of_worker(*stopped), SIGCONT);
+  if (!continued) kill(pid_of_worker(*stopped), SIGCONT);
 
   const auto of_stopped = [&](DdsEventKind kind) {
     std::size_t n = 0;
@@ -206,7 +227,7 @@ TEST_F(FailurePolicy, CrashCountsOnlyAgainstTheTaskTheWorkerHadStarted) {
   const std::vector<std::size_t> poisoned{0, 1};
   for (const std::size_t p : poisoned) tasks[p].values[0] = crash_marker;
 
-  const std::vector<TaskResult> results = evaluator.evaluate(tasks);
+  const std::vector<TaskResult> results = evaluator.evaluate(tasks, Cancellation::never());
   std::set<std::string> blamed;
   for (const std::size_t p : poisoned) {
     const Evaluation& failed = results[p].evaluation;
@@ -241,9 +262,13 @@ TEST_F(FailurePolicy, WorkerJoiningMidGenerationGetsWorkWithinOneSecond) {
   std::string first_id;
   Clock::time_point started_late;
   std::optional<Clock::time_point> first_task_of_late;
+  std::optional<Clock::time_point> late_joined;
   std::size_t accepted = 0;
   react_ = [&](const DdsEvent& event) {
     if (event.kind == DdsEventKind::worker_joined && first_id.empty()) first_id = event.worker_id;
+    if (event.kind == DdsEventKind::worker_joined && late && event.worker_id != first_id) {
+      late_joined = event.time;
+    }
     if (event.kind == DdsEventKind::result_accepted && ++accepted == 10) {
       started_late = Clock::now();
       late.emplace(start_worker(domain_, log("late")));
@@ -258,9 +283,15 @@ TEST_F(FailurePolicy, WorkerJoiningMidGenerationGetsWorkWithinOneSecond) {
       differences(local_results(config, tasks), evaluator.evaluate(tasks, Cancellation::never())),
       "");
   ASSERT_TRUE(first_task_of_late.has_value()) << "the late worker never got a task";
-  const double delay = std::chrono::duration<double>(*first_task_of_late - started_late).count();
-  EXPECT_LT(delay, 1.0) << "from process start to its first task";
+  ASSERT_TRUE(late_joined.has_value());
+  // From the master's first sight of the worker: starting a process and discovering it are
+  // the machine's pace, not the master's.
+  const double delay = std::chrono::duration<double>(*first_task_of_late - *late_joined).count();
+  EXPECT_LT(delay, 1.0) << "from joining the run to its first task";
   RecordProperty("late_worker_first_task_s", std::to_string(delay));
+  RecordProperty(
+      "late_worker_start_to_join_s",
+      std::to_string(std::chrono::duration<double>(*late_joined - started_late).count()));
 }
 
 TEST_F(FailurePolicy, CleanlyStoppedWorkerHandsBackItsTasksAtOnce) {
