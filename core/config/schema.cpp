@@ -238,7 +238,8 @@ std::vector<FieldSpec> all_fields() {
                         "Liveliness lease of DDS workers: a silent worker's tasks are "
                         "re-queued after it.")),
       presentation(integer("evaluator.max_attempts", 3, at_least(1), at_most(1000),
-                           "Distinct DDS workers a task may be lost on before it is FAILED.")),
+                           "Distinct DDS workers that had started a task it may be lost on "
+                           "before it is FAILED.")),
       presentation(real("evaluator.timeout_factor", 10.0, at_least(1), at_most(1000), "",
                         "A DDS worker is hung after this many times the longest evaluation "
                         "without a result.")),

@@ -16,6 +16,9 @@ namespace evocpg::testing {
 std::map<std::string, std::string> directory_contents(const std::filesystem::path& directory) {
   std::map<std::string, std::string> contents;
   for (const auto& entry : std::filesystem::directory_iterator(directory)) {
+    // The writer's lock names whoever last took it (a resume that then refuses the store
+    // takes it too); it is no part of the store.
+    if (entry.path().filename() == "writer.lock") continue;
     contents[entry.path().filename().string()] = read_text(entry.path());
   }
   return contents;

@@ -7,8 +7,8 @@
 
 namespace evocpg::testing {
 
-// Every file of a directory (not recursive) with its bytes, to show that a command changed,
-// added or removed nothing in it.
+// Every file of a directory (not recursive) but the writer's lock, with its bytes, to show
+// that a command changed, added or removed nothing in it.
 std::map<std::string, std::string> directory_contents(const std::filesystem::path& directory);
 
 // Runs `statements` on a database file with the SQLite library, as a user with sqlite3 would;
