@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "tests/store/run_history.hpp"
+
 namespace evocpg::testing {
 
 namespace {
@@ -71,6 +73,29 @@ ChurnSchedule make_churn_schedule(unsigned seed, const ChurnShape& shape) {
         {at, stop ? ChurnEvent::Kind::stop : ChurnEvent::Kind::kill, running[pick(random)]});
   }
   return schedule;
+}
+
+std::string differences_from_reference(const nlohmann::json& actual, ChildProcess& reference,
+                                       const std::filesystem::path& reference_log,
+                                       const std::filesystem::path& reference_directory,
+                                       long generations, std::chrono::milliseconds timeout) {
+  if (actual.empty()) return "no generation was committed";
+  const bool reached =
+      wait_for_text(reference_log, progress_line(actual.size() - 1, generations), timeout);
+  reference.signal(SIGKILL);
+  reference.wait();
+  if (!reached) {
+    return "the local run did not reach generation " + std::to_string(actual.size() - 1);
+  }
+  const nlohmann::json expected = run_history(reference_directory);
+  if (expected.size() < actual.size()) return "the local run holds fewer generations";
+  for (std::size_t g = 0; g < actual.size(); ++g) {
+    if (actual[g] != expected[g]) {
+      return "generation " + std::to_string(g) + " differs from the local run's:\n" +
+             generation_differences(expected[g], actual[g]);
+    }
+  }
+  return "";
 }
 
 long environment_integer(const char* name, long fallback) {

@@ -46,6 +46,15 @@ ChurnSchedule make_churn_schedule(unsigned seed, const ChurnShape& shape);
 // EVOCPG_CHURN_SEED when set, else a fresh random seed.
 unsigned churn_seed();
 
+// The local reference of a run under churn: waits until it has committed as many of its
+// `generations` as `actual` (a run_history) holds, at most `timeout`, stops it, and compares.
+// Empty when every generation of `actual` equals the reference's bit for bit, else the first
+// that differs and how.
+std::string differences_from_reference(const nlohmann::json& actual, ChildProcess& reference,
+                                       const std::filesystem::path& reference_log,
+                                       const std::filesystem::path& reference_directory,
+                                       long generations, std::chrono::milliseconds timeout);
+
 // An integer from the environment variable `name`, or `fallback` when it is not set.
 long environment_integer(const char* name, long fallback);
 

@@ -63,18 +63,10 @@ TEST_F(WorkerChurn, KillsAndAStopDuringAnF1RunLeaveItsHistoryUnchanged) {
 
   const nlohmann::json actual = run_history(logs_ / "dds");
   ASSERT_GE(actual.size(), 2u) << "no generation was committed during the churn";
-  ASSERT_TRUE(wait_for_text(log("local"), progress_line(actual.size() - 1, generations),
-                            std::chrono::minutes(5)))
-      << "the local run did not reach generation " << actual.size() - 1;
-  local.signal(SIGKILL);
-  local.wait();
-  const nlohmann::json expected = run_history(logs_ / "local");
-  ASSERT_GE(expected.size(), actual.size());
-  for (std::size_t g = 0; g < actual.size(); ++g) {
-    ASSERT_TRUE(actual[g] == expected[g])
-        << "generation " << g << " differs from the local run's:\n"
-        << generation_differences(expected[g], actual[g]) << schedule.describe();
-  }
+  ASSERT_EQ(differences_from_reference(actual, local, log("local"), logs_ / "local", generations,
+                                       std::chrono::minutes(5)),
+            "")
+      << schedule.describe();
   std::printf(
       "%zu churn events; the %zu generations committed under churn (%zu evaluations) "
       "equal the local run's\n",

@@ -97,18 +97,10 @@ TEST_F(Soak, WorkerChurnAndMasterKillsLeaveTheHistoryUnchanged) {
   const auto soaked = std::chrono::duration_cast<std::chrono::seconds>(Clock::now() - start);
   const nlohmann::json actual = run_history(logs_ / "dds");
   ASSERT_GE(actual.size(), 2u) << read_text(log("master"));
-  ASSERT_TRUE(wait_for_text(log("local"), progress_line(actual.size() - 1, generations),
-                            duration + std::chrono::minutes(5)))
-      << "the local run did not reach generation " << actual.size() - 1;
-  local.signal(SIGKILL);
-  local.wait();
-  const nlohmann::json expected = run_history(logs_ / "local");
-  ASSERT_GE(expected.size(), actual.size());
-  for (std::size_t g = 0; g < actual.size(); ++g) {
-    ASSERT_TRUE(actual[g] == expected[g])
-        << "generation " << g << " differs from the local run's (seed " << seed << "):\n"
-        << generation_differences(expected[g], actual[g]);
-  }
+  ASSERT_EQ(differences_from_reference(actual, local, log("local"), logs_ / "local", generations,
+                                       duration + std::chrono::minutes(5)),
+            "")
+      << "seed " << seed;
   EXPECT_GE(master_kills, 1u);
   std::printf(
       "soak: %lld s, %zu master kills and resumes, %zu worker events; the %zu generations "

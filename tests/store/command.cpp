@@ -17,10 +17,12 @@ std::filesystem::path evocpg_executable() {
   return std::filesystem::path(EVOCPG_BINARY_DIR) / "experiments" / "evocpg";
 }
 
-Command::Command(const std::vector<std::string>& arguments, const std::filesystem::path& log) {
-  const std::string executable = evocpg_executable().string();
-  std::vector<std::string> argv_text{executable};
+Command::Command(const std::vector<std::string>& arguments, const std::filesystem::path& log,
+                 const std::vector<std::string>& launcher) {
+  std::vector<std::string> argv_text = launcher;
+  argv_text.push_back(evocpg_executable().string());
   argv_text.insert(argv_text.end(), arguments.begin(), arguments.end());
+  const std::string executable = argv_text.front();
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
   if (pid_ == 0) {

@@ -11,10 +11,11 @@ namespace evocpg::testing {
 std::filesystem::path evocpg_executable();
 
 // `evocpg ARGS` as a child process, output appended to `log`; killed if still running when
-// this goes away.
+// this goes away. A `launcher` (a program and its arguments, e.g. setpriv) runs evocpg.
 class Command {
  public:
-  Command(const std::vector<std::string>& arguments, const std::filesystem::path& log);
+  Command(const std::vector<std::string>& arguments, const std::filesystem::path& log,
+          const std::vector<std::string>& launcher = {});
   ~Command();
   Command(const Command&) = delete;
   Command& operator=(const Command&) = delete;

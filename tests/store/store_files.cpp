@@ -1,9 +1,6 @@
 #include "tests/store/store_files.hpp"
 
-#include <fcntl.h>
 #include <sqlite3.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <fstream>
 #include <sstream>
@@ -40,25 +37,10 @@ void run_sql(const std::filesystem::path& database, const std::string& statement
 }
 
 int run_as_nobody(const std::vector<std::string>& arguments, const std::filesystem::path& log) {
-  std::vector<std::string> argv_text{"/usr/bin/setpriv", "--reuid=65534",
-                                     "--regid=65534",    "--clear-groups",
-                                     "--inh-caps=-all",  evocpg_executable().string()};
-  argv_text.insert(argv_text.end(), arguments.begin(), arguments.end());
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    dup2(out, STDOUT_FILENO);
-    dup2(out, STDERR_FILENO);
-    std::vector<char*> argv;
-    for (auto& a : argv_text) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return Command(arguments, log,
+                 {"/usr/bin/setpriv", "--reuid=65534", "--regid=65534", "--clear-groups",
+                  "--inh-caps=-all"})
+      .wait();
 }
 
 std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& file) {
