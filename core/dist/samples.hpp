@@ -12,8 +12,9 @@
 namespace evocpg::dist {
 
 // Takes every sample a reader holds, in batches of loaned memory, and hands each one to
-// `handle(sample, info)`. Queues are always taken, never read, so nothing accumulates
-// (notes/dds.md, pitfall 5). The loan is returned even when `handle` throws.
+// `handle(sample, info)`. Queues are always taken, never read: a read sample stays in the
+// reader's history, which under KEEP_ALL grows without bound. The loan is returned even when
+// `handle` throws.
 template <class Sample, class Handler>
 void take_all(dds_entity_t reader, Handler&& handle) {
   constexpr int batch = 64;
