@@ -25,8 +25,7 @@ std::shared_ptr<const sim::RobotModel> load_robot(const config::Config& config) 
   try {
     return std::make_shared<const sim::RobotModel>(sim::RobotModel::from_file(file));
   } catch (const std::exception& e) {
-    throw config::ConfigError(config.where("sim.model"), "sim.model",
-                              file.string() + ": " + e.what());
+    throw config::ConfigError(config.where("sim.model"), "sim.model", e.what());
   }
 }
 

@@ -314,6 +314,22 @@ TEST_F(Cli, AbsurdPopulationsAreRejectedBeforeAnythingIsAllocated) {
   EXPECT_FALSE(fs::exists(run));
 }
 
+// A robot whose joints form a loop is no tree: refused at load, naming the key and the file.
+TEST_F(Cli, ARobotWithAJointLoopIsRefused) {
+  std::string urdf = slurp(fs::path(EVOCPG_SOURCE_DIR) / "sim/models/hsr_ix.urdf");
+  const std::string child = "<child link=\"head\"/>";
+  ASSERT_NE(urdf.find(child), std::string::npos);
+  urdf.replace(urdf.find(child), child.size(), "<child link=\"neck_link\"/>");
+  const fs::path model = dir_ / "loop.urdf";
+  std::ofstream(model) << urdf;
+  const std::string config = std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/fig7-uz04.yaml";
+  const Outcome o = evocpg("eval " + config + " sim.model=" + model.string() + " --json");
+  EXPECT_EQ(o.exit_code, 2) << o.err;
+  EXPECT_THAT(o.err, HasSubstr("command line: sim.model: " + model.string() +
+                               ": URDF parse error: Failed to find root link"));
+  EXPECT_EQ(o.out, "");
+}
+
 // Only a regular file of keys is a config: what is not one is refused at once, naming it.
 TEST_F(Cli, WhatIsNotAConfigFileIsRefused) {
   const fs::path fifo = dir_ / "fifo";

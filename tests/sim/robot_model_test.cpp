@@ -235,6 +235,13 @@ TEST(RobotModelErrors, LegStructureIsChecked) {
   EXPECT_EQ(load_error(offset), "joint 'r_knee': the knee must be straight below the hip point");
 }
 
+TEST(RobotModelErrors, JointLoopIsAParseError) {
+  const std::string urdf = replace_after(model_text(), "<joint name=\"neck_pitch\"",
+                                         "<child link=\"head\"/>", "<child link=\"neck_link\"/>");
+  EXPECT_THAT(load_error(urdf), HasSubstr("URDF parse error"));
+  EXPECT_THAT(load_error(urdf), HasSubstr("root"));
+}
+
 TEST(RobotModelErrors, MissingFileNamesThePath) {
   EXPECT_THROW(RobotModel::from_file("/nonexistent/robot.urdf"), std::runtime_error);
 }
