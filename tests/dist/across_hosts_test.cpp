@@ -222,6 +222,12 @@ TEST_F(AcrossHosts, CuttingAWorkersLinkRequeuesItsTasksAndLeavesTheResultUnchang
   for (std::uint64_t generation = 0; generation < 4; ++generation) {
     batches.push_back(spread_tasks(config, 100, generation));
   }
+  // The reference results, computed first: how long they take on one thread is the machine's
+  // pace, which bounds how long two one-thread workers may take over DDS.
+  const auto reference_start = Clock::now();
+  std::vector<std::vector<TaskResult>> expected;
+  for (const std::vector<Task>& batch : batches) expected.push_back(local_results(config, batch));
+  const auto reference_time = Clock::now() - reference_start;
   std::vector<std::vector<TaskResult>> results;
   std::vector<DdsEvent> events;
   std::optional<Clock::time_point> cut;
@@ -258,12 +264,16 @@ TEST_F(AcrossHosts, CuttingAWorkersLinkRequeuesItsTasksAndLeavesTheResultUnchang
   });
   // A master that never sees its workers waits for them forever, and a thread cannot be
   // cancelled: past the limit, report, remove the namespaces (and the workers in them) and
-  // end the process rather than leave anything behind.
-  if (master_done.wait_for(std::chrono::seconds(40)) != std::future_status::ready) {
+  // end the process rather than leave anything behind. The limit: discovery and the lost
+  // lease, then the whole work on the one worker left, ten times over for DDS and the load.
+  const auto limit = std::chrono::duration_cast<std::chrono::seconds>(std::chrono::seconds(40) +
+                                                                      10 * reference_time);
+  if (master_done.wait_for(limit) != std::future_status::ready) {
     std::fprintf(stderr,
-                 "AcrossHosts: the run did not finish within 40 s (discovery across the "
+                 "AcrossHosts: the run did not finish within %lld s (discovery across the "
                  "namespaces failed?)\n--- %s:\n%s\n--- %s:\n%s\n",
-                 hosts[0].c_str(), read_text(log(hosts[0])).c_str(), hosts[1].c_str(),
+                 static_cast<long long>(limit.count()), hosts[0].c_str(),
+                 read_text(log(hosts[0])).c_str(), hosts[1].c_str(),
                  read_text(log(hosts[1])).c_str());
     net.remove_all();
     std::abort();
@@ -272,7 +282,7 @@ TEST_F(AcrossHosts, CuttingAWorkersLinkRequeuesItsTasksAndLeavesTheResultUnchang
   ASSERT_EQ(error, "");
 
   for (std::size_t g = 0; g < batches.size(); ++g) {
-    EXPECT_EQ(differences(local_results(config, batches[g]), results[g]), "") << "batch " << g;
+    EXPECT_EQ(differences(expected[g], results[g]), "") << "batch " << g;
   }
   ASSERT_TRUE(cut.has_value()) << "the worker in " << hosts[0] << " was never sent a task";
   std::set<std::string> joined;

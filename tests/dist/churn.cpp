@@ -3,6 +3,7 @@
 #include <signal.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <random>
 #include <sstream>
@@ -40,6 +41,27 @@ std::string ChurnSchedule::describe() const {
         << event.worker << "\n";
   }
   return out.str();
+}
+
+ChurnShape paced_to(ChurnShape shape, milliseconds evaluation_time, double max_catch_chance) {
+  const double mean_gap = static_cast<double>((shape.min_gap + shape.max_gap).count()) / 2.0;
+  // Kills fall on the workers in turn, so each worker is killed once per `workers` gaps.
+  const double between_kills_of_a_worker = mean_gap * static_cast<double>(shape.workers);
+  const double needed = static_cast<double>(evaluation_time.count()) / max_catch_chance;
+  const double stretch = std::max(1.0, needed / between_kills_of_a_worker);
+  const auto stretched = [&](milliseconds gap) {
+    return milliseconds(static_cast<long>(std::ceil(static_cast<double>(gap.count()) * stretch)));
+  };
+  shape.min_gap = stretched(shape.min_gap);
+  shape.max_gap = stretched(shape.max_gap);
+  return shape;
+}
+
+milliseconds evaluation_time(milliseconds between_generations, long generations_apart,
+                             long candidates, std::size_t workers) {
+  const long rounds = (candidates + static_cast<long>(workers) - 1) / static_cast<long>(workers);
+  return milliseconds((between_generations.count() + generations_apart * rounds - 1) /
+                      (generations_apart * rounds));
 }
 
 ChurnSchedule make_churn_schedule(unsigned seed, const ChurnShape& shape) {

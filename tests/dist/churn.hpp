@@ -40,6 +40,23 @@ struct ChurnShape {
   std::chrono::milliseconds stop_length{5000};
 };
 
+// `shape` with its gaps stretched to the pace of the machine it runs on. A kill that catches
+// a task under way counts one attempt against it, and evaluator.max_attempts such kills make
+// it FAILED, as the failure policy says; a churn run equals the fault-free run only while no
+// task is caught that often. The chance that a kill catches a given task under way, its
+// `evaluation_time` over the mean time between kills of one worker, is held at
+// `max_catch_chance` or below, so it is as small in a sanitizer build (an evaluation an order
+// of magnitude slower) or on a loaded machine as the shape has it on an idle one.
+ChurnShape paced_to(ChurnShape shape, std::chrono::milliseconds evaluation_time,
+                    double max_catch_chance = 1.0 / 60.0);
+
+// How long one evaluation of a DDS run takes, from the time between two of its committed
+// generations: `generations_apart` generations of `candidates` evaluations, each spread over
+// `workers` one-thread workers. Generation overhead counts as evaluation time, so it errs long.
+std::chrono::milliseconds evaluation_time(std::chrono::milliseconds between_generations,
+                                          long generations_apart, long candidates,
+                                          std::size_t workers);
+
 // The events of `shape`, drawn from `seed`; a stopped worker is never killed while stopped.
 ChurnSchedule make_churn_schedule(unsigned seed, const ChurnShape& shape);
 
