@@ -30,17 +30,23 @@ class KillAndResume : public ::testing::Test {
   }
 
   // Runs `config overrides` into `name` uninterrupted, then again into `name`-killed, killing
-  // the master `kills` times at random moments within `window` and resuming it each time;
-  // compares the two.
+  // the master `kills` times at random moments within a window and resuming it each time;
+  // compares the two. The window is `nominal_window`, or the uninterrupted run's time over
+  // `kills` when that is longer (a slow or sanitizer build): each killed start lasts half a
+  // window on average, so the kills together cover about half the run at any pace.
   void compare_with_killed_run(const std::string& config, const std::vector<std::string>& overrides,
-                               int kills, std::chrono::milliseconds window) {
+                               int kills, std::chrono::milliseconds nominal_window) {
     const fs::path reference = dir_ / "reference";
     const fs::path killed = dir_ / "killed";
     std::vector<std::string> run{"run", config};
     run.insert(run.end(), overrides.begin(), overrides.end());
     std::vector<std::string> first = run;
     first.insert(first.end(), {"--out", reference.string()});
+    const auto reference_start = std::chrono::steady_clock::now();
     ASSERT_EQ(run_evocpg(first, dir_ / "reference.log"), 0) << read_text(dir_ / "reference.log");
+    const auto reference_time = std::chrono::duration_cast<std::chrono::milliseconds>(
+        std::chrono::steady_clock::now() - reference_start);
+    const std::chrono::milliseconds window = std::max(nominal_window, reference_time / kills);
 
     std::random_device device;
     const unsigned seed = device();

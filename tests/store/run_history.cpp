@@ -37,6 +37,14 @@ nlohmann::json run_history(const std::filesystem::path& directory) {
   return generations;
 }
 
+int committed_generations(const std::filesystem::path& directory) {
+  try {
+    return store::holds_run(directory) ? store::RunReader(directory).summary().generations : 0;
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
 nlohmann::json run_summary(const std::filesystem::path& directory) {
   return store::to_json(store::RunReader(directory).summary());
 }

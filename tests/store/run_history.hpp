@@ -11,6 +11,10 @@ namespace evocpg::testing {
 // Equal for two runs exactly when their results are bit-identical.
 nlohmann::json run_history(const std::filesystem::path& directory);
 
+// Committed generations of the run in `directory`; 0 while it has no readable store (not
+// yet, or being created).
+int committed_generations(const std::filesystem::path& directory);
+
 // `evocpg show --json` of the run, as the store gives it.
 nlohmann::json run_summary(const std::filesystem::path& directory);
 

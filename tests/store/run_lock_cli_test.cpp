@@ -11,8 +11,6 @@
 #include <thread>
 
 #include "core/store/run_lock.hpp"
-#include "core/store/run_reader.hpp"
-#include "core/store/store_schema.hpp"
 #include "tests/store/command.hpp"
 #include "tests/store/run_history.hpp"
 
@@ -38,15 +36,6 @@ bool eventually(const std::function<bool()>& condition, std::chrono::seconds lim
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   return true;
-}
-
-// Committed generations of the run in `directory`, 0 while it has no readable store.
-int committed_generations(const fs::path& directory) {
-  try {
-    return store::holds_run(directory) ? store::RunReader(directory).summary().generations : 0;
-  } catch (const std::exception&) {
-    return 0;
-  }
 }
 
 // True once `directory`'s lock file names `pid`: that process holds the directory.

@@ -7,8 +7,6 @@
 #include <filesystem>
 #include <thread>
 
-#include "core/store/run_reader.hpp"
-#include "core/store/store_schema.hpp"
 #include "tests/store/command.hpp"
 #include "tests/store/run_history.hpp"
 
@@ -16,15 +14,6 @@ namespace evocpg::testing {
 namespace {
 
 namespace fs = std::filesystem;
-
-int committed_generations(const fs::path& run) {
-  if (!store::holds_run(run)) return 0;
-  try {
-    return store::RunReader(run).summary().generations;
-  } catch (const std::exception&) {
-    return 0;  // being created
-  }
-}
 
 TEST(Smoke, F2OverDdsCompletesImprovesAndResumesBitForBit) {
   const auto start = std::chrono::steady_clock::now();

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "tests/store/command.hpp"
+#include "tests/store/run_history.hpp"
 #include "tests/store/store_files.hpp"
 
 namespace evocpg::testing {
@@ -363,23 +364,30 @@ void expect_consistent_export(const fs::path& csv, const std::string& label) {
 TEST_F(StoreIntegrity, ExportDuringARunSeesOneConsistentSnapshot) {
   const fs::path run = dir_ / "run";
   Command command({"run", f1(), "qea.generations=100000", "--out", run.string()}, dir_ / "run.log");
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(2);
-  while (!fs::exists(run / "run.sqlite") && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::yield();
-  }
-  ASSERT_TRUE(fs::exists(run / "run.sqlite"));
-  int exports = 0;
+  // Exports race the commits; 30 of them cover many commits (without one snapshot, a third of
+  // them failed). Each starts once the run has committed a generation the one before did not
+  // see, whatever the machine's pace; the limit only catches a run that stopped committing.
+  const auto committed_more_than = [&](int generations) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(2);
+    while (committed_generations(run) <= generations) {
+      if (std::chrono::steady_clock::now() > deadline) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return true;
+  };
+  constexpr int exports = 30;
   std::size_t last_rows = 0;
   int grew = 0;
-  // Exports race the commits; 30 of them, each a few generations apart, cover many commits
-  // (without one snapshot, a third of them failed).
-  for (; exports < 30 && std::chrono::steady_clock::now() < deadline; ++exports) {
-    const fs::path csv = dir_ / ("csv" + std::to_string(exports % 2));
+  int seen = 0;
+  for (int e = 0; e < exports; ++e) {
+    ASSERT_TRUE(committed_more_than(seen)) << "export " << e << ": " << read_text(dir_ / "run.log");
+    seen = committed_generations(run);
+    const fs::path csv = dir_ / ("csv" + std::to_string(e % 2));
     fs::remove_all(csv);
     fs::remove(log());
     const int status = run_evocpg({"export", run.string(), "--csv", csv.string()}, log());
-    ASSERT_EQ(status, 0) << "export " << exports << ": " << read_text(log());
-    expect_consistent_export(csv, "export " + std::to_string(exports));
+    ASSERT_EQ(status, 0) << "export " << e << ": " << read_text(log());
+    expect_consistent_export(csv, "export " + std::to_string(e));
     const std::size_t rows = read_csv(csv / "evaluations.csv").size();
     grew += rows > last_rows;
     last_rows = rows;
@@ -387,7 +395,7 @@ TEST_F(StoreIntegrity, ExportDuringARunSeesOneConsistentSnapshot) {
     ASSERT_EQ(run_evocpg({"show", "--json", run.string()}, log()), 0) << read_text(log());
   }
   command.kill_hard();
-  EXPECT_GE(grew, exports / 2) << "the run committed between most exports";
+  EXPECT_EQ(grew, exports) << "each export saw more of the run than the one before";
 }
 
 }  // namespace
