@@ -1,12 +1,17 @@
 include(GoogleTest)
 
-# evocpg_add_test(NAME SOURCES... LIBS... [LABEL label] [TIMEOUT seconds] [THREADED]) — one GoogleTest binary,
-# each TEST a ctest case carrying the label (unit, integration or slow). THREADED marks tests
-# of code that shares data between threads (the local evaluator's pool, the DDS master and
-# worker): in a ThreadSanitizer build (EVOCPG_SANITIZE=thread) they are labelled `tsan`
-# instead, and that build runs only them.
+# evocpg_add_test(NAME SOURCES... LIBS... [LABEL label] [TIMEOUT seconds] [THREADED]
+#                 [HEAVY gtest-patterns...]) — one GoogleTest binary, each TEST a ctest case
+# carrying the label (unit, integration or slow). THREADED marks tests of code that shares
+# data between threads (the local evaluator's pool, the DDS master and worker): in a
+# ThreadSanitizer build (EVOCPG_SANITIZE=thread) they are labelled `tsan` instead, and that
+# build runs only them. HEAVY names the tests (GoogleTest filter patterns: Suite.Name,
+# Suite.*) labelled `heavy` instead: whole optimisation runs or experiments, up to a few
+# minutes in a Release build and up to a quarter of an hour under AddressSanitizer, which
+# CI runs in the Release tree only (README, Tests). One label per test: GoogleTest discovery
+# of CMake 3.25 flattens a list of labels.
 function(evocpg_add_test name)
-  cmake_parse_arguments(T "THREADED" "LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "THREADED" "LABEL;TIMEOUT" "SOURCES;LIBS;HEAVY" ${ARGN})
   if(NOT T_LABEL)
     set(T_LABEL unit)
   endif()
@@ -17,11 +22,19 @@ function(evocpg_add_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock evocpg_warnings evocpg_fp)
   target_compile_definitions(${name} PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  set(properties LABELS ${T_LABEL})
+  set(timeout)
   if(T_TIMEOUT)
-    list(APPEND properties TIMEOUT ${T_TIMEOUT})
+    set(timeout TIMEOUT ${T_TIMEOUT})
   endif()
-  gtest_discover_tests(${name} PROPERTIES ${properties} DISCOVERY_TIMEOUT 60)
+  if(NOT T_HEAVY)
+    gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} ${timeout} DISCOVERY_TIMEOUT 60)
+    return()
+  endif()
+  list(JOIN T_HEAVY ":" heavy)
+  gtest_discover_tests(${name} TEST_FILTER "-${heavy}"
+                       PROPERTIES LABELS ${T_LABEL} ${timeout} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} TEST_FILTER "${heavy}"
+                       PROPERTIES LABELS heavy ${timeout} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(config)

@@ -17,7 +17,9 @@ evocpg_add_test(dist_integration_tests
                         dds_test_support.cpp
                 LIBS evocpg_dist evocpg_experiments evocpg_store_test_support
                      nlohmann_json::nlohmann_json
-                LABEL integration THREADED)
+                LABEL integration THREADED
+                HEAVY DdsExperiment.Table1EqualsTheLocalOne
+                      StopSignal.SigtermEndsADdsRunWhoseWorkersAreAllGoneWithinASecond)
 add_dependencies(dist_integration_tests evocpg dist_crashing_worker)
 
 # The soak test: EVOCPG_SOAK_SECONDS (1200) of worker churn and master kills, then the local

@@ -11,7 +11,10 @@ evocpg_add_test(store_tests SOURCES sqlite_run_store_test.cpp sweep_expansion_te
 
 evocpg_add_test(store_cli_tests SOURCES kill_resume_test.cpp store_cli_test.cpp sweep_test.cpp
                                          run_lock_cli_test.cpp
-                LIBS evocpg_store_test_support LABEL integration THREADED)
+                LIBS evocpg_store_test_support LABEL integration THREADED
+                HEAVY KillAndResume.* RunLockCli.*
+                      SweepCli.AKilledSweepContinuesWithoutRedoingFinishedRuns
+                      SweepCli.RunsEveryPointAndSummarisesThem)
 add_dependencies(store_cli_tests evocpg)
 
 # Damaged stores, read-only readers and consistent snapshots, through the command line.
