@@ -10,7 +10,7 @@
 
 namespace evocpg {
 
-// The generation loop of design.md: ask the optimiser, evaluate the batch, tell, commit.
+// The generation loop: ask the optimiser, evaluate the batch, tell, commit.
 // Continues after the last generation the store holds, if any. Once `stop` is cancelled the
 // evaluator abandons the current generation, which is not committed; the run is then
 // "interrupted" with every generation before it committed.

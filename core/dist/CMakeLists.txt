@@ -18,7 +18,7 @@ target_include_directories(evocpg_dds_wire PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(evocpg_dds_wire evocpg_dds_types_generate)
 
 # Two builds may only share a run when they compute alike: same sources, compiler and CPU
-# architecture (design.md, contract 1). The id is fixed when CMake configures the build.
+# architecture (README, Distributed evaluation). The id is fixed when CMake configures the build.
 find_package(Git QUIET)
 set(EVOCPG_SOURCE_REVISION "unknown")
 if(GIT_FOUND)

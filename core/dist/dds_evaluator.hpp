@@ -10,7 +10,7 @@
 
 namespace evocpg::dist {
 
-// The master side of distributed evaluation (design.md, "DDS protocol"). It announces the
+// The master side of distributed evaluation (README, Distributed evaluation). It announces the
 // run (effective config and its hash) and sends each task to an `evocpg worker` that has
 // joined, at most `slots` at a time per worker, so faster workers pull more. Workers that
 // crash, hang or leave have their tasks re-queued; a task lost on max_attempts distinct

@@ -18,9 +18,9 @@ inline constexpr std::uint32_t protocol_version = 2;
 // architecture). A worker of another build could compute different bits, so it is refused.
 std::string_view build_id();
 
-// Partitions carry the run id (design.md, contract 5): announcements are in one well-known
-// partition; a run's worker states, start notices and results in the run's; a worker's tasks
-// in its own.
+// Partitions carry the run id, so runs sharing a domain stay apart: announcements are in one
+// well-known partition; a run's worker states, start notices and results in the run's; a worker's
+// tasks in its own.
 std::string discovery_partition();
 std::string run_partition(std::string_view run_id);
 std::string worker_partition(std::string_view run_id, std::string_view worker_id);
@@ -43,7 +43,7 @@ struct Topics {
 };
 Topics create_topics(dds_entity_t participant);
 
-// Entity factories with the QoS of design.md's protocol table.
+// A publisher and a subscriber in `partition`, the QoS that keeps runs and workers apart.
 Entity create_publisher(dds_entity_t participant, const std::string& partition);
 Entity create_subscriber(dds_entity_t participant, const std::string& partition);
 // RELIABLE + KEEP_ALL on both ends: a task or result must never be overwritten or dropped.

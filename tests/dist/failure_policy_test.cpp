@@ -1,4 +1,4 @@
-// The failure policy of design.md (contract 3) with real worker processes on loopback:
+// The failure policy (README, Distributed evaluation) with real worker processes on loopback:
 // crashes, hangs, poison tasks and late joiners all leave the results bit-identical to a
 // local evaluation.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-// Contract 5 of design.md: runs sharing a DDS domain stay apart, and work is only done by
-// workers that compute exactly what the master would.
+// Runs sharing a DDS domain stay apart, and work is only done by workers that compute exactly
+// what the master would (README, Distributed evaluation).
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -1,5 +1,5 @@
 // A run SIGKILLed at random moments and resumed each time gives the uninterrupted run's
-// history and result bit for bit (design.md, contract 2).
+// history and result bit for bit (README, Run directory and resuming).
 #include <gtest/gtest.h>
 
 #include <chrono>
