@@ -39,7 +39,12 @@ StoreContents read_snapshot(const ReadOnlyStore& store, FileCheck check) {
 
 RunReader::RunReader(const std::filesystem::path& directory, FileCheck check) {
   const std::filesystem::path file = store_file(directory);
-  if (!std::filesystem::is_regular_file(file)) {
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(file, error);
+  if (error && status.type() != std::filesystem::file_type::not_found) {
+    throw BadStoreError(file.string() + ": cannot read: " + error.message());
+  }
+  if (status.type() != std::filesystem::file_type::regular) {
     throw BadStoreError(directory.string() + ": no run here (" + file.filename().string() +
                         " not found)");
   }

@@ -62,7 +62,11 @@ std::filesystem::path store_file(const std::filesystem::path& run_directory) {
 }
 
 bool holds_run(const std::filesystem::path& run_directory) {
-  return std::filesystem::exists(store_file(run_directory));
+  const std::filesystem::path file = store_file(run_directory);
+  std::error_code error;
+  const bool exists = std::filesystem::exists(file, error);
+  if (error) throw BadStoreError(file.string() + ": cannot read: " + error.message());
+  return exists;
 }
 
 void create_store_schema(sqlite::Database& database) {

@@ -32,6 +32,8 @@ inline constexpr const char* evaluation_columns =
 inline constexpr int evaluation_column_count = 10;
 
 std::filesystem::path store_file(const std::filesystem::path& run_directory);
+// Whether `run_directory` holds a store; BadStoreError when that cannot be told (a folder on
+// its path the user may not enter), which is no more an absent store than an unreadable one.
 bool holds_run(const std::filesystem::path& run_directory);
 
 // Tables of an empty store, created in the caller's transaction.

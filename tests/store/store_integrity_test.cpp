@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -22,12 +23,26 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
+// Where a test keeps its runs: `name` in TMPDIR, unless a folder on its path is closed to
+// other users (a checkout in a mkdtemp folder, mode 0700), for some tests read the runs as
+// `nobody`; then in /tmp, with the pid in the name, since other checkouts share it.
+fs::path scratch_folder(const std::string& name) {
+  const fs::path base = fs::absolute(fs::temp_directory_path());
+  for (fs::path folder = base;; folder = folder.parent_path()) {
+    struct stat status {};
+    if (::stat(folder.c_str(), &status) != 0 || (status.st_mode & S_IXOTH) == 0) {
+      return fs::path("/tmp") / (name + "-" + std::to_string(::getpid()));
+    }
+    if (folder == folder.parent_path()) return base / name;
+  }
+}
+
 class StoreIntegrity : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("evocpg-store-integrity-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = scratch_folder(
+        "evocpg-store-integrity-" +
+        std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     remove_tree(dir_);
     fs::create_directories(dir_);
   }
@@ -245,19 +260,31 @@ TEST_F(StoreIntegrity, AStateTheOptimizerCannotLoadIsRefused) {
   EXPECT_EQ(directory_contents(run), before);
 }
 
+// A store file the user may not read, and one in a folder the user may not enter (whether a
+// store is there at all cannot be told): both are bad stores, exit 2, naming the file.
 TEST_F(StoreIntegrity, AnUnreadableStoreIsRefused) {
   const fs::path run = finished_run();
-  fs::permissions(run / "run.sqlite", fs::perms::none);
   fs::create_directories(dir_ / "csv");
   fs::permissions(dir_ / "csv", fs::perms::all);
-  for (const std::string command : {"show", "export", "check", "resume"}) {
-    std::vector<std::string> arguments{command, run.string()};
-    if (command == "export") arguments.insert(arguments.end(), {"--csv", (dir_ / "csv").string()});
-    fs::remove(log());
-    EXPECT_EQ(run_as_nobody(arguments, log()), 2) << command << ": " << read_text(log());
-    EXPECT_THAT(read_text(log()), HasSubstr("run.sqlite")) << command;
-    EXPECT_THAT(read_text(log()), HasSubstr("ermission denied")) << command;
-  }
+  const auto refused = [&](const std::string& how) {
+    for (const std::string command : {"show", "export", "check", "resume"}) {
+      std::vector<std::string> arguments{command, run.string()};
+      if (command == "export") {
+        arguments.insert(arguments.end(), {"--csv", (dir_ / "csv").string()});
+      }
+      fs::remove(log());
+      EXPECT_EQ(run_as_nobody(arguments, log()), 2)
+          << how << ", " << command << ": " << read_text(log());
+      EXPECT_THAT(read_text(log()), HasSubstr("run.sqlite")) << how << ", " << command;
+      EXPECT_THAT(read_text(log()), HasSubstr("ermission denied")) << how << ", " << command;
+    }
+  };
+  fs::permissions(run / "run.sqlite", fs::perms::none);
+  refused("unreadable file");
+  fs::permissions(run / "run.sqlite", fs::perms::owner_read | fs::perms::owner_write |
+                                          fs::perms::others_read | fs::perms::group_read);
+  fs::permissions(run, fs::perms::owner_all);
+  refused("folder closed to others");
 }
 
 TEST_F(StoreIntegrity, ChecksAnIntactStoreAndSaysWhatItChecked) {
