@@ -392,8 +392,8 @@ TEST_F(StoreIntegrity, ExportDuringARunSeesOneConsistentSnapshot) {
   const fs::path run = dir_ / "run";
   Command command({"run", f1(), "qea.generations=100000", "--out", run.string()}, dir_ / "run.log");
   // Exports race the commits; 30 of them cover many commits (without one snapshot, a third of
-  // them failed). Each starts once the run has committed a generation the one before did not
-  // see, whatever the machine's pace; the limit only catches a run that stopped committing.
+  // them failed). Each starts once the run has committed a generation the export before did
+  // not see, whatever the machine's pace; the limit only catches a run that stopped committing.
   const auto committed_more_than = [&](int generations) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(2);
     while (committed_generations(run) <= generations) {
@@ -408,13 +408,14 @@ TEST_F(StoreIntegrity, ExportDuringARunSeesOneConsistentSnapshot) {
   int seen = 0;
   for (int e = 0; e < exports; ++e) {
     ASSERT_TRUE(committed_more_than(seen)) << "export " << e << ": " << read_text(dir_ / "run.log");
-    seen = committed_generations(run);
     const fs::path csv = dir_ / ("csv" + std::to_string(e % 2));
     fs::remove_all(csv);
     fs::remove(log());
     const int status = run_evocpg({"export", run.string(), "--csv", csv.string()}, log());
     ASSERT_EQ(status, 0) << "export " << e << ": " << read_text(log());
     expect_consistent_export(csv, "export " + std::to_string(e));
+    // What this export saw (the run may have committed more since the wait ended).
+    seen = static_cast<int>(read_csv(csv / "generations.csv").size()) - 1;
     const std::size_t rows = read_csv(csv / "evaluations.csv").size();
     grew += rows > last_rows;
     last_rows = rows;
