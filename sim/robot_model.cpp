@@ -78,7 +78,30 @@ class CapturingOutputHandler : public console_bridge::OutputHandler {
   std::string errors_;
 };
 
+// urdfdom hands some messages built from the document (a material's name, for one) to
+// console_bridge as printf formats, so a '%' in the file would be read as a conversion.
+// Nothing in a URDF evocpg accepts needs one outside a comment.
+void refuse_percent_signs(const std::string& xml) {
+  std::size_t from = 0;
+  for (;;) {
+    const std::size_t percent = xml.find('%', from);
+    if (percent == std::string::npos) return;
+    const std::size_t comment = xml.find("<!--", from);
+    if (comment < percent) {
+      const std::size_t end = xml.find("-->", comment + 4);
+      if (end == std::string::npos) return;  // urdfdom refuses the unclosed comment
+      from = end + 3;
+      continue;
+    }
+    const auto line =
+        1 + std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(percent), '\n');
+    throw std::runtime_error("URDF parse error: line " + std::to_string(line) +
+                             ": '%' is not accepted (urdfdom reads some names as printf formats)");
+  }
+}
+
 urdf::ModelInterfaceSharedPtr parse_with_captured_errors(const std::string& xml) {
+  refuse_percent_signs(xml);
   static std::mutex console_mutex;
   const std::lock_guard lock(console_mutex);
   CapturingOutputHandler handler;

@@ -242,6 +242,17 @@ TEST(RobotModelErrors, JointLoopIsAParseError) {
   EXPECT_THAT(load_error(urdf), HasSubstr("root"));
 }
 
+TEST(RobotModelErrors, PercentSignIsRefusedBeforeUrdfdomReadsItAsAFormat) {
+  const std::string urdf = replace_after(model_text(), "<link name=\"head\">", "<collision>",
+                                         "<!-- 100% --><collision name=\"%s%n\">");
+  EXPECT_THAT(load_error(urdf), HasSubstr("URDF parse error: line "));
+  EXPECT_THAT(load_error(urdf), HasSubstr("'%' is not accepted"));
+  // In a comment it is harmless (the model's own comments have one).
+  EXPECT_EQ(load_error(replace_after(model_text(), "<link name=\"head\">", "<collision>",
+                                     "<!-- 100% --><collision>")),
+            "no error");
+}
+
 TEST(RobotModelErrors, MissingFileNamesThePath) {
   EXPECT_THROW(RobotModel::from_file("/nonexistent/robot.urdf"), std::runtime_error);
 }
