@@ -32,26 +32,8 @@ const std::string f1_config = std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/f
 const std::string fig8_config = std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/fig8.yaml";
 const std::string loopback = std::string(EVOCPG_SOURCE_DIR) + "/configs/dds/loopback.xml";
 
-// Polls `condition` until it holds or `limit` passes: a store offers nothing to wait on.
-bool eventually(const std::function<bool()>& condition, seconds limit) {
-  const auto deadline = Clock::now() + limit;
-  while (!condition()) {
-    if (Clock::now() > deadline) return false;
-    std::this_thread::sleep_for(milliseconds(10));
-  }
-  return true;
-}
-
 store::RunSummary summary_of(const fs::path& directory) {
   return store::RunReader(directory).summary();
-}
-
-int committed_generations(const fs::path& directory) {
-  try {
-    return store::holds_run(directory) ? summary_of(directory).generations : 0;
-  } catch (const std::exception&) {
-    return 0;
-  }
 }
 
 std::size_t occurrences(const std::string& text, const std::string& part) {

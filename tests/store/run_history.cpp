@@ -1,5 +1,7 @@
 #include "tests/store/run_history.hpp"
 
+#include <thread>
+
 #include "core/store/run_reader.hpp"
 #include "core/store/store_schema.hpp"
 
@@ -43,6 +45,15 @@ int committed_generations(const std::filesystem::path& directory) {
   } catch (const std::exception&) {
     return 0;
   }
+}
+
+bool eventually(const std::function<bool()>& condition, std::chrono::milliseconds limit) {
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  while (!condition()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
 }
 
 nlohmann::json run_summary(const std::filesystem::path& directory) {

@@ -28,16 +28,6 @@ std::string this_host() {
   return name;
 }
 
-// Polls `condition` until it holds or `limit` passes: a store offers nothing to wait on.
-bool eventually(const std::function<bool()>& condition, std::chrono::seconds limit) {
-  const auto deadline = std::chrono::steady_clock::now() + limit;
-  while (!condition()) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return true;
-}
-
 // True once `directory`'s lock file names `pid`: that process holds the directory.
 bool held_by(const fs::path& directory, pid_t pid) {
   return read_text(store::RunLock::file(directory)).rfind(std::to_string(pid) + " ", 0) == 0;

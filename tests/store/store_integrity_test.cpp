@@ -394,20 +394,14 @@ TEST_F(StoreIntegrity, ExportDuringARunSeesOneConsistentSnapshot) {
   // Exports race the commits; 30 of them cover many commits (without one snapshot, a third of
   // them failed). Each starts once the run has committed a generation the export before did
   // not see, whatever the machine's pace; the limit only catches a run that stopped committing.
-  const auto committed_more_than = [&](int generations) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(2);
-    while (committed_generations(run) <= generations) {
-      if (std::chrono::steady_clock::now() > deadline) return false;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    return true;
-  };
   constexpr int exports = 30;
   std::size_t last_rows = 0;
   int grew = 0;
   int seen = 0;
   for (int e = 0; e < exports; ++e) {
-    ASSERT_TRUE(committed_more_than(seen)) << "export " << e << ": " << read_text(dir_ / "run.log");
+    ASSERT_TRUE(
+        eventually([&] { return committed_generations(run) > seen; }, std::chrono::minutes(2)))
+        << "export " << e << ": " << read_text(dir_ / "run.log");
     const fs::path csv = dir_ / ("csv" + std::to_string(e % 2));
     fs::remove_all(csv);
     fs::remove(log());
