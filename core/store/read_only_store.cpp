@@ -64,6 +64,19 @@ fs::path shm_of(const fs::path& file) {
   return file.string() + "-shm";
 }
 
+// A -wal of no more than its 32-byte header holds no transaction (SQLite writes the header
+// before the first frame, and a killed writer may leave it, or an empty file, behind): the
+// database file alone is then the whole store. readonly_shm cannot read such a -wal beside a
+// -shm its writer never filled in: the salts never match and SQLite gives up with "locking
+// protocol".
+constexpr std::uintmax_t wal_header_bytes = 32;
+
+bool holds_frames(const fs::path& wal) {
+  std::error_code error;
+  const std::uintmax_t size = fs::file_size(wal, error);
+  return !error && size > wal_header_bytes;
+}
+
 fs::path make_private_directory() {
   std::string pattern = (fs::temp_directory_path() / "evocpg-store-XXXXXX").string();
   if (!::mkdtemp(pattern.data())) {
@@ -78,12 +91,12 @@ fs::path make_private_directory() {
 ReadOnlyStore::ReadOnlyStore(const fs::path& file) : file_(file) {
   check_header(file_);
   std::error_code error;
-  const bool has_wal = fs::exists(wal_of(file_), error);
+  const bool has_wal = holds_frames(wal_of(file_));
   const bool has_shm = fs::exists(shm_of(file_), error);
   try {
     if (has_wal && has_shm) {
       database_.emplace(sqlite::Database::read_only(file_, "readonly_shm=1"));
-    } else if (has_wal && fs::file_size(wal_of(file_), error) > 0) {
+    } else if (has_wal) {
       // Only a dead writer leaves a -wal without a -shm: a live one keeps both.
       private_copy_ = make_private_directory();
       const fs::path copy = private_copy_ / file_.filename();
@@ -111,9 +124,9 @@ ReadOnlyStore::~ReadOnlyStore() {
 
 bool ReadOnlyStore::unchanged_since_open() const {
   if (!unlocked_at_open_) return true;
-  std::error_code error;
-  // A writer creates its -wal before it changes the file, and changes its times when it does.
-  if (fs::exists(wal_of(file_), error)) return false;
+  // A writer puts its first frame in the -wal before it changes the file, and changes the
+  // file's times when it does.
+  if (holds_frames(wal_of(file_))) return false;
   const std::optional<struct stat> now = status_of(file_);
   return now && same_file_state(*now, *unlocked_at_open_);
 }

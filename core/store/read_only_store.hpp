@@ -15,7 +15,8 @@ namespace evocpg::store {
 // - a live or killed run (-wal and -shm present): read-only with readonly_shm=1, which reads
 //   the writer's -shm without writing it and, when no writer holds it, rebuilds its index of
 //   the -wal in private memory;
-// - a closed store (no -wal): immutable=1, which takes no locks; a writer that starts while
+// - a closed store (no -wal, or one without a frame): immutable=1, which takes no locks; a writer
+// that starts while
 //   it is read may change the file unseen, so unchanged_since_open() says whether the read
 //   must be repeated;
 // - a -wal without its -shm (left by a killed run whose -shm was removed): a private copy of

@@ -86,13 +86,16 @@ std::optional<ResumePoint> SqliteRunStore::create_run(const config::Config& conf
     throw BadStoreError(directory_.string() + " already holds a run");
   }
   std::filesystem::create_directories(directory_);
-  // Built beside its final name and renamed into place, so a run killed while creating its
-  // store leaves either no store or a complete one.
+  // Built beside its final name, in WAL mode already, and renamed into place, so a run killed
+  // while creating its store leaves either no store or a complete one that readers accept.
+  // Closing the only connection checkpoints the -wal into the file and removes it.
   const std::filesystem::path building = store_file(directory_).string() + ".new";
-  std::filesystem::remove(building);
-  std::filesystem::remove(building.string() + "-journal");
+  for (const char* suffix : {"", "-journal", "-wal", "-shm"}) {
+    std::filesystem::remove(building.string() + suffix);
+  }
   {
     sqlite::Database database(building, sqlite::Database::Mode::create);
+    use_wal(database);
     nlohmann::json names = nlohmann::json::array();
     for (const auto& parameter : config.parameters()) names.push_back(parameter.path);
     sqlite::Transaction transaction(database);

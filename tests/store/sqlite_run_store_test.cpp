@@ -3,11 +3,17 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sqlite3.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "core/config/config.hpp"
 #include "core/store/bad_store_error.hpp"
@@ -305,6 +311,52 @@ TEST_F(Store, RefusesACorruptedStoreUntouched) {
 
   std::ofstream(file, std::ios::binary | std::ios::trunc) << "not a database at all";
   EXPECT_THAT(refusal_of_resume(f1_config()), HasSubstr("damaged"));
+}
+
+// A run killed at any moment while it creates its store leaves either no store or one that is
+// read and resumed. The kills are spread over twice the time a creation takes on this
+// machine, measured first, so they cover it whatever the machine's speed.
+TEST_F(Store, AKillWhileCreatingTheStoreLeavesNoStoreOrOneThatResumes) {
+  using Clock = std::chrono::steady_clock;
+  const config::Config config = f1_config();
+  std::vector<Clock::duration> took;
+  for (int i = 0; i < 5; ++i) {
+    fs::remove_all(dir_);
+    const auto start = Clock::now();
+    store::SqliteRunStore::create(dir_)->begin(config);
+    took.push_back(Clock::now() - start);
+  }
+  std::sort(took.begin(), took.end());
+  const Clock::duration creation = took[took.size() / 2];
+
+  constexpr int kills = 60;
+  int with_store = 0;
+  for (int k = 0; k < kills; ++k) {
+    fs::remove_all(dir_);
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      store::SqliteRunStore::create(dir_)->begin(config);
+      ::pause();  // the store stays open, as a run's does
+      ::_exit(0);
+    }
+    std::this_thread::sleep_for(creation * 2 * k / kills);
+    ::kill(child, SIGKILL);
+    ::waitpid(child, nullptr, 0);
+    if (!store::holds_run(dir_)) continue;
+    ++with_store;
+    try {
+      const store::RunReader reader(dir_);
+      EXPECT_TRUE(reader.history().empty());
+      auto store = store::SqliteRunStore::open(dir_);
+      EXPECT_FALSE(store->begin(config).has_value());
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "killed " << k << "/" << kills << " of the way through twice the "
+                    << std::chrono::duration<double, std::milli>(creation).count()
+                    << " ms a creation takes: " << e.what();
+    }
+  }
+  EXPECT_GT(with_store, 0) << "no kill came after the store was created";
 }
 
 TEST_F(Store, SaysWhenADirectoryHoldsNoRun) {

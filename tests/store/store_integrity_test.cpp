@@ -10,9 +10,11 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <thread>
 
+#include "core/store/sqlite_database.hpp"
 #include "tests/store/command.hpp"
 #include "tests/store/run_history.hpp"
 #include "tests/store/store_files.hpp"
@@ -342,6 +344,49 @@ TEST_F(StoreIntegrity, ReadersChangeNoByteOfAFinishedOrKilledRun) {
   }
   const auto rows = read_csv(dir_ / "csv" / "generations.csv");
   EXPECT_GE(rows.size(), 6u) << "the killed run's committed generations are exported";
+}
+
+// What a writer killed as it opened its store may leave beside it: an empty -wal, or one of
+// just its header beside a -shm it never filled in. Neither holds a transaction, so readers
+// read the file alone, and a resume goes on from it.
+TEST_F(StoreIntegrity, AWalWithoutAFrameIsReadAsTheFileAlone) {
+  const fs::path finished = finished_run("finished");
+  const Export reference = export_csv(finished);
+  ASSERT_EQ(reference.status, 0) << read_text(log());
+  // A real header: the first bytes of the -wal a connection writes.
+  const fs::path scratch = dir_ / "scratch";
+  fs::create_directories(scratch);
+  fs::copy_file(finished / "run.sqlite", scratch / "run.sqlite");
+  std::string header;
+  {
+    store::sqlite::Database writer(scratch / "run.sqlite",
+                                   store::sqlite::Database::Mode::read_write);
+    writer.execute("CREATE TABLE scratch (x)");
+    header = read_text(scratch / "run.sqlite-wal").substr(0, 32);
+  }
+  const auto leave = [&](const std::string& name, const std::string& wal,
+                         const std::optional<std::string>& shm) {
+    const fs::path run = dir_ / name;
+    fs::create_directories(run);
+    fs::copy_file(finished / "run.sqlite", run / "run.sqlite");
+    std::ofstream(run / "run.sqlite-wal", std::ios::binary) << wal;
+    if (shm) std::ofstream(run / "run.sqlite-shm", std::ios::binary) << *shm;
+    return run;
+  };
+  for (const fs::path& run : {leave("empty-wal", "", std::nullopt),
+                              leave("header-only-wal", header, std::string(32768, '\0'))}) {
+    const auto before = directory_contents(run);
+    EXPECT_EQ(evocpg({"check", run.string()}), 0) << run << ": " << read_text(log());
+    EXPECT_EQ(evocpg({"show", "--json", run.string()}), 0) << run << ": " << read_text(log());
+    const Export exported = export_csv(run);
+    EXPECT_EQ(exported.status, 0) << run << ": " << read_text(log());
+    EXPECT_EQ(exported.generations, reference.generations) << run;
+    EXPECT_EQ(exported.evaluations, reference.evaluations) << run;
+    EXPECT_EQ(directory_contents(run), before) << "a reader changed " << run;
+    EXPECT_EQ(evocpg({"resume", run.string(), "qea.generations=5"}), 0)
+        << run << ": " << read_text(log());
+    EXPECT_EQ(evocpg({"check", run.string()}), 0) << run << ": " << read_text(log());
+  }
 }
 
 TEST_F(StoreIntegrity, ReadersReadARunDirectoryNoOneMayWrite) {
