@@ -3,11 +3,14 @@
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
+#include <string_view>
+#include <vector>
 
 #include "core/config/config_error.hpp"
 #include "core/config/count_limit.hpp"
@@ -165,7 +168,14 @@ class ConfigLoader {
   void load_document(const std::string& text, const std::string& source) {
     YAML::Node root;
     try {
-      root = YAML::Load(text);
+      // All of them, so that a second document (after `---` or `...`) is refused rather than
+      // silently dropped.
+      const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+      if (documents.size() > 1) {
+        throw ConfigError(location_of(documents[1], source), "",
+                          "a config is one YAML document; another one starts here");
+      }
+      if (!documents.empty()) root = documents.front();
     } catch (const YAML::DeepRecursion& e) {
       // yaml-cpp's own message for this is "bad file".
       throw ConfigError({source, e.mark.line + 1, e.mark.column + 1},
@@ -186,6 +196,21 @@ class ConfigLoader {
                             (root.IsSequence() ? "list" : "single value"));
     }
     visit_map(root, "", source);
+    // After the values, which are named by their key when they are not UTF-8: what is left
+    // is a comment or a key.
+    refuse_text_that_is_not_utf8(text, source);
+  }
+
+  static void refuse_text_that_is_not_utf8(const std::string& text, const std::string& source) {
+    std::size_t line_start = 0;
+    for (int line = 1; line_start < text.size(); ++line) {
+      const std::size_t end = std::min(text.find('\n', line_start), text.size());
+      if (const auto problem =
+              utf8_error(std::string_view(text).substr(line_start, end - line_start))) {
+        throw ConfigError({source, line, 1}, "", "not valid UTF-8 text: " + *problem);
+      }
+      line_start = end + 1;
+    }
   }
 
   void apply_override(const std::string& assignment) {
