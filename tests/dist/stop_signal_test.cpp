@@ -6,6 +6,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -214,7 +215,9 @@ TEST_F(StopSignal, AWorkerAbandonsTheTaskOfARunThatEnded) {
                       {"worker", "--domain", std::to_string(domain_), "--slots", "1"}, log("w"));
   dist::DdsEvaluatorOptions options;
   options.domain = domain_;
-  std::optional<Clock::time_point> sent;
+  // Set on the evaluating thread, read on this one.
+  constexpr Clock::time_point not_sent = Clock::time_point::min();
+  std::atomic<Clock::time_point> sent{not_sent};
   options.on_event = [&](const dist::DdsEvent& event) {
     if (event.kind == dist::DdsEventKind::task_sent) sent = event.time;
   };
@@ -227,10 +230,10 @@ TEST_F(StopSignal, AWorkerAbandonsTheTaskOfARunThatEnded) {
       EXPECT_THROW(evaluator.evaluate(walked, cancellation), Cancelled);
       returned = Clock::now();
     });
-    ASSERT_TRUE(eventually([&] { return sent.has_value(); }, seconds(60)));
+    ASSERT_TRUE(eventually([&] { return sent.load() != not_sent; }, seconds(60)));
     // Well into the walk, with most of it still to go.
-    std::this_thread::sleep_until(*sent + std::chrono::duration_cast<Clock::duration>(
-                                              std::chrono::duration<double>(walk / 4)));
+    std::this_thread::sleep_until(sent.load() + std::chrono::duration_cast<Clock::duration>(
+                                                    std::chrono::duration<double>(walk / 4)));
     const auto cancelled = Clock::now();
     cancellation.cancel();
     evaluating.join();
@@ -238,7 +241,8 @@ TEST_F(StopSignal, AWorkerAbandonsTheTaskOfARunThatEnded) {
     EXPECT_LT(*returned - cancelled, milliseconds(500));
   }  // the run ends: its announcement is disposed
   const Clock::time_point walk_would_end =
-      *sent + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(walk));
+      sent.load() +
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(walk));
 
   options.on_event = nullptr;
   const Problem problem = make_problem(short_walk);
