@@ -5,10 +5,12 @@
 #include <signal.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <optional>
 #include <set>
+#include <string>
 
 #include "core/dist/dds_evaluator.hpp"
 #include "experiments/problem.hpp"
@@ -22,6 +24,29 @@ using dist::DdsEvent;
 using dist::DdsEventKind;
 using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
+
+// Sets an environment variable, which the evaluator's participant and the workers started
+// meanwhile inherit, until it goes away.
+class ScopedEnvironment {
+ public:
+  ScopedEnvironment(const char* name, const std::string& value) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old;
+    ::setenv(name, value.c_str(), 1);
+  }
+  ~ScopedEnvironment() {
+    if (old_) {
+      ::setenv(name_, old_->c_str(), 1);
+    } else {
+      ::unsetenv(name_);
+    }
+  }
+  ScopedEnvironment(const ScopedEnvironment&) = delete;
+  ScopedEnvironment& operator=(const ScopedEnvironment&) = delete;
+
+ private:
+  const char* name_;
+  std::optional<std::string> old_;
+};
 
 class FailurePolicy : public DdsTest {
  protected:
@@ -107,8 +132,15 @@ TEST_F(FailurePolicy, SigstoppedWorkerTimesOutAndItsLateResultIsDropped) {
   const config::Config config = paper_f1();
   const Problem problem = make_problem(config);
   dist::DdsEvaluatorOptions o = options();
-  // A long lease leaves the hang to the timeout derived from observed evaluation times.
-  o.lease_s = 30.0;
+  // Leases far longer than any timeout this test can see leave the hang to the timeout derived
+  // from observed evaluation times: ten times an f1 evaluation, milliseconds in a Release
+  // build but seconds under a sanitizer on a loaded machine, past the 5 s participant lease
+  // of loopback.xml. The worker is continued as soon as the timeout fires, so the leases'
+  // length costs no time.
+  o.lease_s = 600.0;
+  const ScopedEnvironment long_participant_lease(
+      "CYCLONEDDS_URI", std::string(std::getenv("CYCLONEDDS_URI")) +
+                            ",<Discovery><LeaseDuration>600 s</LeaseDuration></Discovery>");
   o.timeout_min_s = 0.3;
   o.min_workers = 2;
   dist::DdsEvaluator evaluator(config, problem.objective->failure_fitness(), o);
