@@ -8,7 +8,9 @@
 #include <optional>
 #include <set>
 #include <stdexcept>
+#include <string_view>
 
+#include "core/config/value.hpp"
 #include "core/store/bad_store_error.hpp"
 #include "core/store/sqlite_statement.hpp"
 #include "core/store/store_checksums.hpp"
@@ -84,13 +86,24 @@ std::string text_at(const sqlite::Statement& row, int column, const char* name,
   return text;
 }
 
+// nlohmann's message ends with the text it read last, which may be most of a long column:
+// cut as a config error cuts a value, so that a damaged row is not a page-long line.
+std::string json_problem(const nlohmann::json::exception& e) {
+  const std::string what = e.what();
+  constexpr std::string_view last_read = "; last read: ";
+  const std::size_t at = what.find(last_read);
+  if (at == std::string::npos) return what;
+  const std::size_t excerpt = at + last_read.size();
+  return what.substr(0, excerpt) + config::shown_text(std::string_view(what).substr(excerpt));
+}
+
 nlohmann::json json_at(const sqlite::Statement& row, int column, const char* name,
                        const Where& where) {
   const std::string text = text_at(row, column, name, where);
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
-    where.damaged(name, std::string("not JSON: ") + e.what());
+    where.damaged(name, "not JSON: " + json_problem(e));
   }
 }
 

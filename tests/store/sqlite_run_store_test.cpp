@@ -313,6 +313,16 @@ TEST_F(Store, RefusesACorruptedStoreUntouched) {
   EXPECT_THAT(refusal_of_resume(f1_config()), HasSubstr("damaged"));
 }
 
+// The JSON parser quotes what it read last, which can be most of a long column.
+TEST_F(Store, AColumnThatIsNotJsonIsNamedInAShortMessage) {
+  write_run();
+  sql("UPDATE generations SET optimizer_state = '{\"theta\": \"' || hex(zeroblob(4000)) || "
+      "char(14) || '\"}' WHERE generation = 1");
+  const std::string refusal = refusal_of_resume(f1_config());
+  EXPECT_THAT(refusal, HasSubstr("generation 1: column optimizer_state: not JSON"));
+  EXPECT_LT(refusal.size(), 600u) << refusal;
+}
+
 // A run killed at any moment while it creates its store leaves either no store or one that is
 // read and resumed. The kills are spread over twice the time a creation takes on this
 // machine, measured first, so they cover it whatever the machine's speed.
