@@ -3,6 +3,8 @@
 #include <iostream>
 
 #include "core/config/config.hpp"
+#include "core/config/config_error.hpp"
+#include "core/config/value.hpp"
 #include "core/eval/local_evaluator.hpp"
 #include "core/eval/seeding.hpp"
 #include "core/store/run_store.hpp"
@@ -36,10 +38,21 @@ int eval_command(const EvalArgs& args) {
   // one no config would accept (a negative time constant), and NaN compares as nothing.
   for (std::size_t i = 0; i < values.size(); ++i) {
     const qea::ParameterSpec& parameter = problem.space.parameters[i];
-    if (!(values[i] >= parameter.min && values[i] <= parameter.max)) {
-      throw UsageError(fmt::format("--values: value {} of {} is {}, outside its range [{}, {}]",
-                                   i + 1, parameter.name, values[i], parameter.min, parameter.max));
+    if (values[i] >= parameter.min && values[i] <= parameter.max) continue;
+    if (args.values.empty()) {
+      // The config's own value: the file is what to change, at its `parameters:` entry.
+      for (const config::OptimizedParameter& entry : config.parameters()) {
+        if (entry.path != parameter.name) continue;
+        throw config::ConfigError(
+            entry.where, "parameters." + entry.path,
+            fmt::format("the range [{}, {}] leaves out the config's own {} = {} ({}), which "
+                        "eval evaluates; widen it, or give --values inside it",
+                        parameter.min, parameter.max, entry.path, values[i],
+                        config::describe(config.where(entry.path))));
+      }
     }
+    throw UsageError(fmt::format("--values: value {} of {} is {}, outside its range [{}, {}]",
+                                 i + 1, parameter.name, values[i], parameter.min, parameter.max));
   }
   const Task task{0, values, derive_seed(static_cast<std::uint64_t>(config.integer("seed")), 0, 0)};
   const TaskResult result = evaluate_task(*problem.objective, task, Cancellation::never());

@@ -399,4 +399,20 @@ TEST_F(Cli, EvalValuesOutsideTheSearchSpaceAreRefused) {
   EXPECT_EQ(evocpg("eval " + paper_f1() + " --values 4.718,-3.907").exit_code, 0);
 }
 
+// Without --values, eval evaluates the config's own values: one outside its `parameters:`
+// range is the file's to fix, at that entry.
+TEST_F(Cli, EvalOfAConfigWhoseValueIsOutsideItsOwnRangeNamesTheEntry) {
+  const fs::path config = write("narrow.yaml",
+                                "objective: f1\n"
+                                "cpg:\n"
+                                "  w1: 4.718\n"
+                                "parameters:\n"
+                                "  cpg.w1: {min: 5.0, max: 8.0, bits: 16}\n");
+  const Outcome o = evocpg("eval " + config.string());
+  EXPECT_EQ(o.exit_code, 2) << o.err;
+  EXPECT_THAT(o.err, HasSubstr("narrow.yaml:5:3: parameters.cpg.w1: the range [5, 8] leaves out "
+                               "the config's own cpg.w1 = 4.718 ("));
+  EXPECT_THAT(o.err, HasSubstr("narrow.yaml:3:3)"));
+}
+
 }  // namespace
