@@ -215,6 +215,11 @@ class ConfigLoader {
 
   void apply_override(const std::string& assignment) {
     const Location where{"command line", 0, 0};
+    // Before YAML reads it: yaml-cpp takes a leading 0xFF 0xFE for a UTF-16 byte order mark.
+    if (const auto problem = utf8_error(assignment)) {
+      throw ConfigError(where, shown_text(assignment.substr(0, assignment.find('='))),
+                        "not valid UTF-8 text: " + *problem);
+    }
     const auto eq = assignment.find('=');
     if (eq == std::string::npos || eq == 0) {
       throw ConfigError(where, assignment, "an override must look like key=value");

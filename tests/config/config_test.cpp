@@ -214,6 +214,10 @@ TEST(Config, TextMustBeUtf8) {
               HasSubstr("test.yaml:1:1: description: not valid UTF-8 text: "));
   EXPECT_THAT(error_of("seed: 1\n", {"sim.model=\xff"}),
               HasSubstr("command line: sim.model: not valid UTF-8"));
+  EXPECT_THAT(error_of("seed: 1\n", {"description=\xff\xfe"}),
+              HasSubstr("command line: description: not valid UTF-8"));
+  EXPECT_THAT(error_of("seed: 1\n", {"k\xffy=1"}),
+              HasSubstr("command line: k\xef\xbf\xbdy: not valid UTF-8"));
   // What is not UTF-8 is shown replaced, never passed on.
   EXPECT_THAT(error_of("objective: f\xff\n"), HasSubstr("objective: \"f\xef\xbf\xbd\" is not"));
   EXPECT_EQ(Config::parse("description: caf\xc3\xa9\n", "t").text("description"), "caf\xc3\xa9");
