@@ -28,8 +28,9 @@ Location location_of(const YAML::Node& node, const std::string& source) {
   return {source, mark.line + 1, mark.column + 1};
 }
 
+// A quoted scalar, or one tagged a string: yaml-cpp resolves neither to a number for us.
 bool is_quoted(const YAML::Node& node) {
-  return node.Tag() == "!";
+  return node.Tag() == "!" || node.Tag() == "tag:yaml.org,2002:str";
 }
 
 std::string kind_name(const FieldSpec& field) {

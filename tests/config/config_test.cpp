@@ -52,6 +52,7 @@ TEST(Config, WrongTypeIsReported) {
               HasSubstr("test.yaml:2:3: cpg.tau: wrong type: expected a number"));
   // A quoted number is a string.
   EXPECT_THAT(error_of("cpg: {tau: \"1.0\"}\n"), HasSubstr("cpg.tau: wrong type"));
+  EXPECT_THAT(error_of("cpg: {tau: !!str 1.0}\n"), HasSubstr("cpg.tau: wrong type"));
   EXPECT_THAT(error_of("seed: 1.5\n"), HasSubstr("seed: wrong type: expected an integer"));
   EXPECT_THAT(error_of("feedback: {enabled: 3}\n"), HasSubstr("feedback.enabled: wrong type"));
   EXPECT_THAT(error_of("cpg: {tau: [1, 2]}\n"), HasSubstr("got a list"));
