@@ -91,12 +91,12 @@ fs::path make_private_directory() {
 ReadOnlyStore::ReadOnlyStore(const fs::path& file) : file_(file) {
   check_header(file_);
   std::error_code error;
-  const bool has_wal = holds_frames(wal_of(file_));
+  const bool wal_holds_frames = holds_frames(wal_of(file_));
   const bool has_shm = fs::exists(shm_of(file_), error);
   try {
-    if (has_wal && has_shm) {
+    if (wal_holds_frames && has_shm) {
       database_.emplace(sqlite::Database::read_only(file_, "readonly_shm=1"));
-    } else if (has_wal) {
+    } else if (wal_holds_frames) {
       // Only a dead writer leaves a -wal without a -shm: a live one keeps both.
       private_copy_ = make_private_directory();
       const fs::path copy = private_copy_ / file_.filename();

@@ -12,15 +12,14 @@ namespace evocpg::store {
 // A connection to a run directory's store that cannot change a byte of the directory, even
 // while a run writes to it or after one was killed. SQLite's read-only mode alone would
 // create -wal and -shm files beside a closed store and write into a killed run's -shm, so:
-// - a live or killed run (-wal and -shm present): read-only with readonly_shm=1, which reads
-//   the writer's -shm without writing it and, when no writer holds it, rebuilds its index of
-//   the -wal in private memory;
-// - a closed store (no -wal, or one without a frame): immutable=1, which takes no locks; a writer
-// that starts while
-//   it is read may change the file unseen, so unchanged_since_open() says whether the read
-//   must be repeated;
-// - a -wal without its -shm (left by a killed run whose -shm was removed): a private copy of
-//   both files, which SQLite recovers as it would the original.
+// - a live or killed run (a -wal holding frames, and a -shm): read-only with readonly_shm=1,
+//   which reads the writer's -shm without writing it and, when no writer holds it, rebuilds
+//   its index of the -wal in private memory;
+// - a closed store (no -wal, or one without a frame): immutable=1, which takes no locks; a
+//   writer that starts while it is read may change the file unseen, so
+//   unchanged_since_open() says whether the read must be repeated;
+// - a -wal holding frames without its -shm (left by a killed run whose -shm was removed): a
+//   private copy of both files, which SQLite recovers as it would the original.
 // Throws BadStoreError when the file cannot be read or is no SQLite store in WAL mode.
 class ReadOnlyStore {
  public:
