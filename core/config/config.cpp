@@ -169,14 +169,9 @@ class ConfigLoader {
   void load_document(const std::string& text, const std::string& source) {
     YAML::Node root;
     try {
-      // All of them, so that a second document (after `---` or `...`) is refused rather than
-      // silently dropped.
-      const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-      if (documents.size() > 1) {
-        throw ConfigError(location_of(documents[1], source), "",
-                          "a config is one YAML document; another one starts here");
-      }
-      if (!documents.empty()) root = documents.front();
+      // Only the first document: yaml-cpp's LoadAll does not return on some malformed inputs
+      // (tests/fuzz/config/corpus/loadall_hang.yaml).
+      root = YAML::Load(text);
     } catch (const YAML::DeepRecursion& e) {
       // yaml-cpp's own message for this is "bad file".
       throw ConfigError({source, e.mark.line + 1, e.mark.column + 1},

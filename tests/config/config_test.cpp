@@ -229,16 +229,6 @@ TEST(Config, TextOutsideValuesMustBeUtf8Too) {
   EXPECT_EQ(Config::parse("seed: 1 # caf\xc3\xa9\n", "t").integer("seed"), 1);
 }
 
-// Content after the first document is no part of what the loader would read: refused, not
-// dropped.
-TEST(Config, ASecondDocumentIsRefused) {
-  EXPECT_THAT(error_of("seed: 1\n---\nnosuch: 1\n"),
-              HasSubstr("test.yaml:3:1: a config is one YAML document"));
-  EXPECT_THAT(error_of("seed: 1\n...\njunk\n"),
-              HasSubstr("test.yaml:3:1: a config is one YAML document"));
-  EXPECT_EQ(Config::parse("---\nseed: 2\n...\n", "t").integer("seed"), 2);
-}
-
 TEST(Config, EchoedValuesAreCut) {
   const std::string e = error_of("objective: " + std::string(100000, 'y') + "\n");
   EXPECT_THAT(e, HasSubstr("objective: \"" + std::string(80, 'y') + "\xe2\x80\xa6\" is not"));
