@@ -206,20 +206,29 @@ TEST_F(StopSignal, SigtermAbandonsAGenerationOfLongWalksWithinTwoSeconds) {
 // the run has ended the worker drops that walk and is free for the next run long before the
 // walk would have finished.
 TEST_F(StopSignal, AWorkerAbandonsTheTaskOfARunThatEnded) {
-  const config::Config long_walk = config::Config::load(fig8_config, {"walk.duration=20"});
+  // The worker is given a walk ten times as long as the one timed here. Everything after the
+  // cancellation (the next run's discovery, its walk) runs at the pace of the moment, which on a
+  // loaded machine may be far slower than when the walk was timed; the walk the worker drops
+  // leaves room for that, and costs nothing unless it is not dropped.
+  const config::Config timed_walk = config::Config::load(fig8_config, {"walk.duration=20"});
+  const config::Config long_walk = config::Config::load(fig8_config, {"walk.duration=200"});
   const config::Config short_walk = config::Config::load(fig8_config, {"walk.duration=0.5"});
   // The config's own gains: a walk to the end (other gains may fall early).
   const std::vector<Task> walked{{0, current_values(long_walk, make_problem(long_walk)), 0}};
-  const double walk = walk_seconds(long_walk, walked[0].values);
+  const double walk = walk_seconds(timed_walk, walked[0].values);
+  // Half the long walk's length at the pace just timed: a bound that holds even if the
+  // worker walks twice as fast as this process did.
+  const auto walk_would_end_after =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(5 * walk));
   ChildProcess worker(evocpg_executable(),
                       {"worker", "--domain", std::to_string(domain_), "--slots", "1"}, log("w"));
   dist::DdsEvaluatorOptions options;
   options.domain = domain_;
   // Set on the evaluating thread, read on this one.
-  constexpr Clock::time_point not_sent = Clock::time_point::min();
-  std::atomic<Clock::time_point> sent{not_sent};
+  constexpr Clock::time_point not_started = Clock::time_point::min();
+  std::atomic<Clock::time_point> started{not_started};
   options.on_event = [&](const dist::DdsEvent& event) {
-    if (event.kind == dist::DdsEventKind::task_sent) sent = event.time;
+    if (event.kind == dist::DdsEventKind::task_started) started = event.time;
   };
   {
     const Problem problem = make_problem(long_walk);
@@ -230,31 +239,31 @@ TEST_F(StopSignal, AWorkerAbandonsTheTaskOfARunThatEnded) {
       EXPECT_THROW(evaluator.evaluate(walked, cancellation), Cancelled);
       returned = Clock::now();
     });
-    ASSERT_TRUE(eventually([&] { return sent.load() != not_sent; }, seconds(60)));
+    ASSERT_TRUE(eventually([&] { return started.load() != not_started; }, seconds(60)));
     // Well into the walk, with most of it still to go.
-    std::this_thread::sleep_until(sent.load() + std::chrono::duration_cast<Clock::duration>(
-                                                    std::chrono::duration<double>(walk / 4)));
+    std::this_thread::sleep_until(started.load() + std::chrono::duration_cast<Clock::duration>(
+                                                       std::chrono::duration<double>(walk / 4)));
     const auto cancelled = Clock::now();
     cancellation.cancel();
     evaluating.join();
     ASSERT_TRUE(returned.has_value());
     EXPECT_LT(*returned - cancelled, milliseconds(500));
   }  // the run ends: its announcement is disposed
-  const Clock::time_point walk_would_end =
-      sent.load() +
-      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(walk));
+  const Clock::time_point walk_would_end = started.load() + walk_would_end_after;
 
   options.on_event = nullptr;
   const Problem problem = make_problem(short_walk);
   dist::DdsEvaluator next_run(short_walk, problem.objective->failure_fitness(), options);
   const std::vector<Task> tasks{{0, current_values(short_walk, problem), 0}};
   const std::vector<TaskResult> results = next_run.evaluate(tasks, Cancellation::never());
+  const Clock::time_point next_run_done = Clock::now();
   // Wall times aside (they are metrics of an f2 walk), the local result.
   const Evaluation expected = local_results(short_walk, tasks).at(0).evaluation;
   EXPECT_EQ(results.at(0).evaluation.fitness, expected.fitness);
   EXPECT_EQ(results.at(0).evaluation.status, expected.status);
-  EXPECT_LT(Clock::now(), walk_would_end)
-      << "the worker finished the ended run's " << walk << " s walk first";
+  EXPECT_LT(next_run_done, walk_would_end)
+      << "the next run ended over " << 5 * walk << " s after the worker began the ended run's "
+      << "walk: half what that walk takes at the pace of this " << walk << " s tenth of it";
   EXPECT_NE(read_text(log("w")).find("abandoned task"), std::string::npos) << read_text(log("w"));
 }
 
