@@ -5,6 +5,7 @@ add_library(evocpg_core
   config/schema.cpp
   config/sweep_expansion.cpp
   config/value.cpp
+  config/yaml_documents.cpp
   config/yaml_key_path.cpp
   eval/evaluation.cpp
   eval/local_evaluator.cpp

@@ -14,6 +14,7 @@
 
 #include "core/config/config_error.hpp"
 #include "core/config/count_limit.hpp"
+#include "core/config/yaml_documents.hpp"
 #include "core/config/yaml_key_path.hpp"
 
 namespace evocpg::config {
@@ -169,8 +170,6 @@ class ConfigLoader {
   void load_document(const std::string& text, const std::string& source) {
     YAML::Node root;
     try {
-      // Only the first document: yaml-cpp's LoadAll does not return on some malformed inputs
-      // (tests/fuzz/config/corpus/loadall_hang.yaml).
       root = YAML::Load(text);
     } catch (const YAML::DeepRecursion& e) {
       // yaml-cpp's own message for this is "bad file".
@@ -181,6 +180,10 @@ class ConfigLoader {
     } catch (const YAML::ParserException& e) {
       throw ConfigError({source, e.mark.line + 1, e.mark.column + 1},
                         key_path_at_syntax_error(text), e.msg);
+    }
+    if (const auto second = second_document_start(text)) {
+      throw ConfigError({source, second->line + 1, second->column + 1}, "",
+                        "a second YAML document starts here; a config is one document");
     }
     if (root.IsNull()) {
       throw ConfigError({source, 0, 0}, "",
@@ -230,6 +233,10 @@ class ConfigLoader {
       node = YAML::Load(text);
     } catch (const YAML::ParserException& e) {
       throw ConfigError(where, key, "cannot parse value \"" + shown_text(text) + "\": " + e.msg);
+    }
+    if (second_document_start(text)) {
+      throw ConfigError(where, key,
+                        "the value \"" + shown_text(text) + "\" holds a second YAML document");
     }
     const std::string prefix = "parameters.";
     if (key.compare(0, prefix.size(), prefix) == 0) {

@@ -83,9 +83,9 @@ std::string key_path_at_syntax_error(const std::string& text) {
   std::istringstream in(text);
   KeyPathTracker tracker;
   try {
+    // The first document only: it is the one YAML::Load read (and found the error in).
     YAML::Parser parser(in);
-    while (parser.HandleNextDocument(tracker)) {
-    }
+    parser.HandleNextDocument(tracker);
   } catch (const YAML::Exception&) {
     return tracker.path();
   }

@@ -229,6 +229,33 @@ TEST(Config, TextOutsideValuesMustBeUtf8Too) {
   EXPECT_EQ(Config::parse("seed: 1 # caf\xc3\xa9\n", "t").integer("seed"), 1);
 }
 
+// Content after the first document is no part of what the loader reads: refused, not
+// dropped, and named at the line that starts the second document.
+TEST(Config, ASecondDocumentIsRefused) {
+  EXPECT_THAT(error_of("seed: 1\n---\nnosuch: 1\n"),
+              HasSubstr("test.yaml:2:1: a second YAML document starts here"));
+  EXPECT_THAT(error_of("seed: 1\n...\njunk\n"),
+              HasSubstr("test.yaml:3:1: a second YAML document starts here"));
+  EXPECT_THAT(error_of("seed: 1\n---\n"), HasSubstr("test.yaml:2:1: a second YAML document"));
+  // A second document that does not parse is still a second document.
+  EXPECT_THAT(error_of("seed: 1\n---\n[\n"), HasSubstr("test.yaml:2:1: a second YAML document"));
+  EXPECT_THAT(error_of("seed: 3\n", {"seed=1\n---\n2"}),
+              HasSubstr("seed: the value \"1\\n---\\n2\" holds a second YAML document"));
+  // One document: marked at its start and its end, or holding "---" inside a block scalar.
+  EXPECT_EQ(Config::parse("# run\n---\nseed: 2\n...\n# end\n", "t").integer("seed"), 2);
+  EXPECT_EQ(Config::parse("description: |\n  ---\n  ...\nseed: 4\n", "t").integer("seed"), 4);
+}
+
+// On this input yaml-cpp's parser yields empty documents without end; the loader reads no
+// more than two, so it answers (the file is refused).
+TEST(Config, AnInputOfEndlessEmptyDocumentsIsRefused) {
+  std::ifstream in(std::string(EVOCPG_SOURCE_DIR) + "/tests/fuzz/config/corpus/loadall_hang.yaml",
+                   std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(text.size(), 400u);
+  EXPECT_THAT(error_of(text), HasSubstr("test.yaml:"));
+}
+
 TEST(Config, EchoedValuesAreCut) {
   const std::string e = error_of("objective: " + std::string(100000, 'y') + "\n");
   EXPECT_THAT(e, HasSubstr("objective: \"" + std::string(80, 'y') + "\xe2\x80\xa6\" is not"));
