@@ -210,16 +210,19 @@ TEST_F(StopSignal, AWorkerAbandonsTheTaskOfARunThatEnded) {
   // cancellation (the next run's discovery, its walk) runs at the pace of the moment, which on a
   // loaded machine may be far slower than when the walk was timed; the walk the worker drops
   // leaves room for that, and costs nothing unless it is not dropped.
-  const config::Config timed_walk = config::Config::load(fig8_config, {"walk.duration=20"});
-  const config::Config long_walk = config::Config::load(fig8_config, {"walk.duration=200"});
+  constexpr double timed_duration_s = 20;
+  constexpr double longer = 10;
+  const config::Config timed_walk =
+      config::Config::load(fig8_config, {"walk.duration=" + std::to_string(timed_duration_s)});
+  const config::Config long_walk = config::Config::load(
+      fig8_config, {"walk.duration=" + std::to_string(longer * timed_duration_s)});
   const config::Config short_walk = config::Config::load(fig8_config, {"walk.duration=0.5"});
   // The config's own gains: a walk to the end (other gains may fall early).
   const std::vector<Task> walked{{0, current_values(long_walk, make_problem(long_walk)), 0}};
   const double walk = walk_seconds(timed_walk, walked[0].values);
   // Half the long walk's length at the pace just timed: a bound that holds even if the
   // worker walks twice as fast as this process did.
-  const auto walk_would_end_after =
-      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(5 * walk));
+  const double walk_would_end_after_s = longer * walk / 2;
   ChildProcess worker(evocpg_executable(),
                       {"worker", "--domain", std::to_string(domain_), "--slots", "1"}, log("w"));
   dist::DdsEvaluatorOptions options;
@@ -249,7 +252,9 @@ TEST_F(StopSignal, AWorkerAbandonsTheTaskOfARunThatEnded) {
     ASSERT_TRUE(returned.has_value());
     EXPECT_LT(*returned - cancelled, milliseconds(500));
   }  // the run ends: its announcement is disposed
-  const Clock::time_point walk_would_end = started.load() + walk_would_end_after;
+  const Clock::time_point walk_would_end =
+      started.load() + std::chrono::duration_cast<Clock::duration>(
+                           std::chrono::duration<double>(walk_would_end_after_s));
 
   options.on_event = nullptr;
   const Problem problem = make_problem(short_walk);
@@ -262,8 +267,9 @@ TEST_F(StopSignal, AWorkerAbandonsTheTaskOfARunThatEnded) {
   EXPECT_EQ(results.at(0).evaluation.fitness, expected.fitness);
   EXPECT_EQ(results.at(0).evaluation.status, expected.status);
   EXPECT_LT(next_run_done, walk_would_end)
-      << "the next run ended over " << 5 * walk << " s after the worker began the ended run's "
-      << "walk: half what that walk takes at the pace of this " << walk << " s tenth of it";
+      << "the next run ended over " << walk_would_end_after_s << " s after the worker began the "
+      << "ended run's walk: half what that walk takes at the pace of the timed walk, " << longer
+      << " times shorter, of " << walk << " s";
   EXPECT_NE(read_text(log("w")).find("abandoned task"), std::string::npos) << read_text(log("w"));
 }
 

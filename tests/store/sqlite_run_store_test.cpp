@@ -371,7 +371,11 @@ TEST_F(Store, AKillWhileCreatingTheStoreLeavesNoStoreOrOneThatResumes) {
     if (last) {
       ASSERT_TRUE(reported_created) << "the last child did not create its store";
     }
-    if (!store::holds_run(dir_)) continue;
+    const bool has_store = store::holds_run(dir_);
+    if (last) {
+      EXPECT_TRUE(has_store) << "the store the last child created is gone after its kill";
+    }
+    if (!has_store) continue;
     ++with_store;
     try {
       const store::RunReader reader(dir_);
