@@ -50,6 +50,10 @@ sim::WalkSettings walk_settings(const config::Config& config) {
   sim::WalkSettings s;
   s.world.solver.time_step = config.real("sim.dt");
   s.world.solver.iterations = static_cast<int>(config.integer("sim.iterations"));
+  s.world.solver.articulated_warmstarting = config.boolean("sim.articulated_warmstarting");
+  s.world.solver.implicit_cone_friction = config.boolean("sim.implicit_cone_friction");
+  s.world.merge_rigid_links = config.boolean("sim.merge_rigid_links");
+  s.world.body_contact = config.boolean("sim.body_contact");
   if (config.boolean("sim.soft_contact")) {
     s.world.foot_contact =
         sim::SoftContact{config.real("sim.contact_stiffness"), config.real("sim.contact_damping")};

@@ -136,29 +136,48 @@ struct World::Impl {
   std::unique_ptr<btDefaultMotionState> ground_motion_state;
   InWorld<btRigidBody> ground;
   InWorld<btMultiBody> body;
-  std::vector<InWorld<btMultiBodyLinkCollider>> colliders;
+  std::vector<InWorld<btMultiBodyLinkCollider>> colliders;  // per body
   std::vector<InWorld<btMultiBodyConstraint>> constraints;
 
-  std::vector<MassFrame> mass_frames;                // per link
-  std::vector<btMultiBodyJointMotor*> motors;        // per joint; null if not driven
+  // Per model link: the model link whose Bullet body carries it (itself unless it is merged
+  // into an ancestor, see WorldSettings::merge_rigid_links) and its frame in that link's frame.
+  std::vector<int> owner;
+  std::vector<Eigen::Isometry3d> in_owner;
+  // Per model link that owns a body: its Bullet link index (-1 for the base).
+  std::vector<int> bullet_link;
+  std::vector<int> bodies;                     // the owning model links, parents first
+  std::vector<std::vector<int>> body_parts;    // per body: its model links, the owner first
+  std::vector<MassFrame> mass_frames;          // per model link; of the whole body if it owns one
+  std::vector<double> body_masses;             // per model link; of the whole body if it owns one
+  std::vector<btMultiBodyJointMotor*> motors;  // per joint; null if not driven
   std::vector<std::optional<double>> locked_angles;  // per joint; set if frozen
   // Per side, compound child index of the foot collider -> pad, or -1 for other geometry.
   std::array<std::vector<int>, 2> pad_of_child;
-  std::array<int, 2> foot_links{-1, -1};
+  std::array<int, 2> foot_bullet_links{-2, -2};
   PadForces pad_forces{};
   PadForces filtered_pad_forces{};
   std::int64_t steps = 0;
 
   void configure_world();
+  void assign_bodies();
   void build_body(const InitialState& initial);
   void add_colliders();
   void add_constraints(const InitialState& initial);
   double sloped_ground_lift(const InitialState& initial) const;
   void collect_pad_forces();
+  bool merged(int link) const { return owner[static_cast<std::size_t>(link)] != link; }
+  // Bullet link index of the body that moves with a joint, -1 if the joint moves none.
+  int driven_link(int joint) const;
 };
 
 void World::Impl::configure_world() {
-  collision_configuration = std::make_unique<btDefaultCollisionConfiguration>();
+  // One robot on a plane makes a few dozen manifolds and algorithms; Bullet's default pools
+  // of 4096 each are touched page by page when a fresh world is built, which costs a short
+  // rollout more than its first steps.
+  btDefaultCollisionConstructionInfo pools;
+  pools.m_defaultMaxPersistentManifoldPoolSize = 64;
+  pools.m_defaultMaxCollisionAlgorithmPoolSize = 64;
+  collision_configuration = std::make_unique<btDefaultCollisionConfiguration>(pools);
   dispatcher = std::make_unique<btCollisionDispatcher>(collision_configuration.get());
   broadphase = std::make_unique<btDbvtBroadphase>();
   solver = std::make_unique<btMultiBodyConstraintSolver>();
@@ -173,6 +192,9 @@ void World::Impl::configure_world() {
   info.m_erp = s.joint_erp;
   info.m_linearSlop = s.linear_slop;
   info.m_warmstartingFactor = s.warmstarting_factor;
+  info.m_articulatedWarmstartingFactor = s.warmstarting_factor;
+  if (s.articulated_warmstarting) info.m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
+  if (!s.implicit_cone_friction) info.m_solverMode |= SOLVER_DISABLE_IMPLICIT_CONE_FRICTION;
 
   const double slope = settings.ground_slope;
   const double direction = settings.ground_slope_direction;
@@ -201,6 +223,87 @@ double World::Impl::sloped_ground_lift(const InitialState& initial) const {
   return along * rise + 0.1 * std::fabs(rise);
 }
 
+namespace {
+
+// The mass of a body made of several model links, in the owner's link frame: summed masses,
+// the combined centre of mass and the parallel-axis sum of the inertias about it.
+Inertial combined_inertial(const RobotModel& m, const std::vector<int>& links,
+                           const std::vector<Eigen::Isometry3d>& in_owner) {
+  Inertial combined;
+  Eigen::Vector3d weighted_com = Eigen::Vector3d::Zero();
+  for (int l : links) {
+    const Inertial& part = m.link(l).inertial;
+    combined.mass += part.mass;
+    weighted_com += part.mass * (in_owner[static_cast<std::size_t>(l)] * part.origin.translation());
+  }
+  const Eigen::Vector3d com =
+      combined.mass > 0.0 ? Eigen::Vector3d(weighted_com / combined.mass) : weighted_com;
+  combined.origin.translation() = com;
+  for (int l : links) {
+    const Inertial& part = m.link(l).inertial;
+    const Eigen::Isometry3d frame = in_owner[static_cast<std::size_t>(l)] * part.origin;
+    const Eigen::Matrix3d& rotation = frame.linear();
+    const Eigen::Vector3d offset = frame.translation() - com;
+    combined.inertia += rotation * part.inertia * rotation.transpose() +
+                        part.mass * (offset.squaredNorm() * Eigen::Matrix3d::Identity() -
+                                     offset * offset.transpose());
+  }
+  return combined;
+}
+
+}  // namespace
+
+int World::Impl::driven_link(int joint) const {
+  const int child = model->joint(joint).child_link;
+  if (merged(child) || locked_angles[static_cast<std::size_t>(joint)]) return -1;
+  if (!model->joint(joint).movable()) return -1;
+  return bullet_link[static_cast<std::size_t>(child)];
+}
+
+void World::Impl::assign_bodies() {
+  const RobotModel& m = *model;
+  const auto link_count = static_cast<std::size_t>(m.link_count());
+  owner.assign(link_count, 0);
+  in_owner.assign(link_count, Eigen::Isometry3d::Identity());
+  bullet_link.assign(link_count, -1);
+  for (int l = 0; l < m.link_count(); ++l) {
+    const auto index = static_cast<std::size_t>(l);
+    owner[index] = l;
+    const int j = m.link(l).parent_joint;
+    if (j < 0) {
+      bodies.push_back(l);
+      continue;
+    }
+    const Joint& joint = m.joint(j);
+    const bool rigid = !joint.movable() || locked_angles[static_cast<std::size_t>(j)];
+    if (settings.merge_rigid_links && rigid) {
+      const auto parent = static_cast<std::size_t>(joint.parent_link);
+      const double angle = locked_angles[static_cast<std::size_t>(j)].value_or(0.0);
+      owner[index] = owner[parent];
+      in_owner[index] = in_owner[parent] * joint.origin * joint_motion(joint, angle);
+    } else {
+      bullet_link[index] = static_cast<int>(bodies.size()) - 1;
+      bodies.push_back(l);
+    }
+  }
+  body_parts.assign(bodies.size(), {});
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    for (int l = 0; l < m.link_count(); ++l) {
+      if (owner[static_cast<std::size_t>(l)] == bodies[b]) body_parts[b].push_back(l);
+    }
+  }
+  mass_frames.assign(link_count, MassFrame{});
+  body_masses.assign(link_count, 0.0);
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const int o = bodies[b];
+    const std::vector<int>& parts = body_parts[b];
+    const Inertial inertial =
+        parts.size() == 1 ? m.link(o).inertial : combined_inertial(m, parts, in_owner);
+    mass_frames[static_cast<std::size_t>(o)] = mass_frame(inertial);
+    body_masses[static_cast<std::size_t>(o)] = inertial.mass;
+  }
+}
+
 void World::Impl::build_body(const InitialState& initial) {
   const RobotModel& m = *model;
   const int joint_count = m.joint_count();
@@ -212,23 +315,30 @@ void World::Impl::build_body(const InitialState& initial) {
           initial.joint_positions[static_cast<std::size_t>(joint)];
     }
   }
-  for (const Link& link : m.links()) mass_frames.push_back(mass_frame(link.inertial));
+  assign_bodies();
 
   const MassFrame& root = mass_frames.front();
   body = InWorld<btMultiBody>(
-      new btMultiBody(joint_count, m.link(0).inertial.mass, to_bt(root.principal_inertia),
-                      /*fixedBase=*/false, /*canSleep=*/false),
+      new btMultiBody(static_cast<int>(bodies.size()) - 1, body_masses.front(),
+                      to_bt(root.principal_inertia), /*fixedBase=*/false, /*canSleep=*/false),
       RemoveFromWorld{world.get()});
-  for (int j = 0; j < joint_count; ++j) {
+  for (std::size_t b = 1; b < bodies.size(); ++b) {
+    const int link = bodies[b];
+    const int j = m.link(link).parent_joint;
     const Joint& joint = m.joint(j);
     const auto index = static_cast<std::size_t>(j);
-    const MassFrame& parent = mass_frames[static_cast<std::size_t>(joint.parent_link)];
-    const MassFrame& child = mass_frames[static_cast<std::size_t>(joint.child_link)];
-    const double mass = m.link(joint.child_link).inertial.mass;
+    const int parent_link = owner[static_cast<std::size_t>(joint.parent_link)];
+    const MassFrame& parent = mass_frames[static_cast<std::size_t>(parent_link)];
+    const MassFrame& child = mass_frames[static_cast<std::size_t>(link)];
+    const double mass = body_masses[static_cast<std::size_t>(link)];
     const btVector3 inertia = to_bt(child.principal_inertia);
-    const int parent_index = joint.parent_link - 1;  // -1 is the base
+    const int bullet_index = bullet_link[static_cast<std::size_t>(link)];
+    const int parent_index = bullet_link[static_cast<std::size_t>(parent_link)];
 
     Eigen::Isometry3d parent_to_joint = joint.origin;
+    if (merged(joint.parent_link)) {
+      parent_to_joint = in_owner[static_cast<std::size_t>(joint.parent_link)] * parent_to_joint;
+    }
     if (locked_angles[index]) {
       parent_to_joint = parent_to_joint * joint_motion(joint, *locked_angles[index]);
     }
@@ -241,14 +351,16 @@ void World::Impl::build_body(const InitialState& initial) {
     const btVector3 axis_in_child = quatRotate(offset_in_child.getRotation(), to_bt(joint.axis));
 
     if (!joint.movable() || locked_angles[index]) {
-      body->setupFixed(j, mass, inertia, parent_index, parent_rot_to_this,
+      body->setupFixed(bullet_index, mass, inertia, parent_index, parent_rot_to_this,
                        offset_in_parent.getOrigin(), -offset_in_child.getOrigin());
     } else if (joint.type == JointType::prismatic) {
-      body->setupPrismatic(j, mass, inertia, parent_index, parent_rot_to_this, axis_in_child,
-                           offset_in_parent.getOrigin(), -offset_in_child.getOrigin(), true);
+      body->setupPrismatic(bullet_index, mass, inertia, parent_index, parent_rot_to_this,
+                           axis_in_child, offset_in_parent.getOrigin(),
+                           -offset_in_child.getOrigin(), true);
     } else {
-      body->setupRevolute(j, mass, inertia, parent_index, parent_rot_to_this, axis_in_child,
-                          offset_in_parent.getOrigin(), -offset_in_child.getOrigin(), true);
+      body->setupRevolute(bullet_index, mass, inertia, parent_index, parent_rot_to_this,
+                          axis_in_child, offset_in_parent.getOrigin(), -offset_in_child.getOrigin(),
+                          true);
     }
   }
   // Self-collision is off. The gaits evolved here keep the ankles at the hips' lateral
@@ -270,58 +382,77 @@ void World::Impl::build_body(const InitialState& initial) {
       Eigen::AngleAxisd(initial.base_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   body->setBaseWorldTransform(to_bt(pelvis * root.com_in_link));
   for (int j = 0; j < joint_count; ++j) {
-    if (m.joint(j).movable() && !locked_angles[static_cast<std::size_t>(j)]) {
-      body->setJointPos(j, positions[static_cast<std::size_t>(j)]);
-    }
+    const int link = driven_link(j);
+    if (link >= 0) body->setJointPos(link, positions[static_cast<std::size_t>(j)]);
   }
 }
 
 void World::Impl::add_colliders() {
   const RobotModel& m = *model;
+  std::array<int, 2> foot_links{};
   for (Side side : kSides) {
-    const Foot& foot = m.foot(side);
     const auto s = static_cast<std::size_t>(side);
-    foot_links[s] = foot.link;
-    pad_of_child[s].assign(m.link(foot.link).collisions.size(), -1);
-    for (int pad = 0; pad < kPadCount; ++pad) {
-      pad_of_child[s][static_cast<std::size_t>(
-          foot.pads[static_cast<std::size_t>(pad)].collision_index)] = pad;
-    }
+    foot_links[s] = m.foot(side).link;
+    foot_bullet_links[s] =
+        bullet_link[static_cast<std::size_t>(owner[static_cast<std::size_t>(foot_links[s])])];
   }
 
-  for (int l = 0; l < m.link_count(); ++l) {
-    const Link& link = m.link(l);
-    // Every link gets a collider, even one without collision geometry: Bullet assigns a
+  std::vector<bool> has_geometry;
+  std::vector<bool> is_foot;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const int o = bodies[b];
+    const std::vector<int>& parts = body_parts[b];
+    // Every body gets a collider, even one without collision geometry: Bullet assigns a
     // joint motor or limit to the simulation island of its links' colliders, and a constraint
     // between two links that have none belongs to no island and is silently never solved
     // (the hip roll joints, between two housings, would be free). Geometry-less colliders
     // are added with an empty collision mask, so they never make a contact pair.
-    // Children in URDF order, so a contact's child index is the collision index (the feet's
-    // FSR pads are found that way).
-    auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false,
-                                                      static_cast<int>(link.collisions.size()));
+    // The owner's shapes come first and in URDF order, so a contact's child index is the
+    // collision index of the owner's link (the feet's FSR pads are found that way).
+    int shape_count = 0;
+    for (int l : parts) shape_count += static_cast<int>(m.link(l).collisions.size());
+    auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false, shape_count);
     const Eigen::Isometry3d link_in_com =
-        mass_frames[static_cast<std::size_t>(l)].com_in_link.inverse();
-    for (const CollisionShape& shape : link.collisions) {
-      auto& child = shapes.emplace_back(make_shape(shape.geometry));
-      compound->addChildShape(to_bt(link_in_com * shape.origin), child.get());
+        mass_frames[static_cast<std::size_t>(o)].com_in_link.inverse();
+    std::array<bool, 2> foot{};
+    for (int l : parts) {
+      for (std::size_t s = 0; s < 2; ++s) {
+        if (l != foot_links[s]) continue;
+        foot[s] = true;
+        pad_of_child[s].assign(
+            static_cast<std::size_t>(compound->getNumChildShapes()) + m.link(l).collisions.size(),
+            -1);
+        for (int pad = 0; pad < kPadCount; ++pad) {
+          const int index = m.foot(kSides[s]).pads[static_cast<std::size_t>(pad)].collision_index;
+          pad_of_child[s][static_cast<std::size_t>(compound->getNumChildShapes() + index)] = pad;
+        }
+      }
+      for (const CollisionShape& shape : m.link(l).collisions) {
+        auto& child = shapes.emplace_back(make_shape(shape.geometry));
+        const Eigen::Isometry3d shape_in_com =
+            merged(l) ? link_in_com * in_owner[static_cast<std::size_t>(l)] * shape.origin
+                      : link_in_com * shape.origin;
+        compound->addChildShape(to_bt(shape_in_com), child.get());
+      }
     }
-    auto collider = InWorld<btMultiBodyLinkCollider>(new btMultiBodyLinkCollider(body.get(), l - 1),
+    const int index = bullet_link[static_cast<std::size_t>(o)];
+    auto collider = InWorld<btMultiBodyLinkCollider>(new btMultiBodyLinkCollider(body.get(), index),
                                                      RemoveFromWorld{world.get()});
     collider->setCollisionShape(compound.get());
     // The contact's friction is the product of both objects' coefficients; the ground carries
     // the configured one.
     collider->setFriction(1.0);
-    const bool is_foot = l == foot_links[0] || l == foot_links[1];
-    if (is_foot && settings.foot_contact) {
+    if ((foot[0] || foot[1]) && settings.foot_contact) {
       collider->setContactStiffnessAndDamping(settings.foot_contact->stiffness,
                                               settings.foot_contact->damping);
     }
-    if (l == 0) {
+    if (index < 0) {
       body->setBaseCollider(collider.get());
     } else {
-      body->getLink(l - 1).m_collider = collider.get();
+      body->getLink(index).m_collider = collider.get();
     }
+    has_geometry.push_back(shape_count > 0);
+    is_foot.push_back(foot[0] || foot[1]);
     shapes.push_back(std::move(compound));
     colliders.push_back(std::move(collider));
   }
@@ -330,10 +461,10 @@ void World::Impl::add_colliders() {
   btAlignedObjectArray<btVector3> scratch_vectors;
   body->forwardKinematics(scratch_rotations, scratch_vectors);
   body->updateCollisionObjectWorldTransforms(scratch_rotations, scratch_vectors);
-  for (std::size_t l = 0; l < colliders.size(); ++l) {
-    const bool has_geometry = !m.link(static_cast<int>(l)).collisions.empty();
-    world->addCollisionObject(colliders[l].get(), btBroadphaseProxy::DefaultFilter,
-                              has_geometry ? btBroadphaseProxy::StaticFilter : 0);
+  for (std::size_t b = 0; b < colliders.size(); ++b) {
+    const bool touches_ground = has_geometry[b] && (settings.body_contact || is_foot[b]);
+    world->addCollisionObject(colliders[b].get(), btBroadphaseProxy::DefaultFilter,
+                              touches_ground ? btBroadphaseProxy::StaticFilter : 0);
   }
   world->addMultiBody(body.get());
 }
@@ -344,17 +475,18 @@ void World::Impl::add_constraints(const InitialState& initial) {
   motors.assign(static_cast<std::size_t>(m.joint_count()), nullptr);
   for (int j = 0; j < m.joint_count(); ++j) {
     const Joint& joint = m.joint(j);
-    if (!joint.movable() || locked_angles[static_cast<std::size_t>(j)]) continue;
+    const int link = driven_link(j);
+    if (link < 0) continue;
     if (joint.has_limits()) {
       auto& limit = constraints.emplace_back(
-          new btMultiBodyJointLimitConstraint(body.get(), j, joint.lower, joint.upper),
+          new btMultiBodyJointLimitConstraint(body.get(), link, joint.lower, joint.upper),
           RemoveFromWorld{world.get()});
       world->addMultiBodyConstraint(limit.get());
     }
     const ServoGains& gains =
         joint.group == JointGroup::leg ? settings.leg_servo : settings.upper_body_servo;
     auto& owned = constraints.emplace_back(
-        new btMultiBodyJointMotor(body.get(), j, 0, 0.0, joint.effort * dt),
+        new btMultiBodyJointMotor(body.get(), link, 0, 0.0, joint.effort * dt),
         RemoveFromWorld{world.get()});
     auto* motor = static_cast<btMultiBodyJointMotor*>(owned.get());
     motor->setPositionTarget(initial.joint_positions[static_cast<std::size_t>(j)],
@@ -376,9 +508,8 @@ void World::Impl::collect_pad_forces() {
       const auto* collider =
           btMultiBodyLinkCollider::upcast(which == 0 ? manifold->getBody0() : manifold->getBody1());
       if (collider == nullptr) continue;
-      const int link = collider->m_link + 1;
       for (std::size_t s = 0; s < 2; ++s) {
-        if (link != foot_links[s]) continue;
+        if (collider->m_link != foot_bullet_links[s]) continue;
         for (int p = 0; p < manifold->getNumContacts(); ++p) {
           const btManifoldPoint& point = manifold->getContactPoint(p);
           const int child = which == 0 ? point.m_index0 : point.m_index1;
@@ -491,27 +622,35 @@ BaseState World::base_state() const {
 
 Eigen::Isometry3d World::link_pose(int link) const {
   const btMultiBody& body = *impl_->body;
-  const Eigen::Isometry3d link_in_com =
-      impl_->mass_frames.at(static_cast<std::size_t>(link)).com_in_link.inverse();
-  if (link == 0) return to_eigen(body.getBaseWorldTransform()) * link_in_com;
-  const int index = link - 1;
-  btTransform com_in_world;
-  com_in_world.setBasis(body.localFrameToWorld(index, btMatrix3x3::getIdentity()));
-  com_in_world.setOrigin(body.localPosToWorld(index, btVector3(0, 0, 0)));
-  return to_eigen(com_in_world) * link_in_com;
+  const int owner = impl_->owner.at(static_cast<std::size_t>(link));
+  const auto owner_index = static_cast<std::size_t>(owner);
+  const Eigen::Isometry3d link_in_com = impl_->mass_frames[owner_index].com_in_link.inverse();
+  const int index = impl_->bullet_link[owner_index];
+  Eigen::Isometry3d owner_pose;
+  if (index < 0) {
+    owner_pose = to_eigen(body.getBaseWorldTransform()) * link_in_com;
+  } else {
+    btTransform com_in_world;
+    com_in_world.setBasis(body.localFrameToWorld(index, btMatrix3x3::getIdentity()));
+    com_in_world.setOrigin(body.localPosToWorld(index, btVector3(0, 0, 0)));
+    owner_pose = to_eigen(com_in_world) * link_in_com;
+  }
+  if (!impl_->merged(link)) return owner_pose;
+  return owner_pose * impl_->in_owner[static_cast<std::size_t>(link)];
 }
 
 double World::joint_position(int joint) const {
   const auto index = static_cast<std::size_t>(joint);
   if (const std::optional<double>& locked = impl_->locked_angles.at(index)) return *locked;
-  if (!impl_->model->joint(joint).movable()) return 0.0;
-  return impl_->body->getJointPos(joint);
+  const int link = impl_->driven_link(joint);
+  return link < 0 ? 0.0 : impl_->body->getJointPos(link);
 }
 
 double World::joint_velocity(int joint) const {
   const auto index = static_cast<std::size_t>(joint);
-  if (impl_->locked_angles.at(index) || !impl_->model->joint(joint).movable()) return 0.0;
-  return impl_->body->getJointVel(joint);
+  if (impl_->locked_angles.at(index)) return 0.0;
+  const int link = impl_->driven_link(joint);
+  return link < 0 ? 0.0 : impl_->body->getJointVel(link);
 }
 
 std::vector<double> World::joint_positions() const {

@@ -26,6 +26,14 @@ struct SolverSettings {
   double linear_slop = 1e-5;          // m of penetration tolerated before it is corrected
   double warmstarting_factor = 0.85;  // share of last step's impulses the solver starts from
   double gravity = 9.81;              // m/s^2, along -z
+  // Start the multibody rows (motors, limits, multibody contacts) from last step's impulses
+  // too, not only the rigid-body rows: a walk is a slow motion, so last step's answer is most
+  // of this one's and the solver needs fewer iterations to converge.
+  bool articulated_warmstarting = false;
+  // Bullet's default couples the two friction directions of a contact into one cone row per
+  // iteration (with an atan2 and a sincos each); false solves them as two independent
+  // box-limited rows, which costs less and leaves the walk's pad forces unchanged.
+  bool implicit_cone_friction = true;
 };
 
 // btMultiBodyJointMotor is an implicit velocity servo: each step it asks for the joint
@@ -75,6 +83,17 @@ struct WorldSettings {
   // Model joint indices built as rigid joints, locked at their initial position: a joint the
   // controller never moves costs solver rows (motor and limit) and buys nothing.
   std::vector<int> frozen_joints;
+  // Build the links behind frozen and fixed joints as part of their parent's body (summed
+  // mass, parallel-axis inertia, one compound collider): a rigid joint costs the solver as
+  // much per pass over the links as a moving one. Link poses and joint readings stay those of
+  // the model's links and joints.
+  bool merge_rigid_links = false;
+  // false: only the feet collide with the ground; the other links pass through it. A walk
+  // is meant to touch the ground with its FSR pads alone and ends as a fall when the pelvis
+  // drops or tilts, so what a fallen body rests on does not matter to it, while the pairs of
+  // links near the ground (the ankle housings in a tilted stance) cost contact work on every
+  // step of it.
+  bool body_contact = true;
   DivergenceLimits divergence;
 };
 

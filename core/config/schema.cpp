@@ -122,6 +122,17 @@ std::vector<FieldSpec> all_fields() {
       integer("sim.iterations", 50, at_least(1), at_most(10000),
               "Constraint-solver iterations per step (see experiments/README.md for the "
               "convergence study behind 50)."),
+      boolean("sim.articulated_warmstarting", false,
+              "Start the solver's motor, limit and contact rows of the robot from last step's "
+              "impulses (Bullet's SOLVER_USE_ARTICULATED_WARMSTARTING)."),
+      boolean("sim.implicit_cone_friction", true,
+              "Solve each contact's two friction directions as one cone row (Bullet's default) "
+              "instead of two independent rows."),
+      boolean("sim.merge_rigid_links", false,
+              "Build links behind frozen and fixed joints into their parent's body (one mass, "
+              "one compound collider)."),
+      boolean("sim.body_contact", true,
+              "Links other than the feet collide with the ground (false: only the FSR feet do)."),
       boolean("sim.soft_contact", true,
               "Damped-spring contact under the FSR pads (rigid pads when false)."),
       real("sim.contact_stiffness", 3e4, above(0), {}, "N/m", "Pad contact stiffness."),

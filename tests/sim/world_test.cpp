@@ -203,6 +203,97 @@ TEST(World, StandsWithTheUpperBodyFrozen) {
   EXPECT_LT(std::abs(world.base_state().pitch), 0.02);
 }
 
+std::vector<int> still_upper_body(const RobotModel& model) {
+  std::vector<int> frozen;
+  for (int j = 0; j < model.joint_count(); ++j) {
+    const std::string& name = model.joint(j).name;
+    if (model.joint(j).group == JointGroup::upper_body &&
+        name.find("shoulder_pitch") == name.npos) {
+      frozen.push_back(j);
+    }
+  }
+  return frozen;
+}
+
+double largest_link_offset(const World& a, const World& b) {
+  double largest = 0.0;
+  for (int l = 0; l < a.model().link_count(); ++l) {
+    const Eigen::Isometry3d pa = a.link_pose(l);
+    const Eigen::Isometry3d pb = b.link_pose(l);
+    largest = std::max({largest, (pa.translation() - pb.translation()).norm(),
+                        (pa.linear() - pb.linear()).cwiseAbs().maxCoeff()});
+  }
+  return largest;
+}
+
+// Merging is a change of how the same rigid bodies are built, not of the robot: every link
+// starts where it did, every joint reads what it did, and the standing robot stays put on
+// the same weight.
+TEST(World, MergedRigidLinksAreTheSameRobot) {
+  const RobotModel& model = *hsr_ix();
+  WorldSettings separate;
+  separate.frozen_joints = still_upper_body(model);
+  WorldSettings merged = separate;
+  merged.merge_rigid_links = true;
+  InitialState initial = walking_ready();
+  const int elbow = model.joint_index("l_elbow_pitch");
+  const int shoulder = model.joint_index("l_shoulder_pitch");
+  initial.joint_positions[static_cast<std::size_t>(elbow)] = -0.5;
+  initial.joint_positions[static_cast<std::size_t>(shoulder)] = 0.3;
+
+  World a(hsr_ix(), separate, initial);
+  World b(hsr_ix(), merged, initial);
+  EXPECT_LT(largest_link_offset(a, b), 1e-12);
+  EXPECT_EQ(a.joint_positions(), b.joint_positions());
+  EXPECT_NEAR((a.base_state().position - b.base_state().position).norm(), 0.0, 1e-12);
+
+  run(a, 1.0);
+  run(b, 1.0);
+  EXPECT_LT(largest_link_offset(a, b), 2e-3);
+  EXPECT_DOUBLE_EQ(b.joint_position(elbow), -0.5);
+  EXPECT_DOUBLE_EQ(b.joint_velocity(elbow), 0.0);
+  EXPECT_NEAR(b.joint_position(shoulder), a.joint_position(shoulder), 1e-3);
+  const double weight = model.total_mass() * kGravity;
+  EXPECT_NEAR(total_force(b.filtered_pad_forces()), weight, 0.03 * weight);
+  EXPECT_LT(std::abs(b.base_state().pitch), 0.02);
+}
+
+// Knocked over, the robot comes to rest on its body; without body contact only the feet
+// touch the ground, and the body sinks through it.
+TEST(World, WithoutBodyContactOnlyTheFeetMeetTheGround) {
+  const auto lowest_pelvis = [](bool body_contact) {
+    WorldSettings settings;
+    settings.body_contact = body_contact;
+    World world(hsr_ix(), settings, walking_ready());
+    double lowest = world.base_state().position.z();
+    for (int i = 0; i < 2000; ++i) {
+      if (i < 100) world.push_base(Eigen::Vector3d(0.0, 60.0, 0.0));
+      world.step();
+      lowest = std::min(lowest, world.base_state().position.z());
+    }
+    EXPECT_FALSE(world.divergence());
+    return lowest;
+  };
+  // The pelvis centre comes to rest about 10 cm up with body contact, and sinks 28 cm below
+  // the ground without.
+  EXPECT_GT(lowest_pelvis(true), 0.0);
+  EXPECT_LT(lowest_pelvis(false), -0.02);
+}
+
+// The two solver options reach Bullet: each changes the steps, and the robot still stands.
+TEST(World, SolverOptionsChangeTheStepsAndTheRobotStillStands) {
+  WorldSettings warm;
+  warm.solver.articulated_warmstarting = true;
+  WorldSettings two_rows;
+  two_rows.solver.implicit_cone_friction = false;
+  const StandingResult base = stand_for_3s(WorldSettings{});
+  for (const WorldSettings& settings : {warm, two_rows}) {
+    const StandingResult result = stand_for_3s(settings);
+    expect_stood_still(result);
+    EXPECT_NE(result.end.position, base.end.position);
+  }
+}
+
 TEST(World, ServosTrackTargetsWithinLimits) {
   const RobotModel& model = *hsr_ix();
   World world(hsr_ix(), WorldSettings{}, walking_ready());
