@@ -22,6 +22,7 @@ add_library(evocpg_core
   store/store_contents.cpp
   store/store_schema.cpp
   cpg/matsuoka.cpp
+  cpg/free_running_half.cpp
   cpg/oscillation_analysis.cpp
   cpg/limit_cycle.cpp
   cpg/f1.cpp

@@ -32,6 +32,7 @@ cpg::F1Params f1_params(const config::Config& config) {
   p.duration = config.real("f1.duration");
   p.transient = config.real("f1.transient");
   p.dt = config.real("f1.dt");
+  p.mirrored_half = config.boolean("f1.mirrored_half");
   p.penalty = config.real("f1.penalty");
   return p;
 }

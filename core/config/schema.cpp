@@ -114,6 +114,9 @@ std::vector<FieldSpec> all_fields() {
            "Time discarded before measuring, so the Table II start has reached the limit "
            "cycle."),
       real("f1.dt", 0.002, at_least(kMinStep), at_most(0.1), "tau", "RK4 step of the f1 rollout."),
+      boolean("f1.mirrored_half", true,
+              "Integrate the four-neuron reduction of the free-running CPG (neuron i + 4 "
+              "follows neuron i without feed); false integrates all eight neurons."),
       real("f1.penalty", 100.0, {}, {}, "", "Fitness of a network that does not oscillate."),
 
       // The robot in headless Bullet (f2 and its trace).

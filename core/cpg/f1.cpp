@@ -8,8 +8,11 @@
 namespace evocpg::cpg {
 
 Evaluation evaluate_f1(const MatsuokaParams& params, double uz, const F1Params& f1) {
-  const LimitCycleSettings settings{
-      .duration = f1.duration, .transient = f1.transient, .dt = f1.dt, .criteria = f1.criteria};
+  const LimitCycleSettings settings{.duration = f1.duration,
+                                    .transient = f1.transient,
+                                    .dt = f1.dt,
+                                    .mirrored_half = f1.mirrored_half,
+                                    .criteria = f1.criteria};
   const PairDifferences differences = simulate_pair_differences(params, settings);
   const LimitCycle cycle = analyse_limit_cycle(differences, f1.criteria);
 

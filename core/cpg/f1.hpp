@@ -22,6 +22,8 @@ struct F1Params {
   double duration = 60.0;
   double transient = 20.0;
   double dt = 2e-3;  // period, lag and amplitudes within 2e-6 of the dt -> 0 limit
+  // The four-neuron reduction (LimitCycleSettings::mirrored_half); false runs all eight.
+  bool mirrored_half = true;
   // Worse than any oscillating network worth keeping: over w1 in [0, 8], w2 in [-8, 0] the
   // largest f1 of a network that passes the oscillation checks is 70 (a 29-unit amplitude).
   double penalty = 100.0;

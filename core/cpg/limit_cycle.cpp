@@ -4,12 +4,17 @@
 #include <cmath>
 #include <cstddef>
 
+#include "core/cpg/free_running_half.hpp"
+
 namespace evocpg::cpg {
 
-PairDifferences simulate_pair_differences(const MatsuokaParams& params,
-                                          const LimitCycleSettings& settings) {
-  const CpgNetwork network = make_cpg_network(params);
-  const double dt = settings.dt * params.tau;
+namespace {
+
+// Samples y1 - y2 and y3 - y4 of any network whose first four outputs are neurons 1-4.
+template <typename Network, typename State, typename Step>
+PairDifferences sample_pair_differences(const Network& network, State state, Step step, double tau,
+                                        const LimitCycleSettings& settings) {
+  const double dt = settings.dt * tau;
   const auto total_steps = static_cast<std::size_t>(std::llround(settings.duration / settings.dt));
   const auto transient_steps =
       static_cast<std::size_t>(std::llround(settings.transient / settings.dt));
@@ -18,17 +23,36 @@ PairDifferences simulate_pair_differences(const MatsuokaParams& params,
   out.start_time = static_cast<double>(transient_steps) * dt;
   out.d12.reserve(total_steps + 1 - std::min(total_steps, transient_steps));
   out.d34.reserve(out.d12.capacity());
-  const CpgVector no_feed = CpgVector::Zero();
-  CpgState state = table_ii_initial_state();
-  for (std::size_t step = 0; step <= total_steps; ++step) {
-    if (step >= transient_steps) {
-      const CpgVector y = outputs(state);
+  for (std::size_t step_index = 0; step_index <= total_steps; ++step_index) {
+    if (step_index >= transient_steps) {
+      const auto y = outputs(state);
       out.d12.push_back(y[0] - y[1]);
       out.d34.push_back(y[2] - y[3]);
     }
-    state = rk4_step(network, state, no_feed, dt);
+    state = step(network, state, dt);
   }
   return out;
+}
+
+}  // namespace
+
+PairDifferences simulate_pair_differences(const MatsuokaParams& params,
+                                          const LimitCycleSettings& settings) {
+  if (settings.mirrored_half) {
+    return sample_pair_differences(
+        make_free_running_half(params), table_ii_half_state(),
+        [](const FreeRunningHalf& network, const FreeRunningHalfState& state, double dt) {
+          return rk4_step(network, state, dt);
+        },
+        params.tau, settings);
+  }
+  const CpgVector no_feed = CpgVector::Zero();
+  return sample_pair_differences(
+      make_cpg_network(params), table_ii_initial_state(),
+      [&no_feed](const CpgNetwork& network, const CpgState& state, double dt) {
+        return rk4_step(network, state, no_feed, dt);
+      },
+      params.tau, settings);
 }
 
 LimitCycle analyse_limit_cycle(const PairDifferences& differences,

@@ -18,6 +18,10 @@ struct LimitCycleSettings {
   double duration = 60.0;   // tau, total simulated time
   double transient = 20.0;  // tau, discarded before measuring
   double dt = 1e-3;         // tau, RK4 step
+  // Integrate the four-neuron reduction of the network (free_running_half.hpp) instead of
+  // all eight neurons: about four times cheaper, the same limit cycle to rounding. The walk's
+  // amplitude normalisation keeps the eight, so a walk does not change with this choice.
+  bool mirrored_half = false;
   OscillationCriteria criteria;
 };
 

@@ -2,6 +2,7 @@
 //   build/experiments/bench/evocpg_bench --benchmark_filter=F1
 #include <benchmark/benchmark.h>
 
+#include <string>
 #include <vector>
 
 #include "core/config/config.hpp"
@@ -15,9 +16,12 @@ evocpg::config::Config paper_f1_config() {
   return evocpg::config::Config::load(EVOCPG_SOURCE_DIR "/configs/paper/f1.yaml");
 }
 
-// One f1 evaluation of the paper's weights: 60 tau of the eight-neuron network.
+// One f1 evaluation of the paper's weights: 60 tau of the network, on its four-neuron
+// reduction (range 0 = 1, the default) or on all eight neurons (0).
 void BM_F1Evaluation(benchmark::State& state) {
-  const auto config = paper_f1_config();
+  const auto config = evocpg::config::Config::load(
+      EVOCPG_SOURCE_DIR "/configs/paper/f1.yaml",
+      {std::string("f1.mirrored_half=") + (state.range(0) ? "true" : "false")});
   const evocpg::Problem problem = evocpg::make_problem(config);
   const std::vector<double> values = evocpg::current_values(config, problem);
   for (auto _ : state) {
@@ -26,7 +30,7 @@ void BM_F1Evaluation(benchmark::State& state) {
   state.counters["evaluations/s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_F1Evaluation)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_F1Evaluation)->ArgName("mirrored_half")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 // A whole generation of the paper's f1 process (20 candidates) on N local threads.
 void BM_F1Generation(benchmark::State& state) {

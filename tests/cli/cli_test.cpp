@@ -125,6 +125,25 @@ TEST_F(Cli, EvalPrintsTheF1MetricsAsJson) {
   EXPECT_GT(j["metrics"]["ds_fraction"].get<double>(), 0.2);
 }
 
+// The speed-ups of the physics and of f1 are options whose old values give the old numbers
+// bit for bit: these are what the build before them printed for the same commands.
+TEST_F(Cli, TheSettingsBeforeTheSpeedUpsGiveTheirNumbersBitForBit) {
+  const std::string walk = std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/fig7-uz04.yaml";
+  const Outcome w = evocpg("eval " + walk +
+                           " walk.duration=2 sim.iterations=50 sim.articulated_warmstarting=false"
+                           " sim.implicit_cone_friction=true sim.merge_rigid_links=false"
+                           " sim.body_contact=true --json");
+  ASSERT_EQ(w.exit_code, 0) << w.err;
+  const auto walked = nlohmann::json::parse(w.out);
+  EXPECT_EQ(walked.at("fitness").get<double>(), 0x1.9e2d83852d014p+1);
+  EXPECT_EQ(walked["metrics"]["distance_forward"].get<double>(), 0x1.54185f8a75bd0p-4);
+  EXPECT_EQ(walked["metrics"]["roll_abs_mean"].get<double>(), 0x1.5cb9e98735722p-2);
+
+  const Outcome f = evocpg("eval " + paper_f1() + " f1.mirrored_half=false --json");
+  ASSERT_EQ(f.exit_code, 0) << f.err;
+  EXPECT_EQ(nlohmann::json::parse(f.out).at("fitness").get<double>(), 0x1.41cfd3a098000p-16);
+}
+
 TEST_F(Cli, EvalReportsANonOscillatingNetworkAsAResult) {
   const Outcome o = evocpg("eval " + paper_f1() + " cpg.w1=0 cpg.w2=0 cpg.beta=0.1 --json");
   ASSERT_EQ(o.exit_code, 0) << o.err;

@@ -2,6 +2,7 @@
 evocpg_add_test(cpg_unit_tests
   SOURCES
     matsuoka_test.cpp
+    free_running_half_test.cpp
     oscillation_analysis_test.cpp
     f1_test.cpp
     gait_test.cpp
