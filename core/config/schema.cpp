@@ -122,19 +122,19 @@ std::vector<FieldSpec> all_fields() {
       // The robot in headless Bullet (f2 and its trace).
       text("sim.model", "", "URDF of the robot; empty is the built-in HSR-IX (sim/models)."),
       real("sim.dt", 0.001, at_least(kMinStep), at_most(0.01), "s", "Physics step."),
-      integer("sim.iterations", 50, at_least(1), at_most(10000),
+      integer("sim.iterations", 20, at_least(1), at_most(10000),
               "Constraint-solver iterations per step (see experiments/README.md for the "
-              "convergence study behind 50)."),
-      boolean("sim.articulated_warmstarting", false,
+              "convergence study behind 20)."),
+      boolean("sim.articulated_warmstarting", true,
               "Start the solver's motor, limit and contact rows of the robot from last step's "
               "impulses (Bullet's SOLVER_USE_ARTICULATED_WARMSTARTING)."),
-      boolean("sim.implicit_cone_friction", true,
+      boolean("sim.implicit_cone_friction", false,
               "Solve each contact's two friction directions as one cone row (Bullet's default) "
               "instead of two independent rows."),
-      boolean("sim.merge_rigid_links", false,
+      boolean("sim.merge_rigid_links", true,
               "Build links behind frozen and fixed joints into their parent's body (one mass, "
               "one compound collider)."),
-      boolean("sim.body_contact", true,
+      boolean("sim.body_contact", false,
               "Links other than the feet collide with the ground (false: only the FSR feet do)."),
       boolean("sim.soft_contact", true,
               "Damped-spring contact under the FSR pads (rigid pads when false)."),
