@@ -89,7 +89,7 @@ class KillAndResume : public ::testing::Test {
 
 TEST_F(KillAndResume, LocalEvaluatorGivesTheUninterruptedRunBitForBit) {
   compare_with_killed_run(std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/f1.yaml",
-                          {"qea.generations=40", "seed=11", "evaluator.jobs=2"}, 5,
+                          {"qea.generations=120", "seed=11", "evaluator.jobs=2"}, 5,
                           std::chrono::milliseconds(1200));
 }
 
@@ -98,7 +98,7 @@ TEST_F(KillAndResume, DdsEvaluatorWithSpawnedWorkersGivesTheUninterruptedRunBitF
   const std::string loopback = std::string(EVOCPG_SOURCE_DIR) + "/configs/dds/loopback.xml";
   compare_with_killed_run(
       std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/f1.yaml",
-      {"qea.generations=30", "seed=5", "evaluator.kind=dds", "evaluator.spawn=2",
+      {"qea.generations=100", "seed=5", "evaluator.kind=dds", "evaluator.spawn=2",
        "evaluator.min_workers=2", "evaluator.domain=" + std::to_string(domain),
        "evaluator.dds_config=" + loopback},
       4, std::chrono::milliseconds(2500));
