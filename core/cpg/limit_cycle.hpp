@@ -19,8 +19,9 @@ struct LimitCycleSettings {
   double transient = 20.0;  // tau, discarded before measuring
   double dt = 1e-3;         // tau, RK4 step
   // Integrate the four-neuron reduction of the network (free_running_half.hpp) instead of
-  // all eight neurons: about four times cheaper, the same limit cycle to rounding. The walk's
-  // amplitude normalisation keeps the eight, so a walk does not change with this choice.
+  // all eight neurons: three times cheaper, the same limit cycle to 1e-11 s in period and
+  // lag. The walk's amplitude normalisation keeps the eight: a walk amplifies any last-bit
+  // change of it, and the normalisation is measured once per walk.
   bool mirrored_half = false;
   OscillationCriteria criteria;
 };
