@@ -22,19 +22,6 @@ ShoulderJoints shoulder_joints(const RobotModel& model) {
   return {model.joint_index("l_shoulder_pitch"), model.joint_index("r_shoulder_pitch")};
 }
 
-// Upper-body joints the gait never moves: everything but the shoulder pitches.
-std::vector<int> still_upper_body_joints(const RobotModel& model, const ShoulderJoints& arms) {
-  std::vector<int> still;
-  for (int j = 0; j < model.joint_count(); ++j) {
-    const Joint& joint = model.joint(j);
-    if (joint.movable() && joint.group == JointGroup::upper_body && j != arms.left &&
-        j != arms.right) {
-      still.push_back(j);
-    }
-  }
-  return still;
-}
-
 // Joint targets for a gait pose: the ankle positions relative to the pelvis centre
 // (eqs 4-8, 13-16: x forward, P_z measured downwards, both ankles shifted by P_y so the
 // pelvis sits over the stance foot) through the leg IK with the soles flat; the shoulder
@@ -101,6 +88,19 @@ double commanded_advance(const cpg::GaitPose& before, const cpg::GaitPose& after
 
 }  // namespace
 
+std::vector<int> still_upper_body_joints(const RobotModel& model) {
+  const ShoulderJoints arms = shoulder_joints(model);
+  std::vector<int> still;
+  for (int j = 0; j < model.joint_count(); ++j) {
+    const Joint& joint = model.joint(j);
+    if (joint.movable() && joint.group == JointGroup::upper_body && j != arms.left &&
+        j != arms.right) {
+      still.push_back(j);
+    }
+  }
+  return still;
+}
+
 WalkResult walk(const std::shared_ptr<const RobotModel>& model, const cpg::CpgModel& cpg_model,
                 const WalkSettings& s, const Cancellation& cancellation) {
   const auto wall_start = std::chrono::steady_clock::now();
@@ -120,7 +120,7 @@ WalkResult walk(const std::shared_ptr<const RobotModel>& model, const cpg::CpgMo
 
   const ShoulderJoints arms = shoulder_joints(*model);
   WorldSettings world_settings = s.world;
-  if (s.freeze_upper_body) world_settings.frozen_joints = still_upper_body_joints(*model, arms);
+  if (s.freeze_upper_body) world_settings.frozen_joints = still_upper_body_joints(*model);
 
   cpg::CpgController controller(cpg_model);
   const double zc = cpg_model.gait.params.zc;

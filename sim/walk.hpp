@@ -79,6 +79,10 @@ struct WalkResult {
   std::vector<WalkSample> trace;  // empty unless settings.record_trace
 };
 
+// The upper-body joints the gait never moves, which freeze_upper_body builds rigid: all but
+// the shoulder pitches.
+std::vector<int> still_upper_body_joints(const RobotModel& model);
+
 // Rolls the CPG out on the robot: eqs 1-16 -> leg IK -> joint servos, FSR -> eqs 17-22 ->
 // eq 1 when feedback is enabled, and scores the walk with eq 24. A pure function of its
 // arguments; physics blow-ups and falls are statuses of the result, never exceptions. Once

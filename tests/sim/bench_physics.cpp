@@ -15,6 +15,7 @@
 #include <string>
 
 #include "sim/leg_ik.hpp"
+#include "sim/walk.hpp"
 #include "sim/world.hpp"
 
 namespace evocpg::sim {
@@ -26,23 +27,11 @@ std::shared_ptr<const RobotModel> hsr_ix() {
   return model;
 }
 
-std::vector<int> upper_body_except_shoulder_pitch(const RobotModel& model) {
-  std::vector<int> joints;
-  for (int j = 0; j < model.joint_count(); ++j) {
-    const std::string& name = model.joint(j).name;
-    if (model.joint(j).group == JointGroup::upper_body &&
-        name.find("shoulder_pitch") == std::string::npos) {
-      joints.push_back(j);
-    }
-  }
-  return joints;
-}
-
 void BM_Step(benchmark::State& state) {
   const RobotModel& model = *hsr_ix();
   WorldSettings settings;
   settings.solver.iterations = static_cast<int>(state.range(0));
-  if (state.range(1) != 0) settings.frozen_joints = upper_body_except_shoulder_pitch(model);
+  if (state.range(1) != 0) settings.frozen_joints = still_upper_body_joints(model);
   if (state.range(2) == 0) settings.foot_contact.reset();
   InitialState initial;
   initial.joint_positions = walking_ready_pose(model, 0.2395);

@@ -14,6 +14,7 @@
 
 #include "core/eval/random.hpp"
 #include "sim/leg_ik.hpp"
+#include "sim/walk.hpp"
 
 namespace evocpg::sim {
 namespace {
@@ -181,13 +182,7 @@ TEST(World, StandsOnRigidPadsToo) {
 TEST(World, StandsWithTheUpperBodyFrozen) {
   const RobotModel& model = *hsr_ix();
   WorldSettings settings;
-  for (int j = 0; j < model.joint_count(); ++j) {
-    const std::string& name = model.joint(j).name;
-    if (model.joint(j).group == JointGroup::upper_body &&
-        name.find("shoulder_pitch") == name.npos) {
-      settings.frozen_joints.push_back(j);
-    }
-  }
+  settings.frozen_joints = still_upper_body_joints(model);
   ASSERT_EQ(settings.frozen_joints.size(), 12u);
   InitialState initial = walking_ready();
   const int elbow = model.joint_index("l_elbow_pitch");
@@ -201,18 +196,6 @@ TEST(World, StandsWithTheUpperBodyFrozen) {
   const double weight = model.total_mass() * kGravity;
   EXPECT_NEAR(total_force(world.filtered_pad_forces()), weight, 0.03 * weight);
   EXPECT_LT(std::abs(world.base_state().pitch), 0.02);
-}
-
-std::vector<int> still_upper_body(const RobotModel& model) {
-  std::vector<int> frozen;
-  for (int j = 0; j < model.joint_count(); ++j) {
-    const std::string& name = model.joint(j).name;
-    if (model.joint(j).group == JointGroup::upper_body &&
-        name.find("shoulder_pitch") == name.npos) {
-      frozen.push_back(j);
-    }
-  }
-  return frozen;
 }
 
 double largest_link_offset(const World& a, const World& b) {
@@ -232,7 +215,7 @@ double largest_link_offset(const World& a, const World& b) {
 TEST(World, MergedRigidLinksAreTheSameRobot) {
   const RobotModel& model = *hsr_ix();
   WorldSettings separate;
-  separate.frozen_joints = still_upper_body(model);
+  separate.frozen_joints = still_upper_body_joints(model);
   WorldSettings merged = separate;
   merged.merge_rigid_links = true;
   InitialState initial = walking_ready();
