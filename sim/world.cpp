@@ -254,10 +254,9 @@ Inertial combined_inertial(const RobotModel& m, const std::vector<int>& links,
 }  // namespace
 
 int World::Impl::driven_link(int joint) const {
-  const int child = model->joint(joint).child_link;
-  if (merged(child) || locked_angles[static_cast<std::size_t>(joint)]) return -1;
-  if (!model->joint(joint).movable()) return -1;
-  return bullet_link[static_cast<std::size_t>(child)];
+  // A moving joint's child always owns its body; only rigid joints' children are merged.
+  if (!model->joint(joint).movable() || locked_angles[static_cast<std::size_t>(joint)]) return -1;
+  return bullet_link[static_cast<std::size_t>(model->joint(joint).child_link)];
 }
 
 void World::Impl::assign_bodies() {

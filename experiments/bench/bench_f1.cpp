@@ -12,16 +12,15 @@
 
 namespace {
 
-evocpg::config::Config paper_f1_config() {
-  return evocpg::config::Config::load(EVOCPG_SOURCE_DIR "/configs/paper/f1.yaml");
+evocpg::config::Config paper_f1_config(const std::vector<std::string>& overrides = {}) {
+  return evocpg::config::Config::load(EVOCPG_SOURCE_DIR "/configs/paper/f1.yaml", overrides);
 }
 
 // One f1 evaluation of the paper's weights: 60 tau of the network, on its four-neuron
 // reduction (range 0 = 1, the default) or on all eight neurons (0).
 void BM_F1Evaluation(benchmark::State& state) {
-  const auto config = evocpg::config::Config::load(
-      EVOCPG_SOURCE_DIR "/configs/paper/f1.yaml",
-      {std::string("f1.mirrored_half=") + (state.range(0) ? "true" : "false")});
+  const auto config =
+      paper_f1_config({std::string("f1.mirrored_half=") + (state.range(0) ? "true" : "false")});
   const evocpg::Problem problem = evocpg::make_problem(config);
   const std::vector<double> values = evocpg::current_values(config, problem);
   for (auto _ : state) {
