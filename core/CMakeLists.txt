@@ -8,6 +8,7 @@ add_library(evocpg_core
   config/yaml_documents.cpp
   config/yaml_key_path.cpp
   eval/evaluation.cpp
+  eval/json_number.cpp
   eval/local_evaluator.cpp
   eval/parallel_for.cpp
   store/read_only_store.cpp

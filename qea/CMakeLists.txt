@@ -3,7 +3,6 @@ add_library(evocpg_qea
   qea_settings.cpp
   rotation_gate.cpp
   qea.cpp
-  fitness_json.cpp
   point_request_thread.cpp
   nlopt_handle.cpp
   nlopt_settings.cpp

@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/eval/json_number.hpp"
 #include "core/eval/random.hpp"
 #include "core/eval/seeding.hpp"
-#include "qea/fitness_json.hpp"
 #include "qea/nlopt_handle.hpp"
 
 namespace evocpg::qea {
@@ -180,9 +180,9 @@ Solution NloptOptimizer::best() const {
 
 nlohmann::json NloptOptimizer::save() const {
   nlohmann::json told = nlohmann::json::array();
-  for (const double value : told_) told.push_back(fitness_to_json(value));
+  for (const double value : told_) told.push_back(json_number(value));
   nlohmann::json best = nullptr;
-  if (has_best_) best = {{"values", best_.values}, {"fitness", fitness_to_json(best_.fitness)}};
+  if (has_best_) best = {{"values", best_.values}, {"fitness", json_number(best_.fitness)}};
   return {{"format", kStateFormat},
           {"settings", settings_to_json(settings_)},
           {"lower", lower_},
@@ -210,14 +210,14 @@ void NloptOptimizer::load(const nlohmann::json& state) {
         "NloptOptimizer::load: state was saved over other bounds or another start");
   }
   auto replay = std::make_shared<Replay>();
-  for (const auto& value : state.at("told")) replay->fitness.push_back(fitness_from_json(value));
+  for (const auto& value : state.at("told")) replay->fitness.push_back(number_from_json(value));
   const auto points_hash = state.at("points_hash").get<std::uint64_t>();
   const bool done = state.at("done").get<bool>();
   Solution best;
   const bool has_best = !state.at("best").is_null();
   if (has_best) {
     best.values = state.at("best").at("values").get<std::vector<double>>();
-    best.fitness = fitness_from_json(state.at("best").at("fitness"));
+    best.fitness = number_from_json(state.at("best").at("fitness"));
   }
 
   // Everything is checked before any member changes, so a bad state leaves this optimiser as

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/eval/json_number.hpp"
 #include "core/eval/seeding.hpp"
 #include "qea/qbit.hpp"
 #include "qea/rotation_gate.hpp"
@@ -30,22 +31,6 @@ std::vector<std::uint8_t> bits_from_string(const std::string& text, int expected
     bits[k] = text[k] == '1' ? 1 : 0;
   }
   return bits;
-}
-
-// JSON has no infinities, and a NaN fitness is stored as the worst value, which is infinite;
-// those are written as strings so the checkpoint still round-trips exactly. Finite doubles are
-// written by nlohmann::json in shortest round-trip form.
-nlohmann::json fitness_to_json(double fitness) {
-  if (std::isfinite(fitness)) return fitness;
-  return fitness > 0.0 ? "inf" : "-inf";
-}
-
-double fitness_from_json(const nlohmann::json& value) {
-  if (value.is_number()) return value.get<double>();
-  const std::string text = value.get<std::string>();
-  if (text == "inf") return std::numeric_limits<double>::infinity();
-  if (text == "-inf") return -std::numeric_limits<double>::infinity();
-  throw std::invalid_argument("Qea::load: fitness '" + text + "' is not a number");
 }
 
 nlohmann::json settings_to_json(const QeaSettings& settings) {
@@ -288,11 +273,11 @@ nlohmann::json Qea::save() const {
   nlohmann::json stored = nlohmann::json::array();
   for (const Solution& solution : stored_bests_) {
     stored.push_back(
-        {{"bits", to_bit_text(solution.bits)}, {"fitness", fitness_to_json(solution.fitness)}});
+        {{"bits", to_bit_text(solution.bits)}, {"fitness", json_number(solution.fitness)}});
   }
   nlohmann::json best = nullptr;
   if (has_best_) {
-    best = {{"bits", to_bit_text(best_.bits)}, {"fitness", fitness_to_json(best_.fitness)}};
+    best = {{"bits", to_bit_text(best_.bits)}, {"fitness", json_number(best_.fitness)}};
   }
   return {{"format", kStateFormat},
           {"settings", settings_to_json(settings_)},
@@ -349,7 +334,7 @@ void Qea::load(const nlohmann::json& state) {
     Solution solution;
     solution.bits = bits_from_string(json.at("bits").get<std::string>(), bits_per_individual_);
     solution.values = space_.decode(solution.bits);
-    solution.fitness = fitness_from_json(json.at("fitness"));
+    solution.fitness = number_from_json(json.at("fitness"));
     return solution;
   };
   std::vector<Solution> stored;

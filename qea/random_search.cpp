@@ -5,8 +5,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/eval/json_number.hpp"
 #include "core/eval/seeding.hpp"
-#include "qea/fitness_json.hpp"
 
 namespace evocpg::qea {
 
@@ -109,7 +109,7 @@ nlohmann::json RandomSearch::save() const {
   for (const Candidate& candidate : batch_) batch.push_back(to_bit_text(candidate.bits));
   nlohmann::json best = nullptr;
   if (has_best_) {
-    best = {{"bits", to_bit_text(best_.bits)}, {"fitness", fitness_to_json(best_.fitness)}};
+    best = {{"bits", to_bit_text(best_.bits)}, {"fitness", json_number(best_.fitness)}};
   }
   return {{"format", kStateFormat},
           {"settings", settings_to_json(settings_)},
@@ -146,7 +146,7 @@ void RandomSearch::load(const nlohmann::json& state) {
   if (has_best) {
     best.bits = bits_from_string(state.at("best").at("bits").get<std::string>(), total_bits_);
     best.values = space_.decode(best.bits);
-    best.fitness = fitness_from_json(state.at("best").at("fitness"));
+    best.fitness = number_from_json(state.at("best").at("fitness"));
   }
   Rng rng;
   rng.load(state.at("rng").get<std::string>());

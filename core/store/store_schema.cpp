@@ -1,6 +1,5 @@
 #include "core/store/store_schema.hpp"
 
-#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -99,20 +98,6 @@ void store_run_checksum(sqlite::Database& database) {
   sqlite::Statement update(database, "UPDATE run SET checksum = ?");
   update.bind(1, run_checksum(database));
   update.run();
-}
-
-nlohmann::json json_number(double value) {
-  if (std::isnan(value)) return nullptr;
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  return value;
-}
-
-double number_from_json(const nlohmann::json& value) {
-  if (value.is_null()) return NAN;
-  if (value.is_number()) return value.get<double>();
-  if (value == "inf") return HUGE_VAL;
-  if (value == "-inf") return -HUGE_VAL;
-  throw std::invalid_argument(value.dump() + " is not a number");
 }
 
 }  // namespace evocpg::store

@@ -45,10 +45,4 @@ void upgrade_store_schema(sqlite::Database& database);
 void store_generation_checksum(sqlite::Database& database, std::int64_t generation);
 void store_run_checksum(sqlite::Database& database);
 
-// JSON for numbers that may not be finite: NaN as null, infinities as "inf"/"-inf", so
-// every double reads back bit for bit.
-nlohmann::json json_number(double value);
-// The inverse of json_number; throws std::invalid_argument for anything it cannot have written.
-double number_from_json(const nlohmann::json& value);
-
 }  // namespace evocpg::store

@@ -4,11 +4,11 @@
 #include <cmath>
 
 #include "core/config/config.hpp"
+#include "core/eval/json_number.hpp"
 #include "core/eval/local_evaluator.hpp"
 #include "core/eval/seeding.hpp"
 #include "experiments/optimizer_factory.hpp"
 #include "experiments/problem.hpp"
-#include "qea/fitness_json.hpp"
 
 namespace evocpg::compare {
 
@@ -54,7 +54,7 @@ RunTrace run_compared(const ComparedProblem& compared, const ComparedOptimizer& 
 
 nlohmann::json to_json(const RunTrace& trace) {
   nlohmann::json best = nlohmann::json::array();
-  for (const double value : trace.best_so_far) best.push_back(qea::fitness_to_json(value));
+  for (const double value : trace.best_so_far) best.push_back(json_number(value));
   return {{"problem", trace.problem},
           {"optimizer", trace.optimizer},
           {"seed", trace.seed},
@@ -70,7 +70,7 @@ RunTrace trace_from_json(const nlohmann::json& json) {
   trace.optimizer = json.at("optimizer").get<std::string>();
   trace.seed = json.at("seed").get<int>();
   for (const auto& value : json.at("best_so_far")) {
-    trace.best_so_far.push_back(qea::fitness_from_json(value));
+    trace.best_so_far.push_back(number_from_json(value));
   }
   trace.wall_time_s = json.at("wall_time_s").get<double>();
   trace.largest_batch = json.at("largest_batch").get<int>();

@@ -10,4 +10,4 @@ evocpg_add_test(cpg_unit_tests
     cpg_controller_test.cpp
   LIBS evocpg_core
   LABEL unit)
-evocpg_add_test(eval_unit_tests SOURCES parallel_for_test.cpp LIBS evocpg_core LABEL unit THREADED)
+evocpg_add_test(eval_unit_tests SOURCES parallel_for_test.cpp json_number_test.cpp LIBS evocpg_core LABEL unit THREADED)

@@ -2,6 +2,7 @@
 
 #include <thread>
 
+#include "core/eval/json_number.hpp"
 #include "core/store/run_reader.hpp"
 #include "core/store/store_schema.hpp"
 
@@ -15,24 +16,24 @@ nlohmann::json run_history(const std::filesystem::path& directory) {
     for (const auto& e : g.evaluations) {
       nlohmann::json metrics = nlohmann::json::object();
       for (const auto& [name, value] : e.result.evaluation.metrics) {
-        if (name.rfind("wall_time", 0) != 0) metrics[name] = store::json_number(value);
+        if (name.rfind("wall_time", 0) != 0) metrics[name] = json_number(value);
       }
       nlohmann::json values = nlohmann::json::array();
-      for (const double v : e.values) values.push_back(store::json_number(v));
+      for (const double v : e.values) values.push_back(json_number(v));
       evaluations.push_back({{"candidate", e.index},
                              {"values", values},
                              {"bits", e.bits},
-                             {"fitness", store::json_number(e.result.evaluation.fitness)},
+                             {"fitness", json_number(e.result.evaluation.fitness)},
                              {"status", std::string(to_string(e.result.evaluation.status))},
                              {"reason", e.result.evaluation.reason},
                              {"metrics", metrics}});
     }
     nlohmann::json best_values = nlohmann::json::array();
-    for (const double v : g.best_values) best_values.push_back(store::json_number(v));
+    for (const double v : g.best_values) best_values.push_back(json_number(v));
     generations.push_back({{"generation", g.generation},
-                           {"best_fitness", store::json_number(g.best_fitness)},
+                           {"best_fitness", json_number(g.best_fitness)},
                            {"best_values", best_values},
-                           {"mean_fitness", store::json_number(g.mean_fitness)},
+                           {"mean_fitness", json_number(g.mean_fitness)},
                            {"optimizer_state", g.optimizer_state},
                            {"evaluations", evaluations}});
   }
