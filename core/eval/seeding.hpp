@@ -13,8 +13,8 @@ constexpr std::uint64_t mix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-// Contract 1 of the design: the only randomness an evaluation may use is seeded from
-// (run seed, generation, candidate index), never from a worker, a thread or a clock.
+// The determinism rule (README, Determinism): the only randomness an evaluation may use is
+// seeded from (run seed, generation, candidate index), never from a worker, a thread or a clock.
 constexpr std::uint64_t derive_seed(std::uint64_t run_seed, std::uint64_t generation,
                                     std::uint64_t candidate_index) {
   return mix64(mix64(mix64(run_seed) ^ generation) ^ candidate_index);
