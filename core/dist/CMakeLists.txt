@@ -41,6 +41,7 @@ add_library(evocpg_dist
   protocol.cpp
   samples.cpp
   task_losses.cpp
+  task_scheduler.cpp
   qos.cpp
   waitset.cpp
   dds_worker.cpp

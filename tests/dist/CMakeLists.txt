@@ -2,7 +2,7 @@ if(NOT TARGET evocpg_dist)
   return()
 endif()
 
-evocpg_add_test(dist_unit_tests SOURCES protocol_test.cpp task_losses_test.cpp
+evocpg_add_test(dist_unit_tests SOURCES protocol_test.cpp task_losses_test.cpp task_scheduler_test.cpp
                 LIBS evocpg_dist evocpg_experiments LABEL unit THREADED)
 
 # A worker whose objective kills its own process on a marked candidate, like an objective

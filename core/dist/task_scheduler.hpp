@@ -1,0 +1,146 @@
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/dist/dds_event.hpp"
+#include "core/dist/task_losses.hpp"
+#include "core/eval/evaluator.hpp"
+
+namespace evocpg::dist {
+
+// The failure policy of distributed evaluation (docs/design.md, Failure policy), apart from
+// the transport: which worker gets which task, what a lost, hung or late worker costs, when a
+// task is given up. It sees workers and tasks as names and numbers and time only as the
+// `now` it is told, so every rule can be tested without DDS, processes or waiting. The DDS
+// master feeds it what arrives and sends what it dispatches.
+struct SchedulerPolicy {
+  int max_attempts = 3;  // distinct workers that started a task may lose it before it fails
+  // A worker holding tasks that returns nothing for max(timeout_min_s, timeout_factor x the
+  // longest evaluation seen so far) is taken as hung; before any evaluation has been seen the
+  // limit is initial_timeout_s.
+  double timeout_factor = 10.0;
+  double timeout_min_s = 2.0;
+  double initial_timeout_s = 60.0;
+  double failure_fitness = 0.0;  // the objective's penalty for a task given up
+};
+
+// One sending of a task to a worker.
+struct Dispatch {
+  std::string worker;
+  std::size_t task = 0;       // index in the batch
+  std::uint64_t task_id = 0;  // unique within the run
+  std::uint32_t attempt = 0;  // with task_id, tells the current result from late ones
+};
+
+class TaskScheduler {
+ public:
+  using Clock = std::chrono::steady_clock;
+  using EventSink = std::function<void(const DdsEvent&)>;
+
+  // `run_id` only labels the log lines.
+  TaskScheduler(SchedulerPolicy policy, std::string run_id, EventSink on_event);
+
+  // --- workers ---
+  // A worker joins with the tasks it accepts at once; it is fed once it is matched (its task
+  // reader is connected: a task sent before would be lost).
+  void join(const std::string& worker, std::uint32_t slots, Clock::time_point now);
+  void set_matched(const std::string& worker, bool matched, Clock::time_point now);
+  // The worker is gone: `worker_left` (a clean exit) or `worker_lost` (its lease expired). Its
+  // tasks go back to the queue, as attempts against those it had started.
+  void remove(const std::string& worker, DdsEventKind why, const std::string& detail,
+              Clock::time_point now);
+  bool has_worker(const std::string& worker) const { return workers_.contains(worker); }
+  int workers() const { return static_cast<int>(workers_.size()); }
+  int matched_workers() const;
+
+  // --- batches ---
+  // Queues tasks 0..size-1 under fresh task ids (ids never repeat within a run).
+  void start_batch(std::size_t size);
+  std::size_t remaining() const { return remaining_; }
+  // The batch's results in task order, once remaining() is 0.
+  std::vector<TaskResult> take_results() { return std::move(results_); }
+  // Gives up the batch: nothing more is sent, and whatever still arrives for it is late.
+  void abandon_batch();
+
+  // --- what the workers say ---
+  // The worker announces that it begins evaluating (task id, attempt).
+  void started(const std::string& worker, std::uint64_t task_id, std::uint32_t attempt,
+               Clock::time_point now);
+  // A result of (task id, attempt) from `worker`, decoded into `result`, or `unreadable`
+  // with why it could not be decoded (then it counts as a loss of a started task).
+  void result(const std::string& worker, std::uint64_t task_id, std::uint32_t attempt,
+              TaskResult result, Clock::time_point now);
+  void unreadable_result(const std::string& worker, std::uint64_t task_id, std::uint32_t attempt,
+                         const std::string& why, Clock::time_point now);
+
+  // --- time ---
+  // Workers that owe a result for longer than the task timeout are suspended (fed again
+  // once they return anything) and their tasks re-queued.
+  void expire(Clock::time_point now);
+  // How long until the next worker would time out, at most one second.
+  std::chrono::nanoseconds time_to_next_deadline(Clock::time_point now) const;
+  std::chrono::nanoseconds task_timeout() const;
+
+  // --- sending ---
+  // Hands queued tasks to matched, unsuspended workers with a free slot, round-robin over
+  // the workers in id order, until the queue or the slots run out. `send` transmits one; a
+  // false return (the transport could not write) suspends that worker and keeps the task.
+  void dispatch(const std::function<bool(const Dispatch&)>& send, Clock::time_point now);
+
+ private:
+  // An abandoned assignment (the worker timed out, or the batch was given up) still holds
+  // the worker's slot: the worker works through it before taking anything new.
+  struct Assignment {
+    std::uint64_t task_id = 0;  // not a batch index: abandoned ones outlive their batch
+    std::uint32_t attempt = 0;
+    bool abandoned = false;
+    bool started = false;  // the worker announced it began evaluating this one
+  };
+  struct Worker {
+    std::uint32_t slots = 1;
+    bool matched = false;
+    bool suspended = false;
+    std::vector<Assignment> inflight;
+    Clock::time_point last_progress;
+    bool owes_progress() const;
+  };
+  struct Progress {
+    std::uint32_t sendings = 0;  // the attempt number of the latest sending
+    TaskLosses losses;
+    bool done = false;
+  };
+
+  // Takes (task id, attempt) out of the worker's flight; false (and a dropped result) when
+  // it is not there or no longer counts.
+  bool settle(const std::string& worker, std::uint64_t task_id, std::uint32_t attempt,
+              Clock::time_point now, std::size_t& task);
+  void requeue(std::size_t task, const std::string& worker, bool started, const std::string& why,
+               Clock::time_point now);
+  std::size_t index_of(std::uint64_t task_id) const {
+    return static_cast<std::size_t>(task_id - first_task_id_);
+  }
+  void emit(DdsEventKind kind, const std::string& worker, std::uint64_t task_id,
+            std::uint32_t attempt, const std::string& detail, Clock::time_point now) const;
+
+  SchedulerPolicy policy_;
+  std::string run_id_;
+  EventSink on_event_;
+  std::map<std::string, Worker> workers_;
+  std::uint64_t first_task_id_ = 0;
+  std::uint64_t next_task_id_ = 1;
+  std::vector<Progress> progress_;
+  std::vector<TaskResult> results_;
+  std::deque<std::size_t> queue_;
+  std::size_t remaining_ = 0;
+  double longest_evaluation_s_ = 0.0;
+  bool evaluations_seen_ = false;
+};
+
+}  // namespace evocpg::dist
