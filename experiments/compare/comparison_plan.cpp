@@ -73,8 +73,8 @@ std::vector<ComparedProblem> default_comparison(const std::filesystem::path& sou
   f1.optimizers = contestants(20, 100, true);
   problems.push_back(f1);
 
-  // Two gait cycles (2.5 s each at A_tau = 1.7) instead of Fig. 8's 30 s keep a walk near 2 s
-  // of wall time; the no-feedback walk scores f2 = 11.04 over them.
+  // Two gait cycles (2.5 s each at A_tau = 1.7) instead of Fig. 8's 30 s keep a walk near 1 s
+  // of wall time; the no-feedback walk scores f2 = 10.60 over them.
   ComparedProblem f2;
   f2.name = "f2";
   f2.title = "f2 (eq 24): feedback gains k1..k5 on 5 s Fig. 8 walks";
@@ -82,7 +82,7 @@ std::vector<ComparedProblem> default_comparison(const std::filesystem::path& sou
   f2.overrides = {"walk.duration=5", "qea.population=5", "qea.observations=2"};
   f2.budget = 10 * 10;
   f2.target = 10.0;
-  f2.target_text = "f2 <= 10 (the walk without feedback: 11.04)";
+  f2.target_text = "f2 <= 10 (the walk without feedback: 10.60)";
   f2.fitness_label = "best f2 over a 5 s walk (rad)";
   f2.optimizers = contestants(10, 9, true);
   problems.push_back(f2);
