@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "core/store/sqlite_database.hpp"
 #include "core/store/sqlite_statement.hpp"
@@ -16,6 +17,8 @@ class RowChecksum {
  public:
   // Columns 0 .. columns-1 of the statement's current row.
   void add_row(const sqlite::Statement& row, int columns);
+  // Bytes as they are, for a digest of anything else (a file, a run's history).
+  void add_bytes(std::string_view bytes) { add_bytes(bytes.data(), bytes.size()); }
   std::string hex() const;
 
  private:

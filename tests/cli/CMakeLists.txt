@@ -1,3 +1,9 @@
 evocpg_add_test(cli_tests SOURCES cli_test.cpp LIBS nlohmann_json::nlohmann_json evocpg_store_test_support
                 HEAVY Cli.ExperimentTable1ReusesItsFinishedRuns)
 add_dependencies(cli_tests evocpg)
+
+# Results recorded before the code computing them changed shape, to show they did not move.
+evocpg_add_test(recorded_results_tests SOURCES recorded_results_test.cpp
+                LIBS nlohmann_json::nlohmann_json evocpg_store_test_support
+                LABEL integration HEAVY RecordedResults.*)
+add_dependencies(recorded_results_tests evocpg)
