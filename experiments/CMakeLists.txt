@@ -1,21 +1,30 @@
 add_library(evocpg_experiments
   atomic_file.cpp
   config_views.cpp
+  csv_writer.cpp
   f1_objective.cpp
   f2_objective.cpp
-  optimization_run.cpp
   optimizer_factory.cpp
   compare/anytime_statistics.cpp
   compare/compared_run.cpp
   compare/comparison_plan.cpp
   compare/comparison_report.cpp
   problem.cpp
-  progress.cpp
+  run/evaluator_provider.cpp
+  run/generation_loop.cpp
+  run/optimization_run.cpp
+  run/progress.cpp
+  run/run_execution.cpp
+  run/stop_signal.cpp
   walk_trace_files.cpp
 )
 target_link_libraries(evocpg_experiments
   PUBLIC evocpg_core evocpg_qea evocpg_sim
   PRIVATE evocpg_warnings evocpg_fp)
+if(TARGET evocpg_dist)
+  target_link_libraries(evocpg_experiments PRIVATE evocpg_dist)
+  target_compile_definitions(evocpg_experiments PRIVATE EVOCPG_WITH_DDS)
+endif()
 # The robot the configs walk unless sim.model names another URDF.
 target_compile_definitions(evocpg_experiments
   PRIVATE EVOCPG_BUILTIN_MODEL="${PROJECT_SOURCE_DIR}/sim/models/hsr_ix.urdf")
@@ -23,17 +32,13 @@ target_compile_definitions(evocpg_experiments
 add_executable(evocpg
   cli/main.cpp
   cli/config_arguments.cpp
-  cli/csv_writer.cpp
   cli/eval_command.cpp
   cli/experiment_command.cpp
-  cli/evaluator_provider.cpp
   cli/check_command.cpp
   cli/export_command.cpp
   cli/resume_command.cpp
-  cli/run_execution.cpp
   cli/run_command.cpp
   cli/show_command.cpp
-  cli/stop_signal.cpp
   cli/sweep_command.cpp
   cli/trace_command.cpp
   cli/paper_experiment_command.cpp

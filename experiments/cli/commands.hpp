@@ -5,13 +5,9 @@
 #include <string>
 #include <vector>
 
-namespace evocpg::cli {
+#include "experiments/usage_error.hpp"
 
-// A request the command line cannot carry out as given (exit status 2, like a config error).
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace evocpg::cli {
 
 // Every command that takes a config takes key=value overrides after it.
 struct ConfigArgs {

@@ -5,7 +5,7 @@
 
 #include "core/store/run_reader.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/cli/csv_writer.hpp"
+#include "experiments/csv_writer.hpp"
 
 namespace evocpg::cli {
 

@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
   } catch (const evocpg::config::ConfigError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
-  } catch (const evocpg::cli::UsageError& e) {
+  } catch (const evocpg::UsageError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
   } catch (const evocpg::store::BadStoreError& e) {

@@ -5,7 +5,7 @@
 #include <chrono>
 
 #include "experiments/cli/commands.hpp"
-#include "experiments/cli/stop_signal.hpp"
+#include "experiments/run/stop_signal.hpp"
 #include "experiments/paper/paper_experiment.hpp"
 
 namespace evocpg::cli {

@@ -4,9 +4,9 @@
 #include "core/store/run_reader.hpp"
 #include "core/store/sqlite_run_store.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/cli/evaluator_provider.hpp"
-#include "experiments/cli/run_execution.hpp"
-#include "experiments/cli/stop_signal.hpp"
+#include "experiments/run/evaluator_provider.hpp"
+#include "experiments/run/run_execution.hpp"
+#include "experiments/run/stop_signal.hpp"
 
 namespace evocpg::cli {
 

@@ -1,16 +1,43 @@
 #include "experiments/compare/compared_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
 #include "core/config/config.hpp"
 #include "core/eval/json_number.hpp"
 #include "core/eval/local_evaluator.hpp"
-#include "core/eval/seeding.hpp"
 #include "experiments/optimizer_factory.hpp"
 #include "experiments/problem.hpp"
+#include "experiments/run/generation_loop.hpp"
 
 namespace evocpg::compare {
+
+namespace {
+
+// The best fitness after each evaluation, in the order evaluated: the comparison's anytime
+// curve. NaN (a failed evaluation without a fitness) never becomes the best.
+class AnytimeCurve final : public GenerationObserver {
+ public:
+  AnytimeCurve(RunTrace& trace, bool minimize)
+      : trace_(trace), minimize_(minimize), best_(minimize ? HUGE_VAL : -HUGE_VAL) {}
+
+  void generation_done(const GenerationOutcome& outcome) override {
+    for (const TaskResult& result : outcome.results) {
+      const double value = result.evaluation.fitness;
+      if (!std::isnan(value) && (minimize_ ? value < best_ : value > best_)) best_ = value;
+      trace_.best_so_far.push_back(best_);
+    }
+    trace_.largest_batch = std::max(trace_.largest_batch, static_cast<int>(outcome.batch.size()));
+  }
+
+ private:
+  RunTrace& trace_;
+  bool minimize_;
+  double best_;
+};
+
+}  // namespace
 
 RunTrace run_compared(const ComparedProblem& compared, const ComparedOptimizer& contestant,
                       int seed) {
@@ -23,29 +50,11 @@ RunTrace run_compared(const ComparedProblem& compared, const ComparedOptimizer& 
   LocalEvaluator evaluator(*problem.objective, 1);
 
   RunTrace trace{compared.name, contestant.name, seed, {}, 0.0, 0, {}};
-  const auto run_seed = static_cast<std::uint64_t>(seed);
-  double best = compared.minimize ? HUGE_VAL : -HUGE_VAL;
+  AnytimeCurve curve(trace, compared.minimize);
+  GenerationObserver* const observers[] = {&curve};
   const auto start = std::chrono::steady_clock::now();
-  while (!optimizer->done()) {
-    const int generation = optimizer->generation();
-    const std::vector<qea::Candidate>& batch = optimizer->ask();
-    std::vector<Task> tasks;
-    for (const auto& candidate : batch) {
-      tasks.push_back(
-          {candidate.index, candidate.values,
-           derive_seed(run_seed, static_cast<std::uint64_t>(generation), candidate.index)});
-    }
-    const std::vector<TaskResult> results = evaluator.evaluate(tasks, Cancellation::never());
-    std::vector<double> fitness;
-    for (const TaskResult& result : results) {
-      const double value = result.evaluation.fitness;
-      fitness.push_back(value);
-      if (!std::isnan(value) && (compared.minimize ? value < best : value > best)) best = value;
-      trace.best_so_far.push_back(best);
-    }
-    trace.largest_batch = std::max(trace.largest_batch, static_cast<int>(batch.size()));
-    optimizer->tell(fitness);
-  }
+  run_generations(*optimizer, evaluator, static_cast<std::uint64_t>(seed), observers,
+                  Cancellation::never());
   trace.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   trace.termination = optimizer->termination_reason();

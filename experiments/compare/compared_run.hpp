@@ -19,8 +19,8 @@ struct RunTrace {
   std::string termination;
 };
 
-// Runs one optimiser on one problem with the same ask/evaluate/tell loop and evaluation
-// seeding as `evocpg run`, evaluating on one thread so that wall times compare the optimisers'
+// Runs one optimiser on one problem through the generation loop of `evocpg run` (so with its
+// evaluation seeding), without a store, evaluating on one thread so that wall times compare the optimisers'
 // sequential cost (runs of a comparison run side by side instead).
 RunTrace run_compared(const ComparedProblem& problem, const ComparedOptimizer& optimizer, int seed);
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "experiments/cli/csv_writer.hpp"
+#include "experiments/csv_writer.hpp"
 #include "experiments/paper/paper_experiment.hpp"
 #include "experiments/paper/walk_summary.hpp"
 
@@ -51,7 +51,7 @@ void fig8(Experiment& experiment) {
   const bool full = experiment.options().full;
   const int seeds = experiment.options().seeds;
   std::vector<store::RunSummary> runs;
-  cli::CsvWriter convergence(experiment.file("fig8_convergence.csv"));
+  CsvWriter convergence(experiment.file("fig8_convergence.csv"));
   convergence.row({"seed", "generation", "evaluations", "best_f2", "mean_f2"});
   for (int seed = 1; seed <= seeds; ++seed) {
     std::vector<std::string> overrides = optimisation_overrides(full);
@@ -62,8 +62,8 @@ void fig8(Experiment& experiment) {
     for (const store::GenerationRecord& generation : experiment.history(run)) {
       evaluations += generation.evaluations.size();
       convergence.row({std::to_string(seed), std::to_string(generation.generation),
-                       std::to_string(evaluations), cli::CsvWriter::number(generation.best_fitness),
-                       cli::CsvWriter::number(generation.mean_fitness)});
+                       std::to_string(evaluations), CsvWriter::number(generation.best_fitness),
+                       CsvWriter::number(generation.mean_fitness)});
     }
   }
   convergence.close();
@@ -96,7 +96,7 @@ void fig8(Experiment& experiment) {
   experiment.write_trace(open_loop, "fig8_no_feedback.csv", 10);
   experiment.write_trace(tuned, "fig8_feedback.csv", 10);
 
-  cli::CsvWriter table(experiment.file("fig8_seeds.csv"));
+  CsvWriter table(experiment.file("fig8_seeds.csv"));
   std::vector<std::string> header{"seed"};
   for (const auto& [key, value] : runs.front().best_parameters) header.push_back(key);
   header.push_back("f2_optimised_walk");
@@ -108,9 +108,9 @@ void fig8(Experiment& experiment) {
   for (std::size_t i = 0; i < runs.size(); ++i) {
     std::vector<std::string> row{std::to_string(i + 1)};
     for (const auto& [key, value] : runs[i].best_parameters) {
-      row.push_back(cli::CsvWriter::number(value));
+      row.push_back(CsvWriter::number(value));
     }
-    row.push_back(cli::CsvWriter::number(runs[i].best_fitness));
+    row.push_back(CsvWriter::number(runs[i].best_fitness));
     const std::vector<std::string> cells = walk_cells(results[i].evaluation);
     row.insert(row.end(), cells.begin(), cells.end());
     table.row(row);
@@ -157,7 +157,7 @@ void fig8(Experiment& experiment) {
   experiment.plot("plot_convergence.py",
                   {experiment.file("fig8_convergence.csv").string(),
                    experiment.file("fig8_convergence.png").string(), "--reference",
-                   cli::CsvWriter::number(open_loop_f2_optimised_walk)});
+                   CsvWriter::number(open_loop_f2_optimised_walk)});
   fmt::print(
       "fig8: f2 without feedback {:.2f} (30 s), {:.2f} ({} s); QEA over {} seeds: best f2 "
       "{:.2f} +- {:.2f} ({} s), {:.2f} +- {:.2f} (30 s)\n",
@@ -170,7 +170,7 @@ std::vector<std::string> feedback_overrides(
     const std::vector<std::pair<std::string, double>>& gains) {
   std::vector<std::string> overrides{"feedback.enabled=true"};
   for (const auto& [key, value] : gains) {
-    overrides.push_back(fmt::format("{}={}", key, cli::CsvWriter::number(value)));
+    overrides.push_back(fmt::format("{}={}", key, CsvWriter::number(value)));
   }
   return overrides;
 }

@@ -14,9 +14,9 @@
 #include "core/store/sqlite_run_store.hpp"
 #include "core/store/store_schema.hpp"
 #include "experiments/atomic_file.hpp"
-#include "experiments/cli/evaluator_provider.hpp"
-#include "experiments/cli/run_execution.hpp"
-#include "experiments/cli/stop_signal.hpp"
+#include "experiments/run/evaluator_provider.hpp"
+#include "experiments/run/run_execution.hpp"
+#include "experiments/run/stop_signal.hpp"
 #include "experiments/f2_objective.hpp"
 #include "experiments/walk_trace_files.hpp"
 
@@ -70,12 +70,12 @@ store::RunSummary Experiment::optimize(const config::Config& config, const std::
     if (summary.status == "finished") return summary;
   }
   if (!evaluators_) {
-    evaluators_ = std::make_unique<cli::EvaluatorProvider>(config, options_.dds ? 1 : threads());
+    evaluators_ = std::make_unique<EvaluatorProvider>(config, options_.dds ? 1 : threads());
   }
   const auto store = store::holds_run(directory) ? store::SqliteRunStore::open(directory)
                                                  : store::SqliteRunStore::create(directory);
   store::RunSummary summary =
-      cli::execute_run(config, config.source(), directory, *store, *evaluators_);
+      execute_run(config, config.source(), directory, *store, *evaluators_);
   if (summary.status != "finished") {
     throw Interrupted(fmt::format("{} stopped after {} generations; the same command continues it",
                                   directory.string(), summary.generations));
@@ -93,8 +93,8 @@ int Experiment::threads() const {
 }
 
 void Experiment::parallel(std::size_t count, const std::function<void(std::size_t)>& job) const {
-  parallel_for(count, threads(), job, &cli::stop_requested);
-  if (cli::stop_requested.cancelled()) throw Interrupted("stopped; the same command starts again");
+  parallel_for(count, threads(), job, &stop_requested);
+  if (stop_requested.cancelled()) throw Interrupted("stopped; the same command starts again");
 }
 
 sim::WalkResult Experiment::walk(const config::Config& config, bool record_trace) const {

@@ -12,7 +12,7 @@
 #include "core/store/run_store.hpp"
 #include "sim/walk.hpp"
 
-namespace evocpg::cli {
+namespace evocpg {
 class EvaluatorProvider;
 }
 
@@ -92,7 +92,7 @@ class Experiment {
  private:
   ExperimentOptions options_;
   std::string name_;
-  std::unique_ptr<cli::EvaluatorProvider> evaluators_;  // made by the first optimize()
+  std::unique_ptr<EvaluatorProvider> evaluators_;  // made by the first optimize()
   bool plots_failed_ = false;
 };
 

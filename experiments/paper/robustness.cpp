@@ -9,7 +9,7 @@
 
 #include "core/eval/random.hpp"
 #include "core/eval/seeding.hpp"
-#include "experiments/cli/csv_writer.hpp"
+#include "experiments/csv_writer.hpp"
 #include "experiments/paper/paper_experiment.hpp"
 
 namespace evocpg::paper {
@@ -88,7 +88,7 @@ void robustness(Experiment& experiment) {
     outcomes[i] = experiment.walk(experiment.load(kFig8Config, overrides), false).evaluation;
   });
 
-  cli::CsvWriter table(experiment.file("robustness_trials.csv"));
+  CsvWriter table(experiment.file("robustness_trials.csv"));
   table.row({"controller", "condition", "impulse_Ns", "push_time_s", "slope_direction_rad",
              "status", "fell", "time_walked_s", "f2"});
   // survived[controller][condition]: condition 0..levels-1 the push levels, then the slopes.
@@ -102,16 +102,16 @@ void robustness(Experiment& experiment) {
     const bool fell = e.status != EvalStatus::ok || e.metrics.at("fell") != 0.0;
     if (!fell) ++survived[c][t / kTrials];
     table.row(
-        {controllers[c].name, trial.condition, cli::CsvWriter::number(trial.impulse),
-         cli::CsvWriter::number(trial.push_time), cli::CsvWriter::number(trial.slope_direction),
+        {controllers[c].name, trial.condition, CsvWriter::number(trial.impulse),
+         CsvWriter::number(trial.push_time), CsvWriter::number(trial.slope_direction),
          std::string(to_string(e.status)), std::string(fell ? "1" : "0"),
-         cli::CsvWriter::number(e.metrics.count("time_walked") != 0 ? e.metrics.at("time_walked")
+         CsvWriter::number(e.metrics.count("time_walked") != 0 ? e.metrics.at("time_walked")
                                                                     : 0.0),
-         cli::CsvWriter::number(e.fitness)});
+         CsvWriter::number(e.fitness)});
   }
   table.close();
 
-  cli::CsvWriter rates(experiment.file("robustness_survival.csv"));
+  CsvWriter rates(experiment.file("robustness_survival.csv"));
   rates.row({"controller", "condition", "impulse_Ns", "survived", "trials", "survival_rate"});
   nlohmann::json section = {
       {"trials", kTrials},
@@ -127,8 +127,8 @@ void robustness(Experiment& experiment) {
       const int alive = survived[c][level];
       const double rate = static_cast<double>(alive) / kTrials;
       rates.row({controllers[c].name, slope ? "slope" : "push",
-                 slope ? "" : cli::CsvWriter::number(kImpulses[level]), std::to_string(alive),
-                 std::to_string(kTrials), cli::CsvWriter::number(rate)});
+                 slope ? "" : CsvWriter::number(kImpulses[level]), std::to_string(alive),
+                 std::to_string(kTrials), CsvWriter::number(rate)});
       if (slope) {
         section[controllers[c].name]["slope_survival"] = rate;
       } else {

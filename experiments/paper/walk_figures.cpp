@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "experiments/cli/csv_writer.hpp"
+#include "experiments/csv_writer.hpp"
 #include "experiments/paper/paper_experiment.hpp"
 #include "experiments/paper/walk_summary.hpp"
 
@@ -55,7 +55,7 @@ void fig7(Experiment& experiment) {
     walks[i] = experiment.walk(config, true);
   });
 
-  cli::CsvWriter table(experiment.file("fig7_uz_sweep.csv"));
+  CsvWriter table(experiment.file("fig7_uz_sweep.csv"));
   std::vector<std::string> header{"uz"};
   header.insert(header.end(), walk_columns().begin(), walk_columns().end());
   table.row(header);
@@ -64,7 +64,7 @@ void fig7(Experiment& experiment) {
                                    "--title=Fig. 7: pelvis pitch and roll, A_x = 1.5 cm, "
                                    "A_y = 3 cm, A_z = 1 cm, A_tau = 1"};
   for (std::size_t i = 0; i < kBands.size(); ++i) {
-    std::vector<std::string> row{cli::CsvWriter::number(kBands[i])};
+    std::vector<std::string> row{CsvWriter::number(kBands[i])};
     const std::vector<std::string> cells = walk_cells(walks[i].evaluation);
     row.insert(row.end(), cells.begin(), cells.end());
     table.row(row);

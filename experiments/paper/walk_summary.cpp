@@ -1,6 +1,6 @@
 #include "experiments/paper/walk_summary.hpp"
 
-#include "experiments/cli/csv_writer.hpp"
+#include "experiments/csv_writer.hpp"
 
 namespace evocpg::paper {
 
@@ -38,11 +38,11 @@ nlohmann::json walk_numbers(const Evaluation& walk) {
 }
 
 std::vector<std::string> walk_cells(const Evaluation& walk) {
-  std::vector<std::string> cells{cli::CsvWriter::number(walk.fitness),
+  std::vector<std::string> cells{CsvWriter::number(walk.fitness),
                                  std::string(to_string(walk.status))};
   for (const std::string& metric : kMetrics) {
     const auto found = walk.metrics.find(metric);
-    cells.push_back(found == walk.metrics.end() ? "" : cli::CsvWriter::number(found->second));
+    cells.push_back(found == walk.metrics.end() ? "" : CsvWriter::number(found->second));
   }
   return cells;
 }

@@ -2,7 +2,7 @@
 
 #include "core/eval/cancellation.hpp"
 
-namespace evocpg::cli {
+namespace evocpg {
 
 // Cancelled by the first SIGINT/SIGTERM once install_stop_handlers() ran: no new task is
 // started, the running ones are abandoned, and the generation they belong to is not
@@ -10,4 +10,4 @@ namespace evocpg::cli {
 extern Cancellation stop_requested;
 void install_stop_handlers();
 
-}  // namespace evocpg::cli
+}  // namespace evocpg

@@ -4,6 +4,9 @@
 #include <cstdio>
 #include <string>
 
+#include "core/eval/evaluator.hpp"
+#include "experiments/run/generation_loop.hpp"
+
 namespace evocpg {
 
 struct GenerationProgress {
@@ -17,16 +20,22 @@ struct GenerationProgress {
 
 // One line per generation on stderr: generation, best, mean, evaluations per second and the
 // time left. On a terminal the line also carries a bar and is redrawn in place.
-class ProgressReporter {
+// `total_generations` is what the optimiser plans (planned_generations()); the workers shown
+// are those `evaluator` has.
+class ProgressReporter final : public GenerationObserver {
  public:
-  ProgressReporter(int total_generations, bool terminal, std::FILE* out = stderr);
+  ProgressReporter(int total_generations, const Evaluator& evaluator, bool terminal,
+                   std::FILE* out = stderr);
 
+  void generation_done(const GenerationOutcome& outcome) override;
   void report(const GenerationProgress& progress);
+  // Ends a line redrawn in place.
   void finish();
 
   static bool stderr_is_terminal();
 
  private:
+  const Evaluator& evaluator_;
   int total_;
   bool terminal_;
   std::FILE* out_;

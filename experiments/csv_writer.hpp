@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-namespace evocpg::cli {
+namespace evocpg {
 
 // RFC 4180 rows: a field holding a comma, quote or line break is quoted. Numbers are written
 // in their shortest form that reads back to the same double.
@@ -24,4 +24,4 @@ class CsvWriter {
   std::ofstream out_;
 };
 
-}  // namespace evocpg::cli
+}  // namespace evocpg

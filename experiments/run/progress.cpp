@@ -1,4 +1,4 @@
-#include "experiments/progress.hpp"
+#include "experiments/run/progress.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -8,8 +8,15 @@
 
 namespace evocpg {
 
-ProgressReporter::ProgressReporter(int total_generations, bool terminal, std::FILE* out)
-    : total_(std::max(1, total_generations)), terminal_(terminal), out_(out) {}
+ProgressReporter::ProgressReporter(int total_generations, const Evaluator& evaluator,
+                                   bool terminal, std::FILE* out)
+    : evaluator_(evaluator), total_(std::max(1, total_generations)), terminal_(terminal),
+      out_(out) {}
+
+void ProgressReporter::generation_done(const GenerationOutcome& outcome) {
+  report({outcome.generation, outcome.optimizer.best().fitness, mean_fitness(outcome.results),
+          outcome.results.size(), outcome.wall_time_s, evaluator_.workers()});
+}
 
 bool ProgressReporter::stderr_is_terminal() {
   return ::isatty(STDERR_FILENO) == 1;

@@ -1,8 +1,8 @@
-#include "experiments/cli/stop_signal.hpp"
+#include "experiments/run/stop_signal.hpp"
 
 #include <csignal>
 
-namespace evocpg::cli {
+namespace evocpg {
 
 Cancellation stop_requested;
 
@@ -22,4 +22,4 @@ void install_stop_handlers() {
   std::signal(SIGTERM, request_stop);
 }
 
-}  // namespace evocpg::cli
+}  // namespace evocpg

@@ -1,15 +1,21 @@
-#include "experiments/cli/evaluator_provider.hpp"
+#include "experiments/run/evaluator_provider.hpp"
 
 #include <cstdlib>
 #include <filesystem>
 
 #include "core/eval/local_evaluator.hpp"
-#include "experiments/cli/commands.hpp"
+#include "experiments/usage_error.hpp"
 #ifdef EVOCPG_WITH_DDS
 #include "core/dist/dds_evaluator.hpp"
+#include "core/dist/local_worker_processes.hpp"
+#else
+namespace evocpg::dist {
+// Never made in a build without DDS; complete so that the provider can own a null one.
+class LocalWorkerProcesses {};
+}  // namespace evocpg::dist
 #endif
 
-namespace evocpg::cli {
+namespace evocpg {
 
 EvaluatorProvider::EvaluatorProvider(const config::Config& config, int jobs)
     : jobs_(jobs >= 0 ? jobs : static_cast<int>(config.integer("evaluator.jobs"))) {
@@ -46,4 +52,4 @@ std::unique_ptr<Evaluator> EvaluatorProvider::make(const config::Config& config,
 #endif
 }
 
-}  // namespace evocpg::cli
+}  // namespace evocpg

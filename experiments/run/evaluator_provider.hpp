@@ -5,11 +5,12 @@
 #include "core/config/config.hpp"
 #include "core/eval/evaluator.hpp"
 #include "experiments/problem.hpp"
-#ifdef EVOCPG_WITH_DDS
-#include "core/dist/local_worker_processes.hpp"
-#endif
 
-namespace evocpg::cli {
+namespace evocpg {
+
+namespace dist {
+class LocalWorkerProcesses;
+}
 
 // Makes the evaluator each run of a command uses, as evaluator.kind says, and owns what the
 // runs share: the local DDS workers evaluator.spawn asks for, started once and stopped when
@@ -27,9 +28,7 @@ class EvaluatorProvider {
 
  private:
   int jobs_;
-#ifdef EVOCPG_WITH_DDS
-  std::unique_ptr<dist::LocalWorkerProcesses> spawned_;
-#endif
+  std::unique_ptr<dist::LocalWorkerProcesses> spawned_;  // only in a build with DDS
 };
 
-}  // namespace evocpg::cli
+}  // namespace evocpg

@@ -5,9 +5,9 @@
 
 #include "core/config/config.hpp"
 #include "core/store/run_store.hpp"
-#include "experiments/cli/evaluator_provider.hpp"
+#include "experiments/run/evaluator_provider.hpp"
 
-namespace evocpg::cli {
+namespace evocpg {
 
 // One run of the generation loop into `store` as the commands run it: the header line,
 // progress on stderr, the result on stdout. `label` names what is run (a config file, a
@@ -19,4 +19,4 @@ store::RunSummary execute_run(const config::Config& config, const std::string& l
 // 130 for an interrupted run, else 0.
 int exit_status_of(const store::RunSummary& summary);
 
-}  // namespace evocpg::cli
+}  // namespace evocpg

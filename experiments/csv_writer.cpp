@@ -1,10 +1,10 @@
-#include "experiments/cli/csv_writer.hpp"
+#include "experiments/csv_writer.hpp"
 
 #include <fmt/format.h>
 
 #include <stdexcept>
 
-namespace evocpg::cli {
+namespace evocpg {
 
 namespace {
 
@@ -38,4 +38,4 @@ std::string CsvWriter::number(double value) {
   return fmt::format("{}", value);
 }
 
-}  // namespace evocpg::cli
+}  // namespace evocpg

@@ -1,14 +1,14 @@
-#include "experiments/cli/run_execution.hpp"
+#include "experiments/run/run_execution.hpp"
 
 #include <fmt/format.h>
 
-#include "experiments/cli/stop_signal.hpp"
-#include "experiments/optimization_run.hpp"
+#include "experiments/run/stop_signal.hpp"
+#include "experiments/run/optimization_run.hpp"
 #include "experiments/optimizer_factory.hpp"
 #include "experiments/problem.hpp"
-#include "experiments/progress.hpp"
+#include "experiments/run/progress.hpp"
 
-namespace evocpg::cli {
+namespace evocpg {
 
 store::RunSummary execute_run(const config::Config& config, const std::string& label,
                               const std::filesystem::path& directory, store::RunStore& store,
@@ -18,10 +18,12 @@ store::RunSummary execute_run(const config::Config& config, const std::string& l
   const std::unique_ptr<Evaluator> evaluator = evaluators.make(config, problem);
   fmt::print(stderr, "evocpg run: {} ({}), config {}, {} -> {}\n", label, config.text("objective"),
              config.hash(), evaluator->description(), directory.string());
-  ProgressReporter progress(static_cast<int>(config.integer("qea.generations")) + 1,
+  ProgressReporter progress(planned_generations(config), *evaluator,
                             ProgressReporter::stderr_is_terminal());
+  GenerationObserver* const observers[] = {&progress};
   const store::RunSummary summary =
-      run_optimization(config, problem, *optimizer, *evaluator, store, &progress, stop_requested);
+      run_optimization(config, problem, *optimizer, *evaluator, store, observers, stop_requested);
+  progress.finish();
 
   fmt::print("run {}: {} after {} generations, {} evaluations\n", directory.string(),
              summary.status, summary.generations, summary.evaluations);
@@ -41,4 +43,4 @@ int exit_status_of(const store::RunSummary& summary) {
   return summary.status == "interrupted" ? 130 : 0;
 }
 
-}  // namespace evocpg::cli
+}  // namespace evocpg

@@ -1,0 +1,57 @@
+#include "experiments/run/generation_loop.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+#include "core/eval/seeding.hpp"
+
+namespace evocpg {
+
+double mean_fitness(const std::vector<TaskResult>& results) {
+  double sum = 0.0;
+  for (const TaskResult& result : results) sum += result.evaluation.fitness;
+  return results.empty() ? 0.0 : sum / static_cast<double>(results.size());
+}
+
+bool run_generations(qea::Optimizer& optimizer, Evaluator& evaluator, std::uint64_t run_seed,
+                     std::span<GenerationObserver* const> observers, const Cancellation& stop) {
+  while (!optimizer.done() && !stop.cancelled()) {
+    const auto start = std::chrono::steady_clock::now();
+    const int generation = optimizer.generation();
+    // A copy: an optimiser may reuse the batch's storage once it is told.
+    const std::vector<qea::Candidate> batch = optimizer.ask();
+
+    std::vector<Task> tasks;
+    tasks.reserve(batch.size());
+    for (const auto& candidate : batch) {
+      tasks.push_back(
+          {candidate.index, candidate.values,
+           derive_seed(run_seed, static_cast<std::uint64_t>(generation), candidate.index)});
+    }
+    std::vector<TaskResult> results;
+    try {
+      results = evaluator.evaluate(tasks, stop);
+    } catch (const Cancelled&) {
+      break;
+    }
+    if (std::any_of(results.begin(), results.end(), [](const TaskResult& result) {
+          return result.evaluation.status == EvalStatus::cancelled;
+        })) {
+      throw std::logic_error(evaluator.description() + " returned an abandoned evaluation");
+    }
+
+    std::vector<double> fitness;
+    fitness.reserve(results.size());
+    for (const TaskResult& result : results) fitness.push_back(result.evaluation.fitness);
+    optimizer.tell(fitness);
+
+    const GenerationOutcome outcome{
+        generation, batch, results, optimizer,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+    for (GenerationObserver* observer : observers) observer->generation_done(outcome);
+  }
+  return optimizer.done();
+}
+
+}  // namespace evocpg

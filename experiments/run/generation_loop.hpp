@@ -1,0 +1,40 @@
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "core/eval/cancellation.hpp"
+#include "core/eval/evaluator.hpp"
+#include "qea/optimizer.hpp"
+
+namespace evocpg {
+
+// One generation as the loop saw it, after the optimiser was told its fitnesses.
+struct GenerationOutcome {
+  int generation = 0;
+  const std::vector<qea::Candidate>& batch;
+  const std::vector<TaskResult>& results;
+  const qea::Optimizer& optimizer;  // already told, so best() includes this generation
+  double wall_time_s = 0.0;         // ask, evaluate and tell
+};
+
+// The mean fitness of a generation's results (0 for an empty batch), in batch order.
+double mean_fitness(const std::vector<TaskResult>& results);
+
+// What follows a run as it goes: the run store, the progress line, a comparison's anytime
+// curve. Called once per completed generation, in order.
+class GenerationObserver {
+ public:
+  virtual ~GenerationObserver() = default;
+  virtual void generation_done(const GenerationOutcome& outcome) = 0;
+};
+
+// The generation loop of every optimisation: ask the optimiser for a batch, evaluate it as
+// tasks seeded by (run seed, generation, candidate index), tell the fitnesses, tell the
+// observers; until the optimiser is done or `stop` is cancelled. A batch interrupted by
+// `stop` is neither told nor observed, so the optimiser stays at the last completed
+// generation. Returns true when the optimiser is done.
+bool run_generations(qea::Optimizer& optimizer, Evaluator& evaluator, std::uint64_t run_seed,
+                     std::span<GenerationObserver* const> observers, const Cancellation& stop);
+
+}  // namespace evocpg
