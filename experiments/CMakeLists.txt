@@ -1,15 +1,11 @@
 add_library(evocpg_experiments
   atomic_file.cpp
-  config_views.cpp
   csv_writer.cpp
-  f1_objective.cpp
-  f2_objective.cpp
   optimizer_factory.cpp
   compare/anytime_statistics.cpp
   compare/compared_run.cpp
   compare/comparison_plan.cpp
   compare/comparison_report.cpp
-  problem.cpp
   run/evaluator_provider.cpp
   run/generation_loop.cpp
   run/optimization_run.cpp
@@ -19,15 +15,12 @@ add_library(evocpg_experiments
   walk_trace_files.cpp
 )
 target_link_libraries(evocpg_experiments
-  PUBLIC evocpg_core evocpg_qea evocpg_sim
+  PUBLIC evocpg_core evocpg_qea evocpg_sim evocpg_objectives
   PRIVATE evocpg_warnings evocpg_fp)
 if(TARGET evocpg_dist)
   target_link_libraries(evocpg_experiments PRIVATE evocpg_dist)
   target_compile_definitions(evocpg_experiments PRIVATE EVOCPG_WITH_DDS)
 endif()
-# The robot the configs walk unless sim.model names another URDF.
-target_compile_definitions(evocpg_experiments
-  PRIVATE EVOCPG_BUILTIN_MODEL="${PROJECT_SOURCE_DIR}/sim/models/hsr_ix.urdf")
 
 add_executable(evocpg
   cli/main.cpp

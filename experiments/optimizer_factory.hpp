@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "core/config/config.hpp"
-#include "experiments/problem.hpp"
+#include "objectives/problem.hpp"
 #include "qea/optimizer.hpp"
 #include "qea/qea_settings.hpp"
 

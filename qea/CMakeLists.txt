@@ -9,10 +9,8 @@ add_library(evocpg_qea
   nlopt_optimizer.cpp
   random_search.cpp
   polished_qea.cpp
-  problems/dejong.cpp
-  problems/knapsack.cpp
 )
-evocpg_fuzz_coverage(qea.cpp problems/knapsack.cpp)
+evocpg_fuzz_coverage(qea.cpp)
 target_link_libraries(evocpg_qea
   PUBLIC evocpg_core NLopt::nlopt Threads::Threads
   PRIVATE evocpg_warnings evocpg_fp)

@@ -88,6 +88,10 @@ double commanded_advance(const cpg::GaitPose& before, const cpg::GaitPose& after
 
 }  // namespace
 
+double failed_walk_fitness(const WalkSettings& settings) {
+  return 2.0 * settings.fall_penalty;  // eq 24's P for a fall at t = 0
+}
+
 std::vector<int> still_upper_body_joints(const RobotModel& model) {
   const ShoulderJoints arms = shoulder_joints(model);
   std::vector<int> still;
@@ -111,7 +115,7 @@ WalkResult walk(const std::shared_ptr<const RobotModel>& model, const cpg::CpgMo
   const long physics_per_control = std::lround(s.control_period / physics_dt);
   if (physics_per_control < 1 || std::fabs(static_cast<double>(physics_per_control) * physics_dt -
                                            s.control_period) > 1e-9 * s.control_period) {
-    e = {2.0 * s.fall_penalty,
+    e = {failed_walk_fitness(s),
          EvalStatus::invalid,
          "the control period (cpg.dt) must be a whole number of physics steps (sim.dt)",
          {}};
@@ -155,7 +159,7 @@ WalkResult walk(const std::shared_ptr<const RobotModel>& model, const cpg::CpgMo
     // One relaxed load per control period, beside a control step and its physics steps.
     if (cancellation.cancelled()) {
       result.trace.clear();
-      e = {2.0 * s.fall_penalty,
+      e = {failed_walk_fitness(s),
            EvalStatus::cancelled,
            "cancelled at t = " + std::to_string(static_cast<double>(k) * s.control_period) + " s",
            {}};
@@ -260,7 +264,7 @@ WalkResult walk(const std::shared_ptr<const RobotModel>& model, const cpg::CpgMo
       {"ik_clamped", static_cast<double>(ik_clamped)},
   };
   if (diverged) {
-    e.fitness = 2.0 * s.fall_penalty;
+    e.fitness = failed_walk_fitness(s);
     e.status = EvalStatus::physics_diverged;
     e.reason = *diverged;
   } else {

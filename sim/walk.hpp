@@ -59,6 +59,10 @@ struct WalkSettings {
   bool record_trace = false;
 };
 
+// The fitness of a walk that could not be scored (a diverged or unbuildable one): that of
+// a fall at the first instant, so no walk that was scored is worse.
+double failed_walk_fitness(const WalkSettings& settings);
+
 // One row of a walk's time series (every control period).
 struct WalkSample {
   double t = 0.0;  // s since the CPG started (negative during the settle)

@@ -8,7 +8,7 @@
 #include "core/config/config.hpp"
 #include "core/eval/local_evaluator.hpp"
 #include "experiments/optimizer_factory.hpp"
-#include "experiments/problem.hpp"
+#include "objectives/problem.hpp"
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/config/config.hpp"
-#include "experiments/f2_objective.hpp"
+#include "objectives/f2_objective.hpp"
 
 namespace {
 
@@ -56,12 +56,12 @@ void BM_Fig7Walk(benchmark::State& state) {
   overrides.insert(overrides.end(), setting.overrides.begin(), setting.overrides.end());
   const auto config =
       evocpg::config::Config::load(EVOCPG_SOURCE_DIR "/configs/paper/fig7-uz04.yaml", overrides);
-  const evocpg::F2Objective objective(config, {});
+  const evocpg::F2Objective objective(config);
   const double dt = config.real("sim.dt");
   double simulated = 0.0, cpu = 0.0, wall = 0.0, physics = 0.0, fell = 0.0;
   for (auto _ : state) {
     const double start = thread_cpu_seconds();
-    const evocpg::Evaluation e = objective.walk(config, false).evaluation;
+    const evocpg::Evaluation e = objective.walk(false).evaluation;
     cpu += thread_cpu_seconds() - start;
     simulated += e.metrics.at("sim_time") + config.real("walk.settle");
     wall += e.metrics.at("wall_time");

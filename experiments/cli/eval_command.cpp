@@ -9,7 +9,7 @@
 #include "core/eval/seeding.hpp"
 #include "core/store/run_store.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/problem.hpp"
+#include "objectives/problem.hpp"
 
 namespace evocpg::cli {
 

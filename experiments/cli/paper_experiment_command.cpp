@@ -5,8 +5,8 @@
 #include <chrono>
 
 #include "experiments/cli/commands.hpp"
-#include "experiments/run/stop_signal.hpp"
 #include "experiments/paper/paper_experiment.hpp"
+#include "experiments/run/stop_signal.hpp"
 
 namespace evocpg::cli {
 

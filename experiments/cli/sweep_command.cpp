@@ -16,7 +16,7 @@
 #include "experiments/run/evaluator_provider.hpp"
 #include "experiments/run/run_execution.hpp"
 #include "experiments/run/stop_signal.hpp"
-#include "experiments/problem.hpp"
+#include "objectives/problem.hpp"
 
 namespace evocpg::cli {
 

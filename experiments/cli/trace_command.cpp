@@ -5,17 +5,17 @@
 #include "core/config/config.hpp"
 #include "core/cpg/cpg_trace.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/config_views.hpp"
-#include "experiments/f2_objective.hpp"
 #include "experiments/walk_trace_files.hpp"
+#include "objectives/f2_objective.hpp"
+#include "objectives/walk_spec.hpp"
 
 namespace evocpg::cli {
 
 namespace {
 
 std::vector<cpg::TraceRow> open_loop_rows(const config::Config& config) {
-  const cpg::CpgModelResult built =
-      cpg::make_cpg_model(matsuoka_params(config), gait_params(config));
+  const WalkSpec spec = compile_walk_spec(config);
+  const cpg::CpgModelResult built = cpg::make_cpg_model(spec.cpg, spec.gait);
   if (!built.model) {
     throw UsageError(
         fmt::format("cannot trace this CPG ({}): {}", to_string(built.status), built.reason));
@@ -58,12 +58,12 @@ int trace_command(const TraceArgs& args) {
     rows = kept.size();
   } else {
     // The walk of the config's own values, as long as the config's walk.
-    const F2Objective objective_of_config(config, {});
-    const sim::WalkResult walk = objective_of_config.walk(config, true);
+    const F2Objective objective_of_config(config);
+    const sim::WalkResult walk = objective_of_config.walk(true);
     write_walk_csv(out, walk.trace, every);
     if (!args.skeleton.empty()) {
       std::ofstream skeleton(args.skeleton);
-      skeleton << walk_skeleton(*load_robot(config), walk.trace, every).dump() << "\n";
+      skeleton << walk_skeleton(objective_of_config.robot(), walk.trace, every).dump() << "\n";
       if (!skeleton) throw UsageError("cannot write " + args.skeleton);
     }
     rows = (walk.trace.size() + every - 1) / every;

@@ -5,7 +5,7 @@
 
 #include "core/dist/dds_worker.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/problem.hpp"
+#include "objectives/problem.hpp"
 
 namespace evocpg::cli {
 

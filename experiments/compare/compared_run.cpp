@@ -8,8 +8,8 @@
 #include "core/eval/json_number.hpp"
 #include "core/eval/local_evaluator.hpp"
 #include "experiments/optimizer_factory.hpp"
-#include "experiments/problem.hpp"
 #include "experiments/run/generation_loop.hpp"
+#include "objectives/problem.hpp"
 
 namespace evocpg::compare {
 

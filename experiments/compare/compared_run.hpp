@@ -20,8 +20,8 @@ struct RunTrace {
 };
 
 // Runs one optimiser on one problem through the generation loop of `evocpg run` (so with its
-// evaluation seeding), without a store, evaluating on one thread so that wall times compare the optimisers'
-// sequential cost (runs of a comparison run side by side instead).
+// evaluation seeding), without a store, evaluating on one thread so that wall times compare the
+// optimisers' sequential cost (runs of a comparison run side by side instead).
 RunTrace run_compared(const ComparedProblem& problem, const ComparedOptimizer& optimizer, int seed);
 
 nlohmann::json to_json(const RunTrace& trace);

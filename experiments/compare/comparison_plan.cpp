@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
-#include "qea/problems/knapsack.hpp"
+#include "objectives/knapsack.hpp"
 
 namespace evocpg::compare {
 
@@ -40,7 +40,7 @@ std::vector<ComparedOptimizer> contestants(int per_generation, int generations, 
 }
 
 // The classic greedy bound: items by falling profit/weight, each taken while it fits.
-double greedy_knapsack_profit(const qea::KnapsackInstance& instance) {
+double greedy_knapsack_profit(const KnapsackInstance& instance) {
   std::vector<std::size_t> order(instance.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -104,7 +104,7 @@ std::vector<ComparedProblem> default_comparison(const std::filesystem::path& sou
   knapsack.config = source_dir / "configs/benchmarks/knapsack.yaml";
   knapsack.budget = 10 * 1001;  // Han & Kim: 10 individuals x 1 observation, 1000 generations
   knapsack.minimize = false;
-  knapsack.target = greedy_knapsack_profit(qea::generate_knapsack(100, 1));
+  knapsack.target = greedy_knapsack_profit(generate_knapsack(100, 1));
   knapsack.target_text = "the greedy profit/weight fill";
   knapsack.fitness_label = "best total profit";
   knapsack.optimizers = contestants(10, 1000, false);

@@ -17,8 +17,8 @@
 #include "experiments/run/evaluator_provider.hpp"
 #include "experiments/run/run_execution.hpp"
 #include "experiments/run/stop_signal.hpp"
-#include "experiments/f2_objective.hpp"
 #include "experiments/walk_trace_files.hpp"
+#include "objectives/f2_objective.hpp"
 
 extern char** environ;
 
@@ -74,8 +74,7 @@ store::RunSummary Experiment::optimize(const config::Config& config, const std::
   }
   const auto store = store::holds_run(directory) ? store::SqliteRunStore::open(directory)
                                                  : store::SqliteRunStore::create(directory);
-  store::RunSummary summary =
-      execute_run(config, config.source(), directory, *store, *evaluators_);
+  store::RunSummary summary = execute_run(config, config.source(), directory, *store, *evaluators_);
   if (summary.status != "finished") {
     throw Interrupted(fmt::format("{} stopped after {} generations; the same command continues it",
                                   directory.string(), summary.generations));
@@ -98,7 +97,7 @@ void Experiment::parallel(std::size_t count, const std::function<void(std::size_
 }
 
 sim::WalkResult Experiment::walk(const config::Config& config, bool record_trace) const {
-  return F2Objective(config, {}).walk(config, record_trace);
+  return F2Objective(config).walk(record_trace);
 }
 
 void Experiment::write_trace(const sim::WalkResult& walk, const std::string& name,

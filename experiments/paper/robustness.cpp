@@ -105,8 +105,7 @@ void robustness(Experiment& experiment) {
         {controllers[c].name, trial.condition, CsvWriter::number(trial.impulse),
          CsvWriter::number(trial.push_time), CsvWriter::number(trial.slope_direction),
          std::string(to_string(e.status)), std::string(fell ? "1" : "0"),
-         CsvWriter::number(e.metrics.count("time_walked") != 0 ? e.metrics.at("time_walked")
-                                                                    : 0.0),
+         CsvWriter::number(e.metrics.count("time_walked") != 0 ? e.metrics.at("time_walked") : 0.0),
          CsvWriter::number(e.fitness)});
   }
   table.close();

@@ -7,7 +7,7 @@
 #include "core/eval/local_evaluator.hpp"
 #include "experiments/csv_writer.hpp"
 #include "experiments/paper/paper_experiment.hpp"
-#include "experiments/problem.hpp"
+#include "objectives/problem.hpp"
 
 namespace evocpg::paper {
 
@@ -16,7 +16,6 @@ namespace {
 constexpr double kPaperW1 = 4.718;
 constexpr double kPaperW2 = -3.907;
 constexpr double kGridStep = 0.25;
-
 
 Evaluation f1_at(const Problem& problem, double w1, double w2) {
   return evaluate_task(*problem.objective, Task{0, {w1, w2}, 0}, Cancellation::never()).evaluation;

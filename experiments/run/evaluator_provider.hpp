@@ -4,7 +4,7 @@
 
 #include "core/config/config.hpp"
 #include "core/eval/evaluator.hpp"
-#include "experiments/problem.hpp"
+#include "objectives/problem.hpp"
 
 namespace evocpg {
 

@@ -6,8 +6,8 @@
 #include "core/eval/cancellation.hpp"
 #include "core/eval/evaluator.hpp"
 #include "core/store/run_store.hpp"
-#include "experiments/problem.hpp"
 #include "experiments/run/generation_loop.hpp"
+#include "objectives/problem.hpp"
 #include "qea/optimizer.hpp"
 
 namespace evocpg {

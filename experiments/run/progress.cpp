@@ -8,9 +8,11 @@
 
 namespace evocpg {
 
-ProgressReporter::ProgressReporter(int total_generations, const Evaluator& evaluator,
-                                   bool terminal, std::FILE* out)
-    : evaluator_(evaluator), total_(std::max(1, total_generations)), terminal_(terminal),
+ProgressReporter::ProgressReporter(int total_generations, const Evaluator& evaluator, bool terminal,
+                                   std::FILE* out)
+    : evaluator_(evaluator),
+      total_(std::max(1, total_generations)),
+      terminal_(terminal),
       out_(out) {}
 
 void ProgressReporter::generation_done(const GenerationOutcome& outcome) {

@@ -26,7 +26,7 @@
 #include <thread>
 
 #include "core/dist/dds_evaluator.hpp"
-#include "experiments/problem.hpp"
+#include "objectives/problem.hpp"
 #include "tests/dist/dds_test_support.hpp"
 
 namespace evocpg::testing {

@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "core/dist/dds_worker.hpp"
-#include "experiments/problem.hpp"
+#include "objectives/problem.hpp"
 #include "tests/dist/crash_marker.hpp"
 
 namespace {

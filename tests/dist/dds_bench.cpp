@@ -11,7 +11,7 @@
 #include <optional>
 
 #include "core/dist/dds_evaluator.hpp"
-#include "experiments/problem.hpp"
+#include "objectives/problem.hpp"
 #include "tests/dist/dds_test_support.hpp"
 
 namespace {

@@ -21,7 +21,7 @@
 
 #include "core/dist/dds_evaluator.hpp"
 #include "core/eval/local_evaluator.hpp"
-#include "experiments/problem.hpp"
+#include "objectives/problem.hpp"
 #include "tests/dist/dds_test_support.hpp"
 
 namespace {

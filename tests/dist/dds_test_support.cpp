@@ -21,7 +21,7 @@
 
 #include "core/eval/local_evaluator.hpp"
 #include "core/eval/seeding.hpp"
-#include "experiments/problem.hpp"
+#include "objectives/problem.hpp"
 
 extern char** environ;
 

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "core/dist/dds_evaluator.hpp"
-#include "experiments/problem.hpp"
+#include "objectives/problem.hpp"
 #include "tests/dist/crash_marker.hpp"
 #include "tests/dist/dds_test_support.hpp"
 

@@ -8,7 +8,7 @@
 #include "core/dist/dds_evaluator.hpp"
 #include "core/dist/protocol.hpp"
 #include "core/dist/samples.hpp"
-#include "experiments/problem.hpp"
+#include "objectives/problem.hpp"
 #include "tests/dist/dds_test_support.hpp"
 
 namespace evocpg::testing {

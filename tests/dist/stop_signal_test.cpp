@@ -17,7 +17,7 @@
 #include "core/eval/local_evaluator.hpp"
 #include "core/store/run_reader.hpp"
 #include "core/store/store_schema.hpp"
-#include "experiments/problem.hpp"
+#include "objectives/problem.hpp"
 #include "tests/dist/dds_test_support.hpp"
 #include "tests/store/run_history.hpp"
 

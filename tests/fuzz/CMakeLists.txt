@@ -42,5 +42,5 @@ endfunction()
 
 evocpg_add_fuzzer(config LIBS evocpg_core)
 evocpg_add_fuzzer(urdf LIBS evocpg_sim)
-evocpg_add_fuzzer(knapsack LIBS evocpg_qea)
+evocpg_add_fuzzer(knapsack LIBS evocpg_objectives)
 evocpg_add_fuzzer(run_store LIBS evocpg_experiments)

@@ -6,23 +6,23 @@
 #include <iostream>
 #include <vector>
 
-#include "qea/problems/knapsack.hpp"
+#include "objectives/knapsack.hpp"
 #include "tests/fuzz/scratch_directory.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::filesystem::path file = evocpg::fuzz::scratch_directory() / "instance.txt";
   evocpg::fuzz::write_bytes(file, data, size);
-  evocpg::qea::KnapsackInstance instance;
+  evocpg::KnapsackInstance instance;
   try {
-    instance = evocpg::qea::load_knapsack(file);
+    instance = evocpg::load_knapsack(file);
   } catch (const std::exception&) {
     return 0;  // rejected with FILE:LINE: not a crash
   }
   // An accepted instance must be one the optimiser can use: repair makes any selection
   // feasible.
   std::vector<std::uint8_t> selected(instance.size(), 1);
-  evocpg::qea::repair_knapsack(instance, selected, 1);
-  if (!evocpg::qea::is_feasible(instance, selected)) {
+  evocpg::repair_knapsack(instance, selected, 1);
+  if (!evocpg::is_feasible(instance, selected)) {
     std::cerr << "an accepted instance whose repaired selection is infeasible\n";
     std::abort();
   }

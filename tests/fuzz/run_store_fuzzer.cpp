@@ -12,7 +12,7 @@
 #include "core/store/sqlite_run_store.hpp"
 #include "core/store/store_schema.hpp"
 #include "experiments/optimizer_factory.hpp"
-#include "experiments/problem.hpp"
+#include "objectives/problem.hpp"
 #include "tests/fuzz/scratch_directory.hpp"
 
 namespace {

@@ -8,7 +8,7 @@
 #include <numeric>
 #include <vector>
 
-#include "qea/problems/dejong.hpp"
+#include "objectives/dejong.hpp"
 #include "qea/qea.hpp"
 #include "qea_test_support.hpp"
 

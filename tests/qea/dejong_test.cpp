@@ -1,4 +1,4 @@
-#include "qea/problems/dejong.hpp"
+#include "objectives/dejong.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "qea/problems/knapsack.hpp"
+#include "objectives/knapsack.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

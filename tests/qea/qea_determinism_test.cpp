@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "core/eval/seeding.hpp"
-#include "qea/problems/dejong.hpp"
-#include "qea/problems/knapsack.hpp"
+#include "objectives/dejong.hpp"
+#include "objectives/knapsack.hpp"
 #include "qea/qea.hpp"
 #include "qea_test_support.hpp"
 

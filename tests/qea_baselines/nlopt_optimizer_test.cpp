@@ -9,8 +9,8 @@
 #include <string>
 
 #include "baseline_test_support.hpp"
+#include "objectives/dejong.hpp"
 #include "qea/nlopt_handle.hpp"
-#include "qea/problems/dejong.hpp"
 
 namespace evocpg::qea {
 namespace {

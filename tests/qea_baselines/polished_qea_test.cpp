@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "baseline_test_support.hpp"
-#include "qea/problems/dejong.hpp"
+#include "objectives/dejong.hpp"
 
 namespace evocpg::qea {
 namespace {

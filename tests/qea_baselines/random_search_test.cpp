@@ -6,8 +6,8 @@
 #include <memory>
 
 #include "baseline_test_support.hpp"
-#include "qea/problems/dejong.hpp"
-#include "qea/problems/knapsack.hpp"
+#include "objectives/dejong.hpp"
+#include "objectives/knapsack.hpp"
 
 namespace evocpg::qea {
 namespace {

@@ -1,4 +1,4 @@
-#include "qea/problems/dejong.hpp"
+#include "objectives/dejong.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -8,7 +8,7 @@
 
 #include "core/eval/random.hpp"
 
-namespace evocpg::qea {
+namespace evocpg {
 
 namespace {
 
@@ -20,13 +20,13 @@ double standard_normal(Rng& rng) {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
-SearchSpace uniform_space(int variables, double bound, int bits) {
-  SearchSpace space;
+qea::SearchSpace uniform_space(int variables, double bound, int bits) {
+  qea::SearchSpace space;
   for (int v = 1; v <= variables; ++v) {
     // Appending instead of "x" + to_string sidesteps a GCC 12 -Wrestrict false positive.
     std::string name = "x";
     name += std::to_string(v);
-    space.parameters.push_back(ParameterSpec{std::move(name), -bound, bound, bits});
+    space.parameters.push_back(qea::ParameterSpec{std::move(name), -bound, bound, bits});
   }
   return space;
 }
@@ -83,7 +83,7 @@ double dejong(DeJongFunction function, std::span<const double> x, bool noise,
                               std::to_string(static_cast<int>(function)));
 }
 
-SearchSpace dejong_search_space(DeJongFunction function) {
+qea::SearchSpace dejong_search_space(DeJongFunction function) {
   switch (function) {
     case DeJongFunction::kSphere:
       return uniform_space(3, 5.12, 18);
@@ -98,4 +98,13 @@ SearchSpace dejong_search_space(DeJongFunction function) {
                               std::to_string(static_cast<int>(function)));
 }
 
-}  // namespace evocpg::qea
+Evaluation DeJongObjective::evaluate(std::span<const double> values, std::uint64_t seed,
+                                     const Cancellation&) const {
+  return {dejong(function_, values, noise_, seed), EvalStatus::ok, "", {}};
+}
+
+double DeJongObjective::failure_fitness() const {
+  return HUGE_VAL;
+}
+
+}  // namespace evocpg

@@ -22,11 +22,19 @@ struct Problem {
   std::vector<std::string> config_paths;
 };
 
-// Builds the problem the config's `objective` names. Throws config::ConfigError for a
-// config that cannot describe it (a benchmark given a `parameters:` section, f1 without one).
+// Builds the problem the config's `objective` names, as the objective registry makes it.
+// Throws config::ConfigError for a config that cannot describe it (a benchmark given a
+// `parameters:` section, a parameter the objective does not read).
 Problem make_problem(const config::Config& config);
 
 // The values of the config's own optimised keys (what `evocpg eval` evaluates).
 std::vector<double> current_values(const config::Config& config, const Problem& problem);
+
+// For objectives over config keys: the search space of the config's `parameters:`.
+void use_config_parameters(const config::Config& config, Problem& problem);
+
+// For objectives with a search space of their own: throws config::ConfigError at the
+// `parameters:` section when the config has one.
+void require_no_parameters(const config::Config& config);
 
 }  // namespace evocpg

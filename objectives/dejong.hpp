@@ -3,9 +3,10 @@
 #include <cstdint>
 #include <span>
 
+#include "core/eval/objective.hpp"
 #include "qea/search_space.hpp"
 
-namespace evocpg::qea {
+namespace evocpg {
 
 // De Jong's (1975) test suite F1-F4 as minimisation problems, with the variable counts, ranges
 // and bit widths of Han's own QEA harness (18 bits per variable, 25 for F2).
@@ -30,6 +31,20 @@ double dejong(DeJongFunction function, std::span<const double> x, bool noise = f
               std::uint64_t noise_seed = 0);
 
 // The search space Han used for the function: names x1..xn, range and bits per variable.
-SearchSpace dejong_search_space(DeJongFunction function);
+qea::SearchSpace dejong_search_space(DeJongFunction function);
 
-}  // namespace evocpg::qea
+// One of the functions as a minimised objective; F4's noise is drawn from the task's seed.
+class DeJongObjective final : public Objective {
+ public:
+  DeJongObjective(DeJongFunction function, bool noise) : function_(function), noise_(noise) {}
+
+  Evaluation evaluate(std::span<const double> values, std::uint64_t seed,
+                      const Cancellation& cancellation) const override;
+  double failure_fitness() const override;
+
+ private:
+  DeJongFunction function_;
+  bool noise_;
+};
+
+}  // namespace evocpg

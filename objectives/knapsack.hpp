@@ -5,10 +5,11 @@
 #include <optional>
 #include <vector>
 
+#include "core/eval/objective.hpp"
 #include "qea/optimizer.hpp"
 #include "qea/search_space.hpp"
 
-namespace evocpg::qea {
+namespace evocpg {
 
 // 0/1 knapsack, the combinatorial benchmark of Han & Kim 2002: maximise the total profit of
 // the selected items without their total weight exceeding the capacity.
@@ -42,9 +43,23 @@ void repair_knapsack(const KnapsackInstance& instance, std::vector<std::uint8_t>
                      std::uint64_t seed);
 
 // repair_knapsack bound to a copy of `instance`, ready to hand to Qea.
-Repair knapsack_repair(KnapsackInstance instance);
+qea::Repair knapsack_repair(KnapsackInstance instance);
 
 // One 1-bit parameter per item, named "item1".."itemN".
-SearchSpace knapsack_search_space(const KnapsackInstance& instance);
+qea::SearchSpace knapsack_search_space(const KnapsackInstance& instance);
 
-}  // namespace evocpg::qea
+// The profit of a selection (values >= 0.5 select their item), maximised; a selection over
+// the capacity is `invalid` with fitness 0. The repair keeps QEA's candidates feasible.
+class KnapsackObjective final : public Objective {
+ public:
+  explicit KnapsackObjective(KnapsackInstance instance) : instance_(std::move(instance)) {}
+
+  Evaluation evaluate(std::span<const double> values, std::uint64_t seed,
+                      const Cancellation& cancellation) const override;
+  double failure_fitness() const override { return 0.0; }
+
+ private:
+  KnapsackInstance instance_;
+};
+
+}  // namespace evocpg

@@ -1,4 +1,4 @@
-#include "qea/problems/knapsack.hpp"
+#include "objectives/knapsack.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -11,7 +11,7 @@
 
 #include "core/eval/random.hpp"
 
-namespace evocpg::qea {
+namespace evocpg {
 
 namespace {
 
@@ -163,21 +163,37 @@ void repair_knapsack(const KnapsackInstance& instance, std::vector<std::uint8_t>
   }
 }
 
-Repair knapsack_repair(KnapsackInstance instance) {
+qea::Repair knapsack_repair(KnapsackInstance instance) {
   auto shared = std::make_shared<const KnapsackInstance>(std::move(instance));
   return [shared](std::vector<std::uint8_t>& bits, std::uint64_t seed) {
     repair_knapsack(*shared, bits, seed);
   };
 }
 
-SearchSpace knapsack_search_space(const KnapsackInstance& instance) {
-  SearchSpace space;
+qea::SearchSpace knapsack_search_space(const KnapsackInstance& instance) {
+  qea::SearchSpace space;
   for (std::size_t i = 0; i < instance.size(); ++i) {
     std::string name = "item";  // appended: "item" + to_string trips GCC 12's -Wrestrict
     name += std::to_string(i + 1);
-    space.parameters.push_back(ParameterSpec{std::move(name), 0.0, 1.0, 1});
+    space.parameters.push_back(qea::ParameterSpec{std::move(name), 0.0, 1.0, 1});
   }
   return space;
 }
 
-}  // namespace evocpg::qea
+Evaluation KnapsackObjective::evaluate(std::span<const double> values, std::uint64_t,
+                                       const Cancellation&) const {
+  std::vector<std::uint8_t> selected(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i) selected[i] = values[i] >= 0.5 ? 1 : 0;
+  const double weight = total_weight(instance_, selected);
+  Evaluation evaluation{total_profit(instance_, selected),
+                        EvalStatus::ok,
+                        "",
+                        {{"weight", weight}, {"capacity", instance_.capacity}}};
+  if (weight > instance_.capacity) {
+    evaluation = {failure_fitness(), EvalStatus::invalid, "the selection exceeds the capacity",
+                  evaluation.metrics};
+  }
+  return evaluation;
+}
+
+}  // namespace evocpg

@@ -1,19 +1,15 @@
-#include "experiments/f2_objective.hpp"
+#include "objectives/f2_objective.hpp"
+
+#include <algorithm>
 
 #include "core/config/config_error.hpp"
-#include "experiments/config_views.hpp"
-#include "experiments/f1_objective.hpp"
 
 namespace evocpg {
 
 namespace {
 
-bool changes_cpg(const std::string& path) {
-  return path.rfind("cpg.", 0) == 0 || path.rfind("gait.", 0) == 0;
-}
-
-cpg::CpgModelResult cpg_model(const config::Config& config) {
-  return cpg::make_cpg_model(matsuoka_params(config), gait_params(config));
+bool changes_cpg(const config::OptimizedParameter& parameter) {
+  return parameter.path.rfind("cpg.", 0) == 0 || parameter.path.rfind("gait.", 0) == 0;
 }
 
 }  // namespace
@@ -29,30 +25,39 @@ std::shared_ptr<const sim::RobotModel> load_robot(const config::Config& config) 
   }
 }
 
-F2Objective::F2Objective(config::Config base, std::vector<std::string> paths)
-    : base_(std::move(base)), paths_(std::move(paths)), robot_(load_robot(base_)) {
-  if (std::none_of(paths_.begin(), paths_.end(), changes_cpg)) shared_cpg_ = cpg_model(base_);
+F2Objective::F2Objective(const config::Config& config)
+    : spec_(compile_walk_spec(config)),
+      setters_(bind_walk_parameters(config)),
+      robot_(load_robot(config)) {
+  if (std::none_of(config.parameters().begin(), config.parameters().end(), changes_cpg)) {
+    shared_cpg_ = cpg::make_cpg_model(spec_.cpg, spec_.gait);
+  }
 }
 
-sim::WalkResult F2Objective::walk(const config::Config& config, bool record_trace,
+sim::WalkResult F2Objective::walk(const WalkSpec& spec, bool record_trace,
                                   const Cancellation& cancellation) const {
-  const cpg::CpgModelResult own = shared_cpg_ ? cpg::CpgModelResult{} : cpg_model(config);
+  const cpg::CpgModelResult own =
+      shared_cpg_ ? cpg::CpgModelResult{} : cpg::make_cpg_model(spec.cpg, spec.gait);
   const cpg::CpgModelResult& built = shared_cpg_ ? *shared_cpg_ : own;
   if (!built.model) {
     return {{failure_fitness(), built.status, built.reason, {}}, {}};
   }
-  sim::WalkSettings settings = walk_settings(config);
+  sim::WalkSettings settings = spec.settings();
   settings.record_trace = record_trace;
   return sim::walk(robot_, *built.model, settings, cancellation);
 }
 
+sim::WalkResult F2Objective::walk(bool record_trace, const Cancellation& cancellation) const {
+  return walk(spec_, record_trace, cancellation);
+}
+
 Evaluation F2Objective::evaluate(std::span<const double> values, std::uint64_t,
                                  const Cancellation& cancellation) const {
-  return walk(with_values(base_, paths_, values), false, cancellation).evaluation;
+  return walk(with_values(spec_, setters_, values), false, cancellation).evaluation;
 }
 
 double F2Objective::failure_fitness() const {
-  return 2.0 * base_.real("f2.fall_penalty");
+  return sim::failed_walk_fitness(spec_.walk);
 }
 
 }  // namespace evocpg

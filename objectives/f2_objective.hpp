@@ -2,36 +2,41 @@
 
 #include <memory>
 #include <optional>
-#include <string>
 #include <vector>
 
 #include "core/config/config.hpp"
 #include "core/cpg/cpg_controller.hpp"
 #include "core/eval/objective.hpp"
+#include "objectives/walk_spec.hpp"
 #include "sim/robot_model.hpp"
 #include "sim/walk.hpp"
 
 namespace evocpg {
 
-// Eq 24 over any config keys: each candidate's values are written into the base config at
-// `paths` and the walk that config describes is rolled out on the robot. The robot model is
-// parsed once and shared by every evaluation; so is the CPG model when no optimised key can
-// change it (the feedback gains of the paper's second QEA process).
+// Eq 24 over any keys of the walk spec: each candidate's values are written into the spec
+// compiled from the config, and the walk it describes is rolled out on the robot. The robot
+// model is parsed once and shared by every evaluation; so is the CPG model when no optimised
+// key can change it (the feedback gains of the paper's second QEA process).
 class F2Objective final : public Objective {
  public:
-  F2Objective(config::Config base, std::vector<std::string> paths);
+  // The config's own spec and `parameters:` (a key the spec does not hold is a ConfigError).
+  explicit F2Objective(const config::Config& config);
 
   Evaluation evaluate(std::span<const double> values, std::uint64_t seed,
                       const Cancellation& cancellation) const override;
   double failure_fitness() const override;
 
-  // The walk of a config (no optimised values applied), with its time series if asked.
-  sim::WalkResult walk(const config::Config& config, bool record_trace,
+  // The config's own walk (no optimised values applied), with its time series if asked.
+  sim::WalkResult walk(bool record_trace,
                        const Cancellation& cancellation = Cancellation::never()) const;
+  const sim::RobotModel& robot() const { return *robot_; }
 
  private:
-  config::Config base_;
-  std::vector<std::string> paths_;
+  sim::WalkResult walk(const WalkSpec& spec, bool record_trace,
+                       const Cancellation& cancellation) const;
+
+  WalkSpec spec_;
+  std::vector<SpecSetter> setters_;
   std::shared_ptr<const sim::RobotModel> robot_;
   std::optional<cpg::CpgModelResult> shared_cpg_;
 };

@@ -1,0 +1,19 @@
+# What a candidate is evaluated on: the paper's f1 and f2 over a walk spec compiled once
+# from the config, the optimiser benchmarks, and the registry that names them.
+add_library(evocpg_objectives
+  builtin_objectives.cpp
+  dejong.cpp
+  f1_objective.cpp
+  f2_objective.cpp
+  knapsack.cpp
+  objective_registry.cpp
+  problem.cpp
+  walk_spec.cpp
+)
+evocpg_fuzz_coverage(knapsack.cpp)
+target_link_libraries(evocpg_objectives
+  PUBLIC evocpg_core evocpg_qea evocpg_sim
+  PRIVATE evocpg_warnings evocpg_fp)
+# The robot the configs walk unless sim.model names another URDF.
+target_compile_definitions(evocpg_objectives
+  PRIVATE EVOCPG_BUILTIN_MODEL="${PROJECT_SOURCE_DIR}/sim/models/hsr_ix.urdf")

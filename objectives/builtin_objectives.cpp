@@ -1,0 +1,83 @@
+#include "objectives/builtin_objectives.hpp"
+
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "core/config/config_error.hpp"
+#include "objectives/dejong.hpp"
+#include "objectives/f1_objective.hpp"
+#include "objectives/f2_objective.hpp"
+#include "objectives/knapsack.hpp"
+
+namespace evocpg {
+
+namespace {
+
+template <class Walking>
+Problem over_config_keys(const config::Config& config) {
+  Problem problem;
+  use_config_parameters(config, problem);
+  problem.objective = std::make_unique<Walking>(config);
+  problem.minimize = true;
+  return problem;
+}
+
+ObjectiveType dejong_type(DeJongFunction function, std::string summary) {
+  const std::string name = "dejong" + std::to_string(static_cast<int>(function));
+  return {name, std::move(summary), {}, {}, [function](const config::Config& config) {
+            require_no_parameters(config);
+            Problem problem;
+            problem.objective =
+                std::make_unique<DeJongObjective>(function, config.boolean("dejong.noise"));
+            problem.space = dejong_search_space(function);
+            problem.minimize = true;
+            return problem;
+          }};
+}
+
+KnapsackInstance knapsack_instance(const config::Config& config) {
+  const double capacity = config.real("knapsack.capacity");
+  const std::optional<double> given = capacity > 0 ? std::optional<double>(capacity) : std::nullopt;
+  if (config.text("knapsack.instance").empty()) {
+    KnapsackInstance instance =
+        generate_knapsack(static_cast<std::size_t>(config.integer("knapsack.items")),
+                          static_cast<std::uint64_t>(config.integer("knapsack.instance_seed")));
+    if (given) instance.capacity = *given;
+    return instance;
+  }
+  const auto file = config.existing_file("knapsack.instance");
+  try {
+    return load_knapsack(file, given);
+  } catch (const std::runtime_error& e) {
+    throw config::ConfigError(config.where("knapsack.instance"), "knapsack.instance", e.what());
+  }
+}
+
+Problem knapsack_problem(const config::Config& config) {
+  require_no_parameters(config);
+  KnapsackInstance instance = knapsack_instance(config);
+  Problem problem;
+  problem.space = knapsack_search_space(instance);
+  problem.repair = knapsack_repair(instance);
+  problem.objective = std::make_unique<KnapsackObjective>(std::move(instance));
+  problem.minimize = false;
+  return problem;
+}
+
+}  // namespace
+
+std::vector<ObjectiveType> builtin_objectives() {
+  return {
+      {"f1", "eq 23 (no physics)", {}, {}, over_config_keys<F1Objective>},
+      {"f2", "eq 24 (a walk of HSR-IX in Bullet)", {}, {}, over_config_keys<F2Objective>},
+      dejong_type(DeJongFunction::kSphere, "De Jong F1"),
+      dejong_type(DeJongFunction::kRosenbrock, "De Jong F2"),
+      dejong_type(DeJongFunction::kStep, "De Jong F3"),
+      dejong_type(DeJongFunction::kQuartic, "De Jong F4"),
+      {"knapsack", "0/1 knapsack", {}, {}, knapsack_problem},
+  };
+}
+
+}  // namespace evocpg

@@ -1,0 +1,12 @@
+#pragma once
+
+#include <vector>
+
+#include "objectives/objective_registry.hpp"
+
+namespace evocpg {
+
+// f1 (eq 23), f2 (eq 24), De Jong's F1-F4 (dejong1..dejong4) and Han & Kim's 0/1 knapsack.
+std::vector<ObjectiveType> builtin_objectives();
+
+}  // namespace evocpg

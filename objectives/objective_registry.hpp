@@ -1,0 +1,48 @@
+#pragma once
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/config/config.hpp"
+#include "core/config/schema.hpp"
+#include "objectives/problem.hpp"
+
+namespace evocpg {
+
+// One kind of objective a config may name (`objective: NAME`): how to build its problem from
+// a config, and the config keys it declares. Adding an objective to evocpg is adding one of
+// these; the schema, the command line and the evaluators need no change.
+struct ObjectiveType {
+  std::string name;
+  std::string summary;  // one line, listed in the documentation of the `objective` key
+  // The objective's own keys (its section). A key that several objectives read (the cpg
+  // section, read by f1 and f2) is declared by each of them, identically.
+  std::vector<config::FieldSpec> keys;
+  std::vector<config::CountLimit> count_limits;
+  // From a config validated against a schema holding `keys`; throws config::ConfigError for
+  // a config the objective cannot work with.
+  std::function<Problem(const config::Config&)> make;
+};
+
+class ObjectiveRegistry {
+ public:
+  // Throws std::logic_error for a name already taken, or once a schema has been built from
+  // the registry (configs read before would not know the new keys).
+  void add(ObjectiveType type);
+  const ObjectiveType* find(std::string_view name) const;
+  const std::vector<ObjectiveType>& types() const { return types_; }
+  // Called when a schema is made of the registered types; add() is refused from then on.
+  void seal() { sealed_ = true; }
+
+ private:
+  std::vector<ObjectiveType> types_;
+  bool sealed_ = false;
+};
+
+// The objectives of this program: the built-in ones (builtin_objectives.hpp), then whatever
+// the program added before it read its first config.
+ObjectiveRegistry& objective_registry();
+
+}  // namespace evocpg
