@@ -26,6 +26,8 @@ set(EVOCPG_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, address,un
 option(EVOCPG_FUZZ "Build the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
 # Benchmarks assert nothing; the checking builds leave them out to build faster.
 option(EVOCPG_BENCHMARKS "Build the benchmarks" ON)
+# examples/: programs built on evocpg's libraries as a user builds them (and their tests).
+option(EVOCPG_EXAMPLES "Build the examples" ON)
 if(EVOCPG_SANITIZE)
   add_compile_options(-fsanitize=${EVOCPG_SANITIZE} -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -gline-tables-only)
@@ -65,6 +67,9 @@ add_subdirectory(qea)
 add_subdirectory(sim)
 add_subdirectory(objectives)
 add_subdirectory(experiments)
+if(EVOCPG_EXAMPLES)
+  add_subdirectory(examples/sphere_objective)
+endif()
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)

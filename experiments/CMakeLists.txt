@@ -1,6 +1,7 @@
 add_library(evocpg_experiments
   atomic_file.cpp
   csv_writer.cpp
+  evocpg_schema.cpp
   optimizer_factory.cpp
   compare/anytime_statistics.cpp
   compare/compared_run.cpp
@@ -22,8 +23,10 @@ if(TARGET evocpg_dist)
   target_compile_definitions(evocpg_experiments PRIVATE EVOCPG_WITH_DDS)
 endif()
 
-add_executable(evocpg
-  cli/main.cpp
+# The paper's experiments and the command line, as a library so that a program with
+# objectives of its own (examples/sphere_objective) is evocpg with one more registration.
+add_library(evocpg_cli STATIC
+  cli/command_line.cpp
   cli/config_arguments.cpp
   cli/eval_command.cpp
   cli/experiment_command.cpp
@@ -43,12 +46,16 @@ add_executable(evocpg
   paper/walk_figures.cpp
   paper/walk_summary.cpp
 )
-target_link_libraries(evocpg PRIVATE evocpg_experiments CLI11::CLI11 evocpg_warnings evocpg_fp)
+target_link_libraries(evocpg_cli PUBLIC evocpg_experiments PRIVATE CLI11::CLI11 evocpg_warnings
+                                                                   evocpg_fp)
 if(TARGET evocpg_dist)
-  target_sources(evocpg PRIVATE cli/worker_command.cpp)
-  target_link_libraries(evocpg PRIVATE evocpg_dist)
-  target_compile_definitions(evocpg PRIVATE EVOCPG_WITH_DDS)
+  target_sources(evocpg_cli PRIVATE cli/worker_command.cpp)
+  target_link_libraries(evocpg_cli PRIVATE evocpg_dist)
+  target_compile_definitions(evocpg_cli PRIVATE EVOCPG_WITH_DDS)
 endif()
 # `evocpg experiment compare` reads the repository's configs unless --source names another.
-target_compile_definitions(evocpg PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(evocpg_cli PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(evocpg cli/main.cpp)
+target_link_libraries(evocpg PRIVATE evocpg_cli evocpg_warnings evocpg_fp)
 add_subdirectory(bench)

@@ -3,12 +3,82 @@
 #include <string>
 
 #include "core/config/config_error.hpp"
+#include "core/config/key_declarations.hpp"
 #include "qea/nlopt_optimizer.hpp"
 #include "qea/polished_qea.hpp"
 #include "qea/qea.hpp"
 #include "qea/random_search.hpp"
 
 namespace evocpg {
+
+std::vector<config::FieldSpec> optimizer_keys() {
+  using namespace config::declare;
+  return {
+      // Quantum-inspired evolutionary algorithm (Han & Kim 2002).
+      integer("qea.population", 10, at_least(1), at_most(10000), "Number of Q-bit individuals."),
+      integer("qea.observations", 2, at_least(1), at_most(100), "Observations of each individual."),
+      integer("qea.generations", 100, at_least(0), at_most(1e8),
+              "Generations after the initial one (Han's MAXGENS)."),
+      real("qea.rotation.theta1", 0.0, {}, {}, "pi", "x=0, b=0, f(x) worse than f(B_i)."),
+      real("qea.rotation.theta2", 0.0, {}, {}, "pi", "x=0, b=0, f(x) not worse."),
+      real("qea.rotation.theta3", 0.01, {}, {}, "pi", "x=0, b=1, f(x) worse."),
+      real("qea.rotation.theta4", 0.0, {}, {}, "pi", "x=0, b=1, f(x) not worse."),
+      real("qea.rotation.theta5", -0.01, {}, {}, "pi", "x=1, b=0, f(x) worse."),
+      real("qea.rotation.theta6", 0.0, {}, {}, "pi", "x=1, b=0, f(x) not worse."),
+      real("qea.rotation.theta7", 0.0, {}, {}, "pi", "x=1, b=1, f(x) worse."),
+      real("qea.rotation.theta8", 0.0, {}, {}, "pi", "x=1, b=1, f(x) not worse."),
+      integer("qea.local_group", 3, at_least(1), at_most(10000),
+              "Individuals per local-migration group."),
+      integer("qea.local_period", 1, at_least(1), at_most(1e8),
+              "Generations between local migrations."),
+      integer("qea.global_period", 100, at_least(1), at_most(1e8),
+              "Generations between global migrations."),
+      real("qea.gamma", 0.0, at_least(0), at_most(1), "",
+           "Stop when the mean probability of observing b reaches gamma; 0 disables."),
+      real("qea.h_epsilon", 0.0, at_least(0), below(0.5), "",
+           "H-epsilon gate: keep |alpha|^2, |beta|^2 in [eps, 1-eps]; 0 disables."),
+
+      // The optimiser: QEA (qea.*), an NLopt algorithm, random search, or QEA then a polish.
+      choice("optimizer.kind", "qea", {"qea", "nlopt", "random"},
+             "qea: Han & Kim's QEA (qea.*), with optimizer.polish after it if set; nlopt: "
+             "optimizer.algorithm over the parameters' [min, max]; random: uniform bit strings."),
+      choice("optimizer.algorithm", "GN_CRS2_LM",
+             {"GN_CRS2_LM", "GN_ISRES", "GN_ESCH", "GN_DIRECT_L", "GN_DIRECT", "LN_BOBYQA",
+              "LN_NELDERMEAD", "LN_SBPLX", "LN_COBYLA"},
+             "NLopt algorithm of optimizer.kind=nlopt (GN_: global, LN_: local from a random "
+             "start drawn from the seed)."),
+      integer("optimizer.evaluations", 0, at_least(0), at_most(kMaxEvaluations),
+              "Evaluation budget of nlopt and random; 0 means QEA's: qea.population x "
+              "qea.observations x (qea.generations + 1)."),
+      integer("optimizer.population", 0, at_least(0), at_most(kMaxBatch),
+              "Population of GN_CRS2_LM, GN_ISRES, GN_ESCH; 0 keeps NLopt's default."),
+      real("optimizer.initial_step", 0.0, at_least(0), at_most(1), "",
+           "Initial step of the LN_ algorithms as a fraction of each parameter's range; 0 "
+           "keeps NLopt's default."),
+      integer("optimizer.batch", 0, at_least(0), at_most(kMaxBatch),
+              "Candidates per generation of random search; 0 means qea.population x "
+              "qea.observations."),
+      choice("optimizer.polish", "none", {"none", "LN_BOBYQA", "LN_NELDERMEAD", "LN_SBPLX"},
+             "Local NLopt algorithm that polishes QEA's best solution b after QEA ends "
+             "(optimizer.kind=qea only)."),
+      integer("optimizer.polish_evaluations", 100, at_least(1), at_most(kMaxEvaluations),
+              "Evaluation budget of the polish, on top of QEA's."),
+      real("optimizer.polish_step", 0.01, above(0), at_most(1), "",
+           "Initial step of the polish as a fraction of each parameter's range."),
+  };
+}
+
+std::vector<config::CountLimit> optimizer_count_limits() {
+  using namespace config::declare;
+  return {
+      at_most_count("candidates per generation",
+                    {sum_of({"qea.population"}), sum_of({"qea.observations"})}, kMaxBatch),
+      at_most_count("evaluations of a QEA run",
+                    {sum_of({"qea.population"}), sum_of({"qea.observations"}),
+                     sum_of({"qea.generations"}, 1.0)},
+                    kMaxEvaluations),
+  };
+}
 
 namespace {
 

@@ -1,13 +1,21 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "core/config/config.hpp"
+#include "core/config/count_limit.hpp"
+#include "core/config/schema.hpp"
 #include "objectives/problem.hpp"
 #include "qea/optimizer.hpp"
 #include "qea/qea_settings.hpp"
 
 namespace evocpg {
+
+// The config keys of the optimisers (qea.*, optimizer.*) and the counts of candidates and
+// evaluations they make.
+std::vector<config::FieldSpec> optimizer_keys();
+std::vector<config::CountLimit> optimizer_count_limits();
 
 qea::QeaSettings qea_settings(const config::Config& config, bool minimize);
 

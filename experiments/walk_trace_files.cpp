@@ -2,7 +2,25 @@
 
 #include <fmt/format.h>
 
+#include "core/config/key_declarations.hpp"
+
 namespace evocpg {
+
+std::vector<config::FieldSpec> trace_keys() {
+  using namespace config::declare;
+  return {
+      presentation(
+          real("trace.duration", 10.0, above(0), at_most(kOneDay), "s", "Length of a trace.")),
+      presentation(integer("trace.every", 10, at_least(1), at_most(1e9),
+                           "Write every n-th integration step.")),
+  };
+}
+
+std::vector<config::CountLimit> trace_count_limits() {
+  using namespace config::declare;
+  return {at_most_count("rows of a trace", {sum_of({"trace.duration"}), over("cpg.dt")},
+                        kMaxStoredSamples)};
+}
 
 void write_walk_csv(std::ostream& out, const std::vector<sim::WalkSample>& samples,
                     std::size_t every) {

@@ -4,10 +4,16 @@
 #include <ostream>
 #include <vector>
 
+#include "core/config/count_limit.hpp"
+#include "core/config/schema.hpp"
 #include "sim/robot_model.hpp"
 #include "sim/walk.hpp"
 
 namespace evocpg {
+
+// The config keys of `evocpg trace` (trace.*) and the rows of a trace they make.
+std::vector<config::FieldSpec> trace_keys();
+std::vector<config::CountLimit> trace_count_limits();
 
 // A walk's time series as CSV, every `every`-th sample: the CPG outputs and gait pose (eqs
 // 1-16), the pelvis attitude and position, the eight FSR pads as the controller reads them

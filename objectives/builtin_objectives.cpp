@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/config/config_error.hpp"
+#include "core/config/key_declarations.hpp"
 #include "objectives/dejong.hpp"
 #include "objectives/f1_objective.hpp"
 #include "objectives/f2_objective.hpp"
@@ -24,9 +25,36 @@ Problem over_config_keys(const config::Config& config) {
   return problem;
 }
 
+std::vector<config::FieldSpec> dejong_keys() {
+  using namespace config::declare;
+  return {boolean("dejong.noise", true, "Gaussian noise of De Jong F4 (seeded per candidate).")};
+}
+
+std::vector<config::FieldSpec> knapsack_keys() {
+  using namespace config::declare;
+  return {
+      text("knapsack.instance", "",
+           "File of 'weight profit' lines; empty generates Han & Kim's instance."),
+      integer("knapsack.items", 100, at_least(1), at_most(10000), "Items of a generated instance."),
+      integer("knapsack.instance_seed", 1, at_least(0), {}, "Seed of a generated instance."),
+      real("knapsack.capacity", 0.0, at_least(0), {}, "",
+           "Knapsack capacity; 0 means half the total weight."),
+  };
+}
+
+std::vector<config::CountLimit> knapsack_count_limits() {
+  using namespace config::declare;
+  CountLimit qbits =
+      at_most_count("Q-bits of a knapsack population",
+                    {sum_of({"qea.population"}), sum_of({"knapsack.items"})}, kMaxQbits);
+  qbits.when_key = "objective";
+  qbits.when_value = "knapsack";
+  return {qbits};
+}
+
 ObjectiveType dejong_type(DeJongFunction function, std::string summary) {
   const std::string name = "dejong" + std::to_string(static_cast<int>(function));
-  return {name, std::move(summary), {}, {}, [function](const config::Config& config) {
+  return {name, std::move(summary), dejong_keys(), {}, [function](const config::Config& config) {
             require_no_parameters(config);
             Problem problem;
             problem.objective =
@@ -70,13 +98,15 @@ Problem knapsack_problem(const config::Config& config) {
 
 std::vector<ObjectiveType> builtin_objectives() {
   return {
-      {"f1", "eq 23 (no physics)", {}, {}, over_config_keys<F1Objective>},
-      {"f2", "eq 24 (a walk of HSR-IX in Bullet)", {}, {}, over_config_keys<F2Objective>},
+      {"f1", "eq 23 (no physics)", walk_spec_keys(), walk_spec_count_limits(),
+       over_config_keys<F1Objective>},
+      {"f2", "eq 24 (a walk of HSR-IX in Bullet)", walk_spec_keys(), walk_spec_count_limits(),
+       over_config_keys<F2Objective>},
       dejong_type(DeJongFunction::kSphere, "De Jong F1"),
       dejong_type(DeJongFunction::kRosenbrock, "De Jong F2"),
       dejong_type(DeJongFunction::kStep, "De Jong F3"),
       dejong_type(DeJongFunction::kQuartic, "De Jong F4"),
-      {"knapsack", "0/1 knapsack", {}, {}, knapsack_problem},
+      {"knapsack", "0/1 knapsack", knapsack_keys(), knapsack_count_limits(), knapsack_problem},
   };
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/config/config_error.hpp"
+#include "core/config/key_declarations.hpp"
 
 namespace evocpg {
 
@@ -73,6 +74,135 @@ constexpr std::array kRealKeys{
 };
 
 }  // namespace
+
+std::vector<config::FieldSpec> walk_spec_keys() {
+  using namespace config::declare;
+  return {
+      // Matsuoka network, eqs 1-3 and Tables I-II.
+      real("cpg.tau", 1.0, above(0), {}, "s", "Time constant tau of eq 1; the paper's A_tau."),
+      real("cpg.tau_ratio", 0.5, above(0), at_most(1), "", "tau/tau' (paper: 1/2)."),
+      real("cpg.beta", 2.5, above(0), {}, "", "Self-inhibition weight beta of eq 1."),
+      real("cpg.u0", 1.7886, above(0), {}, "", "Tonic input u0 of eq 1 (sets the amplitude)."),
+      real("cpg.w1", 4.718, {}, {}, "", "Free connecting weight w1 of Table I."),
+      real("cpg.w2", -3.907, {}, {}, "", "Free connecting weight w2 of Table I."),
+      real("cpg.dt", 0.001, at_least(kMinStep), at_most(0.1), "s", "Fixed RK4 step of eqs 1-2."),
+
+      // Gait generator, eqs 4-10 and 13-16. The paper gives A_x, A_y, A_z in cm.
+      real("gait.zc", 0.2395, above(0), {}, "m", "Offset Z_c: pelvis-to-ankle height."),
+      real("gait.ax", 0.015, at_least(0), {}, "m", "Sagittal amplitude A_x (eqs 6-7, 15-16)."),
+      real("gait.ay", 0.03, at_least(0), {}, "m", "Lateral amplitude A_y (eq 8)."),
+      real("gait.az", 0.01, at_least(0), {}, "m", "Vertical amplitude A_z (eqs 4-5, 13-14)."),
+      real("gait.a_theta", 0.0, at_least(0), {}, "rad",
+           "Shoulder pitch amplitude A_theta (eqs 9-10)."),
+      real("gait.uz", 0.0, at_least(0), {}, "",
+           "Double-support band u_z of eqs 13-14: double support while |y1-y2| < u_z."),
+      nullable_real("gait.ux", at_least(0), {}, "",
+                    "Band u_x of eqs 15-16; null means equal to gait.uz."),
+
+      // Sensory feedback, eqs 17-22.
+      boolean("feedback.enabled", false, "Feed the FSR signals into eq 1 (eqs 17-22)."),
+      real("feedback.k1", 0.0, {}, {}, "1/N", "Gain of S_v in feed_1 (eq 17)."),
+      real("feedback.k2", 0.0, {}, {}, "1/N", "Gain of S_l in feed_1 (eq 17)."),
+      real("feedback.k3", 0.0, {}, {}, "1/N", "Gain of S_s in feed_3 (eq 19)."),
+      real("feedback.k4", 0.0, {}, {}, "1/N", "Gain of S_v in feed_5 (eq 21)."),
+      real("feedback.k5", 0.0, {}, {}, "1/N", "Gain of S_l in feed_5 (eq 21)."),
+      real("feedback.mass", 5.5, above(0), {}, "kg", "Robot mass m in S_v = F_L + F_R - m g."),
+
+      // f1, eq 23.
+      real("f1.kp", 5.0, at_least(0), {}, "1/s", "Weight k_p of the phase term (paper: 5)."),
+      real("f1.ka", 1.0, at_least(0), {}, "", "Weight k_a of the amplitude terms."),
+      real("f1.duration", 60.0, above(0), at_most(kMaxF1Time), "tau",
+           "Simulated time of the free-running network, in units of tau."),
+      real("f1.transient", 20.0, at_least(0), at_most(kMaxF1Time), "tau",
+           "Time discarded before measuring, so the Table II start has reached the limit "
+           "cycle."),
+      real("f1.dt", 0.002, at_least(kMinStep), at_most(0.1), "tau", "RK4 step of the f1 rollout."),
+      boolean("f1.mirrored_half", true,
+              "Integrate the four-neuron reduction of the free-running CPG (neuron i + 4 "
+              "follows neuron i without feed); false integrates all eight neurons."),
+      real("f1.penalty", 100.0, {}, {}, "", "Fitness of a network that does not oscillate."),
+
+      // The robot in headless Bullet (f2 and its trace).
+      text("sim.model", "", "URDF of the robot; empty is the built-in HSR-IX (sim/models)."),
+      real("sim.dt", 0.001, at_least(kMinStep), at_most(0.01), "s", "Physics step."),
+      integer("sim.iterations", 20, at_least(1), at_most(10000),
+              "Constraint-solver iterations per step (see experiments/README.md for the "
+              "convergence study behind 20)."),
+      boolean("sim.articulated_warmstarting", true,
+              "Start the solver's motor, limit and contact rows of the robot from last step's "
+              "impulses (Bullet's SOLVER_USE_ARTICULATED_WARMSTARTING)."),
+      boolean("sim.implicit_cone_friction", false,
+              "Solve each contact's two friction directions as one cone row (Bullet's default) "
+              "instead of two independent rows."),
+      boolean("sim.merge_rigid_links", true,
+              "Build links behind frozen and fixed joints into their parent's body (one mass, "
+              "one compound collider)."),
+      boolean("sim.body_contact", false,
+              "Links other than the feet collide with the ground (false: only the FSR feet do)."),
+      boolean("sim.soft_contact", true,
+              "Damped-spring contact under the FSR pads (rigid pads when false)."),
+      real("sim.contact_stiffness", 3e4, above(0), {}, "N/m", "Pad contact stiffness."),
+      real("sim.contact_damping", 1e3, above(0), {}, "N s/m", "Pad contact damping."),
+      real("sim.friction", 1.0, at_least(0), {}, "", "Coulomb friction with the ground."),
+      real("sim.leg_bandwidth", 50.0, above(0), {}, "1/s",
+           "Position bandwidth of the leg servos (harmonic drives)."),
+      real("sim.arm_bandwidth", 20.0, above(0), {}, "1/s",
+           "Position bandwidth of the upper-body servos (RC servos)."),
+      real("sim.fsr_filter", 0.01, at_least(0), {}, "s",
+           "Time constant of the FSR low-pass (a real sensor's RC filter); 0 disables."),
+      real("sim.ground_slope", 0.0, above(-0.5), below(0.5), "rad",
+           "Slope of the ground along sim.ground_slope_direction (positive: uphill)."),
+      real("sim.ground_slope_direction", 0.0, at_least(-7.0), at_most(7.0), "rad",
+           "Direction the ground rises towards, from the walking direction towards the "
+           "robot's left (0: uphill ahead, pi: downhill ahead)."),
+      boolean("sim.freeze_upper_body", true,
+              "Build the upper-body joints the gait never moves (all but the shoulder "
+              "pitches) as rigid."),
+
+      // The walk that f2 scores (eq 24).
+      real("walk.duration", 30.0, above(0), at_most(kOneDay), "s",
+           "Walking time after the settle."),
+      real("walk.settle", 0.5, at_least(0), at_most(kOneDay), "s",
+           "Time holding the CPG's t = 0 pose before the CPG starts."),
+      real("walk.ramp", 0.0, at_least(0), {}, "s",
+           "Time over which the gait's excursions grow from 0 to full size; 0 starts at "
+           "full size."),
+      real("walk.push_time", 0.0, at_least(0), {}, "s",
+           "When a lateral push starts, after the CPG starts (with walk.push_impulse)."),
+      real("walk.push_impulse", 0.0, {}, {}, "N s",
+           "Impulse of a lateral push on the pelvis, towards the robot's left; 0: none."),
+      real("walk.push_duration", 0.1, above(0), {}, "s", "Time the push is spread over."),
+      real("walk.sample_period", 0.01, above(0), at_most(kOneDay), "s",
+           "Sampling period of the |pitch| and |roll| sums of eq 24."),
+      real("walk.ds_threshold", 0.1, above(0), below(1), "",
+           "A foot carries load above this share of m g (double support: both do)."),
+      real("walk.fall_height", 0.16, above(0), {}, "m",
+           "A fall: the pelvis centre below this height (standing: 0.2695 m)."),
+      real("walk.fall_tilt", 0.7853981633974483, above(0), {}, "rad",
+           "A fall: the pelvis pitch or roll beyond this (45 degrees)."),
+      real("f2.kp", 5.0, at_least(0), {}, "1/rad", "Weight k_p of the pitch sum (paper: 5)."),
+      real("f2.kr", 1.0, at_least(0), {}, "1/rad", "Weight k_r of the roll sum (paper: 1)."),
+      real("f2.fall_penalty", 1000.0, at_least(0), {}, "",
+           "P of eq 24 for a fall: fall_penalty * (2 - time walked / duration)."),
+  };
+}
+
+std::vector<config::CountLimit> walk_spec_count_limits() {
+  using namespace config::declare;
+  const CountTerm walk_time = sum_of({"walk.settle", "walk.duration"});
+  // With no sample, eq 24's sums are 0: a perfect fitness for any walk that stands.
+  CountLimit samples = at_most_count("samples of eq 24's sums in a walk",
+                                     {sum_of({"walk.duration"}), over("walk.sample_period")}, 0.0);
+  samples.max.reset();
+  samples.min = 1.0;
+  return {
+      at_most_count("control steps of a walk", {walk_time, over("cpg.dt")}, kMaxControlSteps),
+      at_most_count("physics steps of a walk", {walk_time, over("sim.dt")}, kMaxPhysicsSteps),
+      samples,
+      at_most_count("steps of the f1 rollout", {sum_of({"f1.duration"}), over("f1.dt")},
+                    kMaxStoredSamples),
+  };
+}
 
 sim::WalkSettings WalkSpec::settings() const {
   sim::WalkSettings settings = walk;

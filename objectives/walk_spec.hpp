@@ -4,6 +4,8 @@
 #include <vector>
 
 #include "core/config/config.hpp"
+#include "core/config/count_limit.hpp"
+#include "core/config/schema.hpp"
 #include "core/cpg/f1.hpp"
 #include "core/cpg/gait.hpp"
 #include "core/cpg/matsuoka.hpp"
@@ -30,6 +32,10 @@ struct WalkSpec {
 };
 
 WalkSpec compile_walk_spec(const config::Config& config);
+
+// The config keys of the spec's sections, and the counts of steps and samples they make.
+std::vector<config::FieldSpec> walk_spec_keys();
+std::vector<config::CountLimit> walk_spec_count_limits();
 
 // Writes one optimised value into a spec: what a `parameters:` key becomes once, at load.
 using SpecSetter = void (*)(WalkSpec& spec, double value);

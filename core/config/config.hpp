@@ -29,13 +29,12 @@ struct OptimizedParameter {
 class Config {
  public:
   // Throws ConfigError naming file, line and key for anything the schema does not allow.
-  static Config load(const std::filesystem::path& file,
-                     const std::vector<std::string>& overrides = {},
-                     const Schema& schema = evocpg_schema());
+  // `schema` is the program's (evocpg_schema() for evocpg) and must outlive the config.
+  static Config load(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                     const Schema& schema);
   static Config parse(const std::string& yaml_text, const std::string& source_name,
-                      const std::vector<std::string>& overrides = {},
-                      const Schema& schema = evocpg_schema());
-  static Config defaults(const Schema& schema = evocpg_schema());
+                      const std::vector<std::string>& overrides, const Schema& schema);
+  static Config defaults(const Schema& schema);
 
   double real(std::string_view path) const;
   std::optional<double> optional_real(std::string_view path) const;  // nullopt for null

@@ -15,8 +15,9 @@ struct Bound {
   bool inclusive = true;
 };
 
-// One documented config key. Every key a config may hold is declared once, in schema.cpp,
-// with its type, default, range and unit: the single place a user reads what a key means.
+// One documented config key: its type, default, range and unit. Each module declares its own
+// keys beside the code that reads them (key_declarations.hpp); a program's schema holds those
+// of every module it is made of.
 struct FieldSpec {
   std::string path;  // dotted, e.g. "cpg.tau"
   Kind kind;
@@ -47,8 +48,5 @@ class Schema {
   std::vector<FieldSpec> fields_;
   std::vector<CountLimit> count_limits_;
 };
-
-// The schema of every evocpg config.
-const Schema& evocpg_schema();
 
 }  // namespace evocpg::config

@@ -77,8 +77,9 @@ struct Job {
 
 class DdsWorker::Impl {
  public:
-  Impl(DdsWorkerOptions options, ObjectiveFactory make_objective)
+  Impl(DdsWorkerOptions options, const config::Schema& schema, ObjectiveFactory make_objective)
       : options_(std::move(options)),
+        schema_(schema),
         make_objective_(std::move(make_objective)),
         host_(host_name()),
         id_(new_worker_id(host_)),
@@ -159,8 +160,9 @@ class DdsWorker::Impl {
           fmt::format("build '{}' differs from this worker's '{}'", announcement.build_id, build_);
     } else {
       try {
-        const config::Config config = config::Config::parse(
-            announcement.config_yaml, fmt::format("config announced by run {}", run_id));
+        const config::Config config =
+            config::Config::parse(announcement.config_yaml,
+                                  fmt::format("config announced by run {}", run_id), {}, schema_);
         if (config.hash() != announcement.config_hash) {
           refusal = fmt::format("config hash {} announced, but this build computes {}",
                                 announcement.config_hash, config.hash());
@@ -348,6 +350,7 @@ class DdsWorker::Impl {
   }
 
   DdsWorkerOptions options_;
+  const config::Schema& schema_;
   ObjectiveFactory make_objective_;
   std::string host_;
   std::string id_;
@@ -373,8 +376,9 @@ class DdsWorker::Impl {
   std::vector<std::jthread> threads_;
 };
 
-DdsWorker::DdsWorker(DdsWorkerOptions options, ObjectiveFactory make_objective)
-    : impl_(std::make_unique<Impl>(std::move(options), std::move(make_objective))) {}
+DdsWorker::DdsWorker(DdsWorkerOptions options, const config::Schema& schema,
+                     ObjectiveFactory make_objective)
+    : impl_(std::make_unique<Impl>(std::move(options), schema, std::move(make_objective))) {}
 
 DdsWorker::~DdsWorker() = default;
 

@@ -26,7 +26,9 @@ struct DdsWorkerOptions {
 // sends the results back. Refusals are logged with their reason.
 class DdsWorker {
  public:
-  DdsWorker(DdsWorkerOptions options, ObjectiveFactory make_objective);
+  // Announced configs are read against `schema`, the program's, which must outlive this.
+  DdsWorker(DdsWorkerOptions options, const config::Schema& schema,
+            ObjectiveFactory make_objective);
   ~DdsWorker();
   DdsWorker(const DdsWorker&) = delete;
   DdsWorker& operator=(const DdsWorker&) = delete;

@@ -10,12 +10,14 @@
 #include <vector>
 
 #include "core/config/config.hpp"
+#include "experiments/evocpg_schema.hpp"
 #include "objectives/walk_spec.hpp"
 
 namespace {
 
 void BM_F2CandidateSettings(benchmark::State& state) {
-  const auto config = evocpg::config::Config::load(EVOCPG_SOURCE_DIR "/configs/paper/fig8.yaml");
+  const auto config = evocpg::config::Config::load(EVOCPG_SOURCE_DIR "/configs/paper/fig8.yaml", {},
+                                                   evocpg::evocpg_schema());
   const bool bound = state.range(0) != 0;
   const evocpg::WalkSpec spec = evocpg::compile_walk_spec(config);
   const std::vector<evocpg::SpecSetter> setters = evocpg::bind_walk_parameters(config);

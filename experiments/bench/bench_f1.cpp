@@ -7,13 +7,15 @@
 
 #include "core/config/config.hpp"
 #include "core/eval/local_evaluator.hpp"
+#include "experiments/evocpg_schema.hpp"
 #include "experiments/optimizer_factory.hpp"
 #include "objectives/problem.hpp"
 
 namespace {
 
 evocpg::config::Config paper_f1_config(const std::vector<std::string>& overrides = {}) {
-  return evocpg::config::Config::load(EVOCPG_SOURCE_DIR "/configs/paper/f1.yaml", overrides);
+  return evocpg::config::Config::load(EVOCPG_SOURCE_DIR "/configs/paper/f1.yaml", overrides,
+                                      evocpg::evocpg_schema());
 }
 
 // One f1 evaluation of the paper's weights: 60 tau of the network, on its four-neuron
@@ -50,7 +52,8 @@ BENCHMARK(BM_F1Generation)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRe
 // The optimiser's own cost per generation (ask + tell) on De Jong F2, Han's settings.
 void BM_QeaGenerationOverhead(benchmark::State& state) {
   const auto config = evocpg::config::Config::parse(
-      "objective: dejong2\nqea: {population: 15, generations: 1000000}\n", "bench");
+      "objective: dejong2\nqea: {population: 15, generations: 1000000}\n", "bench", {},
+      evocpg::evocpg_schema());
   const evocpg::Problem problem = evocpg::make_problem(config);
   const auto optimizer = evocpg::make_optimizer(config, problem);
   std::vector<double> fitness;

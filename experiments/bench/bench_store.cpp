@@ -8,6 +8,7 @@
 #include "core/config/config.hpp"
 #include "core/store/sqlite_run_store.hpp"
 #include "core/store/store_schema.hpp"
+#include "experiments/evocpg_schema.hpp"
 #include "experiments/optimizer_factory.hpp"
 #include "objectives/problem.hpp"
 
@@ -47,8 +48,9 @@ evocpg::store::GenerationRecord fig8_generation(int number, evocpg::qea::Optimiz
 }
 
 void BM_CommitFig8Generation(benchmark::State& state) {
-  const auto config = evocpg::config::Config::load(
-      std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/fig8.yaml", {"qea.generations=100000"});
+  const auto config =
+      evocpg::config::Config::load(std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/fig8.yaml",
+                                   {"qea.generations=100000"}, evocpg::evocpg_schema());
   const evocpg::Problem problem = evocpg::make_problem(config);
   const auto optimizer = evocpg::make_optimizer(config, problem);
   const fs::path dir = fs::temp_directory_path() / "evocpg-bench-store";

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/config/config.hpp"
+#include "experiments/evocpg_schema.hpp"
 #include "objectives/f2_objective.hpp"
 
 namespace {
@@ -54,8 +55,8 @@ void BM_Fig7Walk(benchmark::State& state) {
   const PhysicsSetting& setting = kSettings.at(static_cast<std::size_t>(state.range(0)));
   std::vector<std::string> overrides = {"walk.duration=10"};
   overrides.insert(overrides.end(), setting.overrides.begin(), setting.overrides.end());
-  const auto config =
-      evocpg::config::Config::load(EVOCPG_SOURCE_DIR "/configs/paper/fig7-uz04.yaml", overrides);
+  const auto config = evocpg::config::Config::load(
+      EVOCPG_SOURCE_DIR "/configs/paper/fig7-uz04.yaml", overrides, evocpg::evocpg_schema());
   const evocpg::F2Objective objective(config);
   const double dt = config.real("sim.dt");
   double simulated = 0.0, cpu = 0.0, wall = 0.0, physics = 0.0, fell = 0.0;

@@ -9,6 +9,7 @@
 #include "core/eval/seeding.hpp"
 #include "core/store/run_store.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
 
 namespace evocpg::cli {
@@ -26,7 +27,8 @@ void add_eval(CLI::App& app, EvalArgs& args) {
 }
 
 int eval_command(const EvalArgs& args) {
-  const config::Config config = config::Config::load(args.config, args.overrides);
+  const config::Config config =
+      config::Config::load(args.config, args.overrides, evocpg::evocpg_schema());
   const Problem problem = make_problem(config);
   std::vector<double> values = args.values.empty() ? current_values(config, problem) : args.values;
   if (values.size() != problem.space.parameters.size()) {

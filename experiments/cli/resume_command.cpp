@@ -4,6 +4,7 @@
 #include "core/store/run_reader.hpp"
 #include "core/store/sqlite_run_store.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/evocpg_schema.hpp"
 #include "experiments/run/evaluator_provider.hpp"
 #include "experiments/run/run_execution.hpp"
 #include "experiments/run/stop_signal.hpp"
@@ -21,13 +22,13 @@ void add_resume(CLI::App& app, ResumeArgs& args) {
 }
 
 int resume_command(const ResumeArgs& args) {
-  config::Config config = config::Config::defaults();
+  config::Config config = config::Config::defaults(evocpg::evocpg_schema());
   {
     const store::RunReader reader(args.directory);
     const store::RunSummary summary = reader.summary();
     // Read as if from the original file, so relative paths in it resolve as they did.
-    config =
-        config::Config::parse(reader.run().config_yaml, reader.run().config_source, args.overrides);
+    config = config::Config::parse(reader.run().config_yaml, reader.run().config_source,
+                                   args.overrides, evocpg::evocpg_schema());
     if (summary.status == "finished") {
       fmt::print("run {}: finished after {} generations, {} evaluations; nothing to resume\n",
                  args.directory, summary.generations, summary.evaluations);

@@ -6,6 +6,7 @@
 #include "core/store/sqlite_run_store.hpp"
 #include "core/store/store_schema.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/evocpg_schema.hpp"
 #include "experiments/run/evaluator_provider.hpp"
 #include "experiments/run/run_execution.hpp"
 #include "experiments/run/stop_signal.hpp"
@@ -41,7 +42,8 @@ void add_run(CLI::App& app, RunArgs& args) {
 }
 
 int run_command(const RunArgs& args) {
-  const config::Config config = config::Config::load(args.config, args.overrides);
+  const config::Config config =
+      config::Config::load(args.config, args.overrides, evocpg::evocpg_schema());
   if (!config.sweep().empty()) {
     throw UsageError(args.config + " has a sweep: section; run it with evocpg sweep " +
                      args.config + " --out DIR");

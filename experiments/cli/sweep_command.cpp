@@ -13,6 +13,7 @@
 #include "core/store/store_schema.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/csv_writer.hpp"
+#include "experiments/evocpg_schema.hpp"
 #include "experiments/run/evaluator_provider.hpp"
 #include "experiments/run/run_execution.hpp"
 #include "experiments/run/stop_signal.hpp"
@@ -87,7 +88,8 @@ void add_sweep(CLI::App& app, SweepArgs& args) {
 }
 
 int sweep_command(const SweepArgs& args) {
-  const config::Config base = config::Config::load(args.config, args.overrides);
+  const config::Config base =
+      config::Config::load(args.config, args.overrides, evocpg::evocpg_schema());
   if (base.sweep().empty()) {
     throw UsageError(args.config + " has no sweep: section; run it with evocpg run");
   }

@@ -5,6 +5,7 @@
 #include "core/config/config.hpp"
 #include "core/cpg/cpg_trace.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/evocpg_schema.hpp"
 #include "experiments/walk_trace_files.hpp"
 #include "objectives/f2_objective.hpp"
 #include "objectives/walk_spec.hpp"
@@ -38,7 +39,8 @@ void add_trace(CLI::App& app, TraceArgs& args) {
 }
 
 int trace_command(const TraceArgs& args) {
-  const config::Config config = config::Config::load(args.config, args.overrides);
+  const config::Config config =
+      config::Config::load(args.config, args.overrides, evocpg::evocpg_schema());
   const std::string& objective = config.text("objective");
   if (objective != "f2" && !args.skeleton.empty()) {
     throw UsageError("--skeleton needs a walk: objective f2");

@@ -5,6 +5,7 @@
 
 #include "core/dist/dds_worker.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
 
 namespace evocpg::cli {
@@ -36,8 +37,9 @@ int worker_command(const WorkerArgs& args) {
   options.domain = args.domain;
   options.slots = args.slots;
   options.threads = args.threads;
-  dist::DdsWorker worker(
-      options, [](const config::Config& config) { return make_problem(config).objective; });
+  dist::DdsWorker worker(options, evocpg_schema(), [](const config::Config& config) {
+    return make_problem(config).objective;
+  });
   std::jthread signal_waiter([&worker, stop_signals] {
     int signal = 0;
     sigwait(&stop_signals, &signal);

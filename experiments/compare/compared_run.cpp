@@ -7,6 +7,7 @@
 #include "core/config/config.hpp"
 #include "core/eval/json_number.hpp"
 #include "core/eval/local_evaluator.hpp"
+#include "experiments/evocpg_schema.hpp"
 #include "experiments/optimizer_factory.hpp"
 #include "experiments/run/generation_loop.hpp"
 #include "objectives/problem.hpp"
@@ -44,7 +45,8 @@ RunTrace run_compared(const ComparedProblem& compared, const ComparedOptimizer& 
   std::vector<std::string> overrides = compared.overrides;
   overrides.insert(overrides.end(), contestant.overrides.begin(), contestant.overrides.end());
   overrides.push_back("seed=" + std::to_string(seed));
-  const config::Config config = config::Config::load(compared.config, overrides);
+  const config::Config config =
+      config::Config::load(compared.config, overrides, evocpg::evocpg_schema());
   const Problem problem = make_problem(config);
   const auto optimizer = make_optimizer(config, problem);
   LocalEvaluator evaluator(*problem.objective, 1);

@@ -14,6 +14,7 @@
 #include "core/store/sqlite_run_store.hpp"
 #include "core/store/store_schema.hpp"
 #include "experiments/atomic_file.hpp"
+#include "experiments/evocpg_schema.hpp"
 #include "experiments/run/evaluator_provider.hpp"
 #include "experiments/run/run_execution.hpp"
 #include "experiments/run/stop_signal.hpp"
@@ -60,7 +61,7 @@ config::Config Experiment::load(const std::string& config_file,
     all.push_back("evaluator.kind=local");
   }
   all.insert(all.end(), options_.evaluator_settings.begin(), options_.evaluator_settings.end());
-  return config::Config::load(options_.source / config_file, all);
+  return config::Config::load(options_.source / config_file, all, evocpg::evocpg_schema());
 }
 
 store::RunSummary Experiment::optimize(const config::Config& config, const std::string& run) {

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "core/config/key_declarations.hpp"
 #include "core/eval/local_evaluator.hpp"
 #include "experiments/usage_error.hpp"
 #ifdef EVOCPG_WITH_DDS
@@ -16,6 +17,38 @@ class LocalWorkerProcesses {};
 #endif
 
 namespace evocpg {
+
+std::vector<config::FieldSpec> evaluator_keys() {
+  using namespace config::declare;
+  return {
+      presentation(choice("evaluator.kind", "local", {"local", "dds"},
+                          "Where candidates are evaluated: this process, or `evocpg worker` "
+                          "processes over Cyclone DDS.")),
+      presentation(integer("evaluator.jobs", 0, at_least(0), at_most(1024),
+                           "Worker threads of the local evaluator; 0 means every core.")),
+      presentation(integer("evaluator.domain", 0, at_least(0), at_most(230),
+                           "DDS domain id of the master and its workers.")),
+      presentation(text("evaluator.dds_config", "",
+                        "Cyclone DDS XML configuration file; empty uses CYCLONEDDS_URI.")),
+      presentation(integer("evaluator.min_workers", 1, at_least(1), at_most(10000),
+                           "DDS workers to wait for before the first generation.")),
+      presentation(integer("evaluator.spawn", 0, at_least(0), at_most(256),
+                           "Local `evocpg worker` processes the master starts and stops.")),
+      presentation(real("evaluator.lease", 1.0, above(0), at_most(3600), "s",
+                        "Liveliness lease of DDS workers: a silent worker's tasks are "
+                        "re-queued after it.")),
+      presentation(integer("evaluator.max_attempts", 3, at_least(1), at_most(1000),
+                           "Distinct DDS workers that had started a task it may be lost on "
+                           "before it is FAILED.")),
+      presentation(real("evaluator.timeout_factor", 10.0, at_least(1), at_most(1000), "",
+                        "A DDS worker is hung after this many times the longest evaluation "
+                        "without a result.")),
+      presentation(real("evaluator.timeout_min", 2.0, above(0), at_most(kOneDay), "s",
+                        "Lower bound of the hung-worker timeout.")),
+      presentation(real("evaluator.initial_timeout", 60.0, above(0), at_most(kOneDay), "s",
+                        "Hung-worker timeout before any evaluation time has been observed.")),
+  };
+}
 
 EvaluatorProvider::EvaluatorProvider(const config::Config& config, int jobs)
     : jobs_(jobs >= 0 ? jobs : static_cast<int>(config.integer("evaluator.jobs"))) {

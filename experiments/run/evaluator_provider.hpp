@@ -1,8 +1,10 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "core/config/config.hpp"
+#include "core/config/schema.hpp"
 #include "core/eval/evaluator.hpp"
 #include "objectives/problem.hpp"
 
@@ -11,6 +13,10 @@ namespace evocpg {
 namespace dist {
 class LocalWorkerProcesses;
 }
+
+// The config keys of the evaluators (evaluator.*): where candidates are evaluated, never
+// what they evaluate to.
+std::vector<config::FieldSpec> evaluator_keys();
 
 // Makes the evaluator each run of a command uses, as evaluator.kind says, and owns what the
 // runs share: the local DDS workers evaluator.spawn asks for, started once and stopped when

@@ -1,1 +1,1 @@
-evocpg_add_test(config_tests SOURCES config_test.cpp schema_bounds_test.cpp LIBS evocpg_core)
+evocpg_add_test(config_tests SOURCES config_test.cpp schema_bounds_test.cpp LIBS evocpg_experiments)

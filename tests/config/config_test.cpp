@@ -8,6 +8,7 @@
 
 #include "core/config/config_error.hpp"
 #include "core/config/sweep_expansion.hpp"
+#include "experiments/evocpg_schema.hpp"
 
 namespace evocpg::config {
 namespace {
@@ -16,7 +17,7 @@ using ::testing::HasSubstr;
 
 std::string error_of(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
   try {
-    Config::parse(yaml, "test.yaml", overrides);
+    Config::parse(yaml, "test.yaml", overrides, evocpg::evocpg_schema());
   } catch (const ConfigError& e) {
     return e.what();
   }
@@ -24,7 +25,7 @@ std::string error_of(const std::string& yaml, const std::vector<std::string>& ov
 }
 
 TEST(Config, DefaultsComeFromTheSchema) {
-  const Config c = Config::defaults();
+  const Config c = Config::defaults(evocpg::evocpg_schema());
   EXPECT_EQ(c.text("objective"), "f1");
   EXPECT_DOUBLE_EQ(c.real("cpg.tau_ratio"), 0.5);
   EXPECT_DOUBLE_EQ(c.real("gait.zc"), 0.2395);
@@ -33,7 +34,8 @@ TEST(Config, DefaultsComeFromTheSchema) {
 }
 
 TEST(Config, NestedAndFlatValuesOverrideDefaults) {
-  const Config c = Config::parse("cpg:\n  tau: 1.7\n  beta: 3\ngait: {uz: 0.4, ux: 0.3}\n", "t");
+  const Config c = Config::parse("cpg:\n  tau: 1.7\n  beta: 3\ngait: {uz: 0.4, ux: 0.3}\n", "t", {},
+                                 evocpg::evocpg_schema());
   EXPECT_DOUBLE_EQ(c.real("cpg.tau"), 1.7);
   EXPECT_DOUBLE_EQ(c.real("cpg.beta"), 3.0);  // an integer is a valid real
   EXPECT_DOUBLE_EQ(*c.optional_real("gait.ux"), 0.3);
@@ -76,7 +78,7 @@ TEST(Config, SyntaxErrorsCarryTheirPlace) {
 
 TEST(Config, MissingFilesAreReported) {
   try {
-    Config::load("/nonexistent/evocpg.yaml");
+    Config::load("/nonexistent/evocpg.yaml", {}, evocpg::evocpg_schema());
     FAIL() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_THAT(e.what(), HasSubstr("/nonexistent/evocpg.yaml: cannot open config file"));
@@ -85,7 +87,7 @@ TEST(Config, MissingFilesAreReported) {
   std::filesystem::create_directories(dir);
   const auto file = dir / "knap.yaml";
   std::ofstream(file) << "objective: knapsack\nknapsack:\n  instance: missing.txt\n";
-  const Config c = Config::load(file);
+  const Config c = Config::load(file, {}, evocpg::evocpg_schema());
   try {
     c.existing_file("knapsack.instance");
     FAIL() << "no error";
@@ -96,7 +98,8 @@ TEST(Config, MissingFilesAreReported) {
 }
 
 TEST(Config, OverridesAreValidatedLikeTheFile) {
-  const Config c = Config::parse("cpg: {tau: 1.0}\n", "t", {"cpg.tau=1.7", "gait.uz=0.4"});
+  const Config c = Config::parse("cpg: {tau: 1.0}\n", "t", {"cpg.tau=1.7", "gait.uz=0.4"},
+                                 evocpg::evocpg_schema());
   EXPECT_DOUBLE_EQ(c.real("cpg.tau"), 1.7);
   EXPECT_EQ(c.where("cpg.tau").source, "command line");
   EXPECT_THAT(error_of("seed: 1\n", {"cpg.bta=1"}),
@@ -109,7 +112,7 @@ TEST(Config, OverridesAreValidatedLikeTheFile) {
 TEST(Config, ParametersSectionMapsConfigKeys) {
   const Config c = Config::parse(
       "parameters:\n  cpg.w1: {min: 0, max: 8, bits: 12}\n  cpg.w2: {min: -8, max: 0}\n", "t",
-      {"parameters.cpg.w2.bits=10"});
+      {"parameters.cpg.w2.bits=10"}, evocpg::evocpg_schema());
   ASSERT_EQ(c.parameters().size(), 2u);
   EXPECT_EQ(c.parameters()[0].path, "cpg.w1");
   EXPECT_EQ(c.parameters()[0].bits, 12);
@@ -134,24 +137,26 @@ TEST(Config, ParametersSectionErrors) {
 }
 
 TEST(Config, HashIgnoresFormattingAndPresentationKeys) {
-  const Config a = Config::parse("cpg: {tau: 1.0}\n", "a");
-  const Config b = Config::parse("cpg:\n  tau: 1\nevaluator: {jobs: 3}\ndescription: x\n", "b");
+  const Config a = Config::parse("cpg: {tau: 1.0}\n", "a", {}, evocpg::evocpg_schema());
+  const Config b = Config::parse("cpg:\n  tau: 1\nevaluator: {jobs: 3}\ndescription: x\n", "b", {},
+                                 evocpg::evocpg_schema());
   EXPECT_EQ(a.hash(), b.hash());
-  const Config c = Config::parse("cpg: {tau: 1.0000000000000002}\n", "c");
+  const Config c =
+      Config::parse("cpg: {tau: 1.0000000000000002}\n", "c", {}, evocpg::evocpg_schema());
   EXPECT_NE(a.hash(), c.hash());
   EXPECT_EQ(a.hash().size(), 16u);
 }
 
 TEST(Config, EffectiveYamlReadsBackToTheSameConfig) {
   const Config a = Config::parse(
-      "cpg: {tau: 0.1}\ngait: {uz: 0.4}\nparameters:\n  cpg.w1: {min: 0.1, max: 8, bits: 9}\n",
-      "a");
-  const Config b = Config::parse(a.to_yaml(), "b");
+      "cpg: {tau: 0.1}\ngait: {uz: 0.4}\nparameters:\n  cpg.w1: {min: 0.1, max: 8, bits: 9}\n", "a",
+      {}, evocpg::evocpg_schema());
+  const Config b = Config::parse(a.to_yaml(), "b", {}, evocpg::evocpg_schema());
   EXPECT_EQ(a.canonical(), b.canonical());
 }
 
 TEST(Config, WithValueValidates) {
-  const Config a = Config::defaults();
+  const Config a = Config::defaults(evocpg::evocpg_schema());
   EXPECT_DOUBLE_EQ(a.with_value("cpg.w1", 3.0).real("cpg.w1"), 3.0);
   EXPECT_THROW(a.with_value("cpg.tau", -1.0), ConfigError);
   EXPECT_THROW(a.with_value("cpg.nope", 1.0), ConfigError);
@@ -194,7 +199,7 @@ TEST(Config, OnlyARegularFileOfAtMostAMebibyteIsRead) {
   std::filesystem::create_directories(dir);
   auto error_loading = [](const std::filesystem::path& file) -> std::string {
     try {
-      Config::load(file);
+      Config::load(file, {}, evocpg::evocpg_schema());
     } catch (const ConfigError& e) {
       return e.what();
     }
@@ -207,7 +212,7 @@ TEST(Config, OnlyARegularFileOfAtMostAMebibyteIsRead) {
   EXPECT_THAT(error_loading(big), HasSubstr("big.yaml: larger than 1 MiB"));
   const auto small = dir / "small.yaml";
   std::ofstream(small) << "seed: 4\n";
-  EXPECT_EQ(Config::load(small).integer("seed"), 4);
+  EXPECT_EQ(Config::load(small, {}, evocpg::evocpg_schema()).integer("seed"), 4);
 }
 
 TEST(Config, TextMustBeUtf8) {
@@ -221,12 +226,16 @@ TEST(Config, TextMustBeUtf8) {
               HasSubstr("command line: k\xef\xbf\xbdy: not valid UTF-8"));
   // What is not UTF-8 is shown replaced, never passed on.
   EXPECT_THAT(error_of("objective: f\xff\n"), HasSubstr("objective: \"f\xef\xbf\xbd\" is not"));
-  EXPECT_EQ(Config::parse("description: caf\xc3\xa9\n", "t").text("description"), "caf\xc3\xa9");
+  EXPECT_EQ(Config::parse("description: caf\xc3\xa9\n", "t", {}, evocpg::evocpg_schema())
+                .text("description"),
+            "caf\xc3\xa9");
 }
 
 TEST(Config, TextOutsideValuesMustBeUtf8Too) {
   EXPECT_THAT(error_of("seed: 1\n# caf\xe9\n"), HasSubstr("test.yaml:2:1: not valid UTF-8 text"));
-  EXPECT_EQ(Config::parse("seed: 1 # caf\xc3\xa9\n", "t").integer("seed"), 1);
+  EXPECT_EQ(
+      Config::parse("seed: 1 # caf\xc3\xa9\n", "t", {}, evocpg::evocpg_schema()).integer("seed"),
+      1);
 }
 
 // Content after the first document is no part of what the loader reads: refused, not
@@ -242,8 +251,13 @@ TEST(Config, ASecondDocumentIsRefused) {
   EXPECT_THAT(error_of("seed: 3\n", {"seed=1\n---\n2"}),
               HasSubstr("seed: the value \"1\\n---\\n2\" holds a second YAML document"));
   // One document: marked at its start and its end, or holding "---" inside a block scalar.
-  EXPECT_EQ(Config::parse("# run\n---\nseed: 2\n...\n# end\n", "t").integer("seed"), 2);
-  EXPECT_EQ(Config::parse("description: |\n  ---\n  ...\nseed: 4\n", "t").integer("seed"), 4);
+  EXPECT_EQ(Config::parse("# run\n---\nseed: 2\n...\n# end\n", "t", {}, evocpg::evocpg_schema())
+                .integer("seed"),
+            2);
+  EXPECT_EQ(
+      Config::parse("description: |\n  ---\n  ...\nseed: 4\n", "t", {}, evocpg::evocpg_schema())
+          .integer("seed"),
+      4);
 }
 
 // On this input yaml-cpp's parser yields empty documents without end; the loader reads no
@@ -282,12 +296,12 @@ TEST(Config, CountsOfSeveralKeysAreBoundedAtLoad) {
   const Config sweep = Config::parse(
       "parameters:\n  cpg.w1: {min: 0, max: 8}\nsweep:\n  zip:\n    walk.duration: [10, 86400]\n"
       "    cpg.dt: [1.0e-6, 0.001]\n",
-      "sweep.yaml");
+      "sweep.yaml", {}, evocpg::evocpg_schema());
   EXPECT_EQ(expand_sweep(sweep).size(), 2u);
   const Config over = Config::parse(
       "parameters:\n  cpg.w1: {min: 0, max: 8}\nsweep:\n  grid:\n    walk.duration: [10, 86400]\n"
       "    cpg.dt: [1.0e-6, 0.001]\n",
-      "sweep.yaml");
+      "sweep.yaml", {}, evocpg::evocpg_schema());
   EXPECT_THROW(expand_sweep(over), ConfigError);
 }
 

@@ -12,6 +12,7 @@
 
 #include "core/config/config.hpp"
 #include "core/config/config_error.hpp"
+#include "experiments/evocpg_schema.hpp"
 
 namespace evocpg::config {
 namespace {
@@ -222,8 +223,9 @@ TEST(SchemaBounds, EveryDerivedCountIsAcceptedAtItsLimitAndRejectedJustPastIt) {
 
 // Defaults, and the shipped configs, stay inside every count.
 TEST(SchemaBounds, DefaultsPassEveryLimit) {
-  EXPECT_NO_THROW(Config::parse("seed: 1\n", "defaults.yaml"));
-  EXPECT_NO_THROW(Config::parse("objective: knapsack\n", "defaults.yaml"));
+  EXPECT_NO_THROW(Config::parse("seed: 1\n", "defaults.yaml", {}, evocpg::evocpg_schema()));
+  EXPECT_NO_THROW(
+      Config::parse("objective: knapsack\n", "defaults.yaml", {}, evocpg::evocpg_schema()));
 }
 
 }  // namespace

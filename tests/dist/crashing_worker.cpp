@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "core/dist/dds_worker.hpp"
+#include "experiments/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
 #include "tests/dist/crash_marker.hpp"
 
@@ -40,9 +41,10 @@ int main(int argc, char** argv) {
     if (flag == "--domain") options.domain = std::stoi(argv[i + 1]);
     if (flag == "--slots") options.slots = std::stoi(argv[i + 1]);
   }
-  evocpg::dist::DdsWorker worker(options, [](const evocpg::config::Config& config) {
-    return std::make_unique<CrashingObjective>(evocpg::make_problem(config).objective);
-  });
+  evocpg::dist::DdsWorker worker(
+      options, evocpg::evocpg_schema(), [](const evocpg::config::Config& config) {
+        return std::make_unique<CrashingObjective>(evocpg::make_problem(config).objective);
+      });
   std::jthread waiter([&worker, stop_signals] {
     int signal = 0;
     sigwait(&stop_signals, &signal);

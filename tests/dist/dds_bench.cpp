@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "core/dist/dds_evaluator.hpp"
+#include "experiments/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
 #include "tests/dist/dds_test_support.hpp"
 
@@ -22,8 +23,8 @@ using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
 
 config::Config null_objective() {
-  return config::Config::load(std::string(EVOCPG_SOURCE_DIR) +
-                              "/configs/benchmarks/dejong_f1.yaml");
+  return config::Config::load(std::string(EVOCPG_SOURCE_DIR) + "/configs/benchmarks/dejong_f1.yaml",
+                              {}, evocpg::evocpg_schema());
 }
 
 void throughput(int workers, int slots, std::size_t tasks_per_batch) {
@@ -55,8 +56,8 @@ void throughput(int workers, int slots, std::size_t tasks_per_batch) {
 
 void kill_to_requeue(double lease_s) {
   const int domain = use_loopback_domain();
-  const config::Config config =
-      config::Config::load(std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/f1.yaml");
+  const config::Config config = config::Config::load(
+      std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/f1.yaml", {}, evocpg::evocpg_schema());
   std::optional<Clock::time_point> killed;
   std::optional<Clock::time_point> requeued;
   std::size_t accepted = 0;

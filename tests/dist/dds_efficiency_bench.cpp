@@ -21,6 +21,7 @@
 
 #include "core/dist/dds_evaluator.hpp"
 #include "core/eval/local_evaluator.hpp"
+#include "experiments/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
 #include "tests/dist/dds_test_support.hpp"
 
@@ -46,7 +47,7 @@ std::vector<Task> bench_tasks(const config::Config& config, std::size_t count,
 
 config::Config fig8() {
   return config::Config::load(std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/fig8.yaml",
-                              {"walk.duration=" + walk_duration});
+                              {"walk.duration=" + walk_duration}, evocpg::evocpg_schema());
 }
 
 // Each walk's own wall time on one thread, from the single-thread local run: what any

@@ -21,6 +21,7 @@
 
 #include "core/eval/local_evaluator.hpp"
 #include "core/eval/seeding.hpp"
+#include "experiments/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
 
 extern char** environ;
@@ -131,12 +132,13 @@ bool wait_for_text(const std::filesystem::path& file, const std::string& text,
 }
 
 config::Config paper_f1(const std::vector<std::string>& overrides) {
-  return config::Config::load(std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/f1.yaml", overrides);
+  return config::Config::load(std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/f1.yaml", overrides,
+                              evocpg::evocpg_schema());
 }
 
 config::Config dejong2() {
-  return config::Config::load(std::string(EVOCPG_SOURCE_DIR) +
-                              "/configs/benchmarks/dejong_f2.yaml");
+  return config::Config::load(std::string(EVOCPG_SOURCE_DIR) + "/configs/benchmarks/dejong_f2.yaml",
+                              {}, evocpg::evocpg_schema());
 }
 
 std::vector<Task> spread_tasks(const config::Config& config, std::size_t count,

@@ -9,19 +9,22 @@
 #include "core/config/config.hpp"
 #include "core/dist/dds_evaluator_options.hpp"
 #include "core/dist/samples.hpp"
+#include "experiments/evocpg_schema.hpp"
 
 namespace evocpg::dist {
 namespace {
 
 config::Config load(const std::string& relative, const std::vector<std::string>& overrides = {}) {
-  return config::Config::load(std::string(EVOCPG_SOURCE_DIR) + "/" + relative, overrides);
+  return config::Config::load(std::string(EVOCPG_SOURCE_DIR) + "/" + relative, overrides,
+                              evocpg::evocpg_schema());
 }
 
 TEST(Protocol, AnnouncedConfigReproducesItsHash) {
   for (const std::string file : {"configs/paper/f1.yaml", "configs/benchmarks/dejong_f2.yaml",
                                  "configs/benchmarks/knapsack.yaml"}) {
     const config::Config config = load(file, {"seed=7", "cpg.beta=2.25"});
-    const config::Config announced = config::Config::parse(config.to_yaml(), "announced");
+    const config::Config announced =
+        config::Config::parse(config.to_yaml(), "announced", {}, evocpg::evocpg_schema());
     EXPECT_EQ(announced.hash(), config.hash()) << file;
     EXPECT_EQ(announced.parameters().size(), config.parameters().size()) << file;
   }

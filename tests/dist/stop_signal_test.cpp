@@ -17,6 +17,7 @@
 #include "core/eval/local_evaluator.hpp"
 #include "core/store/run_reader.hpp"
 #include "core/store/store_schema.hpp"
+#include "experiments/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
 #include "tests/dist/dds_test_support.hpp"
 #include "tests/store/run_history.hpp"
@@ -169,7 +170,8 @@ TEST_F(StopSignal, SigtermAbandonsAGenerationOfLongWalksWithinTwoSeconds) {
   // two threads walk population x 2 candidates, each taking what one walk takes here.
   std::vector<std::string> overrides{"walk.duration=3", "qea.generations=1", "seed=2",
                                      "qea.observations=2", "evaluator.jobs=2"};
-  const double walk = walk_seconds(config::Config::load(fig8_config, overrides));
+  const double walk =
+      walk_seconds(config::Config::load(fig8_config, overrides, evocpg::evocpg_schema()));
   const int population = static_cast<int>(std::ceil(3.0 * 2.0 / walk));
   overrides.push_back("qea.population=" + std::to_string(population));
   std::vector<std::string> run{"run", fig8_config};
@@ -212,11 +214,13 @@ TEST_F(StopSignal, AWorkerAbandonsTheTaskOfARunThatEnded) {
   // leaves room for that, and costs nothing unless it is not dropped.
   constexpr double timed_duration_s = 20;
   constexpr double longer = 10;
-  const config::Config timed_walk =
-      config::Config::load(fig8_config, {"walk.duration=" + std::to_string(timed_duration_s)});
+  const config::Config timed_walk = config::Config::load(
+      fig8_config, {"walk.duration=" + std::to_string(timed_duration_s)}, evocpg::evocpg_schema());
   const config::Config long_walk = config::Config::load(
-      fig8_config, {"walk.duration=" + std::to_string(longer * timed_duration_s)});
-  const config::Config short_walk = config::Config::load(fig8_config, {"walk.duration=0.5"});
+      fig8_config, {"walk.duration=" + std::to_string(longer * timed_duration_s)},
+      evocpg::evocpg_schema());
+  const config::Config short_walk =
+      config::Config::load(fig8_config, {"walk.duration=0.5"}, evocpg::evocpg_schema());
   // The config's own gains: a walk to the end (other gains may fall early).
   const std::vector<Task> walked{{0, current_values(long_walk, make_problem(long_walk)), 0}};
   const double walk = walk_seconds(timed_walk, walked[0].values);

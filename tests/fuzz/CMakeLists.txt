@@ -40,7 +40,7 @@ function(evocpg_add_fuzzer harness)
   set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT ${limit})
 endfunction()
 
-evocpg_add_fuzzer(config LIBS evocpg_core)
+evocpg_add_fuzzer(config LIBS evocpg_experiments)
 evocpg_add_fuzzer(urdf LIBS evocpg_sim)
 evocpg_add_fuzzer(knapsack LIBS evocpg_objectives)
 evocpg_add_fuzzer(run_store LIBS evocpg_experiments)

@@ -11,6 +11,7 @@
 
 #include "core/config/config.hpp"
 #include "core/config/config_error.hpp"
+#include "experiments/evocpg_schema.hpp"
 
 namespace {
 
@@ -40,7 +41,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string hash;
   std::string stored;
   try {
-    const Config config = Config::parse(invocation.yaml, "fuzz.yaml", invocation.overrides);
+    const Config config =
+        Config::parse(invocation.yaml, "fuzz.yaml", invocation.overrides, evocpg::evocpg_schema());
     hash = config.hash();
     stored = config.to_yaml();
   } catch (const evocpg::config::ConfigError&) {
@@ -51,7 +53,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // A run store keeps to_yaml() and resume parses it back: it must be accepted and give the
   // same hash, or a run this config started could never be resumed.
   try {
-    if (Config::parse(stored, "fuzz.yaml").hash() == hash) return 0;
+    if (Config::parse(stored, "fuzz.yaml", {}, evocpg::evocpg_schema()).hash() == hash) return 0;
     std::cerr << "the effective config reads back with another hash:\n" << stored;
   } catch (const std::exception& e) {
     std::cerr << "the effective config does not read back: " << e.what() << '\n' << stored;

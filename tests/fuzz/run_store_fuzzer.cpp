@@ -11,6 +11,7 @@
 #include "core/store/run_reader.hpp"
 #include "core/store/sqlite_run_store.hpp"
 #include "core/store/store_schema.hpp"
+#include "experiments/evocpg_schema.hpp"
 #include "experiments/optimizer_factory.hpp"
 #include "objectives/problem.hpp"
 #include "tests/fuzz/scratch_directory.hpp"
@@ -30,8 +31,8 @@ void read_like_show_export_resume(const std::filesystem::path& directory) {
   const evocpg::store::RunReader reader(directory);
   evocpg::store::to_json(reader.summary()).dump();
   reader.history();
-  const evocpg::config::Config config =
-      evocpg::config::Config::parse(reader.run().config_yaml, reader.run().config_source);
+  const evocpg::config::Config config = evocpg::config::Config::parse(
+      reader.run().config_yaml, reader.run().config_source, {}, evocpg::evocpg_schema());
   const auto store = evocpg::store::SqliteRunStore::open(directory);
   if (const auto resume = store->begin(config)) {
     const evocpg::Problem problem = evocpg::make_problem(config);

@@ -1,1 +1,1 @@
-evocpg_add_test(objectives_tests SOURCES walk_spec_test.cpp LIBS evocpg_objectives)
+evocpg_add_test(objectives_tests SOURCES walk_spec_test.cpp LIBS evocpg_experiments)

@@ -7,6 +7,7 @@
 
 #include "core/config/config_error.hpp"
 #include "core/cpg/f1.hpp"
+#include "experiments/evocpg_schema.hpp"
 #include "objectives/f1_objective.hpp"
 #include "objectives/problem.hpp"
 
@@ -25,7 +26,8 @@ bool walk_section(const std::string& path) {
 // A real key added to the schema but not to the spec would be silently ignored when optimised.
 TEST(WalkSpec, EveryRealKeyOfTheWalkSectionsHasASetter) {
   int keys = 0;
-  for (const config::FieldSpec& field : config::Config::defaults().schema().fields()) {
+  for (const config::FieldSpec& field :
+       config::Config::defaults(evocpg::evocpg_schema()).schema().fields()) {
     if (field.kind != config::Kind::real || !walk_section(field.path)) continue;
     EXPECT_NE(walk_spec_setter(field.path), nullptr) << field.path;
     ++keys;
@@ -44,7 +46,7 @@ TEST(WalkSpec, AValueSetThroughItsSetterEqualsTheSameValueInTheConfig) {
       "  cpg.w2: {min: -8, max: -2, bits: 8}\n"
       "  cpg.beta: {min: 2, max: 3, bits: 8}\n"
       "  gait.uz: {min: 0, max: 1, bits: 8}\n",
-      "t.yaml");
+      "t.yaml", {}, evocpg::evocpg_schema());
   const F1Objective objective(config);
   const std::vector<double> values{5.1, -3.3, 2.7, 0.4};
   const config::Config written = config.with_value("cpg.w1", values[0])
@@ -61,11 +63,12 @@ TEST(WalkSpec, AValueSetThroughItsSetterEqualsTheSameValueInTheConfig) {
 }
 
 TEST(WalkSpec, PushAndSoftContactAreAddedOnlyWhenTheConfigAsksForThem) {
-  const WalkSpec plain = compile_walk_spec(config::Config::defaults());
+  const WalkSpec plain = compile_walk_spec(config::Config::defaults(evocpg::evocpg_schema()));
   EXPECT_FALSE(plain.settings().push.has_value());
   ASSERT_TRUE(plain.settings().world.foot_contact.has_value());
-  const WalkSpec pushed = compile_walk_spec(config::Config::parse(
-      "walk: {push_impulse: 0.5, push_time: 2}\nsim: {soft_contact: false}\n", "t.yaml"));
+  const WalkSpec pushed = compile_walk_spec(
+      config::Config::parse("walk: {push_impulse: 0.5, push_time: 2}\nsim: {soft_contact: false}\n",
+                            "t.yaml", {}, evocpg::evocpg_schema()));
   ASSERT_TRUE(pushed.settings().push.has_value());
   EXPECT_EQ(pushed.settings().push->impulse, 0.5);
   EXPECT_EQ(pushed.settings().push->time, 2.0);
@@ -78,7 +81,7 @@ TEST(WalkSpec, AParameterTheObjectiveDoesNotReadIsAConfigErrorAtItsLine) {
   const config::Config config = config::Config::parse(
       "objective: f2\nparameters:\n  feedback.k1: {min: 0, max: 1}\n  qea.gamma: {min: 0, max: "
       "0.5}\n",
-      "gains.yaml");
+      "gains.yaml", {}, evocpg::evocpg_schema());
   try {
     make_problem(config);
     FAIL() << "no error";

@@ -18,9 +18,9 @@ std::filesystem::path evocpg_executable() {
 }
 
 Command::Command(const std::vector<std::string>& arguments, const std::filesystem::path& log,
-                 const std::vector<std::string>& launcher) {
+                 const std::vector<std::string>& launcher, const std::filesystem::path& program) {
   std::vector<std::string> argv_text = launcher;
-  argv_text.push_back(evocpg_executable().string());
+  argv_text.push_back(program.string());
   argv_text.insert(argv_text.end(), arguments.begin(), arguments.end());
   const std::string executable = argv_text.front();
   pid_ = fork();
@@ -79,8 +79,9 @@ int Command::wait() {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-int run_evocpg(const std::vector<std::string>& arguments, const std::filesystem::path& log) {
-  Command command(arguments, log);
+int run_evocpg(const std::vector<std::string>& arguments, const std::filesystem::path& log,
+               const std::filesystem::path& program) {
+  Command command(arguments, log, {}, program);
   return command.wait();
 }
 

@@ -11,11 +11,13 @@ namespace evocpg::testing {
 std::filesystem::path evocpg_executable();
 
 // `evocpg ARGS` as a child process, output appended to `log`; killed if still running when
-// this goes away. A `launcher` (a program and its arguments, e.g. setpriv) runs evocpg.
+// this goes away. A `launcher` (a program and its arguments, e.g. setpriv) runs evocpg;
+// `program` replaces evocpg (another build of it, such as an example's).
 class Command {
  public:
   Command(const std::vector<std::string>& arguments, const std::filesystem::path& log,
-          const std::vector<std::string>& launcher = {});
+          const std::vector<std::string>& launcher = {},
+          const std::filesystem::path& program = evocpg_executable());
   ~Command();
   Command(const Command&) = delete;
   Command& operator=(const Command&) = delete;
@@ -31,8 +33,9 @@ class Command {
   bool reaped_ = false;
 };
 
-// Runs `evocpg ARGS` to completion; its exit status.
-int run_evocpg(const std::vector<std::string>& arguments, const std::filesystem::path& log);
+// Runs `evocpg ARGS` (or `program ARGS`) to completion; its exit status.
+int run_evocpg(const std::vector<std::string>& arguments, const std::filesystem::path& log,
+               const std::filesystem::path& program = evocpg_executable());
 
 std::string read_text(const std::filesystem::path& file);
 

@@ -19,6 +19,7 @@
 #include "core/store/bad_store_error.hpp"
 #include "core/store/run_reader.hpp"
 #include "core/store/store_schema.hpp"
+#include "experiments/evocpg_schema.hpp"
 #include "tests/store/command.hpp"
 #include "tests/store/run_history.hpp"
 #include "tests/store/store_files.hpp"
@@ -30,7 +31,8 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
 config::Config f1_config(const std::vector<std::string>& overrides = {}) {
-  return config::Config::load(std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/f1.yaml", overrides);
+  return config::Config::load(std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/f1.yaml", overrides,
+                              evocpg::evocpg_schema());
 }
 
 store::GenerationRecord generation(int number) {
@@ -125,7 +127,9 @@ TEST_F(Store, ReadsBackEveryCommittedValueBitForBit) {
   EXPECT_EQ(reader.run().config_hash, f1_config().hash());
   EXPECT_EQ(reader.run().objective, "f1");
   EXPECT_EQ(reader.run().parameter_names, (std::vector<std::string>{"cpg.w1", "cpg.w2"}));
-  EXPECT_EQ(config::Config::parse(reader.run().config_yaml, "stored").hash(), f1_config().hash());
+  EXPECT_EQ(
+      config::Config::parse(reader.run().config_yaml, "stored", {}, evocpg::evocpg_schema()).hash(),
+      f1_config().hash());
 
   const auto history = reader.history();
   ASSERT_EQ(history.size(), 2u);

@@ -9,6 +9,7 @@
 
 #include "core/config/config.hpp"
 #include "core/config/config_error.hpp"
+#include "experiments/evocpg_schema.hpp"
 
 namespace evocpg::config {
 namespace {
@@ -29,7 +30,7 @@ sweep:
 
 std::string error_of(const std::string& yaml) {
   try {
-    expand_sweep(Config::parse(yaml, "sweep.yaml"));
+    expand_sweep(Config::parse(yaml, "sweep.yaml", {}, evocpg::evocpg_schema()));
   } catch (const ConfigError& e) {
     return e.what();
   }
@@ -37,7 +38,7 @@ std::string error_of(const std::string& yaml) {
 }
 
 TEST(Sweep, GridIsACartesianProductAndZipAdvancesTogether) {
-  const Config config = Config::parse(base, "sweep.yaml");
+  const Config config = Config::parse(base, "sweep.yaml", {}, evocpg::evocpg_schema());
   const auto points = expand_sweep(config);
   ASSERT_EQ(points.size(), 3u * 2u * 2u);
   EXPECT_EQ(swept_paths(config.sweep()),
@@ -61,7 +62,8 @@ TEST(Sweep, GridIsACartesianProductAndZipAdvancesTogether) {
 }
 
 TEST(Sweep, AConfigWithoutASweepIsItsOwnSinglePoint) {
-  const Config config = Config::parse("objective: f1\nseed: 3\n", "one.yaml");
+  const Config config =
+      Config::parse("objective: f1\nseed: 3\n", "one.yaml", {}, evocpg::evocpg_schema());
   const auto points = expand_sweep(config);
   ASSERT_EQ(points.size(), 1u);
   EXPECT_EQ(points[0].config.hash(), config.hash());

@@ -11,6 +11,7 @@
 #include "core/config/config.hpp"
 #include "core/config/sweep_expansion.hpp"
 #include "core/store/run_reader.hpp"
+#include "experiments/evocpg_schema.hpp"
 #include "tests/store/command.hpp"
 #include "tests/store/run_history.hpp"
 
@@ -53,7 +54,8 @@ class SweepCli : public ::testing::Test {
 
   std::vector<std::string> run_names() const {
     std::vector<std::string> names;
-    for (const auto& point : config::expand_sweep(config::Config::load(config_))) {
+    for (const auto& point :
+         config::expand_sweep(config::Config::load(config_, {}, evocpg::evocpg_schema()))) {
       names.push_back(point.config.hash());
     }
     return names;

@@ -1,0 +1,87 @@
+// evocpg: the command line of the framework. Each subcommand lives in its own file; this one
+// declares them and maps failures to exit codes (2: bad input, 1: anything else).
+#include "experiments/cli/command_line.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "core/config/config_error.hpp"
+#include "core/store/bad_store_error.hpp"
+#include "experiments/cli/commands.hpp"
+
+namespace evocpg::cli {
+
+int run_command_line(int argc, char** argv) {
+  CLI::App app{"evocpg: evolve Central Pattern Generator walking controllers (Park, Hong & Kim)"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Help of every subcommand");
+
+  RunArgs run;
+  EvalArgs eval;
+  TraceArgs trace;
+  ShowArgs show;
+  CheckArgs check;
+  WorkerArgs worker;
+  ResumeArgs resume;
+  ExportArgs export_args;
+  SweepArgs sweep;
+  ExperimentArgs experiment;
+  PaperExperimentArgs paper_experiment;
+  add_run(app, run);
+  add_eval(app, eval);
+  add_trace(app, trace);
+  add_show(app, show);
+  add_check(app, check);
+  add_resume(app, resume);
+  add_export(app, export_args);
+  add_sweep(app, sweep);
+  add_experiment(app, experiment, paper_experiment);
+#ifdef EVOCPG_WITH_DDS
+  add_worker(app, worker);
+#endif
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  spdlog::set_pattern("%^%l%$: %v");
+  try {
+    const CLI::App* chosen = app.get_subcommands().front();
+    const std::string name = chosen->get_name();
+    if (name == "run") return run_command(run);
+    if (name == "eval") return eval_command(eval);
+    if (name == "trace") return trace_command(trace);
+    if (name == "show") return show_command(show);
+    if (name == "check") return check_command(check);
+    if (name == "resume") return resume_command(resume);
+    if (name == "export") return export_command(export_args);
+    if (name == "sweep") return sweep_command(sweep);
+    if (name == "experiment") {
+      return paper_experiment.name.empty() ? experiment_command(experiment)
+                                           : paper_experiment_command(paper_experiment);
+    }
+#ifdef EVOCPG_WITH_DDS
+    if (name == "worker") return worker_command(worker);
+#endif
+  } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const store::BadStoreError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+  return 1;
+}
+
+}  // namespace evocpg::cli
