@@ -14,8 +14,11 @@ Quartiles quartiles(std::vector<double> values) {
     const double h = p * static_cast<double>(values.size() - 1);
     const auto lo = static_cast<std::size_t>(std::floor(h));
     const std::size_t hi = std::min(lo + 1, values.size() - 1);
-    if (values[lo] == values[hi]) return values[lo];  // also keeps infinities out of 0 * inf
-    return values[lo] + (h - static_cast<double>(lo)) * (values[hi] - values[lo]);
+    const double fraction = h - static_cast<double>(lo);
+    // On an order statistic, or between equal ones, it is that value: an infinite neighbour
+    // (a run that never reached the target) must not turn it into 0 * inf.
+    if (fraction == 0.0 || values[lo] == values[hi]) return values[lo];
+    return values[lo] + fraction * (values[hi] - values[lo]);
   };
   return {at(0.25), at(0.5), at(0.75)};
 }
