@@ -92,8 +92,4 @@ Entity create_state_reader(dds_entity_t subscriber, dds_entity_t topic) {
   return Entity(dds_create_reader(subscriber, topic, qos.get(), nullptr), "dds_create_reader");
 }
 
-std::chrono::nanoseconds to_duration(double seconds) {
-  return std::chrono::nanoseconds(static_cast<std::int64_t>(seconds * 1e9));
-}
-
 }  // namespace evocpg::dist

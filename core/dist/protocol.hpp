@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/dist/duration.hpp"
 #include "core/dist/entity.hpp"
 
 namespace evocpg::dist {
@@ -54,8 +55,5 @@ Entity create_queue_reader(dds_entity_t subscriber, dds_entity_t topic);
 Entity create_state_writer(dds_entity_t publisher, dds_entity_t topic,
                            std::chrono::nanoseconds lease, bool autodispose);
 Entity create_state_reader(dds_entity_t subscriber, dds_entity_t topic);
-
-// Seconds as a DDS duration.
-std::chrono::nanoseconds to_duration(double seconds);
 
 }  // namespace evocpg::dist

@@ -6,15 +6,9 @@
 #include <algorithm>
 #include <utility>
 
+#include "core/dist/duration.hpp"
+
 namespace evocpg::dist {
-
-namespace {
-
-std::chrono::nanoseconds seconds(double value) {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(value));
-}
-
-}  // namespace
 
 bool TaskScheduler::Worker::owes_progress() const {
   return std::any_of(inflight.begin(), inflight.end(),
@@ -178,9 +172,9 @@ void TaskScheduler::requeue(std::size_t task, const std::string& worker, bool st
 // --- time ----------------------------------------------------------------------------------
 
 std::chrono::nanoseconds TaskScheduler::task_timeout() const {
-  return seconds(evaluations_seen_ ? std::max(policy_.timeout_min_s,
-                                              policy_.timeout_factor * longest_evaluation_s_)
-                                   : policy_.initial_timeout_s);
+  return to_duration(evaluations_seen_ ? std::max(policy_.timeout_min_s,
+                                                  policy_.timeout_factor * longest_evaluation_s_)
+                                       : policy_.initial_timeout_s);
 }
 
 void TaskScheduler::expire(Clock::time_point now) {
