@@ -1,4 +1,20 @@
-add_library(evocpg_core
+# The layers everything else stands on, each its own target so that a part links only what
+# it uses: the evaluation interfaces (no third-party dependency), the JSON encoding of
+# numbers, the config and its schema type, the run store, and the DDS transport.
+add_library(evocpg_eval
+  eval/evaluation.cpp
+  eval/local_evaluator.cpp
+  eval/parallel_for.cpp
+  eval/search_space.cpp
+)
+target_include_directories(evocpg_eval PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(evocpg_eval PUBLIC Threads::Threads PRIVATE evocpg_warnings evocpg_fp)
+
+add_library(evocpg_json json/json_number.cpp)
+target_link_libraries(evocpg_json PUBLIC evocpg_eval nlohmann_json::nlohmann_json
+                                  PRIVATE evocpg_warnings evocpg_fp)
+
+add_library(evocpg_config
   config/config.cpp
   config/config_error.cpp
   config/count_limit.cpp
@@ -7,10 +23,12 @@ add_library(evocpg_core
   config/value.cpp
   config/yaml_documents.cpp
   config/yaml_key_path.cpp
-  eval/evaluation.cpp
-  eval/json_number.cpp
-  eval/local_evaluator.cpp
-  eval/parallel_for.cpp
+)
+target_include_directories(evocpg_config PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(evocpg_config PUBLIC yaml-cpp PRIVATE nlohmann_json::nlohmann_json
+                                                           evocpg_warnings evocpg_fp)
+
+add_library(evocpg_store
   store/read_only_store.cpp
   store/run_lock.cpp
   store/run_reader.cpp
@@ -22,21 +40,11 @@ add_library(evocpg_core
   store/store_checksums.cpp
   store/store_contents.cpp
   store/store_schema.cpp
-  cpg/matsuoka.cpp
-  cpg/free_running_half.cpp
-  cpg/oscillation_analysis.cpp
-  cpg/limit_cycle.cpp
-  cpg/f1.cpp
-  cpg/gait.cpp
-  cpg/feedback.cpp
-  cpg/cpg_controller.cpp
-  cpg/cpg_trace.cpp
 )
-target_include_directories(evocpg_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(evocpg_core
-  PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog Threads::Threads
-  SQLite::SQLite3
+target_link_libraries(evocpg_store
+  PUBLIC evocpg_config evocpg_eval evocpg_json nlohmann_json::nlohmann_json SQLite::SQLite3
   PRIVATE evocpg_warnings evocpg_fp)
-file(GLOB evocpg_core_readers CONFIGURE_DEPENDS config/*.cpp store/*.cpp)
-evocpg_fuzz_coverage(${evocpg_core_readers})
+
+file(GLOB evocpg_readers CONFIGURE_DEPENDS config/*.cpp store/*.cpp)
+evocpg_fuzz_coverage(${evocpg_readers})
 add_subdirectory(dist)

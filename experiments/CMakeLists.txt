@@ -2,7 +2,6 @@ add_library(evocpg_experiments
   atomic_file.cpp
   csv_writer.cpp
   evocpg_schema.cpp
-  optimizer_factory.cpp
   compare/anytime_statistics.cpp
   compare/compared_run.cpp
   compare/comparison_plan.cpp
@@ -16,7 +15,7 @@ add_library(evocpg_experiments
   walk_trace_files.cpp
 )
 target_link_libraries(evocpg_experiments
-  PUBLIC evocpg_core evocpg_qea evocpg_sim evocpg_objectives
+  PUBLIC evocpg_config evocpg_store evocpg_eval evocpg_objectives evocpg_optimizers spdlog::spdlog fmt::fmt
   PRIVATE evocpg_warnings evocpg_fp)
 if(TARGET evocpg_dist)
   target_link_libraries(evocpg_experiments PRIVATE evocpg_dist)
@@ -58,4 +57,3 @@ target_compile_definitions(evocpg_cli PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURC
 
 add_executable(evocpg cli/main.cpp)
 target_link_libraries(evocpg PRIVATE evocpg_cli evocpg_warnings evocpg_fp)
-add_subdirectory(bench)

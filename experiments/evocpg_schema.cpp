@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "core/config/key_declarations.hpp"
-#include "experiments/optimizer_factory.hpp"
 #include "experiments/run/evaluator_provider.hpp"
 #include "experiments/walk_trace_files.hpp"
 #include "objectives/objective_registry.hpp"
+#include "optimizers/optimizer_factory.hpp"
 
 namespace evocpg {
 

@@ -12,7 +12,7 @@ add_library(evocpg_objectives
 )
 evocpg_fuzz_coverage(knapsack.cpp)
 target_link_libraries(evocpg_objectives
-  PUBLIC evocpg_core evocpg_qea evocpg_sim
+  PUBLIC evocpg_config evocpg_eval evocpg_cpg evocpg_sim
   PRIVATE evocpg_warnings evocpg_fp)
 # The robot the configs walk unless sim.model names another URDF.
 target_compile_definitions(evocpg_objectives

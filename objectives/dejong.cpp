@@ -20,13 +20,13 @@ double standard_normal(Rng& rng) {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
-qea::SearchSpace uniform_space(int variables, double bound, int bits) {
-  qea::SearchSpace space;
+SearchSpace uniform_space(int variables, double bound, int bits) {
+  SearchSpace space;
   for (int v = 1; v <= variables; ++v) {
     // Appending instead of "x" + to_string sidesteps a GCC 12 -Wrestrict false positive.
     std::string name = "x";
     name += std::to_string(v);
-    space.parameters.push_back(qea::ParameterSpec{std::move(name), -bound, bound, bits});
+    space.parameters.push_back(ParameterSpec{std::move(name), -bound, bound, bits});
   }
   return space;
 }
@@ -83,7 +83,7 @@ double dejong(DeJongFunction function, std::span<const double> x, bool noise,
                               std::to_string(static_cast<int>(function)));
 }
 
-qea::SearchSpace dejong_search_space(DeJongFunction function) {
+SearchSpace dejong_search_space(DeJongFunction function) {
   switch (function) {
     case DeJongFunction::kSphere:
       return uniform_space(3, 5.12, 18);

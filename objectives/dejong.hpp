@@ -4,7 +4,7 @@
 #include <span>
 
 #include "core/eval/objective.hpp"
-#include "qea/search_space.hpp"
+#include "core/eval/search_space.hpp"
 
 namespace evocpg {
 
@@ -31,7 +31,7 @@ double dejong(DeJongFunction function, std::span<const double> x, bool noise = f
               std::uint64_t noise_seed = 0);
 
 // The search space Han used for the function: names x1..xn, range and bits per variable.
-qea::SearchSpace dejong_search_space(DeJongFunction function);
+SearchSpace dejong_search_space(DeJongFunction function);
 
 // One of the functions as a minimised objective; F4's noise is drawn from the task's seed.
 class DeJongObjective final : public Objective {

@@ -1,6 +1,6 @@
 #include "objectives/f1_objective.hpp"
 
-#include "core/cpg/f1.hpp"
+#include "cpg/f1.hpp"
 
 namespace evocpg {
 

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "core/config/config.hpp"
-#include "core/cpg/cpg_controller.hpp"
 #include "core/eval/objective.hpp"
+#include "cpg/cpg_controller.hpp"
 #include "objectives/walk_spec.hpp"
 #include "sim/robot_model.hpp"
 #include "sim/walk.hpp"

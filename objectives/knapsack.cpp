@@ -163,19 +163,19 @@ void repair_knapsack(const KnapsackInstance& instance, std::vector<std::uint8_t>
   }
 }
 
-qea::Repair knapsack_repair(KnapsackInstance instance) {
+Repair knapsack_repair(KnapsackInstance instance) {
   auto shared = std::make_shared<const KnapsackInstance>(std::move(instance));
   return [shared](std::vector<std::uint8_t>& bits, std::uint64_t seed) {
     repair_knapsack(*shared, bits, seed);
   };
 }
 
-qea::SearchSpace knapsack_search_space(const KnapsackInstance& instance) {
-  qea::SearchSpace space;
+SearchSpace knapsack_search_space(const KnapsackInstance& instance) {
+  SearchSpace space;
   for (std::size_t i = 0; i < instance.size(); ++i) {
     std::string name = "item";  // appended: "item" + to_string trips GCC 12's -Wrestrict
     name += std::to_string(i + 1);
-    space.parameters.push_back(qea::ParameterSpec{std::move(name), 0.0, 1.0, 1});
+    space.parameters.push_back(ParameterSpec{std::move(name), 0.0, 1.0, 1});
   }
   return space;
 }

@@ -6,8 +6,7 @@
 #include <vector>
 
 #include "core/eval/objective.hpp"
-#include "qea/optimizer.hpp"
-#include "qea/search_space.hpp"
+#include "core/eval/search_space.hpp"
 
 namespace evocpg {
 
@@ -43,10 +42,10 @@ void repair_knapsack(const KnapsackInstance& instance, std::vector<std::uint8_t>
                      std::uint64_t seed);
 
 // repair_knapsack bound to a copy of `instance`, ready to hand to Qea.
-qea::Repair knapsack_repair(KnapsackInstance instance);
+Repair knapsack_repair(KnapsackInstance instance);
 
 // One 1-bit parameter per item, named "item1".."itemN".
-qea::SearchSpace knapsack_search_space(const KnapsackInstance& instance);
+SearchSpace knapsack_search_space(const KnapsackInstance& instance);
 
 // The profit of a selection (values >= 0.5 select their item), maximised; a selection over
 // the capacity is `invalid` with fitness 0. The repair keeps QEA's candidates feasible.

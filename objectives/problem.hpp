@@ -6,8 +6,7 @@
 
 #include "core/config/config.hpp"
 #include "core/eval/objective.hpp"
-#include "qea/optimizer.hpp"
-#include "qea/search_space.hpp"
+#include "core/eval/search_space.hpp"
 
 namespace evocpg {
 
@@ -15,8 +14,8 @@ namespace evocpg {
 // space its candidates live in, the direction, and a repair for constrained encodings.
 struct Problem {
   std::unique_ptr<Objective> objective;
-  qea::SearchSpace space;
-  qea::Repair repair;  // empty unless the encoding has constraints (knapsack)
+  SearchSpace space;
+  Repair repair;  // empty unless the encoding has constraints (knapsack)
   bool minimize = true;
   // For objectives over config keys: the keys, in the order of the search space.
   std::vector<std::string> config_paths;

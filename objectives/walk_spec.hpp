@@ -6,9 +6,9 @@
 #include "core/config/config.hpp"
 #include "core/config/count_limit.hpp"
 #include "core/config/schema.hpp"
-#include "core/cpg/f1.hpp"
-#include "core/cpg/gait.hpp"
-#include "core/cpg/matsuoka.hpp"
+#include "cpg/f1.hpp"
+#include "cpg/gait.hpp"
+#include "cpg/matsuoka.hpp"
 #include "sim/walk.hpp"
 
 namespace evocpg {

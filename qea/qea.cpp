@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include "core/eval/json_number.hpp"
 #include "core/eval/seeding.hpp"
+#include "core/json/json_number.hpp"
 #include "qea/qbit.hpp"
 #include "qea/rotation_gate.hpp"
 
@@ -50,7 +50,8 @@ nlohmann::json settings_to_json(const QeaSettings& settings) {
 }  // namespace
 
 Qea::Qea(SearchSpace space, QeaSettings settings, Repair repair)
-    : space_(std::move(space)),
+    : IncumbentOptimizer("Qea::best"),
+      space_(std::move(space)),
       settings_(settings),
       repair_(std::move(repair)),
       rng_(settings.seed) {
@@ -64,12 +65,12 @@ Qea::Qea(SearchSpace space, QeaSettings settings, Repair repair)
 }
 
 const std::vector<Candidate>& Qea::ask() {
-  if (done_) throw std::logic_error("Qea::ask() after termination: " + termination_reason_);
+  if (done()) throw std::logic_error("Qea::ask() after termination: " + termination_reason());
   return batch_;
 }
 
 void Qea::tell(const std::vector<double>& fitness) {
-  if (done_) throw std::logic_error("Qea::tell() after termination: " + termination_reason_);
+  if (done()) throw std::logic_error("Qea::tell() after termination: " + termination_reason());
   if (fitness.size() != batch_.size()) {
     throw std::invalid_argument("Qea::tell: " + std::to_string(fitness.size()) +
                                 " fitness values for a batch of " + std::to_string(batch_.size()));
@@ -88,16 +89,11 @@ void Qea::tell(const std::vector<double>& fitness) {
   }
   check_termination();
   ++generation_;
-  if (done_) {
+  if (done()) {
     batch_.clear();
   } else {
     observe_batch();
   }
-}
-
-Solution Qea::best() const {
-  if (!has_best_) throw std::logic_error("Qea::best() before the first tell()");
-  return best_;
 }
 
 std::span<const double> Qea::q_angles(int individual) const {
@@ -109,13 +105,14 @@ std::span<const double> Qea::q_angles(int individual) const {
 }
 
 double Qea::best_observation_probability() const {
-  if (!has_best_) return 0.0;
+  if (!has_best()) return 0.0;
+  const Solution& best = incumbent_.best("Qea");
   double total = 0.0;
   for (int i = 0; i < settings_.population; ++i) {
     const std::span<const double> angles = q_angles(i);
     double probability = 1.0;
     for (int k = 0; k < bits_per_individual_; ++k) {
-      probability *= probability_of(best_.bits[k] != 0, angles[k]);
+      probability *= probability_of(best.bits[k] != 0, angles[k]);
     }
     total += probability;
   }
@@ -210,8 +207,7 @@ void Qea::select_global_best() {
   for (std::size_t i = 1; i < stored_bests_.size(); ++i) {
     if (at_least_as_good(stored_bests_[i].fitness, stored_bests_[chosen].fitness)) chosen = i;
   }
-  best_ = stored_bests_[chosen];
-  has_best_ = true;
+  incumbent_.set_best(stored_bests_[chosen]);
 }
 
 // Han & Kim 2002 migration: it moves attractors (B), never Q-bits. Global migration replaces
@@ -220,7 +216,7 @@ void Qea::select_global_best() {
 // periods divide t.
 void Qea::migrate() {
   if (generation_ % settings_.global_period == 0) {
-    for (Solution& stored : stored_bests_) stored = best_;
+    for (Solution& stored : stored_bests_) stored = incumbent_.best("Qea::migrate");
     return;
   }
   if (generation_ % settings_.local_period != 0) return;
@@ -241,16 +237,14 @@ void Qea::check_termination() {
   if (settings_.gamma > 0.0) {
     const double probability = best_observation_probability();
     if (probability >= settings_.gamma) {
-      done_ = true;
-      termination_reason_ = "gamma: mean probability of observing b is " +
-                            std::to_string(probability) + " >= " + std::to_string(settings_.gamma) +
-                            " at generation " + std::to_string(generation_);
+      incumbent_.finish("gamma: mean probability of observing b is " + std::to_string(probability) +
+                        " >= " + std::to_string(settings_.gamma) + " at generation " +
+                        std::to_string(generation_));
       return;
     }
   }
   if (generation_ >= settings_.max_generations) {
-    done_ = true;
-    termination_reason_ = "max_generations: generation " + std::to_string(generation_) + " reached";
+    incumbent_.finish("max_generations: generation " + std::to_string(generation_) + " reached");
   }
 }
 
@@ -276,8 +270,9 @@ nlohmann::json Qea::save() const {
         {{"bits", to_bit_text(solution.bits)}, {"fitness", json_number(solution.fitness)}});
   }
   nlohmann::json best = nullptr;
-  if (has_best_) {
-    best = {{"bits", to_bit_text(best_.bits)}, {"fitness", json_number(best_.fitness)}};
+  if (has_best()) {
+    const Solution& b = incumbent_.best("Qea::save");
+    best = {{"bits", to_bit_text(b.bits)}, {"fitness", json_number(b.fitness)}};
   }
   return {{"format", kStateFormat},
           {"settings", settings_to_json(settings_)},
@@ -288,8 +283,8 @@ nlohmann::json Qea::save() const {
           {"batch", batch},
           {"stored_bests", stored},
           {"best", best},
-          {"done", done_},
-          {"termination_reason", termination_reason_}};
+          {"done", done()},
+          {"termination_reason", termination_reason()}};
 }
 
 void Qea::load(const nlohmann::json& state) {
@@ -356,10 +351,8 @@ void Qea::load(const nlohmann::json& state) {
   theta_ = std::move(theta);
   batch_ = std::move(batch);
   stored_bests_ = std::move(stored);
-  has_best_ = has_best;
-  best_ = has_best ? read_solution(state.at("best")) : Solution{};
-  done_ = done;
-  termination_reason_ = state.at("termination_reason").get<std::string>();
+  incumbent_.restore(has_best, has_best ? read_solution(state.at("best")) : Solution{}, done,
+                     state.at("termination_reason").get<std::string>());
 }
 
 }  // namespace evocpg::qea

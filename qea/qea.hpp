@@ -7,9 +7,10 @@
 #include <vector>
 
 #include "core/eval/random.hpp"
-#include "qea/optimizer.hpp"
+#include "core/eval/search_space.hpp"
+#include "optimizers/incumbent.hpp"
+#include "optimizers/optimizer.hpp"
 #include "qea/qea_settings.hpp"
-#include "qea/search_space.hpp"
 
 namespace evocpg::qea {
 
@@ -23,7 +24,7 @@ namespace evocpg::qea {
 //
 // A NaN fitness (a failed evaluation) counts as the worst possible value, +inf when minimising
 // and -inf when maximising, so it never displaces a real solution from B or b.
-class Qea final : public Optimizer {
+class Qea final : public IncumbentOptimizer {
  public:
   Qea(SearchSpace space, QeaSettings settings, Repair repair = {});
 
@@ -33,12 +34,6 @@ class Qea final : public Optimizer {
   // Throws std::invalid_argument when the count does not match ask(), std::logic_error once
   // done().
   void tell(const std::vector<double>& fitness) override;
-
-  bool done() const override { return done_; }
-  std::string termination_reason() const override { return termination_reason_; }
-  bool has_best() const override { return has_best_; }
-  // b, the best solution found so far; throws std::logic_error before the first tell().
-  Solution best() const override;
 
   nlohmann::json save() const override;
   // Accepts only a state saved by a Qea with the same search space size and settings.
@@ -77,10 +72,6 @@ class Qea final : public Optimizer {
   std::vector<double> theta_;           // population x bits_per_individual_, row-major
   std::vector<Candidate> batch_;        // P(t), pending evaluation
   std::vector<Solution> stored_bests_;  // B(t)
-  Solution best_;                       // b
-  bool has_best_ = false;
-  bool done_ = false;
-  std::string termination_reason_;
 };
 
 }  // namespace evocpg::qea

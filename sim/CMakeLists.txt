@@ -20,5 +20,5 @@ evocpg_fuzz_coverage(robot_model.cpp)
 # Imported targets' include directories are SYSTEM, so Bullet's and urdfdom's headers do not
 # trip -Werror.
 target_link_libraries(evocpg_sim
-  PUBLIC evocpg_core
+  PUBLIC evocpg_cpg evocpg_eval
   PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM evocpg_warnings evocpg_fp)

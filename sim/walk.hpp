@@ -5,10 +5,10 @@
 #include <optional>
 #include <vector>
 
-#include "core/cpg/cpg_controller.hpp"
-#include "core/cpg/feedback.hpp"
 #include "core/eval/cancellation.hpp"
 #include "core/eval/evaluation.hpp"
+#include "cpg/cpg_controller.hpp"
+#include "cpg/feedback.hpp"
 #include "sim/robot_model.hpp"
 #include "sim/world.hpp"
 

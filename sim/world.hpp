@@ -18,7 +18,7 @@ struct SolverSettings {
   // which costs more than the steps saved.
   double time_step = 1e-3;  // s
   // The sequential-impulse sweep count dominates the cost of a step; 20 holds the pose and
-  // the contact forces (see tests/sim/bench_physics.cpp for what 10 and 50 give).
+  // the contact forces (see benchmarks/bench_physics.cpp for what 10 and 50 give).
   int iterations = 20;
   double contact_erp = 0.2;           // fraction of a rigid contact's penetration removed per step
   double friction_erp = 0.2;          // same for the friction anchors

@@ -49,5 +49,6 @@ add_library(evocpg_dist
 target_include_directories(evocpg_dist PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(evocpg_dist PRIVATE EVOCPG_BUILD_ID="${EVOCPG_BUILD_ID}")
 target_link_libraries(evocpg_dist
-  PUBLIC evocpg_core evocpg_dds_wire
+  PUBLIC evocpg_config evocpg_eval evocpg_dds_wire
+  PRIVATE fmt::fmt spdlog::spdlog
   PRIVATE evocpg_warnings evocpg_fp)

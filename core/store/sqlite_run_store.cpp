@@ -3,7 +3,7 @@
 #include <chrono>
 #include <ctime>
 
-#include "core/eval/json_number.hpp"
+#include "core/json/json_number.hpp"
 #include "core/store/bad_store_error.hpp"
 #include "core/store/run_reader.hpp"
 #include "core/store/sqlite_transaction.hpp"

@@ -11,7 +11,7 @@
 #include <string_view>
 
 #include "core/config/value.hpp"
-#include "core/eval/json_number.hpp"
+#include "core/json/json_number.hpp"
 #include "core/store/bad_store_error.hpp"
 #include "core/store/sqlite_statement.hpp"
 #include "core/store/store_checksums.hpp"

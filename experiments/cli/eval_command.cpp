@@ -39,7 +39,7 @@ int eval_command(const EvalArgs& args) {
   // An objective is defined on its search space only: outside it a walk or a network can be
   // one no config would accept (a negative time constant), and NaN compares as nothing.
   for (std::size_t i = 0; i < values.size(); ++i) {
-    const qea::ParameterSpec& parameter = problem.space.parameters[i];
+    const ParameterSpec& parameter = problem.space.parameters[i];
     if (values[i] >= parameter.min && values[i] <= parameter.max) continue;
     if (args.values.empty()) {
       // The config's own value: the file is what to change, at its `parameters:` entry.

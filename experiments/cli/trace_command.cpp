@@ -3,7 +3,7 @@
 #include <fstream>
 
 #include "core/config/config.hpp"
-#include "core/cpg/cpg_trace.hpp"
+#include "cpg/cpg_trace.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/evocpg_schema.hpp"
 #include "experiments/walk_trace_files.hpp"

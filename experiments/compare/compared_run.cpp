@@ -5,12 +5,12 @@
 #include <cmath>
 
 #include "core/config/config.hpp"
-#include "core/eval/json_number.hpp"
 #include "core/eval/local_evaluator.hpp"
+#include "core/json/json_number.hpp"
 #include "experiments/evocpg_schema.hpp"
-#include "experiments/optimizer_factory.hpp"
 #include "experiments/run/generation_loop.hpp"
 #include "objectives/problem.hpp"
+#include "optimizers/optimizer_factory.hpp"
 
 namespace evocpg::compare {
 

@@ -94,9 +94,9 @@ void table1(Experiment& experiment) {
   section["qea"] = seeds;
 
   // The landscape over the config's ranges of w1 and w2, on a grid.
-  const qea::ParameterSpec& w1_range = problem.space.parameters.at(0);
-  const qea::ParameterSpec& w2_range = problem.space.parameters.at(1);
-  const auto steps = [](const qea::ParameterSpec& range) {
+  const ParameterSpec& w1_range = problem.space.parameters.at(0);
+  const ParameterSpec& w2_range = problem.space.parameters.at(1);
+  const auto steps = [](const ParameterSpec& range) {
     return static_cast<std::size_t>(std::lround((range.max - range.min) / kGridStep)) + 1;
   };
   const std::size_t n1 = steps(w1_range);

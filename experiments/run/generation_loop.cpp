@@ -14,13 +14,13 @@ double mean_fitness(const std::vector<TaskResult>& results) {
   return results.empty() ? 0.0 : sum / static_cast<double>(results.size());
 }
 
-bool run_generations(qea::Optimizer& optimizer, Evaluator& evaluator, std::uint64_t run_seed,
+bool run_generations(Optimizer& optimizer, Evaluator& evaluator, std::uint64_t run_seed,
                      std::span<GenerationObserver* const> observers, const Cancellation& stop) {
   while (!optimizer.done() && !stop.cancelled()) {
     const auto start = std::chrono::steady_clock::now();
     const int generation = optimizer.generation();
     // A copy: an optimiser may reuse the batch's storage once it is told.
-    const std::vector<qea::Candidate> batch = optimizer.ask();
+    const std::vector<Candidate> batch = optimizer.ask();
 
     std::vector<Task> tasks;
     tasks.reserve(batch.size());

@@ -5,17 +5,17 @@
 
 #include "core/eval/cancellation.hpp"
 #include "core/eval/evaluator.hpp"
-#include "qea/optimizer.hpp"
+#include "optimizers/optimizer.hpp"
 
 namespace evocpg {
 
 // One generation as the loop saw it, after the optimiser was told its fitnesses.
 struct GenerationOutcome {
   int generation = 0;
-  const std::vector<qea::Candidate>& batch;
+  const std::vector<Candidate>& batch;
   const std::vector<TaskResult>& results;
-  const qea::Optimizer& optimizer;  // already told, so best() includes this generation
-  double wall_time_s = 0.0;         // ask, evaluate and tell
+  const Optimizer& optimizer;  // already told, so best() includes this generation
+  double wall_time_s = 0.0;    // ask, evaluate and tell
 };
 
 // The mean fitness of a generation's results (0 for an empty batch), in batch order.
@@ -34,7 +34,7 @@ class GenerationObserver {
 // observers; until the optimiser is done or `stop` is cancelled. A batch interrupted by
 // `stop` is neither told nor observed, so the optimiser stays at the last completed
 // generation. Returns true when the optimiser is done.
-bool run_generations(qea::Optimizer& optimizer, Evaluator& evaluator, std::uint64_t run_seed,
+bool run_generations(Optimizer& optimizer, Evaluator& evaluator, std::uint64_t run_seed,
                      std::span<GenerationObserver* const> observers, const Cancellation& stop);
 
 }  // namespace evocpg

@@ -9,15 +9,15 @@ namespace evocpg {
 
 namespace {
 
-store::RunSummary summary_of(const qea::Optimizer& optimizer, const Problem& problem,
-                             int generations, std::size_t evaluations, std::string status) {
+store::RunSummary summary_of(const Optimizer& optimizer, const Problem& problem, int generations,
+                             std::size_t evaluations, std::string status) {
   store::RunSummary summary;
   summary.status = std::move(status);
   summary.generations = generations;
   summary.evaluations = evaluations;
   summary.termination = optimizer.termination_reason();
   if (optimizer.has_best()) {
-    const qea::Solution best = optimizer.best();
+    const Solution best = optimizer.best();
     summary.has_best = true;
     summary.best_fitness = best.fitness;
     for (std::size_t i = 0; i < best.values.size(); ++i) {
@@ -38,13 +38,13 @@ class StoreRecorder final : public GenerationObserver {
     store::GenerationRecord record;
     record.generation = outcome.generation;
     for (std::size_t i = 0; i < outcome.results.size(); ++i) {
-      const qea::Candidate& candidate = outcome.batch[i];
+      const Candidate& candidate = outcome.batch[i];
       record.evaluations.push_back({outcome.generation, candidate.index, candidate.values,
-                                    qea::to_bit_text(candidate.bits), outcome.results[i]});
+                                    to_bit_text(candidate.bits), outcome.results[i]});
     }
     ++generations_;
     evaluations_ += outcome.results.size();
-    const qea::Solution best = outcome.optimizer.best();
+    const Solution best = outcome.optimizer.best();
     record.best_fitness = best.fitness;
     record.best_values = best.values;
     record.mean_fitness = mean_fitness(outcome.results);
@@ -53,7 +53,7 @@ class StoreRecorder final : public GenerationObserver {
     store_.commit(record, summary(outcome.optimizer, "running"));
   }
 
-  store::RunSummary summary(const qea::Optimizer& optimizer, std::string status) const {
+  store::RunSummary summary(const Optimizer& optimizer, std::string status) const {
     return summary_of(optimizer, problem_, generations_, evaluations_, std::move(status));
   }
 
@@ -67,7 +67,7 @@ class StoreRecorder final : public GenerationObserver {
 }  // namespace
 
 store::RunSummary run_optimization(const config::Config& config, const Problem& problem,
-                                   qea::Optimizer& optimizer, Evaluator& evaluator,
+                                   Optimizer& optimizer, Evaluator& evaluator,
                                    store::RunStore& store,
                                    std::span<GenerationObserver* const> observers,
                                    const Cancellation& stop) {

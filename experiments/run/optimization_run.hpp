@@ -8,7 +8,7 @@
 #include "core/store/run_store.hpp"
 #include "experiments/run/generation_loop.hpp"
 #include "objectives/problem.hpp"
-#include "qea/optimizer.hpp"
+#include "optimizers/optimizer.hpp"
 
 namespace evocpg {
 
@@ -18,7 +18,7 @@ namespace evocpg {
 // is cancelled the evaluator abandons the current generation, which is not committed; the
 // run is then "interrupted" with every generation before it committed.
 store::RunSummary run_optimization(const config::Config& config, const Problem& problem,
-                                   qea::Optimizer& optimizer, Evaluator& evaluator,
+                                   Optimizer& optimizer, Evaluator& evaluator,
                                    store::RunStore& store,
                                    std::span<GenerationObserver* const> observers,
                                    const Cancellation& stop);

@@ -2,11 +2,11 @@
 
 #include <fmt/format.h>
 
-#include "experiments/optimizer_factory.hpp"
 #include "experiments/run/optimization_run.hpp"
 #include "experiments/run/progress.hpp"
 #include "experiments/run/stop_signal.hpp"
 #include "objectives/problem.hpp"
+#include "optimizers/optimizer_factory.hpp"
 
 namespace evocpg {
 

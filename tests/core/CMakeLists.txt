@@ -1,13 +1,4 @@
-# tests of core/ are added here
-evocpg_add_test(cpg_unit_tests
-  SOURCES
-    matsuoka_test.cpp
-    free_running_half_test.cpp
-    oscillation_analysis_test.cpp
-    f1_test.cpp
-    gait_test.cpp
-    feedback_test.cpp
-    cpg_controller_test.cpp
-  LIBS evocpg_core
-  LABEL unit)
-evocpg_add_test(eval_unit_tests SOURCES parallel_for_test.cpp json_number_test.cpp LIBS evocpg_core LABEL unit THREADED)
+# tests of core/eval and core/json (config/ and store/ have folders of their own)
+evocpg_add_test(eval_unit_tests SOURCES parallel_for_test.cpp search_space_test.cpp
+                                        json_number_test.cpp
+                LIBS evocpg_eval evocpg_json LABEL unit THREADED)

@@ -1,10 +1,10 @@
-#include "core/eval/json_number.hpp"
+#include "core/json/json_number.hpp"
 
 #include <gtest/gtest.h>
 
 #include <bit>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>

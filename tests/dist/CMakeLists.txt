@@ -2,6 +2,15 @@ if(NOT TARGET evocpg_dist)
   return()
 endif()
 
+# Starting workers, running DDS evaluations and comparing them with local ones, for the
+# tests here and the DDS benchmarks (benchmarks/).
+add_library(evocpg_dist_test_support STATIC dds_test_support.cpp)
+target_link_libraries(evocpg_dist_test_support
+  PUBLIC evocpg_dist evocpg_experiments nlohmann_json::nlohmann_json GTest::gtest
+  PRIVATE evocpg_warnings evocpg_fp)
+target_compile_definitions(evocpg_dist_test_support PRIVATE
+  EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
 evocpg_add_test(dist_unit_tests SOURCES protocol_test.cpp task_losses_test.cpp task_scheduler_test.cpp
                 LIBS evocpg_dist evocpg_experiments LABEL unit THREADED)
 
@@ -14,8 +23,7 @@ target_link_libraries(dist_crashing_worker PRIVATE evocpg_dist evocpg_experiment
 evocpg_add_test(dist_integration_tests
                 SOURCES failure_policy_test.cpp isolation_test.cpp cli_dds_test.cpp
                         across_hosts_test.cpp stop_signal_test.cpp churn_test.cpp churn.cpp
-                        dds_test_support.cpp
-                LIBS evocpg_dist evocpg_experiments evocpg_store_test_support
+                LIBS evocpg_dist_test_support evocpg_store_test_support
                      nlohmann_json::nlohmann_json
                 LABEL integration THREADED
                 HEAVY DdsExperiment.Table1EqualsTheLocalOne
@@ -24,30 +32,8 @@ add_dependencies(dist_integration_tests evocpg dist_crashing_worker)
 
 # The soak test: EVOCPG_SOAK_SECONDS (1200) of worker churn and master kills, then the local
 # reference; past ctest's default 1500 s limit.
-evocpg_add_test(dist_soak_tests SOURCES soak_test.cpp churn.cpp dds_test_support.cpp
-                LIBS evocpg_dist evocpg_experiments evocpg_store_test_support
+evocpg_add_test(dist_soak_tests SOURCES soak_test.cpp churn.cpp
+                LIBS evocpg_dist_test_support evocpg_store_test_support
                      nlohmann_json::nlohmann_json
                 LABEL slow TIMEOUT 3600)
 add_dependencies(dist_soak_tests evocpg)
-
-if(NOT EVOCPG_BENCHMARKS)
-  return()
-endif()
-
-# Benchmarks report numbers and assert nothing; not registered in ctest.
-add_executable(dist_bench dds_bench.cpp dds_test_support.cpp)
-target_link_libraries(dist_bench PRIVATE evocpg_dist evocpg_experiments nlohmann_json::nlohmann_json
-                                         GTest::gtest evocpg_warnings evocpg_fp)
-target_compile_definitions(dist_bench PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                              EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")
-
-# Parallel efficiency of two DDS workers against one local thread on f2 walks.
-if(TARGET benchmark::benchmark)
-  add_executable(dist_efficiency_bench dds_efficiency_bench.cpp dds_test_support.cpp)
-  target_link_libraries(dist_efficiency_bench
-                        PRIVATE evocpg_dist evocpg_experiments nlohmann_json::nlohmann_json
-                                benchmark::benchmark GTest::gtest evocpg_warnings evocpg_fp)
-  target_compile_definitions(dist_efficiency_bench PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                           EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  add_dependencies(dist_efficiency_bench evocpg)
-endif()

@@ -12,8 +12,8 @@
 #include "core/store/sqlite_run_store.hpp"
 #include "core/store/store_schema.hpp"
 #include "experiments/evocpg_schema.hpp"
-#include "experiments/optimizer_factory.hpp"
 #include "objectives/problem.hpp"
+#include "optimizers/optimizer_factory.hpp"
 #include "tests/fuzz/scratch_directory.hpp"
 
 namespace {

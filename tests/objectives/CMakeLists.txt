@@ -1,1 +1,3 @@
-evocpg_add_test(objectives_tests SOURCES walk_spec_test.cpp LIBS evocpg_experiments)
+# tests of objectives/: the walk spec, De Jong F1-F4 and the knapsack
+evocpg_add_test(objectives_tests SOURCES walk_spec_test.cpp dejong_test.cpp knapsack_test.cpp
+                LIBS evocpg_experiments)

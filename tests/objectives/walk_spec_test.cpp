@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/config/config_error.hpp"
-#include "core/cpg/f1.hpp"
+#include "cpg/f1.hpp"
 #include "experiments/evocpg_schema.hpp"
 #include "objectives/f1_objective.hpp"
 #include "objectives/problem.hpp"

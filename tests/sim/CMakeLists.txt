@@ -12,11 +12,4 @@ target_compile_definitions(sim_robot_model_test PRIVATE
 evocpg_add_test(sim_leg_ik_test SOURCES leg_ik_test.cpp LIBS evocpg_sim)
 evocpg_add_test(sim_world_test SOURCES world_test.cpp LIBS evocpg_sim)
 
-# Physics throughput, run by hand (not a ctest case: timings are no pass/fail criterion).
-if(EVOCPG_BENCHMARKS)
-  add_executable(evocpg_sim_bench bench_physics.cpp)
-  target_link_libraries(evocpg_sim_bench PRIVATE evocpg_sim benchmark::benchmark
-                                                 evocpg_warnings evocpg_fp)
-  target_compile_definitions(evocpg_sim_bench PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-endif()
 evocpg_add_test(sim_walk_test SOURCES walk_test.cpp LIBS evocpg_sim LABEL integration)

@@ -7,7 +7,7 @@
 
 #include <filesystem>
 
-#include "core/cpg/cpg_controller.hpp"
+#include "cpg/cpg_controller.hpp"
 
 namespace evocpg::sim {
 namespace {

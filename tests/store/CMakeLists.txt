@@ -5,7 +5,7 @@ target_link_libraries(evocpg_store_test_support PUBLIC evocpg_experiments SQLite
 target_compile_definitions(evocpg_store_test_support PRIVATE
   EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
-evocpg_add_test(store_tests SOURCES sqlite_run_store_test.cpp sweep_expansion_test.cpp
+evocpg_add_test(store_tests SOURCES sqlite_run_store_test.cpp
                                      run_lock_test.cpp
                 LIBS evocpg_store_test_support SQLite::SQLite3)
 

@@ -2,7 +2,7 @@
 
 #include <thread>
 
-#include "core/eval/json_number.hpp"
+#include "core/json/json_number.hpp"
 #include "core/store/run_reader.hpp"
 #include "core/store/store_schema.hpp"
 

@@ -1,0 +1,35 @@
+# Every benchmark of evocpg. They report numbers and assert nothing, so none is a ctest case;
+# speed targets live here, never in timed tests. The checking builds leave them out.
+if(NOT TARGET benchmark::benchmark)
+  message(STATUS "Google Benchmark not found: the benchmarks are not built")
+  return()
+endif()
+
+# f1 and the optimiser around it, an f2 candidate's cost outside the physics, the walk's
+# real time per CPU second at each physics setting, a generation's commit to the store.
+add_executable(evocpg_bench bench_candidate.cpp bench_f1.cpp bench_store.cpp bench_walk.cpp)
+target_link_libraries(evocpg_bench PRIVATE evocpg_experiments benchmark::benchmark
+                                           evocpg_warnings evocpg_fp)
+target_compile_definitions(evocpg_bench PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Physics steps per second of the robot standing and walking.
+add_executable(evocpg_sim_bench bench_physics.cpp)
+target_link_libraries(evocpg_sim_bench PRIVATE evocpg_sim benchmark::benchmark evocpg_warnings
+                                               evocpg_fp)
+target_compile_definitions(evocpg_sim_bench PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# DDS: tasks per second of a null objective, and two workers' efficiency on f2 walks. They
+# start workers as the DDS tests do, so they need the tests' support library.
+if(TARGET evocpg_dist_test_support)
+  add_executable(dist_bench dds_bench.cpp)
+  target_link_libraries(dist_bench PRIVATE evocpg_dist_test_support evocpg_warnings evocpg_fp)
+  target_compile_definitions(dist_bench PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_executable(dist_efficiency_bench dds_efficiency_bench.cpp)
+  target_link_libraries(dist_efficiency_bench PRIVATE evocpg_dist_test_support
+                                                      benchmark::benchmark evocpg_warnings
+                                                      evocpg_fp)
+  target_compile_definitions(dist_efficiency_bench PRIVATE
+    EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_dependencies(dist_efficiency_bench evocpg)
+endif()
