@@ -4,6 +4,7 @@ add_library(evocpg_experiments
   evocpg_schema.cpp
   compare/anytime_statistics.cpp
   compare/compared_run.cpp
+  compare/comparison.cpp
   compare/comparison_plan.cpp
   compare/comparison_report.cpp
   run/evaluator_provider.cpp
@@ -12,6 +13,7 @@ add_library(evocpg_experiments
   run/progress.cpp
   run/run_execution.cpp
   run/stop_signal.cpp
+  run/sweep.cpp
   walk_trace_files.cpp
 )
 target_link_libraries(evocpg_experiments

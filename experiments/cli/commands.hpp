@@ -56,10 +56,10 @@ struct SweepArgs : ConfigArgs {
 struct ExperimentArgs {
   std::string out;
   int seeds = 10;
-  std::string problems;    // comma-separated; empty: all
-  std::string optimizers;  // comma-separated; empty: all
-  int jobs = 0;            // runs side by side; 0: every core
-  std::string source;      // the repository whose configs are compared
+  std::vector<std::string> problems;    // empty: all
+  std::vector<std::string> optimizers;  // empty: all
+  int jobs = 0;                         // runs side by side; 0: every core
+  std::string source;                   // the repository whose configs are compared
 };
 
 // `experiment table1|fig6|fig7|fig8|robustness|animation|all`: the paper's results.

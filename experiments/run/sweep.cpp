@@ -1,0 +1,107 @@
+#include "experiments/run/sweep.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "core/config/sweep_expansion.hpp"
+#include "core/store/run_lock.hpp"
+#include "core/store/run_reader.hpp"
+#include "core/store/sqlite_run_store.hpp"
+#include "core/store/store_schema.hpp"
+#include "experiments/csv_writer.hpp"
+#include "experiments/run/evaluator_provider.hpp"
+#include "experiments/run/run_execution.hpp"
+#include "experiments/run/stop_signal.hpp"
+#include "experiments/usage_error.hpp"
+#include "objectives/problem.hpp"
+
+namespace evocpg {
+
+namespace {
+
+struct SweepRun {
+  config::SweepPoint point;
+  std::string name;  // the config hash: the run's directory under --out
+  store::RunSummary summary;
+};
+
+std::vector<std::string> row_of(const SweepRun& run) {
+  std::vector<std::string> row{run.name};
+  for (const auto& [path, value] : run.point.assignments) row.push_back(value);
+  row.push_back(run.summary.status);
+  row.push_back(std::to_string(run.summary.generations));
+  row.push_back(std::to_string(run.summary.evaluations));
+  row.push_back(run.summary.has_best ? CsvWriter::number(run.summary.best_fitness) : "");
+  return row;
+}
+
+// summary.csv is replaced, never half-written, so a killed sweep leaves a readable one.
+void write_summary(const std::filesystem::path& out, const std::vector<std::string>& header,
+                   const std::vector<SweepRun>& runs) {
+  const std::filesystem::path temporary = out / "summary.csv.tmp";
+  CsvWriter csv(temporary);
+  csv.row(header);
+  for (const auto& run : runs) csv.row(row_of(run));
+  csv.close();
+  std::filesystem::rename(temporary, out / "summary.csv");
+}
+
+// Every point must be an optimisation: a run is the unit a sweep stores, skips and resumes.
+void require_search_space(const config::SweepPoint& point, const std::string& file) {
+  const Problem problem = make_problem(point.config);
+  if (problem.space.parameters.empty()) {
+    throw UsageError(file +
+                     ": a sweep runs one optimisation per point, and this config has no "
+                     "parameters section to optimise (add one; configs/sweeps/uz.yaml does)");
+  }
+}
+
+}  // namespace
+
+SweepTable run_sweep(const config::Config& base, const std::string& label,
+                     const std::filesystem::path& out, int jobs) {
+  if (base.sweep().empty()) {
+    throw UsageError(label + " has no sweep: section; run it with evocpg run");
+  }
+  std::vector<SweepRun> runs;
+  std::set<std::string> names;
+  for (auto& point : config::expand_sweep(base)) {
+    require_search_space(point, label);
+    std::string name = point.config.hash();
+    // Points that differ only in keys that change no result are one run.
+    if (names.insert(name).second) runs.push_back({std::move(point), std::move(name), {}});
+  }
+  std::vector<std::string> header{"run"};
+  for (const auto& path : config::swept_paths(base.sweep())) header.push_back(path);
+  header.insert(header.end(), {"status", "generations", "evaluations", "best_fitness"});
+
+  std::filesystem::create_directories(out);
+  // One sweep per directory: summary.csv has one writer, and a second sweep would only
+  // compete for the same cores or workers. Spreading a sweep means giving it more workers.
+  const store::RunLock sweep_lock(out);
+  for (auto& run : runs) {
+    run.summary.status = "pending";
+    if (store::holds_run(out / run.name)) run.summary = store::RunReader(out / run.name).summary();
+  }
+  write_summary(out, header, runs);
+
+  const EvaluatorProvider evaluators(runs.front().point.config, jobs);
+  install_stop_handlers();
+  for (auto& run : runs) {
+    if (stop_requested.cancelled()) break;
+    if (run.summary.status == "finished") continue;
+    const std::filesystem::path directory = out / run.name;
+    const auto store = store::holds_run(directory) ? store::SqliteRunStore::open(directory)
+                                                   : store::SqliteRunStore::create(directory);
+    run.summary = execute_run(run.point.config, label, directory, *store, evaluators);
+    write_summary(out, header, runs);
+  }
+  SweepTable table{header, {}, true};
+  for (const auto& run : runs) {
+    table.rows.push_back(row_of(run));
+    table.all_finished &= run.summary.status == "finished";
+  }
+  return table;
+}
+
+}  // namespace evocpg
