@@ -8,12 +8,6 @@
 
 namespace evocpg {
 
-double mean_fitness(const std::vector<TaskResult>& results) {
-  double sum = 0.0;
-  for (const TaskResult& result : results) sum += result.evaluation.fitness;
-  return results.empty() ? 0.0 : sum / static_cast<double>(results.size());
-}
-
 bool run_generations(Optimizer& optimizer, Evaluator& evaluator, std::uint64_t run_seed,
                      std::span<GenerationObserver* const> observers, const Cancellation& stop) {
   while (!optimizer.done() && !stop.cancelled()) {
@@ -43,11 +37,20 @@ bool run_generations(Optimizer& optimizer, Evaluator& evaluator, std::uint64_t r
 
     std::vector<double> fitness;
     fitness.reserve(results.size());
-    for (const TaskResult& result : results) fitness.push_back(result.evaluation.fitness);
+    double sum = 0.0;
+    for (const TaskResult& result : results) {
+      fitness.push_back(result.evaluation.fitness);
+      sum += result.evaluation.fitness;
+    }
     optimizer.tell(fitness);
+    const double mean = results.empty() ? 0.0 : sum / static_cast<double>(results.size());
 
     const GenerationOutcome outcome{
-        generation, batch, results, optimizer,
+        generation,
+        batch,
+        results,
+        optimizer,
+        mean,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
     for (GenerationObserver* observer : observers) observer->generation_done(outcome);
   }

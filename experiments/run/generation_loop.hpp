@@ -15,11 +15,9 @@ struct GenerationOutcome {
   const std::vector<Candidate>& batch;
   const std::vector<TaskResult>& results;
   const Optimizer& optimizer;  // already told, so best() includes this generation
+  double mean_fitness = 0.0;   // of the results, summed in batch order (0 for none)
   double wall_time_s = 0.0;    // ask, evaluate and tell
 };
-
-// The mean fitness of a generation's results (0 for an empty batch), in batch order.
-double mean_fitness(const std::vector<TaskResult>& results);
 
 // What follows a run as it goes: the run store, the progress line, a comparison's anytime
 // curve. Called once per completed generation, in order.

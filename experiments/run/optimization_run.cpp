@@ -47,7 +47,7 @@ class StoreRecorder final : public GenerationObserver {
     const Solution best = outcome.optimizer.best();
     record.best_fitness = best.fitness;
     record.best_values = best.values;
-    record.mean_fitness = mean_fitness(outcome.results);
+    record.mean_fitness = outcome.mean_fitness;
     record.wall_time_s = outcome.wall_time_s;
     record.optimizer_state = outcome.optimizer.save();
     store_.commit(record, summary(outcome.optimizer, "running"));

@@ -16,7 +16,7 @@ ProgressReporter::ProgressReporter(int total_generations, const Evaluator& evalu
       out_(out) {}
 
 void ProgressReporter::generation_done(const GenerationOutcome& outcome) {
-  report({outcome.generation, outcome.optimizer.best().fitness, mean_fitness(outcome.results),
+  report({outcome.generation, outcome.optimizer.best().fitness, outcome.mean_fitness,
           outcome.results.size(), outcome.wall_time_s, evaluator_.workers()});
 }
 

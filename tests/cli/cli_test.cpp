@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "tests/store/command.hpp"
 #include "tests/store/run_history.hpp"
 
 namespace {
@@ -32,13 +33,7 @@ std::string slurp(const fs::path& file) {
 
 class Cli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("evocpg-cli-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = evocpg::testing::fresh_test_directory("evocpg-cli"); }
   void TearDown() override { fs::remove_all(dir_); }
 
   Outcome evocpg(const std::string& arguments) const {

@@ -65,13 +65,7 @@ nlohmann::json csv_without(const fs::path& file, const std::vector<std::string>&
 
 class RecordedResults : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("evocpg-recorded-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = fresh_test_directory("evocpg-recorded"); }
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(dir_);
   }

@@ -19,13 +19,7 @@ using ::testing::HasSubstr;
 
 class SphereObjective : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("evocpg-sphere-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = fresh_test_directory("evocpg-sphere"); }
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(dir_);
   }

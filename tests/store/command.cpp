@@ -1,6 +1,7 @@
 #include "tests/store/command.hpp"
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -83,6 +84,15 @@ int run_evocpg(const std::vector<std::string>& arguments, const std::filesystem:
                const std::filesystem::path& program) {
   Command command(arguments, log, {}, program);
   return command.wait();
+}
+
+std::filesystem::path fresh_test_directory(const std::string& prefix) {
+  const std::filesystem::path directory =
+      std::filesystem::temp_directory_path() /
+      (prefix + "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::remove_all(directory);
+  std::filesystem::create_directories(directory);
+  return directory;
 }
 
 std::string read_text(const std::filesystem::path& file) {

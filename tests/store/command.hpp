@@ -39,6 +39,10 @@ int run_evocpg(const std::vector<std::string>& arguments, const std::filesystem:
 
 std::string read_text(const std::filesystem::path& file);
 
+// `prefix`-<the running test's name> under the temporary directory, made empty: a test's own
+// scratch directory, which concurrent tests never share.
+std::filesystem::path fresh_test_directory(const std::string& prefix);
+
 // Points Cyclone at configs/dds/loopback.xml for every child and returns a random domain,
 // so concurrent tests never hear each other.
 int use_loopback_domain();

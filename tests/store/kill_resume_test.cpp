@@ -18,13 +18,7 @@ namespace fs = std::filesystem;
 
 class KillAndResume : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("evocpg-kill-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = fresh_test_directory("evocpg-kill"); }
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(dir_);
   }

@@ -40,13 +40,7 @@ std::string being_written_by(const fs::path& directory, pid_t pid) {
 
 class RunLockCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("evocpg-lock-cli-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = fresh_test_directory("evocpg-lock-cli"); }
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(dir_);
   }

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "core/store/bad_store_error.hpp"
+#include "tests/store/command.hpp"
 
 namespace evocpg::testing {
 namespace {
@@ -27,13 +28,7 @@ std::string this_host() {
 
 class RunLockTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("evocpg-lock-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = fresh_test_directory("evocpg-lock"); }
   void TearDown() override { fs::remove_all(dir_); }
 
   // The message a second writer gets, or nothing when it got the lock.

@@ -17,13 +17,7 @@ using ::testing::HasSubstr;
 
 class StoreCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("evocpg-store-cli-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = fresh_test_directory("evocpg-store-cli"); }
   void TearDown() override { fs::remove_all(dir_); }
 
   int evocpg(const std::vector<std::string>& arguments) {
