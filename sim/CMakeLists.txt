@@ -9,6 +9,8 @@
 # would silently break the ABI).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+# urdfdom's own XML parser, read directly only to refuse what urdfdom would misread (robot_model.cpp).
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 
 add_library(evocpg_sim
   robot_model.cpp
@@ -21,4 +23,4 @@ evocpg_fuzz_coverage(robot_model.cpp)
 # trip -Werror.
 target_link_libraries(evocpg_sim
   PUBLIC evocpg_cpg evocpg_eval
-  PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM evocpg_warnings evocpg_fp)
+  PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TINYXML evocpg_warnings evocpg_fp)

@@ -1,12 +1,14 @@
 #include "sim/robot_model.hpp"
 
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <mutex>
@@ -78,26 +80,50 @@ class CapturingOutputHandler : public console_bridge::OutputHandler {
   std::string errors_;
 };
 
-// urdfdom hands some messages built from the document (a material's name, for one) to
-// console_bridge as printf formats, so a '%' in the file would be read as a conversion.
-// Nothing in a URDF evocpg accepts needs one outside a comment.
-void refuse_percent_signs(const std::string& xml) {
-  std::size_t from = 0;
-  for (;;) {
-    const std::size_t percent = xml.find('%', from);
-    if (percent == std::string::npos) return;
-    const std::size_t comment = xml.find("<!--", from);
-    if (comment < percent) {
-      const std::size_t end = xml.find("-->", comment + 4);
-      if (end == std::string::npos) return;  // urdfdom refuses the unclosed comment
-      from = end + 3;
-      continue;
+// urdfdom hands some messages built from the document (a material's name, a malformed number)
+// to console_bridge as printf formats, so a '%' that reaches urdfdom is read as a conversion.
+// The document is therefore read first by the XML parser urdfdom itself uses, with the same
+// call, so that '%' is found however it is spelled (a character reference, CDATA, a comment
+// opener inside an attribute). Comments are never read by urdfdom, so they may hold one.
+[[noreturn]] void refuse_percent_sign(const TiXmlBase& where, const std::string& what) {
+  throw std::runtime_error("URDF parse error: line " + std::to_string(where.Row()) + ": " + what +
+                           ": '%' is not accepted (urdfdom reads some names as printf formats)");
+}
+
+bool has_percent_sign(const char* text) {
+  return text != nullptr && std::strchr(text, '%') != nullptr;
+}
+
+void refuse_percent_signs_below(const TiXmlNode& parent) {
+  for (const TiXmlNode* node = parent.FirstChild(); node != nullptr; node = node->NextSibling()) {
+    if (const TiXmlElement* element = node->ToElement()) {
+      const std::string tag = element->ValueStr();
+      if (has_percent_sign(tag.c_str())) refuse_percent_sign(*element, "element <" + tag + ">");
+      for (const TiXmlAttribute* attribute = element->FirstAttribute(); attribute != nullptr;
+           attribute = attribute->Next()) {
+        if (has_percent_sign(attribute->Name()) || has_percent_sign(attribute->Value())) {
+          refuse_percent_sign(
+              *attribute, "attribute '" + std::string(attribute->Name()) + "' of <" + tag + ">");
+        }
+      }
+      refuse_percent_signs_below(*element);
+    } else if (const TiXmlText* text = node->ToText()) {
+      if (has_percent_sign(text->Value())) {
+        const TiXmlElement* owner = parent.ToElement();
+        refuse_percent_sign(
+            *text, owner != nullptr ? "text of <" + owner->ValueStr() + ">" : std::string("text"));
+      }
     }
-    const auto line =
-        1 + std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(percent), '\n');
-    throw std::runtime_error("URDF parse error: line " + std::to_string(line) +
-                             ": '%' is not accepted (urdfdom reads some names as printf formats)");
   }
+}
+
+void refuse_percent_signs(const std::string& xml) {
+  TiXmlDocument document;
+  document.Parse(xml.c_str());
+  // A document the parser refuses is left to urdfdom, whose message for it is the parser's own
+  // fixed description.
+  if (document.Error()) return;
+  refuse_percent_signs_below(document);
 }
 
 urdf::ModelInterfaceSharedPtr parse_with_captured_errors(const std::string& xml) {

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -251,6 +252,34 @@ TEST(RobotModelErrors, PercentSignIsRefusedBeforeUrdfdomReadsItAsAFormat) {
   EXPECT_EQ(load_error(replace_after(model_text(), "<link name=\"head\">", "<collision>",
                                      "<!-- 100% --><collision>")),
             "no error");
+}
+
+// The check reads the document as urdfdom's XML parser decodes it, so no spelling of '%' that
+// the parser turns into one reaches urdfdom.
+TEST(RobotModelErrors, PercentSignIsRefusedHoweverTheDocumentSpellsIt) {
+  const std::string character_reference = replace_after(
+      model_text(), "<link name=\"head\">", "<collision>", "<collision name=\"&#37;s&#x25;n\">");
+  EXPECT_THAT(load_error(character_reference),
+              HasSubstr("attribute 'name' of <collision>: '%' is not accepted"));
+  const std::string comment_opener_in_an_attribute =
+      replace_after(model_text(), "<link name=\"head\">", "<collision>",
+                    "<collision name=\"<!--\"><origin xyz=\"0 0 1%0\"/><!-- -->");
+  EXPECT_THAT(load_error(comment_opener_in_an_attribute),
+              HasSubstr("attribute 'xyz' of <origin>: '%' is not accepted"));
+  const std::string cdata_text = replace_after(model_text(), "<link name=\"head\">", "<collision>",
+                                               "<collision><![CDATA[%s]]>");
+  EXPECT_THAT(load_error(cdata_text), HasSubstr("text of <collision>: '%' is not accepted"));
+}
+
+TEST(RobotModelErrors, PercentSignErrorNamesTheLine) {
+  const std::string urdf = replace_after(model_text(), "<link name=\"head\">", "<collision>",
+                                         "<collision name=\"100%\">");
+  const auto line_of_head =
+      1 +
+      std::count(urdf.begin(),
+                 urdf.begin() + static_cast<std::ptrdiff_t>(urdf.find("<collision name=\"100%\">")),
+                 '\n');
+  EXPECT_THAT(load_error(urdf), HasSubstr("line " + std::to_string(line_of_head) + ": "));
 }
 
 TEST(RobotModelErrors, MissingFileNamesThePath) {

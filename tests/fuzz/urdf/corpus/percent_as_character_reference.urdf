@@ -1,0 +1,1 @@
+<robot name="x"><material name="&#37;0.0225]"/><link name="a"/></robot>

@@ -1,0 +1,1 @@
+<robot name="x"><link name="<!--"/><material name="%0]"/><!-- --><link name="a"/></robot>
