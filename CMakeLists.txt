@@ -8,15 +8,44 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+include(GNUInstallDirs)
+
+# The version a build announces and a package carries: the release and the source revision, so
+# that hosts running the same build (or the same .deb) agree, and two builds never pass for one.
+find_package(Git QUIET)
+set(EVOCPG_SOURCE_REVISION "")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD
+                  OUTPUT_VARIABLE EVOCPG_SOURCE_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE git_status ERROR_QUIET)
+  if(NOT git_status EQUAL 0)
+    set(EVOCPG_SOURCE_REVISION "")
+  endif()
+endif()
+if(EVOCPG_SOURCE_REVISION)
+  set(EVOCPG_PACKAGE_VERSION "${PROJECT_VERSION}+git${EVOCPG_SOURCE_REVISION}")
+else()
+  set(EVOCPG_PACKAGE_VERSION "${PROJECT_VERSION}")
+endif()
+# Where the Debian package installs (cmake/package.cmake); its libraries look there for the
+# robot model and configs when the program using them is not evocpg itself.
+set(EVOCPG_PACKAGE_PREFIX /usr)
+
+# Headers are included by their path in the repository ("core/config/config.hpp"), from the
+# source tree when building and from include/evocpg when installed.
+set(EVOCPG_INCLUDE_ROOT $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/evocpg>)
 
 # Every project target links this to get the warning policy; third-party headers are
 # included as SYSTEM by their imported targets, so they do not trip -Werror.
 add_library(evocpg_warnings INTERFACE)
+set_target_properties(evocpg_warnings PROPERTIES EXPORT_NAME warnings)
 target_compile_options(evocpg_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
 
 # Bit-identical results across processes and machines need IEEE arithmetic without
 # contraction into FMA (whose use would depend on the target CPU).
 add_library(evocpg_fp INTERFACE)
+set_target_properties(evocpg_fp PROPERTIES EXPORT_NAME fp)
 target_compile_options(evocpg_fp INTERFACE -ffp-contract=off -fno-fast-math)
 
 # Checking builds (scripts/test --sanitize, --tsan): every target, tests included, is built
@@ -69,6 +98,8 @@ add_subdirectory(objectives)
 add_subdirectory(qea)
 add_subdirectory(optimizers)
 add_subdirectory(experiments)
+include(cmake/install.cmake)
+include(cmake/package.cmake)
 if(EVOCPG_EXAMPLES)
   add_subdirectory(examples/sphere_objective)
 endif()

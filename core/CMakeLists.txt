@@ -7,8 +7,17 @@ add_library(evocpg_eval
   eval/parallel_for.cpp
   eval/search_space.cpp
 )
-target_include_directories(evocpg_eval PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(evocpg_eval PUBLIC ${EVOCPG_INCLUDE_ROOT})
 target_link_libraries(evocpg_eval PUBLIC Threads::Threads PRIVATE evocpg_warnings evocpg_fp)
+
+# Where the robot model, configs and scripts are, in a build tree and installed.
+add_library(evocpg_data data/data_directory.cpp)
+target_include_directories(evocpg_data PUBLIC ${EVOCPG_INCLUDE_ROOT})
+target_link_libraries(evocpg_data PRIVATE evocpg_warnings)
+target_compile_definitions(evocpg_data PRIVATE
+  EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  EVOCPG_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/evocpg"
+  EVOCPG_PACKAGE_DATA_DIR="${EVOCPG_PACKAGE_PREFIX}/${CMAKE_INSTALL_DATADIR}/evocpg")
 
 add_library(evocpg_json json/json_number.cpp)
 target_link_libraries(evocpg_json PUBLIC evocpg_eval nlohmann_json::nlohmann_json
@@ -19,13 +28,14 @@ add_library(evocpg_config
   config/config_error.cpp
   config/count_limit.cpp
   config/schema.cpp
+  config/schema_reference.cpp
   config/sweep_expansion.cpp
   config/value.cpp
   config/yaml_documents.cpp
   config/yaml_key_path.cpp
 )
-target_include_directories(evocpg_config PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(evocpg_config PUBLIC yaml-cpp PRIVATE nlohmann_json::nlohmann_json
+target_include_directories(evocpg_config PUBLIC ${EVOCPG_INCLUDE_ROOT})
+target_link_libraries(evocpg_config PUBLIC yaml-cpp PRIVATE fmt::fmt nlohmann_json::nlohmann_json
                                                            evocpg_warnings evocpg_fp)
 
 add_library(evocpg_store

@@ -32,6 +32,8 @@ add_library(evocpg_cli STATIC
   cli/eval_command.cpp
   cli/experiment_command.cpp
   cli/check_command.cpp
+  cli/completion.cpp
+  cli/config_command.cpp
   cli/export_command.cpp
   cli/resume_command.cpp
   cli/run_command.cpp
@@ -47,15 +49,15 @@ add_library(evocpg_cli STATIC
   paper/walk_figures.cpp
   paper/walk_summary.cpp
 )
-target_link_libraries(evocpg_cli PUBLIC evocpg_experiments PRIVATE CLI11::CLI11 evocpg_warnings
+target_link_libraries(evocpg_cli PUBLIC evocpg_experiments PRIVATE evocpg_data CLI11::CLI11 evocpg_warnings
                                                                    evocpg_fp)
 if(TARGET evocpg_dist)
   target_sources(evocpg_cli PRIVATE cli/worker_command.cpp)
   target_link_libraries(evocpg_cli PRIVATE evocpg_dist)
   target_compile_definitions(evocpg_cli PRIVATE EVOCPG_WITH_DDS)
 endif()
-# `evocpg experiment compare` reads the repository's configs unless --source names another.
-target_compile_definitions(evocpg_cli PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+target_compile_definitions(evocpg_cli PRIVATE EVOCPG_PACKAGE_VERSION="${EVOCPG_PACKAGE_VERSION}")
 
 add_executable(evocpg cli/main.cpp)
 target_link_libraries(evocpg PRIVATE evocpg_cli evocpg_warnings evocpg_fp)

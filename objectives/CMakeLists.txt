@@ -13,7 +13,4 @@ add_library(evocpg_objectives
 evocpg_fuzz_coverage(knapsack.cpp)
 target_link_libraries(evocpg_objectives
   PUBLIC evocpg_config evocpg_eval evocpg_cpg evocpg_sim
-  PRIVATE evocpg_warnings evocpg_fp)
-# The robot the configs walk unless sim.model names another URDF.
-target_compile_definitions(evocpg_objectives
-  PRIVATE EVOCPG_BUILTIN_MODEL="${PROJECT_SOURCE_DIR}/sim/models/hsr_ix.urdf")
+  PRIVATE evocpg_data evocpg_warnings evocpg_fp)

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/config/config_error.hpp"
+#include "core/data/data_directory.hpp"
 
 namespace evocpg {
 
@@ -17,7 +18,7 @@ bool changes_cpg(const config::OptimizedParameter& parameter) {
 std::shared_ptr<const sim::RobotModel> load_robot(const config::Config& config) {
   const bool built_in = config.text("sim.model").empty();
   const std::filesystem::path file =
-      built_in ? std::filesystem::path(EVOCPG_BUILTIN_MODEL) : config.existing_file("sim.model");
+      built_in ? builtin_robot_model() : config.existing_file("sim.model");
   try {
     return std::make_shared<const sim::RobotModel>(sim::RobotModel::from_file(file));
   } catch (const std::exception& e) {

@@ -2,7 +2,7 @@
 # random search, QEA followed by a local polish, and the factory that picks one from a
 # config (optimizer.kind) and declares the optimisers' config keys.
 add_library(evocpg_optimizer_interface INTERFACE)
-target_include_directories(evocpg_optimizer_interface INTERFACE ${PROJECT_SOURCE_DIR})
+target_include_directories(evocpg_optimizer_interface INTERFACE ${EVOCPG_INCLUDE_ROOT})
 target_link_libraries(evocpg_optimizer_interface INTERFACE evocpg_eval
                                                            nlohmann_json::nlohmann_json)
 

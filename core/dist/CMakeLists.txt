@@ -13,24 +13,18 @@ idlc_generate(TARGET evocpg_dds_types FILES evocpg.idl WARNINGS no-implicit-exte
 # idlc's target hands its generated source to every consumer; compiling it once here keeps
 # the type descriptors defined once in any binary that links evocpg_dist.
 add_library(evocpg_dds_wire STATIC)
-target_link_libraries(evocpg_dds_wire PRIVATE evocpg_dds_types PUBLIC CycloneDDS::ddsc)
-target_include_directories(evocpg_dds_wire PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+# The generated sources are compiled into this library, so the installed package has no
+# target of idlc's.
+target_link_libraries(evocpg_dds_wire PRIVATE $<BUILD_INTERFACE:evocpg_dds_types>
+                                      PUBLIC CycloneDDS::ddsc)
+target_include_directories(evocpg_dds_wire PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>
+                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/evocpg>)
 add_dependencies(evocpg_dds_wire evocpg_dds_types_generate)
 
 # Two builds may only share a run when they compute alike: same sources, compiler and CPU
 # architecture (README, Distributed evaluation). The id is fixed when CMake configures the build.
-find_package(Git QUIET)
-set(EVOCPG_SOURCE_REVISION "unknown")
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD
-                  OUTPUT_VARIABLE EVOCPG_SOURCE_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
-                  RESULT_VARIABLE git_status ERROR_QUIET)
-  if(NOT git_status EQUAL 0)
-    set(EVOCPG_SOURCE_REVISION "unknown")
-  endif()
-endif()
 set(EVOCPG_BUILD_ID
-    "evocpg-${PROJECT_VERSION}-${EVOCPG_SOURCE_REVISION}-${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION}-${CMAKE_SYSTEM_PROCESSOR}")
+    "evocpg-${EVOCPG_PACKAGE_VERSION}-${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION}-${CMAKE_SYSTEM_PROCESSOR}")
 
 add_library(evocpg_dist
   dds_evaluator.cpp
@@ -46,7 +40,7 @@ add_library(evocpg_dist
   waitset.cpp
   dds_worker.cpp
 )
-target_include_directories(evocpg_dist PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(evocpg_dist PUBLIC ${EVOCPG_INCLUDE_ROOT})
 target_compile_definitions(evocpg_dist PRIVATE EVOCPG_BUILD_ID="${EVOCPG_BUILD_ID}")
 target_link_libraries(evocpg_dist
   PUBLIC evocpg_config evocpg_eval evocpg_dds_wire

@@ -2,6 +2,7 @@
 // declares them and maps failures to exit codes (2: bad input, 1: anything else).
 #include "experiments/cli/command_line.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -9,6 +10,9 @@
 #include <iostream>
 
 #include "core/config/config_error.hpp"
+#ifdef EVOCPG_WITH_DDS
+#include "core/dist/protocol.hpp"
+#endif
 #include "core/store/bad_store_error.hpp"
 #include "experiments/cli/commands.hpp"
 
@@ -18,6 +22,14 @@ int run_command_line(int argc, char** argv) {
   CLI::App app{"evocpg: evolve Central Pattern Generator walking controllers (Park, Hong & Kim)"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Help of every subcommand");
+  // The package version; the build id is what a worker announces, and only hosts of one build
+  // share a run.
+#ifdef EVOCPG_WITH_DDS
+  app.set_version_flag(
+      "--version", fmt::format("evocpg {}\nbuild {}", EVOCPG_PACKAGE_VERSION, dist::build_id()));
+#else
+  app.set_version_flag("--version", fmt::format("evocpg {}", EVOCPG_PACKAGE_VERSION));
+#endif
 
   RunArgs run;
   EvalArgs eval;
@@ -30,6 +42,8 @@ int run_command_line(int argc, char** argv) {
   SweepArgs sweep;
   ExperimentArgs experiment;
   PaperExperimentArgs paper_experiment;
+  ConfigCommandArgs config_args;
+  CompleteArgs complete;
   add_run(app, run);
   add_eval(app, eval);
   add_trace(app, trace);
@@ -39,6 +53,8 @@ int run_command_line(int argc, char** argv) {
   add_export(app, export_args);
   add_sweep(app, sweep);
   add_experiment(app, experiment, paper_experiment);
+  add_config(app, config_args);
+  add_complete(app, complete);
 #ifdef EVOCPG_WITH_DDS
   add_worker(app, worker);
 #endif
@@ -60,6 +76,8 @@ int run_command_line(int argc, char** argv) {
     if (name == "check") return check_command(check);
     if (name == "resume") return resume_command(resume);
     if (name == "export") return export_command(export_args);
+    if (name == "config") return config_command(config_args);
+    if (name == "complete") return complete_command(app, complete);
     if (name == "sweep") return sweep_command(sweep);
     if (name == "experiment") {
       return paper_experiment.name.empty() ? experiment_command(experiment)

@@ -45,6 +45,16 @@ struct ResumeArgs {
   std::vector<std::string> overrides;
   int jobs = -1;
 };
+// `config reference|check|show`.
+struct ConfigCommandArgs : ConfigArgs {
+  std::string name;  // the chosen subcommand
+  bool markdown = false;
+  std::string purpose = "run";  // check: what the config is checked for, run or eval
+};
+// `complete WORDS...`: what the bash completion asks for.
+struct CompleteArgs {
+  std::vector<std::string> words;
+};
 struct ExportArgs {
   std::string directory;
   std::string csv;
@@ -84,6 +94,8 @@ void add_resume(CLI::App& app, ResumeArgs& args);
 void add_export(CLI::App& app, ExportArgs& args);
 void add_sweep(CLI::App& app, SweepArgs& args);
 void add_experiment(CLI::App& app, ExperimentArgs& args, PaperExperimentArgs& paper);
+void add_config(CLI::App& app, ConfigCommandArgs& args);
+void add_complete(CLI::App& app, CompleteArgs& args);
 
 int run_command(const RunArgs& args);
 int eval_command(const EvalArgs& args);
@@ -96,6 +108,9 @@ int export_command(const ExportArgs& args);
 int sweep_command(const SweepArgs& args);
 int experiment_command(const ExperimentArgs& args);
 int paper_experiment_command(const PaperExperimentArgs& args);
+int config_command(const ConfigCommandArgs& args);
+// `complete` needs the whole command line it completes.
+int complete_command(const CLI::App& app, const CompleteArgs& args);
 
 // The paper's experiments as subcommands of `experiment`.
 void add_paper_experiments(CLI::App& experiment, PaperExperimentArgs& args);

@@ -2,6 +2,10 @@
 // evaluation budgets (experiments/README.md, "QEA against baselines").
 #include <fmt/format.h>
 
+#include <filesystem>
+#include <string>
+
+#include "core/data/data_directory.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/compare/comparison.hpp"
 
@@ -32,16 +36,20 @@ void add_experiment(CLI::App& app, ExperimentArgs& args, PaperExperimentArgs& pa
       ->add_option("--jobs", args.jobs,
                    "Runs side by side, each evaluating on one thread (0: every core)")
       ->check(CLI::NonNegativeNumber);
-  args.source = EVOCPG_SOURCE_DIR;
-  command->add_option("--source", args.source, "Repository whose configs/ are compared")
-      ->capture_default_str();
+  command->add_option(
+      "--source", args.source,
+      "Directory whose configs/ are compared (default: evocpg's own, the repository or "
+      "<prefix>/share/evocpg)");
 }
 
 int experiment_command(const ExperimentArgs& args) {
+  const std::filesystem::path source =
+      args.source.empty() ? data_directory() : std::filesystem::path(args.source);
   const std::string summary = compare::run_comparison(
-      {args.out, args.source, args.problems, args.optimizers, args.seeds, args.jobs});
+      {args.out, source.string(), args.problems, args.optimizers, args.seeds, args.jobs});
   fmt::print("{}", summary);
-  fmt::print("plots: python3 scripts/plot_compare.py {}\n", args.out);
+  fmt::print("plots: python3 {} {}\n", (data_directory() / "scripts/plot_compare.py").string(),
+             args.out);
   return 0;
 }
 

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <filesystem>
 
+#include "core/data/data_directory.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/paper/paper_experiment.hpp"
 #include "experiments/run/stop_signal.hpp"
@@ -45,7 +47,6 @@ const std::vector<NamedExperiment>& experiments() {
 }  // namespace
 
 void add_paper_experiments(CLI::App& experiment, PaperExperimentArgs& args) {
-  args.source = EVOCPG_SOURCE_DIR;
   std::vector<std::pair<std::string, std::string>> commands;
   for (const NamedExperiment& named : experiments()) {
     commands.emplace_back(named.name, named.description);
@@ -78,15 +79,18 @@ void add_paper_experiments(CLI::App& experiment, PaperExperimentArgs& args) {
                      ? std::string()
                      : "expected evaluator.KEY=VALUE, got " + setting;
         });
-    command->add_option("--source", args.source, "Repository whose configs/ and scripts/ are used")
-        ->capture_default_str();
+    command->add_option("--source", args.source,
+                        "Directory whose configs/ and scripts/ are used (default: evocpg's own, "
+                        "the repository or <prefix>/share/evocpg)");
     command->callback([&args, name = name] { args.name = name; });
   }
 }
 
 int paper_experiment_command(const PaperExperimentArgs& args) {
-  const paper::ExperimentOptions options{args.out,   args.source, args.workers,           args.dds,
-                                         args.seeds, args.full,   args.evaluator_settings};
+  const std::filesystem::path source =
+      args.source.empty() ? data_directory() : std::filesystem::path(args.source);
+  const paper::ExperimentOptions options{args.out,   source,    args.workers,           args.dds,
+                                         args.seeds, args.full, args.evaluator_settings};
   install_stop_handlers();
   const auto started = std::chrono::steady_clock::now();
   bool plots_failed = false;

@@ -71,6 +71,16 @@ EvaluatorProvider::EvaluatorProvider(const config::Config& config, int jobs)
 
 EvaluatorProvider::~EvaluatorProvider() = default;
 
+void EvaluatorProvider::check(const config::Config& config) {
+  if (config.text("evaluator.kind") == "local") return;
+#ifdef EVOCPG_WITH_DDS
+  (void)dist::DdsEvaluatorOptions::from_config(config);
+#else
+  throw UsageError("evaluator.kind=" + config.text("evaluator.kind") +
+                   ": this evocpg was built without Cyclone DDS (install cyclonedds-dev)");
+#endif
+}
+
 std::unique_ptr<Evaluator> EvaluatorProvider::make(const config::Config& config,
                                                    const Problem& problem) const {
   if (config.text("evaluator.kind") == "local") {

@@ -27,6 +27,8 @@ class EvaluatorProvider {
   // the config's evaluator.jobs.
   EvaluatorProvider(const config::Config& config, int jobs);
   ~EvaluatorProvider();
+  // Refuses what the constructor would refuse, without starting anything (evocpg config check).
+  static void check(const config::Config& config);
   EvaluatorProvider(const EvaluatorProvider&) = delete;
   EvaluatorProvider& operator=(const EvaluatorProvider&) = delete;
 

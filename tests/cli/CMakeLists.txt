@@ -7,3 +7,10 @@ evocpg_add_test(recorded_results_tests SOURCES recorded_results_test.cpp
                 LIBS nlohmann_json::nlohmann_json evocpg_store_test_support
                 LABEL integration HEAVY RecordedResults.*)
 add_dependencies(recorded_results_tests evocpg)
+
+evocpg_add_test(config_command_tests SOURCES config_command_test.cpp
+                LIBS evocpg_store_test_support)
+add_dependencies(config_command_tests evocpg)
+
+evocpg_add_test(completion_tests SOURCES completion_test.cpp LIBS evocpg_store_test_support)
+add_dependencies(completion_tests evocpg)

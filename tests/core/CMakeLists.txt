@@ -2,3 +2,4 @@
 evocpg_add_test(eval_unit_tests SOURCES parallel_for_test.cpp search_space_test.cpp
                                         json_number_test.cpp
                 LIBS evocpg_eval evocpg_json LABEL unit THREADED)
+evocpg_add_test(data_directory_tests SOURCES data_directory_test.cpp LIBS evocpg_data)

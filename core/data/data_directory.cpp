@@ -1,0 +1,77 @@
+#include "core/data/data_directory.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <vector>
+
+namespace evocpg {
+
+namespace {
+
+const std::filesystem::path kModelInDataDirectory = "sim/models/hsr_ix.urdf";
+
+bool holds_data(const std::filesystem::path& directory) {
+  std::error_code ignored;
+  return std::filesystem::is_regular_file(directory / kModelInDataDirectory, ignored);
+}
+
+std::filesystem::path running_executable() {
+  std::error_code error;
+  std::filesystem::path executable = std::filesystem::read_symlink("/proc/self/exe", error);
+  return error ? std::filesystem::path() : executable;
+}
+
+bool lies_under(const std::filesystem::path& path, const std::filesystem::path& directory) {
+  std::error_code error;
+  const std::filesystem::path root = std::filesystem::weakly_canonical(directory, error);
+  if (error || root.empty()) return false;
+  const auto mismatch = std::mismatch(root.begin(), root.end(), path.begin(), path.end());
+  return mismatch.first == root.end();
+}
+
+}  // namespace
+
+std::filesystem::path data_directory() {
+  if (const char* chosen = std::getenv("EVOCPG_DATA_DIR"); chosen != nullptr && *chosen != '\0') {
+    if (!holds_data(chosen)) {
+      throw std::runtime_error(std::string("EVOCPG_DATA_DIR=") + chosen + " holds no " +
+                               kModelInDataDirectory.string());
+    }
+    return chosen;
+  }
+  const std::filesystem::path executable = running_executable();
+  std::vector<std::filesystem::path> candidates;
+  // An installed program: <prefix>/bin/evocpg beside <prefix>/share/evocpg.
+  if (!executable.empty()) {
+    const std::filesystem::path beside = executable.parent_path().parent_path() / "share/evocpg";
+    if (holds_data(beside)) return beside;
+    candidates.push_back(beside);
+  }
+  // The build tree's programs (tests, benchmarks, a developer's evocpg) read the sources they
+  // were built from, even where an installed evocpg exists too.
+  if (!executable.empty() && lies_under(executable, EVOCPG_BINARY_DIR) &&
+      holds_data(EVOCPG_SOURCE_DIR)) {
+    return EVOCPG_SOURCE_DIR;
+  }
+  // A user's program linking the installed libraries: the prefix evocpg was configured for,
+  // then the Debian package's.
+  candidates.emplace_back(EVOCPG_INSTALLED_DATA_DIR);
+  candidates.emplace_back(EVOCPG_PACKAGE_DATA_DIR);
+  candidates.emplace_back(EVOCPG_SOURCE_DIR);
+  std::string looked_at;
+  for (const std::filesystem::path& candidate : candidates) {
+    if (holds_data(candidate)) return candidate;
+    looked_at += (looked_at.empty() ? "" : ", ") + candidate.string();
+  }
+  throw std::runtime_error("evocpg's data directory (with " + kModelInDataDirectory.string() +
+                           ") is in none of " + looked_at + "; set EVOCPG_DATA_DIR");
+}
+
+std::filesystem::path builtin_robot_model() {
+  return data_directory() / kModelInDataDirectory;
+}
+
+}  // namespace evocpg

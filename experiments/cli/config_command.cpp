@@ -1,0 +1,74 @@
+// `evocpg config reference|check|show`: the keys a config may set, and a config validated or
+// printed without running it.
+#include <fmt/format.h>
+
+#include "core/config/config.hpp"
+#include "core/config/schema_reference.hpp"
+#include "core/config/sweep_expansion.hpp"
+#include "experiments/cli/commands.hpp"
+#include "experiments/evocpg_schema.hpp"
+#include "experiments/run/evaluator_provider.hpp"
+#include "objectives/problem.hpp"
+#include "optimizers/optimizer_factory.hpp"
+
+namespace evocpg::cli {
+
+void add_config(CLI::App& app, ConfigCommandArgs& args) {
+  CLI::App* config = app.add_subcommand("config", "The config keys; a config checked or shown");
+  config->require_subcommand(1);
+  CLI::App* reference = config->add_subcommand(
+      "reference", "Every key: section, type, default, range, unit and meaning");
+  reference->add_flag("--markdown", args.markdown, "As docs/config.md has it");
+  reference->callback([&args] { args.name = "reference"; });
+  CLI::App* check = config->add_subcommand(
+      "check", "Validate a config as a run would, without running it (exit 2 if invalid)");
+  add_config_arguments(*check, args);
+  check
+      ->add_option("--for", args.purpose,
+                   "run: an optimisation (evocpg run, sweep); eval: one evaluation of the "
+                   "config's own values (evocpg eval, trace), which needs no parameters: section")
+      ->check(CLI::IsMember({"run", "eval"}))
+      ->capture_default_str();
+  check->callback([&args] { args.name = "check"; });
+  CLI::App* show = config->add_subcommand(
+      "show", "The effective config: the file and overrides with every default filled in");
+  add_config_arguments(*show, args);
+  show->callback([&args] { args.name = "show"; });
+}
+
+namespace {
+
+// Everything a run (or an evaluation) refuses before its first evaluation: the keys, the
+// sweep's values, the objective's settings, and for a run the optimiser's and the evaluator's.
+void check_usable(const config::Config& config, const std::string& purpose) {
+  const Problem problem = make_problem(config);
+  if (purpose == "eval") return;
+  (void)make_optimizer(config, problem);
+  EvaluatorProvider::check(config);
+}
+
+}  // namespace
+
+int config_command(const ConfigCommandArgs& args) {
+  const config::Schema& schema = evocpg_schema();
+  if (args.name == "reference") {
+    fmt::print("{}",
+               config::schema_reference(schema, args.markdown ? config::ReferenceFormat::markdown
+                                                              : config::ReferenceFormat::text));
+    return 0;
+  }
+  const config::Config config = config::Config::load(args.config, args.overrides, schema);
+  if (args.name == "show") {
+    fmt::print("{}", config.to_yaml());
+    return 0;
+  }
+  const std::vector<config::SweepPoint> points = config::expand_sweep(config);
+  for (const config::SweepPoint& point : points) check_usable(point.config, args.purpose);
+  fmt::print("{}: valid for {}, objective {}, {} optimised parameter(s){}, config {}\n",
+             args.config, args.purpose, config.text("objective"), config.parameters().size(),
+             config.sweep().empty() ? "" : fmt::format(", {} sweep points", points.size()),
+             config.hash());
+  return 0;
+}
+
+}  // namespace evocpg::cli

@@ -1,0 +1,102 @@
+#!/usr/bin/env bash
+# tests/install/installed_evocpg_test.sh install|package SOURCE BUILD
+#   install: `cmake --install` into a fresh prefix, the example objective built against it with
+#            find_package(evocpg);
+#   package: the .deb of scripts/package, unpacked into a fresh root; its Depends are Debian
+#            runtime packages only, and every library the program links belongs to one of them.
+# Then, with the source and build trees hidden (an empty tmpfs over each, in a private mount
+# namespace), the installed evocpg evaluates a walk from its own share/evocpg and runs the
+# smoke optimisation over two DDS workers it spawns, and (install) the example runs its own
+# objective: what is installed suffices.
+set -euo pipefail
+mode="$1"
+source_tree="$(cd "$2" && pwd)"
+build_tree="$(cd "$3" && pwd)"
+fail() {
+  echo "FAIL: $*" >&2
+  exit 1
+}
+# Outside both trees, which are hidden below.
+work="$(mktemp -d /tmp/evocpg-"$mode"-test.XXXXXX)"
+trap 'rm -rf "$work"' EXIT
+
+case "$mode" in
+  install)
+    cmake --install "$build_tree" --prefix "$work/prefix" >"$work/install.log"
+    prefix="$work/prefix"
+    compiler="$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build_tree/CMakeCache.txt")"
+    cmake -S "$source_tree/examples/sphere_objective" -B "$work/sphere" \
+      -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER="$compiler" \
+      -DCMAKE_BUILD_TYPE=Release >"$work/sphere-configure.log" ||
+      fail "the example does not configure against the installed package: $(cat "$work/sphere-configure.log")"
+    cmake --build "$work/sphere" -j2 >"$work/sphere-build.log" 2>&1 ||
+      fail "the example does not build against the installed package: $(tail -20 "$work/sphere-build.log")"
+    cp "$source_tree/examples/sphere_objective/sphere.yaml" "$work/"
+    ;;
+  package)
+    "$source_tree/scripts/package" "$build_tree" "$work/debs" >"$work/debs.txt"
+    deb="$(grep '/evocpg_[^/]*\.deb$' "$work/debs.txt")"
+    version="$(dpkg-deb -f "$deb" Version)"
+    [[ "$(basename "$deb")" == "evocpg_${version}_$(dpkg --print-architecture).deb" ]] ||
+      fail "package file name $(basename "$deb")"
+    depends="$(dpkg-deb -f "$deb" Depends)"
+    [[ -n "$depends" ]] || fail "the package declares no Depends"
+    if grep -q -- '-dev\b' <<<"$depends"; then fail "a -dev package in Depends: $depends"; fi
+    depended_names="$(sed 's/([^)]*)//g; s/|/,/g' <<<"$depends" | tr ',' '\n' | tr -d ' ')"
+    dpkg-deb -x "$deb" "$work/root"
+    prefix="$work/root/usr"
+    # Each shared library the program links (its own NEEDED entries; theirs are their packages'
+    # concern), by the package that ships it on this machine.
+    needed="$(objdump -p "$prefix/bin/evocpg" | awk '$1 == "NEEDED" {print $2}')"
+    while read -r library path; do
+      grep -qxF "$library" <<<"$needed" || continue
+      [[ -n "$path" && "$path" != "not" ]] || fail "$library is not found"
+      owner="$(dpkg -S "$(readlink -f "$path")" 2>/dev/null || dpkg -S "$path" 2>/dev/null)" ||
+        fail "$path belongs to no Debian package"
+      owner="${owner%%:*}"
+      # Depended on by name, or by a name it provides (as libspdlog1.10 provides -fmt9).
+      names="$owner $(dpkg-query -W -f='${Provides}' "$owner" | sed 's/([^)]*)//g; s/,/ /g')"
+      satisfied=false
+      for name in $names; do
+        if grep -qxF "$name" <<<"$depended_names"; then satisfied=true; fi
+      done
+      $satisfied ||
+        fail "$library comes from $owner, which the package does not depend on ($depends)"
+    done < <(ldd "$prefix/bin/evocpg" | awk '/=>/ {print $1, $3}')
+    [[ "$("$prefix/bin/evocpg" --version)" == *"evocpg $version"* ]] ||
+      fail "evocpg --version does not announce the package's version $version"
+    ;;
+  *) fail "mode $mode" ;;
+esac
+
+# The smoke optimisation's best as the build tree computed it (tests/cli/recorded): an
+# installed evocpg must find the same.
+smoke_best="$(python3 -c 'import json, sys
+print("%.10g" % json.load(open(sys.argv[1]))["summary"]["best"]["fitness"])' \
+  "$source_tree/tests/cli/recorded/smoke.json")"
+
+# The checks, run where neither tree can be seen.
+cat >"$work/installed.sh" <<CHECKS
+set -euo pipefail
+mount -t tmpfs none "$source_tree"
+case "$build_tree/" in "$source_tree"/*) ;; *) mount -t tmpfs none "$build_tree" ;; esac
+[ -z "\$(ls -A "$source_tree")" ]
+evocpg="$prefix/bin/evocpg"
+share="$prefix/share/evocpg"
+"\$evocpg" config check --for eval "\$share/configs/paper/fig7-uz04.yaml"
+"\$evocpg" eval "\$share/configs/paper/fig7-uz04.yaml" walk.duration=2 >"$work/eval.txt"
+grep -q '^  time_walked  *2$' "$work/eval.txt"
+# A domain of its own, so that concurrent tests' workers never join this run.
+"\$evocpg" run "\$share/configs/smoke.yaml" evaluator.domain=$((RANDOM % 200 + 20)) \
+  --out "$work/smoke" >"$work/smoke.txt"
+grep -q 'finished after 3 generations, 24 evaluations' "$work/smoke.txt"
+grep -q '^best fitness $smoke_best ' "$work/smoke.txt"
+if [ -x "$work/sphere/evocpg-sphere" ]; then
+  "$work/sphere/evocpg-sphere" run "$work/sphere.yaml" qea.generations=20 --out "$work/sphere-run" \
+    >"$work/sphere.txt"
+  grep -q 'finished after 21 generations' "$work/sphere.txt"
+fi
+CHECKS
+unshare --user --map-root-user --mount bash "$work/installed.sh" >"$work/installed.log" 2>&1 ||
+  fail "the installed evocpg, with the source and build trees hidden: $(tail -30 "$work/installed.log")"
+echo "installed evocpg ($mode) works without the source and build trees"
