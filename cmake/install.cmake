@@ -31,7 +31,7 @@ install(TARGETS ${evocpg_libraries} EXPORT evocpgTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
 install(DIRECTORY core cpg sim objectives qea optimizers experiments
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/evocpg COMPONENT development
-        FILES_MATCHING PATTERN "*.hpp")
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "models" EXCLUDE PATTERN "figures" EXCLUDE)
 if(TARGET evocpg_dist)
   # The wire types idlc generates, included by core/dist/samples.hpp.
   install(FILES ${PROJECT_BINARY_DIR}/core/dist/evocpg.h

@@ -9,7 +9,7 @@ set(CPACK_PACKAGE_VENDOR evocpg)
 set(CPACK_PACKAGE_VERSION ${EVOCPG_PACKAGE_VERSION})
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
     "Evolved Central Pattern Generator walking controllers, evaluated over Cyclone DDS")
-set(CPACK_PACKAGE_CONTACT "evocpg maintainers <evocpg@localhost>")
+set(CPACK_PACKAGE_CONTACT "evocpg maintainers")
 set(CPACK_PACKAGING_INSTALL_PREFIX ${EVOCPG_PACKAGE_PREFIX})
 set(CPACK_GENERATOR DEB)
 set(CPACK_DEB_COMPONENT_INSTALL ON)

@@ -2,7 +2,8 @@
 # tests/install/package_in_chroot.sh DEB [ROOT]: the .deb on a Debian 12 that never built
 # evocpg, as a new worker host gets it: a minimal bookworm in ROOT (made with debootstrap when
 # missing; default /var/tmp/evocpg-chroot), `apt-get install ./evocpg_….deb` inside it, then
-# a walk, and the smoke optimisation over two DDS workers. Needs root and Debian's archive, so
+# a walk, and the smoke optimisation over two DDS workers. With the evocpg-dev .deb beside
+# DEB, that too with build-essential, and the example objective built against it alone. Needs root and Debian's archive, so
 # it is run by hand before a release rather than by ctest (tests/install/ checks the same
 # package in a clean prefix on every run).
 set -euo pipefail
@@ -25,3 +26,19 @@ chroot "$root" /bin/bash -euo pipefail -c "
   evocpg run /usr/share/evocpg/configs/smoke.yaml --out /tmp/smoke
 "
 echo "the package alone runs a walk and DDS workers on a fresh Debian 12"
+
+dev="$(dirname "$deb")/$(basename "$deb" | sed 's/^evocpg_/evocpg-dev_/')"
+[ -f "$dev" ] || exit 0
+cp "$dev" "$root/tmp/"
+rm -rf "$root/tmp/sphere_objective"
+cp -r "$(dirname "${BASH_SOURCE[0]}")/../../examples/sphere_objective" "$root/tmp/"
+chroot "$root" /bin/bash -euo pipefail -c "
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends build-essential \
+    /tmp/$(basename "$dev")
+  rm -rf /tmp/sphere-build
+  cmake -S /tmp/sphere_objective -B /tmp/sphere-build -DCMAKE_BUILD_TYPE=Release
+  cmake --build /tmp/sphere-build -j2
+  /tmp/sphere-build/evocpg-sphere run /tmp/sphere_objective/sphere.yaml qea.generations=20 \
+    --out /tmp/sphere-run
+"
+echo "evocpg-dev alone builds a program of one's own on a fresh Debian 12"
