@@ -97,6 +97,12 @@ if [ -x "$work/sphere/evocpg-sphere" ]; then
   grep -q 'finished after 21 generations' "$work/sphere.txt"
 fi
 CHECKS
-unshare --user --map-root-user --mount bash "$work/installed.sh" >"$work/installed.log" 2>&1 ||
+# A private mount namespace: as an unprivileged user through a user namespace, else as root.
+isolate=(unshare --user --map-root-user --mount)
+if ! "${isolate[@]}" true 2>/dev/null; then
+  if [ "$(id -u)" -eq 0 ]; then isolate=(unshare --mount); else isolate=(sudo -n unshare --mount); fi
+  "${isolate[@]}" true || fail "no private mount namespace to hide the trees in (${isolate[*]})"
+fi
+"${isolate[@]}" bash "$work/installed.sh" >"$work/installed.log" 2>&1 ||
   fail "the installed evocpg, with the source and build trees hidden: $(tail -30 "$work/installed.log")"
 echo "installed evocpg ($mode) works without the source and build trees"
