@@ -15,7 +15,7 @@ std::string section_of(const std::string& path) {
 }
 
 std::string number(double value) {
-  return fmt::format("{:g}", value);
+  return fmt::format("{}", value);
 }
 
 std::string default_description(const FieldSpec& field) {
