@@ -44,20 +44,15 @@ std::filesystem::path data_directory() {
   }
   const std::filesystem::path executable = running_executable();
   std::vector<std::filesystem::path> candidates;
-  // An installed program: <prefix>/bin/evocpg beside <prefix>/share/evocpg.
   if (!executable.empty()) {
-    const std::filesystem::path beside = executable.parent_path().parent_path() / "share/evocpg";
-    if (holds_data(beside)) return beside;
-    candidates.push_back(beside);
-  }
-  // The build tree's programs (tests, benchmarks, a developer's evocpg) read the sources they
-  // were built from, even where an installed evocpg exists too.
-  if (!executable.empty() && lies_under(executable, EVOCPG_BINARY_DIR) &&
-      holds_data(EVOCPG_SOURCE_DIR)) {
-    return EVOCPG_SOURCE_DIR;
+    // An installed program: <prefix>/bin/evocpg beside <prefix>/share/evocpg.
+    candidates.push_back(executable.parent_path().parent_path() / "share/evocpg");
+    // The build tree's programs (tests, benchmarks, a developer's evocpg) read the sources
+    // they were built from, even where an installed evocpg exists too.
+    if (lies_under(executable, EVOCPG_BINARY_DIR)) candidates.emplace_back(EVOCPG_SOURCE_DIR);
   }
   // A user's program linking the installed libraries: the prefix evocpg was configured for,
-  // then the Debian package's.
+  // then the Debian package's; last, the tree it was built from.
   candidates.emplace_back(EVOCPG_INSTALLED_DATA_DIR);
   candidates.emplace_back(EVOCPG_PACKAGE_DATA_DIR);
   candidates.emplace_back(EVOCPG_SOURCE_DIR);

@@ -50,6 +50,17 @@ std::vector<config::FieldSpec> evaluator_keys() {
   };
 }
 
+#ifndef EVOCPG_WITH_DDS
+namespace {
+
+UsageError built_without_dds(const config::Config& config) {
+  return UsageError("evaluator.kind=" + config.text("evaluator.kind") +
+                    ": this evocpg was built without Cyclone DDS (install cyclonedds-dev)");
+}
+
+}  // namespace
+#endif
+
 EvaluatorProvider::EvaluatorProvider(const config::Config& config, int jobs)
     : jobs_(jobs >= 0 ? jobs : static_cast<int>(config.integer("evaluator.jobs"))) {
   if (config.text("evaluator.kind") == "local") return;
@@ -64,8 +75,7 @@ EvaluatorProvider::EvaluatorProvider(const config::Config& config, int jobs)
         std::vector<std::string>{"worker", "--domain", std::to_string(options.domain)}, spawn);
   }
 #else
-  throw UsageError("evaluator.kind=" + config.text("evaluator.kind") +
-                   ": this evocpg was built without Cyclone DDS (install cyclonedds-dev)");
+  throw built_without_dds(config);
 #endif
 }
 
@@ -76,8 +86,7 @@ void EvaluatorProvider::check(const config::Config& config) {
 #ifdef EVOCPG_WITH_DDS
   (void)dist::DdsEvaluatorOptions::from_config(config);
 #else
-  throw UsageError("evaluator.kind=" + config.text("evaluator.kind") +
-                   ": this evocpg was built without Cyclone DDS (install cyclonedds-dev)");
+  throw built_without_dds(config);
 #endif
 }
 
@@ -90,8 +99,7 @@ std::unique_ptr<Evaluator> EvaluatorProvider::make(const config::Config& config,
   return std::make_unique<dist::DdsEvaluator>(config, problem.objective->failure_fitness(),
                                               dist::DdsEvaluatorOptions::from_config(config));
 #else
-  throw UsageError("evaluator.kind=" + config.text("evaluator.kind") +
-                   ": this evocpg was built without Cyclone DDS (install cyclonedds-dev)");
+  throw built_without_dds(config);
 #endif
 }
 
