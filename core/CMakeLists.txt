@@ -3,6 +3,7 @@
 # numbers, the config and its schema type, the run store, and the DDS transport.
 add_library(evocpg_eval
   eval/evaluation.cpp
+  eval/evaluation_threads.cpp
   eval/local_evaluator.cpp
   eval/parallel_for.cpp
   eval/search_space.cpp

@@ -11,6 +11,7 @@ add_library(evocpg_experiments
   run/generation_loop.cpp
   run/optimization_run.cpp
   run/progress.cpp
+  run/concurrent_runs.cpp
   run/run_execution.cpp
   run/stop_signal.cpp
   run/sweep.cpp

@@ -174,14 +174,23 @@ std::unique_ptr<Optimizer> make_optimizer(const config::Config& config, const Pr
   return make_qea(config, problem);
 }
 
-int planned_generations(const config::Config& config) {
+int planned_batch_size(const config::Config& config) {
   const std::string& kind = config.text("optimizer.kind");
-  if (kind == "nlopt") return budget(config);
+  if (kind == "nlopt") return 1;
   const int per_generation =
       static_cast<int>(config.integer("qea.population") * config.integer("qea.observations"));
   if (kind == "random") {
     const auto batch = config.integer("optimizer.batch");
-    const int size = batch > 0 ? static_cast<int>(batch) : per_generation;
+    return batch > 0 ? static_cast<int>(batch) : per_generation;
+  }
+  return per_generation;
+}
+
+int planned_generations(const config::Config& config) {
+  const std::string& kind = config.text("optimizer.kind");
+  if (kind == "nlopt") return budget(config);
+  if (kind == "random") {
+    const int size = planned_batch_size(config);
     return (budget(config) + size - 1) / size;
   }
   const int generations = static_cast<int>(config.integer("qea.generations")) + 1;

@@ -32,4 +32,8 @@ std::unique_ptr<Optimizer> make_optimizer(const config::Config& config, const Pr
 // generations are single evaluations.
 int planned_generations(const config::Config& config);
 
+// How many candidates the optimiser's generations evaluate at once (QEA's population x
+// observations, random search's batch, 1 for NLopt), for sharing a pool between runs.
+int planned_batch_size(const config::Config& config);
+
 }  // namespace evocpg

@@ -1,10 +1,8 @@
 #include "core/eval/local_evaluator.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <thread>
 
 namespace evocpg {
 
@@ -30,31 +28,27 @@ TaskResult evaluate_task(const Objective& objective, const Task& task,
 }
 
 LocalEvaluator::LocalEvaluator(const Objective& objective, int jobs)
-    : objective_(objective),
-      jobs_(jobs > 0 ? jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))) {}
+    : LocalEvaluator(objective, jobs == 1 ? nullptr : std::make_shared<EvaluationThreads>(jobs)) {}
+
+LocalEvaluator::LocalEvaluator(const Objective& objective,
+                               std::shared_ptr<EvaluationThreads> threads)
+    : objective_(objective), threads_(std::move(threads)), jobs_(threads_ ? threads_->size() : 1) {}
 
 std::vector<TaskResult> LocalEvaluator::evaluate(const std::vector<Task>& tasks,
                                                  const Cancellation& cancellation) {
   std::vector<TaskResult> results(tasks.size());
-  // Written by the one thread that took the task, read after every thread is joined.
+  // Written by the one thread that ran the task, read once the batch is over.
   std::vector<char> finished(tasks.size(), 0);
-  std::atomic<std::size_t> next{0};
-  auto work = [&](int thread_id) {
-    const std::string name = "local/" + std::to_string(thread_id);
-    for (std::size_t i = next++; i < tasks.size() && !cancellation.cancelled(); i = next++) {
-      results[i] = evaluate_task(objective_, tasks[i], cancellation);
-      results[i].worker = name;
-      finished[i] = results[i].evaluation.status != EvalStatus::cancelled ? 1 : 0;
-    }
+  const auto evaluate_one = [&](std::size_t i, int thread) {
+    results[i] = evaluate_task(objective_, tasks[i], cancellation);
+    results[i].worker = "local/" + std::to_string(thread);
+    finished[i] = results[i].evaluation.status != EvalStatus::cancelled ? 1 : 0;
   };
-  const int threads = std::min<int>(jobs_, static_cast<int>(tasks.size()));
-  if (threads <= 1) {
-    work(0);
+  if (threads_) {
+    threads_->run(tasks.size(), evaluate_one, cancellation);
   } else {
-    std::vector<std::jthread> pool;
-    pool.reserve(threads);
-    for (int t = 0; t < threads; ++t) pool.emplace_back(work, t);
-  }  // joins every thread
+    for (std::size_t i = 0; i < tasks.size() && !cancellation.cancelled(); ++i) evaluate_one(i, 0);
+  }
   if (std::find(finished.begin(), finished.end(), 0) != finished.end()) throw Cancelled();
   return results;
 }

@@ -1,16 +1,22 @@
 #pragma once
 
+#include <memory>
+
+#include "core/eval/evaluation_threads.hpp"
 #include "core/eval/evaluator.hpp"
 #include "core/eval/objective.hpp"
 
 namespace evocpg {
 
-// Evaluates a batch on `jobs` threads of this process. Each task's result depends only on
-// the task, so the batch's results are bit-identical for every number of threads.
+// Evaluates a batch on threads of this process: its own, or threads shared with other
+// evaluators (and so with other runs). Each task's result depends only on the task, so the
+// batch's results are bit-identical for every number and sharing of threads.
 class LocalEvaluator final : public Evaluator {
  public:
-  // jobs == 0 means one thread per hardware core.
+  // On `jobs` threads of its own; jobs == 0 means one per hardware core, and with one job the
+  // tasks run on the calling thread.
   LocalEvaluator(const Objective& objective, int jobs);
+  LocalEvaluator(const Objective& objective, std::shared_ptr<EvaluationThreads> threads);
 
   std::vector<TaskResult> evaluate(const std::vector<Task>& tasks,
                                    const Cancellation& cancellation) override;
@@ -19,6 +25,7 @@ class LocalEvaluator final : public Evaluator {
 
  private:
   const Objective& objective_;
+  std::shared_ptr<EvaluationThreads> threads_;  // null: the calling thread
   int jobs_;
 };
 

@@ -62,6 +62,7 @@ struct ExportArgs {
 struct SweepArgs : ConfigArgs {
   std::string out;
   int jobs = -1;
+  int concurrent = 0;  // 0: enough points at once to keep the pool busy
 };
 struct ExperimentArgs {
   std::string out;
@@ -79,6 +80,7 @@ struct PaperExperimentArgs {
   int workers = 0;
   bool dds = false;
   int seeds = 5;
+  int concurrent = 0;  // seeds optimised at once; 0: enough to keep the pool busy
   bool full = false;
   std::vector<std::string> evaluator_settings;
   std::string source;

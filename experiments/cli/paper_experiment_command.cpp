@@ -67,6 +67,10 @@ void add_paper_experiments(CLI::App& experiment, PaperExperimentArgs& args) {
     command->add_option("--seeds", args.seeds, "QEA seeds 1..N of Table I and Fig. 8")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
+    command
+        ->add_option("--concurrent", args.concurrent,
+                     "Seeds optimised at once on the shared pool (0: enough to keep it busy)")
+        ->check(CLI::Range(0, 1024));
     command->add_flag("--full", args.full,
                       "Fig. 8's QEA at the config's budget (620 walks of 30 s a seed) instead of "
                       "100 walks of 10 s");
@@ -89,8 +93,9 @@ void add_paper_experiments(CLI::App& experiment, PaperExperimentArgs& args) {
 int paper_experiment_command(const PaperExperimentArgs& args) {
   const std::filesystem::path source =
       args.source.empty() ? data_directory() : std::filesystem::path(args.source);
-  const paper::ExperimentOptions options{args.out,   source,    args.workers,           args.dds,
-                                         args.seeds, args.full, args.evaluator_settings};
+  const paper::ExperimentOptions options{
+      args.out,   source,          args.workers, args.dds,
+      args.seeds, args.concurrent, args.full,    args.evaluator_settings};
   install_stop_handlers();
   const auto started = std::chrono::steady_clock::now();
   bool plots_failed = false;

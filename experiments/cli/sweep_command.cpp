@@ -37,12 +37,16 @@ void add_sweep(CLI::App& app, SweepArgs& args) {
   command->add_option("--out", args.out, "Sweep directory: one run per config hash")->required();
   command->add_option("--jobs", args.jobs, "Local evaluator threads (0: every core)")
       ->check(CLI::NonNegativeNumber);
+  command
+      ->add_option("--concurrent", args.concurrent,
+                   "Points run at once on the shared pool (0: enough to keep it busy)")
+      ->check(CLI::Range(0, 1024));
 }
 
 int sweep_command(const SweepArgs& args) {
   const config::Config base =
       config::Config::load(args.config, args.overrides, evocpg::evocpg_schema());
-  const SweepTable table = run_sweep(base, args.config, args.out, args.jobs);
+  const SweepTable table = run_sweep(base, args.config, args.out, args.jobs, args.concurrent);
   print_table(table);
   return table.all_finished ? 0 : 130;
 }

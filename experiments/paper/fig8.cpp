@@ -50,16 +50,21 @@ nlohmann::json gains_json(const std::vector<std::pair<std::string, double>>& gai
 void fig8(Experiment& experiment) {
   const bool full = experiment.options().full;
   const int seeds = experiment.options().seeds;
-  std::vector<store::RunSummary> runs;
-  CsvWriter convergence(experiment.file("fig8_convergence.csv"));
-  convergence.row({"seed", "generation", "evaluations", "best_f2", "mean_f2"});
+  std::vector<config::Config> configs;
+  std::vector<std::string> names;
   for (int seed = 1; seed <= seeds; ++seed) {
     std::vector<std::string> overrides = optimisation_overrides(full);
     overrides.push_back(fmt::format("seed={}", seed));
-    const std::string run = fmt::format("runs/seed-{}", seed);
-    runs.push_back(experiment.optimize(experiment.load(kFig8Config, overrides), run));
+    configs.push_back(experiment.load(kFig8Config, overrides));
+    names.push_back(fmt::format("runs/seed-{}", seed));
+  }
+  const std::vector<store::RunSummary> runs = experiment.optimize(configs, names);
+  CsvWriter convergence(experiment.file("fig8_convergence.csv"));
+  convergence.row({"seed", "generation", "evaluations", "best_f2", "mean_f2"});
+  for (int seed = 1; seed <= seeds; ++seed) {
     std::size_t evaluations = 0;
-    for (const store::GenerationRecord& generation : experiment.history(run)) {
+    for (const store::GenerationRecord& generation :
+         experiment.history(names[static_cast<std::size_t>(seed - 1)])) {
       evaluations += generation.evaluations.size();
       convergence.row({std::to_string(seed), std::to_string(generation.generation),
                        std::to_string(evaluations), CsvWriter::number(generation.best_fitness),

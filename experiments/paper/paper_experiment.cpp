@@ -15,11 +15,13 @@
 #include "core/store/store_schema.hpp"
 #include "experiments/atomic_file.hpp"
 #include "experiments/evocpg_schema.hpp"
+#include "experiments/run/concurrent_runs.hpp"
 #include "experiments/run/evaluator_provider.hpp"
 #include "experiments/run/run_execution.hpp"
 #include "experiments/run/stop_signal.hpp"
 #include "experiments/walk_trace_files.hpp"
 #include "objectives/f2_objective.hpp"
+#include "optimizers/optimizer_factory.hpp"
 
 extern char** environ;
 
@@ -64,23 +66,45 @@ config::Config Experiment::load(const std::string& config_file,
   return config::Config::load(options_.source / config_file, all, evocpg::evocpg_schema());
 }
 
-store::RunSummary Experiment::optimize(const config::Config& config, const std::string& run) {
-  const std::filesystem::path directory = file(run);
-  if (store::holds_run(directory)) {
-    store::RunSummary summary = store::RunReader(directory).summary();
-    if (summary.status == "finished") return summary;
+std::vector<store::RunSummary> Experiment::optimize(const std::vector<config::Config>& configs,
+                                                    const std::vector<std::string>& runs) {
+  std::vector<store::RunSummary> summaries(configs.size());
+  std::vector<std::size_t> pending;
+  int smallest_batch = 0;
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    const std::filesystem::path directory = file(runs.at(i));
+    if (store::holds_run(directory)) summaries[i] = store::RunReader(directory).summary();
+    if (summaries[i].status == "finished") continue;
+    pending.push_back(i);
+    const int batch = planned_batch_size(configs[i]);
+    smallest_batch = smallest_batch == 0 ? batch : std::min(smallest_batch, batch);
   }
+  if (pending.empty()) return summaries;
   if (!evaluators_) {
-    evaluators_ = std::make_unique<EvaluatorProvider>(config, options_.dds ? 1 : threads());
+    evaluators_ =
+        std::make_unique<EvaluatorProvider>(configs[pending.front()], options_.dds ? 1 : threads());
   }
-  const auto store = store::holds_run(directory) ? store::SqliteRunStore::open(directory)
-                                                 : store::SqliteRunStore::create(directory);
-  store::RunSummary summary = execute_run(config, config.source(), directory, *store, *evaluators_);
-  if (summary.status != "finished") {
-    throw Interrupted(fmt::format("{} stopped after {} generations; the same command continues it",
-                                  directory.string(), summary.generations));
+  PoolCoverage pool(options_.concurrent, evaluators_->capacity(), smallest_batch);
+  run_concurrently(
+      pending.size(), [&] { return pool.limit(); },
+      [&](std::size_t k, const Cancellation& halt) {
+        const std::size_t i = pending[k];
+        const std::filesystem::path directory = file(runs[i]);
+        const auto store = store::holds_run(directory) ? store::SqliteRunStore::open(directory)
+                                                       : store::SqliteRunStore::create(directory);
+        const SharedRun shared{runs[i], halt, &pool};
+        summaries[i] = execute_run(configs[i], configs[i].source(), directory, *store, *evaluators_,
+                                   pending.size() > 1 ? &shared : nullptr);
+      },
+      stop_requested);
+  for (const std::size_t i : pending) {
+    if (summaries[i].status != "finished") {
+      throw Interrupted(
+          fmt::format("{} stopped after {} generations; the same command continues it",
+                      file(runs[i]).string(), summaries[i].generations));
+    }
   }
-  return summary;
+  return summaries;
 }
 
 std::vector<store::GenerationRecord> Experiment::history(const std::string& run) const {

@@ -30,6 +30,7 @@ struct ExperimentOptions {
   int workers = 0;               // local threads, or DDS workers to spawn; 0: every core
   bool dds = false;              // optimise over DDS (evaluator.kind=dds) instead of locally
   int seeds = 5;                 // QEA runs of Table I and Fig. 8
+  int concurrent = 0;            // of those run at once; 0: enough to keep the pool busy
   bool full = false;             // Fig. 8's QEA at the paper's budget (30 s walks) instead
   // evaluator.* overrides for every run (DDS domain, Cyclone configuration, timeouts): they
   // change where the work runs, never a result.
@@ -61,9 +62,12 @@ class Experiment {
   config::Config load(const std::string& config_file,
                       const std::vector<std::string>& overrides = {}) const;
 
-  // The optimisation `config` describes, stored in DIR/<name>/<run>: started, resumed where an
-  // earlier attempt stopped, or read back when finished. Throws Interrupted on a stop signal.
-  store::RunSummary optimize(const config::Config& config, const std::string& run);
+  // The optimisations `configs` describe, each kept in the run store DIR/<name>/<runs[i]>:
+  // finished ones are read back, the others run (interrupted ones resumed), up to
+  // options().concurrent at once on one shared pool (0: enough to keep it busy). Summaries
+  // in the order of `configs`. Throws Interrupted if the stop signal ended any of them.
+  std::vector<store::RunSummary> optimize(const std::vector<config::Config>& configs,
+                                          const std::vector<std::string>& runs);
   // Every committed generation of that run.
   std::vector<store::GenerationRecord> history(const std::string& run) const;
 

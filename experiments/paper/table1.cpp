@@ -76,11 +76,16 @@ void table1(Experiment& experiment) {
   table.row(row_of("paper", section["paper"]));
   std::vector<std::string> marks{"paper=" + fmt::format("{},{}", kPaperW1, kPaperW2)};
   nlohmann::json seeds = nlohmann::json::array();
+  std::vector<config::Config> configs;
+  std::vector<std::string> runs;
   for (int seed = 1; seed <= experiment.options().seeds; ++seed) {
-    const config::Config config =
-        experiment.load("configs/paper/f1.yaml", {fmt::format("seed={}", seed)});
-    const std::string run = fmt::format("runs/seed-{}", seed);
-    const store::RunSummary summary = experiment.optimize(config, run);
+    configs.push_back(experiment.load("configs/paper/f1.yaml", {fmt::format("seed={}", seed)}));
+    runs.push_back(fmt::format("runs/seed-{}", seed));
+  }
+  const std::vector<store::RunSummary> summaries = experiment.optimize(configs, runs);
+  for (int seed = 1; seed <= experiment.options().seeds; ++seed) {
+    const std::string& run = runs[static_cast<std::size_t>(seed - 1)];
+    const store::RunSummary& summary = summaries[static_cast<std::size_t>(seed - 1)];
     const double w1 = summary.best_parameters.at(0).second;
     const double w2 = summary.best_parameters.at(1).second;
     nlohmann::json point = describe(f1_at(problem, w1, w2), w1, w2);

@@ -1,5 +1,6 @@
 #include "experiments/run/evaluator_provider.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
@@ -63,10 +64,15 @@ UsageError built_without_dds(const config::Config& config) {
 
 EvaluatorProvider::EvaluatorProvider(const config::Config& config, int jobs)
     : jobs_(jobs >= 0 ? jobs : static_cast<int>(config.integer("evaluator.jobs"))) {
-  if (config.text("evaluator.kind") == "local") return;
+  if (config.text("evaluator.kind") == "local") {
+    threads_ = std::make_shared<EvaluationThreads>(jobs_);
+    capacity_ = threads_->size();
+    return;
+  }
 #ifdef EVOCPG_WITH_DDS
   const dist::DdsEvaluatorOptions options = dist::DdsEvaluatorOptions::from_config(config);
   const int spawn = static_cast<int>(config.integer("evaluator.spawn"));
+  capacity_ = std::max(spawn, options.min_workers);
   if (spawn > 0) {
     // The children find the master through the same Cyclone configuration.
     if (!options.dds_config.empty()) setenv("CYCLONEDDS_URI", options.dds_config.c_str(), 1);
@@ -93,6 +99,8 @@ void EvaluatorProvider::check(const config::Config& config) {
 std::unique_ptr<Evaluator> EvaluatorProvider::make(const config::Config& config,
                                                    const Problem& problem) const {
   if (config.text("evaluator.kind") == "local") {
+    // No shared threads when the first run's config asked for DDS.
+    if (threads_) return std::make_unique<LocalEvaluator>(*problem.objective, threads_);
     return std::make_unique<LocalEvaluator>(*problem.objective, jobs_);
   }
 #ifdef EVOCPG_WITH_DDS

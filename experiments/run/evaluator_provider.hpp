@@ -5,6 +5,7 @@
 
 #include "core/config/config.hpp"
 #include "core/config/schema.hpp"
+#include "core/eval/evaluation_threads.hpp"
 #include "core/eval/evaluator.hpp"
 #include "objectives/problem.hpp"
 
@@ -19,8 +20,9 @@ class LocalWorkerProcesses;
 std::vector<config::FieldSpec> evaluator_keys();
 
 // Makes the evaluator each run of a command uses, as evaluator.kind says, and owns what the
-// runs share: the local DDS workers evaluator.spawn asks for, started once and stopped when
-// this goes away, so the runs of a sweep reuse them.
+// runs share, so that the runs of a sweep or an experiment, one after another or at once,
+// use one pool: the local evaluator's threads, or the local DDS workers evaluator.spawn asks
+// for, started once and stopped when this goes away.
 class EvaluatorProvider {
  public:
   // `config` is the first run's: its evaluator.* keys apply to every run. `jobs` < 0 means
@@ -34,8 +36,14 @@ class EvaluatorProvider {
 
   std::unique_ptr<Evaluator> make(const config::Config& config, const Problem& problem) const;
 
+  // The tasks the pool evaluates at once as far as this process can tell before any run:
+  // its threads, or for DDS the workers it spawns or waits for (evaluator.min_workers).
+  int capacity() const { return capacity_; }
+
  private:
   int jobs_;
+  int capacity_ = 1;
+  std::shared_ptr<EvaluationThreads> threads_;           // the local evaluator's, made on first use
   std::unique_ptr<dist::LocalWorkerProcesses> spawned_;  // only in a build with DDS
 };
 

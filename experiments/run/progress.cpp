@@ -5,15 +5,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace evocpg {
 
 ProgressReporter::ProgressReporter(int total_generations, const Evaluator& evaluator, bool terminal,
-                                   std::FILE* out)
+                                   std::FILE* out, std::string prefix)
     : evaluator_(evaluator),
       total_(std::max(1, total_generations)),
       terminal_(terminal),
-      out_(out) {}
+      out_(out),
+      prefix_(std::move(prefix)) {}
 
 void ProgressReporter::generation_done(const GenerationOutcome& outcome) {
   report({outcome.generation, outcome.optimizer.best().fitness, outcome.mean_fitness,
@@ -38,8 +40,9 @@ void ProgressReporter::report(const GenerationProgress& p) {
   const double rate = elapsed_s_ > 0 ? static_cast<double>(evaluations_) / elapsed_s_ : 0.0;
   const int done = std::min(p.generation + 1, total_);
   const double eta = elapsed_s_ / reported_ * (total_ - done);
-  std::string line = fmt::format("gen {:>4}/{}  best {:<12.6g} mean {:<12.6g} {:>8.1f} eval/s  ",
-                                 p.generation, total_ - 1, p.best, p.mean, rate);
+  std::string line =
+      prefix_ + fmt::format("gen {:>4}/{}  best {:<12.6g} mean {:<12.6g} {:>8.1f} eval/s  ",
+                            p.generation, total_ - 1, p.best, p.mean, rate);
   if (p.workers > 0) line += fmt::format("workers {}  ", p.workers);
   line += "ETA " + format_duration(eta);
   if (terminal_) {

@@ -24,8 +24,9 @@ struct GenerationProgress {
 // are those `evaluator` has.
 class ProgressReporter final : public GenerationObserver {
  public:
+  // `prefix` starts each line (the run's name, when several runs share `out`).
   ProgressReporter(int total_generations, const Evaluator& evaluator, bool terminal,
-                   std::FILE* out = stderr);
+                   std::FILE* out = stderr, std::string prefix = "");
 
   void generation_done(const GenerationOutcome& outcome) override;
   void report(const GenerationProgress& progress);
@@ -39,6 +40,7 @@ class ProgressReporter final : public GenerationObserver {
   int total_;
   bool terminal_;
   std::FILE* out_;
+  std::string prefix_;
   double elapsed_s_ = 0.0;
   std::size_t evaluations_ = 0;
   int reported_ = 0;

@@ -1,6 +1,7 @@
 #include "experiments/run/sweep.hpp"
 
 #include <algorithm>
+#include <mutex>
 #include <set>
 
 #include "core/config/sweep_expansion.hpp"
@@ -9,11 +10,13 @@
 #include "core/store/sqlite_run_store.hpp"
 #include "core/store/store_schema.hpp"
 #include "experiments/csv_writer.hpp"
+#include "experiments/run/concurrent_runs.hpp"
 #include "experiments/run/evaluator_provider.hpp"
 #include "experiments/run/run_execution.hpp"
 #include "experiments/run/stop_signal.hpp"
 #include "experiments/usage_error.hpp"
 #include "objectives/problem.hpp"
+#include "optimizers/optimizer_factory.hpp"
 
 namespace evocpg {
 
@@ -59,7 +62,7 @@ void require_search_space(const config::SweepPoint& point, const std::string& fi
 }  // namespace
 
 SweepTable run_sweep(const config::Config& base, const std::string& label,
-                     const std::filesystem::path& out, int jobs) {
+                     const std::filesystem::path& out, int jobs, int concurrent) {
   if (base.sweep().empty()) {
     throw UsageError(label + " has no sweep: section; run it with evocpg run");
   }
@@ -79,23 +82,38 @@ SweepTable run_sweep(const config::Config& base, const std::string& label,
   // One sweep per directory: summary.csv has one writer, and a second sweep would only
   // compete for the same cores or workers. Spreading a sweep means giving it more workers.
   const store::RunLock sweep_lock(out);
+  std::vector<SweepRun*> pending;
+  int smallest_batch = 0;
   for (auto& run : runs) {
     run.summary.status = "pending";
     if (store::holds_run(out / run.name)) run.summary = store::RunReader(out / run.name).summary();
+    if (run.summary.status == "finished") continue;
+    pending.push_back(&run);
+    const int batch = planned_batch_size(run.point.config);
+    smallest_batch = smallest_batch == 0 ? batch : std::min(smallest_batch, batch);
   }
   write_summary(out, header, runs);
 
   const EvaluatorProvider evaluators(runs.front().point.config, jobs);
+  PoolCoverage pool(concurrent, evaluators.capacity(), smallest_batch);
+  std::mutex summary_mutex;
   install_stop_handlers();
-  for (auto& run : runs) {
-    if (stop_requested.cancelled()) break;
-    if (run.summary.status == "finished") continue;
-    const std::filesystem::path directory = out / run.name;
-    const auto store = store::holds_run(directory) ? store::SqliteRunStore::open(directory)
-                                                   : store::SqliteRunStore::create(directory);
-    run.summary = execute_run(run.point.config, label, directory, *store, evaluators);
-    write_summary(out, header, runs);
-  }
+  run_concurrently(
+      pending.size(), [&] { return pool.limit(); },
+      [&](std::size_t i, const Cancellation& halt) {
+        SweepRun& run = *pending[i];
+        const std::filesystem::path directory = out / run.name;
+        const auto store = store::holds_run(directory) ? store::SqliteRunStore::open(directory)
+                                                       : store::SqliteRunStore::create(directory);
+        const SharedRun shared{run.name, halt, &pool};
+        const store::RunSummary summary =
+            execute_run(run.point.config, label, directory, *store, evaluators, &shared);
+        const std::lock_guard lock(summary_mutex);
+        run.summary = summary;
+        write_summary(out, header, runs);
+      },
+      stop_requested);
+
   SweepTable table{header, {}, true};
   for (const auto& run : runs) {
     table.rows.push_back(row_of(run));

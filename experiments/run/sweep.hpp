@@ -17,12 +17,14 @@ struct SweepTable {
 };
 
 // Runs every point of `base`'s sweep: section as one optimisation into `out`/<config hash>,
-// skipping finished runs and resuming interrupted ones, one after another on one evaluator
-// (`jobs` as evocpg run --jobs takes it). summary.csv is rewritten after each run. Stops
-// between runs, or abandons the running one, once the stop signal arrives. `label` names the
-// sweep's config in the runs' header lines. Throws UsageError for a config without a sweep
-// or a point without a search space.
+// skipping finished runs and resuming interrupted ones, up to `concurrent` at once on one
+// shared pool (local threads, `jobs` as evocpg run --jobs takes it, or DDS workers); with
+// `concurrent` 0, enough at once that their batches cover the pool. A point's store is the
+// one it would have alone, bit for bit but for wall times and worker names. summary.csv is
+// rewritten as each run ends. Once the stop signal arrives no run starts and the running
+// ones are abandoned as a run is. `label` names the sweep's config in the runs' header
+// lines. Throws UsageError for a config without a sweep or a point without a search space.
 SweepTable run_sweep(const config::Config& base, const std::string& label,
-                     const std::filesystem::path& out, int jobs);
+                     const std::filesystem::path& out, int jobs, int concurrent);
 
 }  // namespace evocpg

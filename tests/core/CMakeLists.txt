@@ -1,5 +1,6 @@
 # tests of core/eval and core/json (config/ and store/ have folders of their own)
-evocpg_add_test(eval_unit_tests SOURCES parallel_for_test.cpp search_space_test.cpp
+evocpg_add_test(eval_unit_tests SOURCES evaluation_threads_test.cpp parallel_for_test.cpp
+                                        search_space_test.cpp
                                         json_number_test.cpp
                 LIBS evocpg_eval evocpg_json LABEL unit THREADED)
 evocpg_add_test(data_directory_tests SOURCES data_directory_test.cpp LIBS evocpg_data)

@@ -133,6 +133,77 @@ TEST_F(SweepCli, AKilledSweepContinuesWithoutRedoingFinishedRuns) {
   EXPECT_EQ(run_history(out / names[0]), first_run_history);
 }
 
+// How many runs had begun before the first one ended, in the order the log shows them.
+int runs_begun_before_first_end(const std::string& log) {
+  const auto first_end = log.find(": finished after");
+  int begun = 0;
+  for (auto at = log.find("evocpg run:"); at != std::string::npos && at < first_end;
+       at = log.find("evocpg run:", at + 1)) {
+    ++begun;
+  }
+  return begun;
+}
+
+TEST_F(SweepCli, ConcurrentPointsEqualThePointsRunOneAfterAnother) {
+  const fs::path alone = dir_ / "alone";
+  ASSERT_EQ(run_evocpg({"sweep", config_.string(), "--out", alone.string(), "--concurrent", "1"},
+                       dir_ / "alone.log"),
+            0)
+      << read_text(dir_ / "alone.log");
+  EXPECT_EQ(runs_begun_before_first_end(read_text(dir_ / "alone.log")), 1);
+  const fs::path together = dir_ / "together";
+  ASSERT_EQ(run_evocpg({"sweep", config_.string(), "--out", together.string(), "--concurrent", "4",
+                        "--jobs", "2"},
+                       dir_ / "together.log"),
+            0)
+      << read_text(dir_ / "together.log");
+  // The four points did run at once, on the two shared threads.
+  const std::string log = read_text(dir_ / "together.log");
+  EXPECT_EQ(runs_begun_before_first_end(log), 4) << log;
+  EXPECT_THAT(log, HasSubstr("local (2 threads)"));
+  for (const auto& name : run_names()) {
+    EXPECT_EQ(run_history(together / name), run_history(alone / name)) << name;
+  }
+  EXPECT_EQ(read_text(together / "summary.csv"), read_text(alone / "summary.csv"));
+}
+
+TEST_F(SweepCli, AKilledConcurrentSweepContinuesToTheSameSummary) {
+  const fs::path reference = dir_ / "reference";
+  ASSERT_EQ(run_evocpg({"sweep", config_.string(), "--out", reference.string()}, dir_ / "ref"), 0);
+  const fs::path out = dir_ / "out";
+  const auto names = run_names();
+  {
+    Command sweep({"sweep", config_.string(), "--out", out.string(), "--concurrent", "4"},
+                  dir_ / "killed");
+    // Killed while every point is under way: each has committed a generation and none has
+    // finished (the first to finish would rewrite summary.csv, and none has yet).
+    ASSERT_TRUE(eventually(
+        [&] {
+          for (const auto& name : names) {
+            if (committed_generations(out / name) < 1) return false;
+          }
+          return true;
+        },
+        std::chrono::seconds(60)));
+    sweep.kill_hard();
+  }
+  int interrupted = 0;
+  for (const auto& name : names) {
+    const int generations = committed_generations(out / name);
+    if (generations > 0 && generations < 13) ++interrupted;
+  }
+  EXPECT_GE(interrupted, 1) << "the kill came after every point had finished";
+
+  ASSERT_EQ(run_evocpg({"sweep", config_.string(), "--out", out.string(), "--concurrent", "4"},
+                       dir_ / "continued"),
+            0)
+      << read_text(dir_ / "continued");
+  for (const auto& name : names) {
+    EXPECT_EQ(run_history(out / name), run_history(reference / name)) << name;
+  }
+  EXPECT_EQ(read_text(out / "summary.csv"), read_text(reference / "summary.csv"));
+}
+
 TEST_F(SweepCli, RefusesAConfigWithoutSweepOrParameters) {
   const fs::path plain = dir_ / "plain.yaml";
   std::ofstream(plain) << "objective: f1\nparameters:\n  cpg.w1: {min: 0, max: 8}\n";
