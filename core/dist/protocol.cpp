@@ -1,5 +1,10 @@
 #include "core/dist/protocol.hpp"
 
+#include <map>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+
 #include "core/dist/qos.hpp"
 #include "evocpg.h"
 
@@ -21,12 +26,44 @@ std::string worker_partition(std::string_view run_id, std::string_view worker_id
   return run_partition(run_id) + "/worker/" + std::string(worker_id);
 }
 
+namespace {
+
+struct DomainUse {
+  std::string config;
+  std::optional<Entity> domain;
+  int users = 0;
+};
+
+// Creation and deletion under one lock, so that a domain is never created while its
+// previous incarnation is still being deleted.
+std::mutex domains_mutex;
+std::map<dds_domainid_t, DomainUse> domains;
+
+}  // namespace
+
+SharedDomain::SharedDomain(dds_domainid_t id, const std::string& dds_config) : id_(id) {
+  const std::lock_guard lock(domains_mutex);
+  DomainUse& use = domains[id];
+  if (use.users == 0) {
+    use.domain.emplace(dds_create_domain(id, dds_config.c_str()), "dds_create_domain");
+    use.config = dds_config;
+  } else if (use.config != dds_config) {
+    throw std::runtime_error("DDS domain " + std::to_string(id) +
+                             " is already in use in this process with another configuration");
+  }
+  ++use.users;
+}
+
+SharedDomain::~SharedDomain() {
+  const std::lock_guard lock(domains_mutex);
+  DomainUse& use = domains.at(id_);
+  if (--use.users == 0) domains.erase(id_);
+}
+
 DomainParticipant create_participant(int domain, const std::string& dds_config) {
   DomainParticipant result;
   const auto id = static_cast<dds_domainid_t>(domain);
-  if (!dds_config.empty()) {
-    result.domain = Entity(dds_create_domain(id, dds_config.c_str()), "dds_create_domain");
-  }
+  if (!dds_config.empty()) result.domain = std::make_unique<SharedDomain>(id, dds_config);
   result.participant = Entity(dds_create_participant(id, nullptr, nullptr),
                               "dds_create_participant (is CYCLONEDDS_URI valid?)");
   return result;

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -26,11 +27,27 @@ std::string discovery_partition();
 std::string run_partition(std::string_view run_id);
 std::string worker_partition(std::string_view run_id, std::string_view worker_id);
 
+// A use of a domain created with explicit Cyclone configuration. Cyclone creates a domain
+// with a configuration once per process, and a process may hold several participants of it
+// (the concurrent runs of a sweep, each its own master): they share the domain, which is
+// deleted with its last user.
+class SharedDomain {
+ public:
+  // Throws std::runtime_error when the domain is in use with another configuration.
+  SharedDomain(dds_domainid_t id, const std::string& dds_config);
+  ~SharedDomain();
+  SharedDomain(const SharedDomain&) = delete;
+  SharedDomain& operator=(const SharedDomain&) = delete;
+
+ private:
+  dds_domainid_t id_;
+};
+
 // A participant of `domain`. `dds_config` is Cyclone configuration (XML or a file:// URI);
-// empty means CYCLONEDDS_URI. The returned entities own the domain when one was created.
+// empty means CYCLONEDDS_URI.
 struct DomainParticipant {
-  Entity domain;
-  Entity participant;
+  std::unique_ptr<SharedDomain> domain;  // null without explicit configuration
+  Entity participant;                    // deleted before the domain
 };
 DomainParticipant create_participant(int domain, const std::string& dds_config);
 
