@@ -58,7 +58,11 @@ class DdsEvaluator::Impl {
                     .timeout_factor = options_.timeout_factor,
                     .timeout_min_s = options_.timeout_min_s,
                     .initial_timeout_s = options_.initial_timeout_s,
-                    .failure_fitness = failure_fitness},
+                    .failure_fitness = failure_fitness,
+                    .backups = options_.backups,
+                    .backup_after = options_.backup_after,
+                    // A crashed worker is known lost after its lease (and the next check).
+                    .stall_min_s = 2.0 * options_.lease_s},
                    run_id_, options_.on_event),
         participant_(create_participant(options_.domain, options_.dds_config)),
         topics_(create_topics(participant_.participant.get())),

@@ -17,6 +17,8 @@ DdsEvaluatorOptions DdsEvaluatorOptions::from_config(const config::Config& confi
   options.timeout_factor = config.real("evaluator.timeout_factor");
   options.timeout_min_s = config.real("evaluator.timeout_min");
   options.initial_timeout_s = config.real("evaluator.initial_timeout");
+  options.backups = config.boolean("evaluator.backups");
+  options.backup_after = config.real("evaluator.backup_after");
   return options;
 }
 

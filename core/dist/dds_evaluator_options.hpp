@@ -20,6 +20,11 @@ struct DdsEvaluatorOptions {
   double timeout_factor = 10.0;
   double timeout_min_s = 2.0;
   double initial_timeout_s = 60.0;
+  // Backup tasks (SchedulerPolicy): once nothing is queued, idle workers get second copies
+  // of tasks expected to finish sooner there, or running longer than backup_after x the
+  // batch's median evaluation (and two leases); the first result wins.
+  bool backups = true;
+  double backup_after = 2.0;
   std::function<void(const DdsEvent&)> on_event;  // called on the evaluating thread
 
   // The evaluator.* keys of a config; evaluator.dds_config is resolved against the file

@@ -16,6 +16,8 @@ std::string_view to_string(DdsEventKind kind) {
       return "worker timed out";
     case DdsEventKind::task_sent:
       return "task sent";
+    case DdsEventKind::backup_sent:
+      return "backup sent";
     case DdsEventKind::task_started:
       return "task started";
     case DdsEventKind::task_requeued:

@@ -16,12 +16,13 @@ enum class DdsEventKind {
   worker_lost,       // its liveliness lease expired: crash, kill or lost network
   worker_timed_out,  // alive but made no progress within the task timeout (hung)
   task_sent,
-  task_started,   // the worker announced that it begins evaluating the task
-  task_requeued,  // lost on a worker that had started it: an attempt against the task
-  task_returned,  // lost on a worker that had not started it: back to the queue, no attempt
-  task_failed,    // lost on evaluator.max_attempts distinct workers that had started it
-  result_accepted,
-  result_dropped,  // late, duplicate or from a worker no longer in the run
+  backup_sent,      // a second copy of a straggling task to an idle worker: never an attempt
+  task_started,     // the worker announced that it begins evaluating the task
+  task_requeued,    // lost on a worker that had started it: an attempt against the task
+  task_returned,    // lost on a worker that had not started it: back to the queue, no attempt
+  task_failed,      // lost on evaluator.max_attempts distinct workers that had started it
+  result_accepted,  // detail "backup" when the backup copy answered first
+  result_dropped,   // late, duplicate or from a worker no longer in the run
 };
 
 std::string_view to_string(DdsEventKind kind);

@@ -4,15 +4,35 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <tuple>
 #include <utility>
 
 #include "core/dist/duration.hpp"
 
 namespace evocpg::dist {
 
+namespace {
+
+// How many recent evaluations tell a worker's speed.
+constexpr std::size_t kSpeedSamples = 16;
+constexpr std::size_t kSpeedSamplesNeeded = 3;
+
+double median(std::vector<double> values) {
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
+
+}  // namespace
+
 bool TaskScheduler::Worker::owes_progress() const {
   return std::any_of(inflight.begin(), inflight.end(),
                      [](const Assignment& a) { return !a.abandoned; });
+}
+
+std::optional<double> TaskScheduler::Worker::typical_evaluation_s() const {
+  if (recent_evaluations_s.size() < kSpeedSamplesNeeded) return std::nullopt;
+  return median({recent_evaluations_s.begin(), recent_evaluations_s.end()});
 }
 
 TaskScheduler::TaskScheduler(SchedulerPolicy policy, std::string run_id, EventSink on_event)
@@ -43,7 +63,7 @@ void TaskScheduler::remove(const std::string& worker, DdsEventKind why, const st
   std::size_t requeued = 0;
   for (const Assignment& assignment : found->second.inflight) {
     if (assignment.abandoned) continue;
-    requeue(index_of(assignment.task_id), worker, assignment.started, detail, now);
+    lost(index_of(assignment.task_id), worker, assignment.started, detail, now);
     ++requeued;
   }
   spdlog::log(why == DdsEventKind::worker_left ? spdlog::level::info : spdlog::level::warn,
@@ -70,6 +90,8 @@ void TaskScheduler::start_batch(std::size_t size) {
   queue_.clear();
   for (std::size_t i = 0; i < size; ++i) queue_.push_back(i);
   remaining_ = size;
+  batch_evaluations_s_.clear();
+  counts_ = {};
 }
 
 void TaskScheduler::abandon_batch() {
@@ -91,13 +113,14 @@ void TaskScheduler::started(const std::string& worker, std::uint64_t task_id, st
     if (assignment.task_id != task_id || assignment.attempt != attempt) continue;
     if (assignment.abandoned || assignment.started) return;
     assignment.started = true;
+    assignment.started_at = now;
     emit(DdsEventKind::task_started, worker, task_id, attempt, "", now);
     return;
   }
 }
 
 bool TaskScheduler::settle(const std::string& worker, std::uint64_t task_id, std::uint32_t attempt,
-                           Clock::time_point now, std::size_t& task) {
+                           Clock::time_point now, std::size_t& task, bool& backup) {
   const auto drop = [&](const std::string& why) {
     spdlog::debug("run {}: dropped result of task {} attempt {} from {}: {}", run_id_, task_id,
                   attempt, worker, why);
@@ -116,39 +139,69 @@ bool TaskScheduler::settle(const std::string& worker, std::uint64_t task_id, std
   // Any answer, even a late one, shows the worker is alive and working through its queue.
   sender.last_progress = now;
   sender.suspended = false;
-  if (answered.abandoned) return drop("late: the task was re-queued after a timeout");
+  if (answered.abandoned) {
+    return drop("late: the task was re-queued after a timeout, or its other copy answered");
+  }
   // Not abandoned, so it belongs to the current batch.
   task = index_of(answered.task_id);
+  backup = answered.backup;
   if (progress_[task].done) return drop("duplicate");
   return true;
 }
 
 void TaskScheduler::result(const std::string& worker, std::uint64_t task_id, std::uint32_t attempt,
                            TaskResult result, Clock::time_point now) {
+  // Even a late answer tells how fast the worker is.
+  if (const auto sender = workers_.find(worker); sender != workers_.end()) {
+    auto& recent = sender->second.recent_evaluations_s;
+    recent.push_back(result.wall_time_s);
+    if (recent.size() > kSpeedSamples) recent.pop_front();
+  }
   std::size_t task = 0;
-  if (!settle(worker, task_id, attempt, now, task)) return;
+  bool backup = false;
+  if (!settle(worker, task_id, attempt, now, task, backup)) return;
   longest_evaluation_s_ = std::max(longest_evaluation_s_, result.wall_time_s);
   evaluations_seen_ = true;
+  batch_evaluations_s_.push_back(result.wall_time_s);
   results_[task] = std::move(result);
   progress_[task].done = true;
+  progress_[task].copies = 0;
+  abandon_copies(task_id);
   --remaining_;
-  emit(DdsEventKind::result_accepted, worker, task_id, attempt, "", now);
+  if (backup) ++counts_.backups_won;
+  emit(DdsEventKind::result_accepted, worker, task_id, attempt, backup ? "backup" : "", now);
+}
+
+void TaskScheduler::abandon_copies(std::uint64_t task_id) {
+  for (auto& [id, worker] : workers_) {
+    for (Assignment& assignment : worker.inflight) {
+      if (assignment.task_id == task_id) assignment.abandoned = true;
+    }
+  }
 }
 
 void TaskScheduler::unreadable_result(const std::string& worker, std::uint64_t task_id,
                                       std::uint32_t attempt, const std::string& why,
                                       Clock::time_point now) {
   std::size_t task = 0;
-  if (!settle(worker, task_id, attempt, now, task)) return;
-  requeue(task, worker, true, "unreadable result: " + why, now);
+  bool backup = false;
+  if (!settle(worker, task_id, attempt, now, task, backup)) return;
+  lost(task, worker, true, "unreadable result: " + why, now);
 }
 
 // `started`: whether the worker had announced it began the task; only then is the loss an
 // attempt against the task.
-void TaskScheduler::requeue(std::size_t task, const std::string& worker, bool started,
-                            const std::string& why, Clock::time_point now) {
+void TaskScheduler::lost(std::size_t task, const std::string& worker, bool started,
+                         const std::string& why, Clock::time_point now) {
   Progress& progress = progress_[task];
+  if (progress.copies > 0) --progress.copies;
   if (progress.done) return;
+  if (progress.copies > 0) {
+    // The other copy runs on: nothing is lost yet, so a backup never costs an attempt.
+    spdlog::debug("run {}: a copy of task {} was lost on {} ({}); its other copy runs on", run_id_,
+                  first_task_id_ + task, worker, why);
+    return;
+  }
   const bool attempt_lost = progress.losses.record(worker, started, why);
   const std::uint64_t task_id = first_task_id_ + task;
   if (attempt_lost && progress.losses.exhausted(policy_.max_attempts)) {
@@ -191,7 +244,7 @@ void TaskScheduler::expire(Clock::time_point now) {
     for (Assignment& assignment : worker.inflight) {
       if (assignment.abandoned) continue;
       assignment.abandoned = true;
-      requeue(index_of(assignment.task_id), id, assignment.started, why, now);
+      lost(index_of(assignment.task_id), id, assignment.started, why, now);
     }
   }
 }
@@ -199,10 +252,25 @@ void TaskScheduler::expire(Clock::time_point now) {
 std::chrono::nanoseconds TaskScheduler::time_to_next_deadline(Clock::time_point now) const {
   std::chrono::nanoseconds wait = std::chrono::seconds(1);
   const auto timeout = task_timeout();
+  // A backup becomes due only for a worker that could take it.
+  const bool idle_worker = std::any_of(workers_.begin(), workers_.end(), [](const auto& entry) {
+    const Worker& worker = entry.second;
+    return worker.matched && !worker.suspended && worker.inflight.empty();
+  });
+  // Only a stalled task becomes due with time (a copy expected to win is sent at once).
+  const std::optional<double> batch_median =
+      policy_.backups && queue_.empty() && idle_worker ? batch_median_s() : std::nullopt;
   for (const auto& [id, worker] : workers_) {
     if (!worker.owes_progress()) continue;
     wait = std::min(wait, std::chrono::duration_cast<std::chrono::nanoseconds>(
                               worker.last_progress + timeout - now));
+    if (!batch_median) continue;
+    for (const Assignment& assignment : worker.inflight) {
+      if (!assignment.started || !may_back_up(assignment)) continue;
+      wait = std::min(wait,
+                      std::chrono::duration_cast<std::chrono::nanoseconds>(
+                          assignment.started_at + to_duration(stall_limit_s(*batch_median)) - now));
+    }
   }
   return std::max(wait, std::chrono::nanoseconds(0));
 }
@@ -227,12 +295,113 @@ void TaskScheduler::dispatch(const std::function<bool(const Dispatch&)>& send,
         continue;
       }
       queue_.pop_front();
+      if (progress.sendings > 0) ++counts_.resent;
       progress.sendings = sending.attempt;
+      ++progress.copies;
       if (!worker.owes_progress()) worker.last_progress = now;
-      worker.inflight.push_back({sending.task_id, sending.attempt, false, false});
+      Assignment assignment;
+      assignment.task_id = sending.task_id;
+      assignment.attempt = sending.attempt;
+      worker.inflight.push_back(assignment);
       emit(DdsEventKind::task_sent, id, sending.task_id, sending.attempt, "", now);
       sent = true;
     }
+  }
+  if (policy_.backups && queue_.empty() && remaining_ > 0) dispatch_backups(send, now);
+}
+
+bool TaskScheduler::may_back_up(const Assignment& assignment) const {
+  if (assignment.abandoned || assignment.backup) return false;
+  const Progress& progress = progress_[index_of(assignment.task_id)];
+  return !progress.done && !progress.backed_up && progress.copies == 1 &&
+         progress.losses.attempts_lost() == 0;
+}
+
+double TaskScheduler::stall_limit_s(double batch_median_s) const {
+  return std::max(policy_.stall_min_s, policy_.backup_after * batch_median_s);
+}
+
+std::optional<double> TaskScheduler::batch_median_s() const {
+  if (batch_evaluations_s_.empty()) return std::nullopt;
+  return median(batch_evaluations_s_);
+}
+
+// The copy must be expected to answer first by a tenth of an evaluation, so that equal
+// workers never copy each other's tasks; a task past the stall limit is copied whatever the
+// estimate (its worker may have stalled, and is no longer typical). A task its worker has
+// not begun waits behind the worker's earlier assignments, abandoned ones included.
+bool TaskScheduler::worth_a_copy(const Assignment& original, const Worker& holder,
+                                 const Worker& idle, double batch_median_s,
+                                 Clock::time_point now) const {
+  const double holder_s = holder.typical_evaluation_s().value_or(batch_median_s);
+  const double idle_s = idle.typical_evaluation_s().value_or(batch_median_s);
+  const auto elapsed_s = [&](const Assignment& a) {
+    return std::chrono::duration<double>(now - a.started_at).count();
+  };
+  if (original.started) {
+    if (elapsed_s(original) > stall_limit_s(batch_median_s)) return true;
+    return idle_s * 1.1 < holder_s - elapsed_s(original);
+  }
+  double ahead_s = 0.0;
+  for (const Assignment& earlier : holder.inflight) {
+    if (&earlier == &original) break;
+    ahead_s += earlier.started ? std::max(0.0, holder_s - elapsed_s(earlier)) : holder_s;
+  }
+  return idle_s * 1.1 < ahead_s + holder_s;
+}
+
+void TaskScheduler::dispatch_backups(const std::function<bool(const Dispatch&)>& send,
+                                     Clock::time_point now) {
+  const std::optional<double> batch_median = batch_median_s();
+  if (!batch_median) return;
+  // Tasks with no copy yet: the longest-running first, then those not begun.
+  struct Running {
+    const Assignment* assignment;
+    const Worker* holder;
+  };
+  std::vector<Running> running;
+  for (const auto& [id, worker] : workers_) {
+    for (const Assignment& assignment : worker.inflight) {
+      if (may_back_up(assignment)) running.push_back({&assignment, &worker});
+    }
+  }
+  if (running.empty()) return;
+  std::sort(running.begin(), running.end(), [](const Running& a, const Running& b) {
+    const auto key = [](const Assignment& x) {
+      return std::tuple(!x.started, x.started ? x.started_at : Clock::time_point{}, x.task_id);
+    };
+    return key(*a.assignment) < key(*b.assignment);
+  });
+  std::vector<std::uint64_t> copied;
+  for (auto& [id, worker] : workers_) {
+    // Idle in this run: a worker with a task in flight is busy, and one of its own slots
+    // is meant for prefetching, not for a copy.
+    if (!worker.matched || worker.suspended || !worker.inflight.empty()) continue;
+    const auto chosen = std::find_if(running.begin(), running.end(), [&](const Running& r) {
+      return std::find(copied.begin(), copied.end(), r.assignment->task_id) == copied.end() &&
+             worth_a_copy(*r.assignment, *r.holder, worker, *batch_median, now);
+    });
+    if (chosen == running.end()) continue;
+    const std::size_t task = index_of(chosen->assignment->task_id);
+    Progress& progress = progress_[task];
+    const Dispatch sending{id, task, first_task_id_ + task, progress.sendings + 1};
+    if (!send(sending)) {
+      worker.suspended = true;
+      continue;
+    }
+    copied.push_back(sending.task_id);
+    progress.sendings = sending.attempt;
+    ++progress.copies;
+    progress.backed_up = true;
+    worker.last_progress = now;
+    Assignment copy;
+    copy.task_id = sending.task_id;
+    copy.attempt = sending.attempt;
+    copy.backup = true;
+    // The idle worker's flight was empty, so no pointer of `running` points into it.
+    worker.inflight.push_back(copy);
+    ++counts_.backups_sent;
+    emit(DdsEventKind::backup_sent, id, sending.task_id, sending.attempt, "", now);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <deque>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,24 @@ struct SchedulerPolicy {
   double timeout_min_s = 2.0;
   double initial_timeout_s = 60.0;
   double failure_fitness = 0.0;  // the objective's penalty for a task given up
+  // Once nothing is queued, a worker with nothing of the run in flight gets a second copy of
+  // the longest-running task (or one waiting behind another on a busy worker) that the copy
+  // is expected to finish first, each worker's speed being its recent median evaluation; or
+  // of one that has run for more than backup_after x the median evaluation of the batch so
+  // far (a stalled worker): MapReduce's backup tasks.
+  // The first result wins. A task that has been lost on a worker that started it gets no
+  // copy (it may be what kills workers), and a stalled one waits at least stall_min_s, by
+  // when a crashed worker is known to be lost: a crash then costs the crashed worker only.
+  bool backups = true;
+  double backup_after = 2.0;
+  double stall_min_s = 2.0;
+};
+
+// What a batch cost beyond one sending per task, for the record.
+struct BatchCounts {
+  int resent = 0;        // sendings after the first of a task, backups excluded
+  int backups_sent = 0;  // second copies of straggling tasks
+  int backups_won = 0;   // tasks whose accepted result was the backup's
 };
 
 // One sending of a task to a worker.
@@ -68,6 +87,7 @@ class TaskScheduler {
   std::vector<TaskResult> take_results() { return std::move(results_); }
   // Gives up the batch: nothing more is sent, and whatever still arrives for it is late.
   void abandon_batch();
+  const BatchCounts& batch_counts() const { return counts_; }
 
   // --- what the workers say ---
   // The worker announces that it begins evaluating (task id, attempt).
@@ -84,14 +104,16 @@ class TaskScheduler {
   // Workers that owe a result for longer than the task timeout are suspended (fed again
   // once they return anything) and their tasks re-queued.
   void expire(Clock::time_point now);
-  // How long until the next worker would time out, at most one second.
+  // How long until the next worker would time out or a task become due for a backup, at most
+  // one second.
   std::chrono::nanoseconds time_to_next_deadline(Clock::time_point now) const;
   std::chrono::nanoseconds task_timeout() const;
 
   // --- sending ---
   // Hands queued tasks to matched, unsuspended workers with a free slot, round-robin over
-  // the workers in id order, until the queue or the slots run out. `send` transmits one; a
-  // false return (the transport could not write) suspends that worker and keeps the task.
+  // the workers in id order, until the queue or the slots run out; then backups, if due.
+  // `send` transmits one; a false return (the transport could not write) suspends that
+  // worker and keeps the task.
   void dispatch(const std::function<bool(const Dispatch&)>& send, Clock::time_point now);
 
  private:
@@ -102,6 +124,8 @@ class TaskScheduler {
     std::uint32_t attempt = 0;
     bool abandoned = false;
     bool started = false;  // the worker announced it began evaluating this one
+    bool backup = false;   // the second copy of a task
+    Clock::time_point started_at;
   };
   struct Worker {
     std::uint32_t slots = 1;
@@ -109,20 +133,39 @@ class TaskScheduler {
     bool suspended = false;
     std::vector<Assignment> inflight;
     Clock::time_point last_progress;
+    std::deque<double> recent_evaluations_s;  // its latest few, answered or late
     bool owes_progress() const;
+    // The median of recent_evaluations_s, once there are enough to tell its speed.
+    std::optional<double> typical_evaluation_s() const;
   };
   struct Progress {
     std::uint32_t sendings = 0;  // the attempt number of the latest sending
+    std::uint32_t copies = 0;    // assignments in flight that may still answer for it
+    bool backed_up = false;
     TaskLosses losses;
     bool done = false;
   };
 
   // Takes (task id, attempt) out of the worker's flight; false (and a dropped result) when
-  // it is not there or no longer counts.
+  // it is not there or no longer counts. `backup`: whether it was a task's second copy.
   bool settle(const std::string& worker, std::uint64_t task_id, std::uint32_t attempt,
-              Clock::time_point now, std::size_t& task);
-  void requeue(std::size_t task, const std::string& worker, bool started, const std::string& why,
-               Clock::time_point now);
+              Clock::time_point now, std::size_t& task, bool& backup);
+  // An assignment of `task` is gone without an answer: with no other copy in flight, the task
+  // goes back to the queue (or fails).
+  void lost(std::size_t task, const std::string& worker, bool started, const std::string& why,
+            Clock::time_point now);
+  // The other copies of an answered task will only be late.
+  void abandon_copies(std::uint64_t task_id);
+  void dispatch_backups(const std::function<bool(const Dispatch&)>& send, Clock::time_point now);
+  // An unanswered original of the current batch with no copy yet.
+  bool may_back_up(const Assignment& assignment) const;
+  // How long a task runs before it is taken as stalled.
+  double stall_limit_s(double batch_median_s) const;
+  // The median evaluation of the batch so far; none before any result.
+  std::optional<double> batch_median_s() const;
+  // Whether a copy of `original` (running on `holder`) on `idle` now is worth it.
+  bool worth_a_copy(const Assignment& original, const Worker& holder, const Worker& idle,
+                    double batch_median_s, Clock::time_point now) const;
   std::size_t index_of(std::uint64_t task_id) const {
     return static_cast<std::size_t>(task_id - first_task_id_);
   }
@@ -141,6 +184,8 @@ class TaskScheduler {
   std::size_t remaining_ = 0;
   double longest_evaluation_s_ = 0.0;
   bool evaluations_seen_ = false;
+  std::vector<double> batch_evaluations_s_;  // of the accepted results of the batch
+  BatchCounts counts_;
 };
 
 }  // namespace evocpg::dist

@@ -48,6 +48,14 @@ std::vector<config::FieldSpec> evaluator_keys() {
                         "Lower bound of the hung-worker timeout.")),
       presentation(real("evaluator.initial_timeout", 60.0, above(0), at_most(kOneDay), "s",
                         "Hung-worker timeout before any evaluation time has been observed.")),
+      presentation(boolean("evaluator.backups", true,
+                           "Once a generation has nothing queued, idle DDS workers get second "
+                           "copies of tasks that would finish sooner there (each worker's speed "
+                           "is its recent median evaluation) or have stalled; the first result "
+                           "wins.")),
+      presentation(real("evaluator.backup_after", 2.0, at_least(1), at_most(1000), "",
+                        "A task has stalled once it has run this many times the median "
+                        "evaluation of its generation so far, and two leases.")),
   };
 }
 

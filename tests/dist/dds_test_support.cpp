@@ -107,6 +107,14 @@ ChildProcess start_crashing_worker(int domain, const std::filesystem::path& log_
                       log_file);
 }
 
+ChildProcess start_slow_worker(int domain, const std::filesystem::path& log_file,
+                               std::chrono::milliseconds slowness) {
+  return ChildProcess(
+      crashing_worker_executable(),
+      {"--domain", std::to_string(domain), "--slow-ms", std::to_string(slowness.count())},
+      log_file);
+}
+
 pid_t pid_of_worker(const std::string& worker_id) {
   const auto last = worker_id.rfind('-');
   const auto before = worker_id.rfind('-', last - 1);

@@ -60,6 +60,9 @@ class ChildProcess {
 ChildProcess start_worker(int domain, const std::filesystem::path& log_file, int slots = 2);
 ChildProcess start_crashing_worker(int domain, const std::filesystem::path& log_file,
                                    int slots = 1);
+// A worker of the same build whose every evaluation takes `slowness` longer: a slow machine.
+ChildProcess start_slow_worker(int domain, const std::filesystem::path& log_file,
+                               std::chrono::milliseconds slowness);
 
 // The pid in a worker id ("<host>-<pid>-<random>").
 pid_t pid_of_worker(const std::string& worker_id);

@@ -67,7 +67,11 @@ class FailurePolicy : public DdsTest {
 TEST_F(FailurePolicy, RepeatedlySigkilledWorkersLeaveTheResultUnchanged) {
   const config::Config config = paper_f1();
   const Problem problem = make_problem(config);
-  dist::DdsEvaluator evaluator(config, problem.objective->failure_fitness(), options());
+  dist::DdsEvaluatorOptions o = options();
+  // Each killed worker's tasks must come back through the queue, which a copy running
+  // elsewhere would make unnecessary.
+  o.backups = false;
+  dist::DdsEvaluator evaluator(config, problem.objective->failure_fitness(), o);
   std::vector<ChildProcess> workers;
   for (int i = 0; i < 3; ++i)
     workers.push_back(start_worker(domain_, log(std::string("w").append(std::to_string(i)))));
@@ -143,6 +147,9 @@ TEST_F(FailurePolicy, SigstoppedWorkerTimesOutAndItsLateResultIsDropped) {
                             ",<Discovery><LeaseDuration>600 s</LeaseDuration></Discovery>");
   o.timeout_min_s = 0.3;
   o.min_workers = 2;
+  // This follows the hung worker's tasks alone: backups would add the other worker's copies,
+  // dropped when an original answers first.
+  o.backups = false;
   dist::DdsEvaluator evaluator(config, problem.objective->failure_fitness(), o);
   ChildProcess a = start_worker(domain_, log("a"));
   ChildProcess b = start_worker(domain_, log("b"));
@@ -195,6 +202,35 @@ TEST_F(FailurePolicy, SigstoppedWorkerTimesOutAndItsLateResultIsDropped) {
       EXPECT_NE(e.detail.find("late"), std::string::npos) << e.detail;
     }
   }
+}
+
+// A pool with a slow machine: at the end of each batch the idle workers take copies of the
+// slow worker's tasks, and win some. No copy changes a result or counts as an attempt.
+TEST_F(FailurePolicy, BackupsOfASlowWorkersTasksNeverChangeAResultNorCountAsAttempts) {
+  const config::Config config = paper_f1();
+  const Problem problem = make_problem(config);
+  dist::DdsEvaluatorOptions o = options();
+  o.min_workers = 3;
+  dist::DdsEvaluator evaluator(config, problem.objective->failure_fitness(), o);
+  ChildProcess a = start_worker(domain_, log("a"));
+  ChildProcess b = start_worker(domain_, log("b"));
+  ChildProcess slow = start_slow_worker(domain_, log("slow"), std::chrono::milliseconds(300));
+  for (std::uint64_t batch = 0; batch < 4; ++batch) {
+    const std::vector<Task> tasks = spread_tasks(config, 12, batch);
+    EXPECT_EQ(
+        differences(local_results(config, tasks), evaluator.evaluate(tasks, Cancellation::never())),
+        "")
+        << "batch " << batch;
+  }
+  std::size_t won = 0;
+  for (const auto& e : events_) {
+    won += e.kind == DdsEventKind::result_accepted && e.detail == "backup" ? 1 : 0;
+  }
+  EXPECT_GE(count_events(events_, DdsEventKind::backup_sent), 1u);
+  EXPECT_GE(won, 1u) << "a copy on a fast worker beats a 300 ms evaluation";
+  EXPECT_EQ(count_events(events_, DdsEventKind::task_requeued), 0u);
+  EXPECT_EQ(count_events(events_, DdsEventKind::task_failed), 0u);
+  EXPECT_EQ(count_events(events_, DdsEventKind::worker_timed_out), 0u);
 }
 
 TEST_F(FailurePolicy, TaskLostOnMaxAttemptsWorkersIsRecordedFailed) {

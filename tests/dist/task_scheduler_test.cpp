@@ -24,7 +24,10 @@ class Scheduler : public ::testing::Test {
             .timeout_factor = 10.0,
             .timeout_min_s = 2.0,
             .initial_timeout_s = 60.0,
-            .failure_fitness = 1e6};
+            .failure_fitness = 1e6,
+            .backups = true,
+            .backup_after = 2.0,
+            .stall_min_s = 0.25};
   }
 
   void join(const std::string& worker, std::uint32_t slots = 1) {
@@ -54,6 +57,29 @@ class Scheduler : public ::testing::Test {
   }
 
   void start(const Dispatch& d) { scheduler_.started(d.worker, d.task_id, d.attempt, now_); }
+
+  // Three tasks on two workers: two answer in 0.1 s, the third straggles on "slow", which
+  // has run it for 0.3 s (past 2 x the median 0.1 s) when this returns it.
+  Dispatch straggle() {
+    scheduler_.start_batch(3);
+    join("fast");
+    join("slow");
+    auto sent = dispatch();
+    EXPECT_EQ(sent.size(), 2u);
+    const Dispatch on_slow = sent[0].worker == "slow" ? sent[0] : sent[1];
+    const Dispatch on_fast = sent[0].worker == "fast" ? sent[0] : sent[1];
+    start(on_slow);
+    start(on_fast);
+    now_ += 100ms;
+    answer(on_fast, 0.0, 0.1);
+    sent = dispatch();  // the third task, to the fast worker
+    EXPECT_EQ(sent.size(), 1u);
+    start(sent[0]);
+    now_ += 100ms;
+    answer(sent[0], 0.0, 0.1);
+    now_ += 100ms;
+    return on_slow;
+  }
 
   int count(DdsEventKind kind) const {
     return static_cast<int>(std::count_if(events_.begin(), events_.end(),
@@ -302,6 +328,230 @@ TEST_F(Scheduler, ALeavingWorkersAbandonedTasksAreNotRequeuedTwice) {
   ASSERT_EQ(count(DdsEventKind::task_requeued), 1);
   scheduler_.remove("a", DdsEventKind::worker_lost, "silent", now_);
   EXPECT_EQ(count(DdsEventKind::task_requeued), 1);
+}
+
+// --- backup tasks ---------------------------------------------------------------------
+
+TEST_F(Scheduler, AnIdleWorkerGetsACopyOfAStragglerAndTheFirstResultWins) {
+  const Dispatch original = straggle();
+  // The straggler has run past 2 x the median and the stall minimum: a copy for the idle
+  // worker.
+  EXPECT_EQ(scheduler_.time_to_next_deadline(now_), 0ns) << "the copy is due";
+  const auto copies = dispatch();
+  ASSERT_EQ(copies.size(), 1u);
+  EXPECT_EQ(copies[0].worker, "fast");
+  EXPECT_EQ(copies[0].task_id, original.task_id);
+  EXPECT_EQ(copies[0].attempt, original.attempt + 1);
+  EXPECT_EQ(count(DdsEventKind::backup_sent), 1);
+  EXPECT_TRUE(dispatch().empty()) << "a task gets one copy";
+  start(copies[0]);
+  now_ += 100ms;
+  answer(copies[0], 42.0, 0.1);
+  ASSERT_EQ(scheduler_.remaining(), 0u);
+  EXPECT_EQ(scheduler_.batch_counts().backups_sent, 1);
+  EXPECT_EQ(scheduler_.batch_counts().backups_won, 1);
+  EXPECT_EQ(scheduler_.batch_counts().resent, 0);
+  // The original answers later: dropped, and it never changes the result.
+  answer(original, 7.0, 0.4);
+  EXPECT_EQ(count(DdsEventKind::result_dropped), 1);
+  EXPECT_EQ(scheduler_.take_results()[original.task].evaluation.fitness, 42.0);
+  EXPECT_EQ(count(DdsEventKind::task_requeued) + count(DdsEventKind::task_returned), 0);
+}
+
+TEST_F(Scheduler, AnOriginalThatAnswersFirstWinsOverItsCopy) {
+  const Dispatch original = straggle();
+  const auto copies = dispatch();
+  ASSERT_EQ(copies.size(), 1u);
+  answer(original, 7.0, 0.3);
+  ASSERT_EQ(scheduler_.remaining(), 0u);
+  EXPECT_EQ(scheduler_.batch_counts().backups_won, 0);
+  answer(copies[0], 7.0, 0.1);
+  EXPECT_EQ(count(DdsEventKind::result_dropped), 1);
+  // The copy's worker is free again for the next batch.
+  scheduler_.start_batch(1);
+  const auto next = dispatch();
+  ASSERT_EQ(next.size(), 2u - 1u);
+}
+
+TEST_F(Scheduler, ALostCopyOrOriginalIsNoAttemptWhileTheOtherRuns) {
+  const Dispatch original = straggle();
+  const auto copies = dispatch();
+  ASSERT_EQ(copies.size(), 1u);
+  start(copies[0]);
+  // The straggler's worker dies: the copy runs on, so nothing is re-queued or counted.
+  scheduler_.remove("slow", DdsEventKind::worker_lost, "silent", now_);
+  EXPECT_EQ(count(DdsEventKind::task_requeued) + count(DdsEventKind::task_returned), 0);
+  EXPECT_EQ(scheduler_.remaining(), 1u);
+  // Then the copy's worker dies too: now the task was lost, once, on a worker that had
+  // started it.
+  scheduler_.remove("fast", DdsEventKind::worker_lost, "silent", now_);
+  EXPECT_EQ(count(DdsEventKind::task_requeued), 1);
+  join("third");
+  const auto again = dispatch();
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_EQ(again[0].task_id, original.task_id);
+  start(again[0]);
+  // A task lost on a worker that had started it may be what kills workers: no copy of it.
+  join("fourth");
+  now_ += 10s;
+  EXPECT_TRUE(dispatch().empty());
+  answer(again[0], 5.0, 0.1);
+  ASSERT_EQ(scheduler_.remaining(), 0u);
+  EXPECT_EQ(scheduler_.take_results()[original.task].evaluation.status, EvalStatus::ok);
+  EXPECT_EQ(scheduler_.batch_counts().resent, 1);
+}
+
+TEST_F(Scheduler, NoCopyWhileTasksAreQueuedOrBeforeATaskStraggles) {
+  scheduler_.start_batch(4);
+  join("a");
+  join("b");
+  auto sent = dispatch();
+  ASSERT_EQ(sent.size(), 2u);
+  start(sent[0]);
+  start(sent[1]);
+  now_ += 100ms;
+  answer(sent[1], 0.0, 0.1);
+  now_ += 10s;  // sent[0] straggles, but a task is still queued: it goes to b, not a copy
+  sent = dispatch();
+  ASSERT_EQ(sent.size(), 1u);
+  EXPECT_EQ(count(DdsEventKind::backup_sent), 0);
+  start(sent[0]);
+  now_ += 100ms;
+  answer(sent[0], 0.0, 0.1);
+  sent = dispatch();  // the last task
+  ASSERT_EQ(sent.size(), 1u);
+  EXPECT_EQ(count(DdsEventKind::backup_sent), 0) << "b is busy with the last task";
+}
+
+// A worker's speed is the median of its recent evaluations: a task just begun on a worker
+// known to be four times slower is copied at once, but equal workers never copy each other.
+TEST_F(Scheduler, ACopyGoesAtOnceForATaskOnAKnownSlowWorkerAndNeverBetweenEqualOnes) {
+  join("fast");
+  join("slow");
+  const auto answer_all = [&](const std::vector<Dispatch>& sent, double fast_s, double slow_s) {
+    for (const Dispatch& d : sent) {
+      start(d);
+      answer(d, 0.0, d.worker == "fast" ? fast_s : slow_s);
+    }
+  };
+  for (int i = 0; i < 3; ++i) {  // three batches teach the scheduler both speeds
+    scheduler_.start_batch(2);
+    answer_all(dispatch(), 0.1, 0.4);
+  }
+  scheduler_.start_batch(3);
+  auto sent = dispatch();
+  ASSERT_EQ(sent.size(), 2u);
+  const Dispatch on_slow = sent[0].worker == "slow" ? sent[0] : sent[1];
+  const Dispatch on_fast = sent[0].worker == "fast" ? sent[0] : sent[1];
+  start(on_fast);
+  now_ += 100ms;
+  answer(on_fast, 0.0, 0.1);
+  sent = dispatch();  // the last task to fast
+  ASSERT_EQ(sent.size(), 1u);
+  start(on_slow);  // slow only now begins its task: 0.4 s to go, against 0.1 s on fast
+  start(sent[0]);
+  now_ += 100ms;
+  answer(sent[0], 0.0, 0.1);
+  const auto copies = dispatch();
+  ASSERT_EQ(copies.size(), 1u);
+  EXPECT_EQ(copies[0].task_id, on_slow.task_id);
+
+  // Two equal workers: a task that has run a little longer than its twin is not copied.
+  TaskScheduler equal(policy(), "equal", {});
+  for (const char* worker : {"a", "b"}) {
+    equal.join(worker, 1, now_);
+    equal.set_matched(worker, true, now_);
+  }
+  std::vector<Dispatch> equal_sent;
+  const auto send = [&](const Dispatch& d) {
+    equal_sent.push_back(d);
+    return true;
+  };
+  TaskResult result;
+  result.wall_time_s = 0.1;
+  for (int i = 0; i < 3; ++i) {
+    equal.start_batch(2);
+    equal_sent.clear();
+    equal.dispatch(send, now_);
+    for (const Dispatch& d : equal_sent) {
+      equal.started(d.worker, d.task_id, d.attempt, now_);
+      equal.result(d.worker, d.task_id, d.attempt, result, now_);
+    }
+  }
+  equal.start_batch(2);
+  equal_sent.clear();
+  equal.dispatch(send, now_);
+  ASSERT_EQ(equal_sent.size(), 2u);
+  for (const Dispatch& d : equal_sent) equal.started(d.worker, d.task_id, d.attempt, now_);
+  now_ += 150ms;  // between 1 and 2 medians
+  equal.result(equal_sent[1].worker, equal_sent[1].task_id, equal_sent[1].attempt, result, now_);
+  equal_sent.clear();
+  equal.dispatch(send, now_);
+  EXPECT_TRUE(equal_sent.empty()) << "a copy on an equal worker would finish later";
+}
+
+// A task prefetched by a busy worker waits behind its running one: an idle worker takes a
+// copy at once, before the busy worker has begun it.
+TEST_F(Scheduler, ATaskWaitingBehindAnotherOnABusyWorkerIsCopiedToAnIdleOne) {
+  scheduler_.start_batch(3);
+  join("busy", 2);
+  join("idle", 1);
+  auto sent = dispatch();
+  ASSERT_EQ(sent.size(), 3u);
+  std::vector<Dispatch> on_busy;
+  Dispatch on_idle;
+  for (const Dispatch& d : sent) {
+    if (d.worker == "busy") {
+      on_busy.push_back(d);
+    } else {
+      on_idle = d;
+    }
+  }
+  ASSERT_EQ(on_busy.size(), 2u);
+  start(on_idle);
+  now_ += 100ms;
+  start(on_busy[0]);  // just begun: the second waits a whole evaluation behind it
+  answer(on_idle, 0.0, 0.1);
+  const auto copies = dispatch();
+  ASSERT_EQ(copies.size(), 1u);
+  EXPECT_EQ(copies[0].worker, "idle");
+  EXPECT_EQ(copies[0].task_id, on_busy[1].task_id) << "the one not begun, not the running one";
+  start(copies[0]);
+  answer(copies[0], 3.0, 0.1);
+  answer(on_busy[0], 2.0, 0.1);
+  ASSERT_EQ(scheduler_.remaining(), 0u);
+  EXPECT_EQ(scheduler_.batch_counts().backups_won, 1);
+  // The busy worker's copy, now abandoned, is never started as an attempt nor answered as one.
+  start(on_busy[1]);
+  answer(on_busy[1], 3.0, 0.1);
+  EXPECT_EQ(count(DdsEventKind::result_dropped), 1);
+}
+
+TEST(SchedulerBackups, NoneWhenTurnedOff) {
+  SchedulerPolicy policy;
+  policy.backups = false;
+  TaskScheduler scheduler(policy, "test", {});
+  Clock::time_point now{};
+  scheduler.start_batch(2);
+  for (const char* worker : {"a", "b"}) {
+    scheduler.join(worker, 1, now);
+    scheduler.set_matched(worker, true, now);
+  }
+  std::vector<Dispatch> sent;
+  const auto send = [&](const Dispatch& d) {
+    sent.push_back(d);
+    return true;
+  };
+  scheduler.dispatch(send, now);
+  ASSERT_EQ(sent.size(), 2u);
+  for (const Dispatch& d : sent) scheduler.started(d.worker, d.task_id, d.attempt, now);
+  now += 100ms;
+  TaskResult result;
+  result.wall_time_s = 0.1;
+  scheduler.result(sent[1].worker, sent[1].task_id, sent[1].attempt, result, now);
+  now += 10s;
+  scheduler.dispatch(send, now);
+  EXPECT_EQ(sent.size(), 2u);
 }
 
 }  // namespace
