@@ -11,6 +11,8 @@
 #include <random>
 #include <set>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "core/dist/protocol.hpp"
 #include "core/dist/samples.hpp"
@@ -40,6 +42,48 @@ char* borrow(const std::string& text) {
   return const_cast<char*>(text.c_str());
 }
 
+double seconds(Clock::duration duration) {
+  return std::chrono::duration<double>(duration).count();
+}
+
+// Where a batch's time went, from the scheduler's events (when each sending left, began and
+// was answered) and the master's own time in sending and collecting.
+class BatchAccounting {
+ public:
+  void start() { *this = BatchAccounting(); }
+  void record(const DdsEvent& event) {
+    const std::pair key{event.task_id, event.attempt};
+    switch (event.kind) {
+      case DdsEventKind::task_sent:
+        sent_[key] = event.time;
+        if (event.attempt > 1) ++stats_.tasks_resent;
+        break;
+      case DdsEventKind::task_started:
+        if (const auto sent = sent_.find(key); sent != sent_.end()) {
+          stats_.queueing_s += seconds(event.time - sent->second);
+        }
+        break;
+      case DdsEventKind::result_accepted:
+        workers_.insert(event.worker_id);
+        break;
+      default:
+        break;
+    }
+  }
+  void add_dispatch(Clock::duration spent) { stats_.dispatch_s += seconds(spent); }
+  void add_collection(Clock::duration spent) { stats_.collection_s += seconds(spent); }
+  BatchStats finish(const std::vector<TaskResult>& results) {
+    for (const TaskResult& result : results) stats_.evaluation_s += result.wall_time_s;
+    stats_.workers_seen = static_cast<int>(workers_.size());
+    return stats_;
+  }
+
+ private:
+  std::map<std::pair<std::uint64_t, std::uint32_t>, Clock::time_point> sent_;
+  std::set<std::string> workers_;
+  BatchStats stats_;
+};
+
 // The transport side of a worker in the run: where its tasks are written. What it owes and
 // may be sent is the scheduler's.
 struct RemoteWorker {
@@ -59,7 +103,11 @@ class DdsEvaluator::Impl {
                     .timeout_min_s = options_.timeout_min_s,
                     .initial_timeout_s = options_.initial_timeout_s,
                     .failure_fitness = failure_fitness},
-                   run_id_, options_.on_event),
+                   run_id_,
+                   [this](const DdsEvent& event) {
+                     accounting_.record(event);
+                     if (options_.on_event) options_.on_event(event);
+                   }),
         participant_(create_participant(options_.domain, options_.dds_config)),
         topics_(create_topics(participant_.participant.get())),
         announcement_publisher_(
@@ -93,6 +141,7 @@ class DdsEvaluator::Impl {
   std::vector<TaskResult> evaluate(const std::vector<Task>& tasks,
                                    const Cancellation& cancellation) {
     batch_ = &tasks;
+    accounting_.start();
     scheduler_.start_batch(tasks.size());
     if (!waited_for_min_workers_) {
       wait_for_min_workers(cancellation);
@@ -118,8 +167,14 @@ class DdsEvaluator::Impl {
       waitset_.wait(std::min<std::chrono::nanoseconds>(scheduler_.time_to_next_deadline(now),
                                                        cancellation_poll));
     }
-    return scheduler_.take_results();
+    const auto collecting = Clock::now();
+    std::vector<TaskResult> results = scheduler_.take_results();
+    accounting_.add_collection(Clock::now() - collecting);
+    last_stats_ = accounting_.finish(results);
+    return results;
   }
+
+  BatchStats last_batch_stats() const { return last_stats_; }
 
   std::string description() const {
     return fmt::format("dds (domain {}, run {})", options_.domain, run_id_);
@@ -250,7 +305,9 @@ class DdsEvaluator::Impl {
   // --- tasks ---------------------------------------------------------------------------
 
   void dispatch() {
-    scheduler_.dispatch([this](const Dispatch& sending) { return send(sending); }, Clock::now());
+    const auto start = Clock::now();
+    scheduler_.dispatch([this](const Dispatch& sending) { return send(sending); }, start);
+    accounting_.add_dispatch(Clock::now() - start);
   }
 
   bool send(const Dispatch& sending) {
@@ -290,10 +347,12 @@ class DdsEvaluator::Impl {
   }
 
   void handle_results() {
+    const auto start = Clock::now();
     take_all<evocpg_dds_Result>(
         result_reader_.get(), [&](const evocpg_dds_Result& sample, const dds_sample_info_t& info) {
           if (info.valid_data) handle_result(sample);
         });
+    accounting_.add_collection(Clock::now() - start);
   }
 
   void handle_result(const evocpg_dds_Result& sample) {
@@ -315,6 +374,8 @@ class DdsEvaluator::Impl {
 
   DdsEvaluatorOptions options_;
   std::string run_id_;
+  BatchAccounting accounting_;  // before the scheduler, which reports to it
+  BatchStats last_stats_;
   TaskScheduler scheduler_;
   std::string yaml_;
   std::string hash_;
@@ -352,6 +413,10 @@ DdsEvaluator::~DdsEvaluator() = default;
 std::vector<TaskResult> DdsEvaluator::evaluate(const std::vector<Task>& tasks,
                                                const Cancellation& cancellation) {
   return impl_->evaluate(tasks, cancellation);
+}
+
+BatchStats DdsEvaluator::last_batch_stats() const {
+  return impl_->last_batch_stats();
 }
 
 std::string DdsEvaluator::description() const {

@@ -28,6 +28,8 @@ class DdsEvaluator final : public Evaluator {
 
   std::vector<TaskResult> evaluate(const std::vector<Task>& tasks,
                                    const Cancellation& cancellation) override;
+  // Timestamps of the scheduler's events and the master's time in sending and collecting.
+  BatchStats last_batch_stats() const override;
   std::string description() const override;
   int workers() const override;  // workers currently in the run; safe from any thread
 

@@ -22,6 +22,21 @@ struct TaskResult {
   std::string worker;  // who computed it, for the record; never part of the result's value
 };
 
+// Where the wall time of one batch went, for the record like TaskResult's wall time: never
+// part of a result, and free to differ between two evaluations of the same batch. Times are
+// seconds; summed ones add up over tasks, so with several workers they exceed the batch's
+// wall time.
+struct BatchStats {
+  double dispatch_s = 0.0;    // the master sending tasks
+  double queueing_s = 0.0;    // summed over sendings a worker began: sent until it began
+  double evaluation_s = 0.0;  // summed over accepted results: the worker's evaluation time
+  double collection_s = 0.0;  // the master taking and decoding results
+  int workers_seen = 0;       // distinct workers that returned an accepted result
+  int tasks_resent = 0;       // sendings beyond each task's first, backups excluded
+  int backups_sent = 0;       // second copies of slow tasks sent to idle workers
+  int backups_won = 0;        // backups whose result was accepted before the original's
+};
+
 // Evaluates a batch of candidates of one objective. Implementations (a local thread pool,
 // the DDS master) differ in where the work runs, never in what it returns.
 class Evaluator {
@@ -31,6 +46,8 @@ class Evaluator {
   // abandoned; the call then throws Cancelled unless every task already had its result.
   virtual std::vector<TaskResult> evaluate(const std::vector<Task>& tasks,
                                            const Cancellation& cancellation) = 0;
+  // Of the last evaluate() that returned; all zero before the first.
+  virtual BatchStats last_batch_stats() const = 0;
   virtual std::string description() const = 0;
   virtual int workers() const = 0;
 };

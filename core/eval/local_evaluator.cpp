@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <set>
 #include <thread>
 
 namespace evocpg {
@@ -56,6 +57,14 @@ std::vector<TaskResult> LocalEvaluator::evaluate(const std::vector<Task>& tasks,
     for (int t = 0; t < threads; ++t) pool.emplace_back(work, t);
   }  // joins every thread
   if (std::find(finished.begin(), finished.end(), 0) != finished.end()) throw Cancelled();
+  BatchStats stats;
+  std::set<std::string> threads_seen;
+  for (const TaskResult& result : results) {
+    stats.evaluation_s += result.wall_time_s;
+    threads_seen.insert(result.worker);
+  }
+  stats.workers_seen = static_cast<int>(threads_seen.size());
+  last_stats_ = stats;
   return results;
 }
 

@@ -14,12 +14,16 @@ class LocalEvaluator final : public Evaluator {
 
   std::vector<TaskResult> evaluate(const std::vector<Task>& tasks,
                                    const Cancellation& cancellation) override;
+  // Evaluation time and the threads that produced results; a pool in this process sends,
+  // queues and collects nothing, so the rest is zero.
+  BatchStats last_batch_stats() const override { return last_stats_; }
   std::string description() const override;
   int workers() const override { return jobs_; }
 
  private:
   const Objective& objective_;
   int jobs_;
+  BatchStats last_stats_;
 };
 
 // Runs one task, turning an exception into a `failed` evaluation (never a crash). An

@@ -51,7 +51,8 @@ bool run_generations(Optimizer& optimizer, Evaluator& evaluator, std::uint64_t r
         results,
         optimizer,
         mean,
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+        evaluator.last_batch_stats()};
     for (GenerationObserver* observer : observers) observer->generation_done(outcome);
   }
   return optimizer.done();

@@ -17,6 +17,7 @@ struct GenerationOutcome {
   const Optimizer& optimizer;  // already told, so best() includes this generation
   double mean_fitness = 0.0;   // of the results, summed in batch order (0 for none)
   double wall_time_s = 0.0;    // ask, evaluate and tell
+  BatchStats stats;            // where the evaluation's time went (the evaluator's record)
 };
 
 // What follows a run as it goes: the run store, the progress line, a comparison's anytime
