@@ -20,6 +20,13 @@ struct EvaluationRecord {
   TaskResult result;
 };
 
+// Where a generation's time went: its batch's (BatchStats) and the store's commit of it.
+// Records of wall time, like an evaluation's; no two runs need agree on them.
+struct GenerationTiming {
+  BatchStats batch;
+  double commit_s = 0.0;  // measured by the store; what a commit is given here is ignored
+};
+
 struct GenerationRecord {
   int generation = 0;
   std::vector<EvaluationRecord> evaluations;
@@ -28,6 +35,9 @@ struct GenerationRecord {
   double mean_fitness = 0.0;  // of this generation's evaluations
   double wall_time_s = 0.0;
   nlohmann::json optimizer_state;  // everything needed to continue after this generation
+  // None for generations committed before stores recorded it (schema 3), and for a commit
+  // that has nothing to record.
+  std::optional<GenerationTiming> timing;
 };
 
 struct RunSummary {

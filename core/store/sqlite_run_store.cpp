@@ -148,10 +148,20 @@ void SqliteRunStore::prepare_statements() {
       *database_,
       "INSERT INTO evaluations (generation, candidate, parameter_values, bits, fitness, status, "
       "reason, metrics, worker, wall_time_s) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  // A store of an older layout has no timing columns until its first commit upgrades it.
+  if (!stored_ || stored_->schema_version >= store_schema_version) prepare_timing_statement();
   update_run_ = std::make_unique<sqlite::Statement>(
       *database_,
       "UPDATE run SET status = ?, termination = ?, best_fitness = ?, best_parameters = ?, "
       "updated_at = ? WHERE id = 1");
+}
+
+void SqliteRunStore::prepare_timing_statement() {
+  update_timing_ = std::make_unique<sqlite::Statement>(
+      *database_,
+      "UPDATE generations SET dispatch_s = ?, queueing_s = ?, evaluation_s = ?, collection_s = ?, "
+      "commit_s = ?, workers_seen = ?, tasks_resent = ?, backups_sent = ?, backups_won = ? "
+      "WHERE generation = ?");
 }
 
 void SqliteRunStore::update_run(const RunSummary& summary) {
@@ -172,11 +182,13 @@ void SqliteRunStore::update_run(const RunSummary& summary) {
 void SqliteRunStore::upgrade_if_older() {
   // Deferred to the first write, so a resume refused before it leaves the store as it was.
   if (!stored_ || stored_->schema_version >= store_schema_version) return;
-  upgrade_store_schema(*database_);
+  upgrade_store_schema(*database_, stored_->schema_version);
   stored_->schema_version = store_schema_version;
+  prepare_timing_statement();
 }
 
 void SqliteRunStore::commit(const GenerationRecord& generation, const RunSummary& summary) {
+  const auto start = std::chrono::steady_clock::now();
   sqlite::Transaction transaction(*database_);
   upgrade_if_older();
   insert_generation_->bind(1, std::int64_t{generation.generation})
@@ -204,6 +216,25 @@ void SqliteRunStore::commit(const GenerationRecord& generation, const RunSummary
         .bind(9, e.result.worker)
         .bind(10, e.result.wall_time_s);
     insert_evaluation_->run();
+  }
+  if (generation.timing) {
+    // commit_s covers the transaction's start, an upgrade of an older layout, and the inserts
+    // of the generation and its evaluations: what grows with a generation. The checksums, the
+    // run record and the COMMIT's write to disk come after what the row can hold.
+    const BatchStats& batch = generation.timing->batch;
+    const double commit_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    update_timing_->bind(1, batch.dispatch_s)
+        .bind(2, batch.queueing_s)
+        .bind(3, batch.evaluation_s)
+        .bind(4, batch.collection_s)
+        .bind(5, commit_s)
+        .bind(6, std::int64_t{batch.workers_seen})
+        .bind(7, std::int64_t{batch.tasks_resent})
+        .bind(8, std::int64_t{batch.backups_sent})
+        .bind(9, std::int64_t{batch.backups_won})
+        .bind(10, std::int64_t{generation.generation});
+    update_timing_->run();
   }
   store_generation_checksum(*database_, generation.generation);
   update_run(summary);

@@ -40,11 +40,11 @@ class SqliteRunStore final : public RunStore {
     std::optional<ResumePoint> resume;
   };
 
-  SqliteRunStore(std::filesystem::path directory, RunLock lock,
-                 std::optional<StoredState> stored);
+  SqliteRunStore(std::filesystem::path directory, RunLock lock, std::optional<StoredState> stored);
   std::optional<ResumePoint> create_run(const config::Config& config);
   std::optional<ResumePoint> continue_run(const config::Config& config);
   void prepare_statements();
+  void prepare_timing_statement();
   void update_run(const RunSummary& summary);
   void upgrade_if_older();
 
@@ -54,6 +54,7 @@ class SqliteRunStore final : public RunStore {
   std::optional<sqlite::Database> database_;  // none until begin() opens or creates the store
   std::unique_ptr<sqlite::Statement> insert_generation_;
   std::unique_ptr<sqlite::Statement> insert_evaluation_;
+  std::unique_ptr<sqlite::Statement> update_timing_;
   std::unique_ptr<sqlite::Statement> update_run_;
 };
 

@@ -66,12 +66,17 @@ std::string RowChecksum::hex() const {
   return text;
 }
 
-std::string generation_checksum(const sqlite::Database& database, std::int64_t generation) {
+std::string generation_checksum(const sqlite::Database& database, std::int64_t generation,
+                                int schema_version) {
   RowChecksum checksum;
-  sqlite::Statement row(database, std::string("SELECT ") + generation_columns +
-                                      " FROM generations WHERE generation = ?");
+  const bool timing = schema_version >= first_schema_with_timing;
+  sqlite::Statement row(
+      database, std::string("SELECT ") + generation_columns +
+                    (timing ? std::string(", ") + generation_timing_columns : std::string()) +
+                    " FROM generations WHERE generation = ?");
   row.bind(1, generation);
-  while (row.step()) checksum.add_row(row, generation_column_count);
+  const int columns = generation_column_count + (timing ? generation_timing_column_count : 0);
+  while (row.step()) checksum.add_row(row, columns);
   sqlite::Statement evaluations(database, std::string("SELECT ") + evaluation_columns +
                                               " FROM evaluations WHERE generation = ? "
                                               "ORDER BY candidate");

@@ -27,9 +27,11 @@ class RowChecksum {
   std::uint64_t state_ = 0xcbf29ce484222325ULL;
 };
 
-// The checksum of a generation: its row in `generations` (all but the checksum), then its
-// evaluations' rows in candidate order. Written at commit, verified on every read.
-std::string generation_checksum(const sqlite::Database& database, std::int64_t generation);
+// The checksum of a generation: its row in `generations` (all but the checksum; the timing
+// columns too in a store of `schema_version` that has them), then its evaluations' rows in
+// candidate order. Written at commit, verified on every read.
+std::string generation_checksum(const sqlite::Database& database, std::int64_t generation,
+                                int schema_version);
 // The checksum of the run record (all its columns but the checksum).
 std::string run_checksum(const sqlite::Database& database);
 

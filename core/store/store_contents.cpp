@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -167,7 +168,7 @@ std::vector<std::string> split_columns(const std::string& list) {
   return names;
 }
 
-void check_table(const sqlite::Database& database, const char* table, const char* columns,
+void check_table(const sqlite::Database& database, const char* table, std::string columns,
                  bool with_checksum) {
   const Where where(file_of(database), std::string("table ") + table);
   std::set<std::string> present;
@@ -231,13 +232,63 @@ StoredRun read_run(const sqlite::Database& database, const StoreContents& conten
   return run;
 }
 
+bool has_timing(const StoreContents& contents) {
+  return contents.schema_version >= first_schema_with_timing;
+}
+
+std::string generation_columns_of(const StoreContents& contents) {
+  std::string columns = generation_columns;
+  if (has_timing(contents)) columns += std::string(", ") + generation_timing_columns;
+  return columns;
+}
+
+// The timing columns from `first` on: all NULL (a generation committed before they were
+// recorded) or all set, durations as non-negative numbers and counts as non-negative integers.
+std::optional<GenerationTiming> timing_at(const sqlite::Statement& row, int first,
+                                          const Where& where) {
+  const std::vector<std::string> names = split_columns(generation_timing_columns);
+  int nulls = 0;
+  for (int i = 0; i < generation_timing_column_count; ++i) {
+    if (row.type(first + i) == Type::null) ++nulls;
+  }
+  if (nulls == generation_timing_column_count) return std::nullopt;
+  const auto seconds = [&](int i) {
+    const char* name = names[static_cast<std::size_t>(i)].c_str();
+    if (row.type(first + i) != Type::real) {
+      where.damaged(name, std::string(type_name(row.type(first + i))) + ", not a number");
+    }
+    const double value = row.real(first + i);
+    if (!(value >= 0.0) || !std::isfinite(value)) where.damaged(name, "not a duration");
+    return value;
+  };
+  const auto count = [&](int i) {
+    const char* name = names[static_cast<std::size_t>(i)].c_str();
+    const std::int64_t value = integer_at(row, first + i, name, where);
+    if (value < 0 || value > std::numeric_limits<int>::max()) where.damaged(name, "not a count");
+    return static_cast<int>(value);
+  };
+  GenerationTiming timing;
+  timing.batch.dispatch_s = seconds(0);
+  timing.batch.queueing_s = seconds(1);
+  timing.batch.evaluation_s = seconds(2);
+  timing.batch.collection_s = seconds(3);
+  timing.commit_s = seconds(4);
+  timing.batch.workers_seen = count(5);
+  timing.batch.tasks_resent = count(6);
+  timing.batch.backups_sent = count(7);
+  timing.batch.backups_won = count(8);
+  return timing;
+}
+
 void read_generations(const sqlite::Database& database, StoreContents& contents,
                       std::vector<std::int64_t>& expected_evaluations,
                       std::vector<std::string>& checksums) {
   const std::string file = file_of(database);
-  sqlite::Statement row(database, std::string("SELECT ") + generation_columns +
+  sqlite::Statement row(database, "SELECT " + generation_columns_of(contents) +
                                       (contents.checksums ? ", checksum" : "") +
                                       " FROM generations ORDER BY generation");
+  const int checksum_column =
+      generation_column_count + (has_timing(contents) ? generation_timing_column_count : 0);
   while (row.step()) {
     const std::int64_t expected = static_cast<std::int64_t>(contents.generations.size());
     const Where table(file, "table generations");
@@ -263,8 +314,9 @@ void read_generations(const sqlite::Database& database, StoreContents& contents,
     record.optimizer_state = json_at(row, 6, "optimizer_state", where);
     if (!record.optimizer_state.is_object()) where.damaged("optimizer_state", "not a JSON map");
     text_at(row, 7, "committed_at", where);
+    if (has_timing(contents)) record.timing = timing_at(row, generation_column_count, where);
     if (contents.checksums) {
-      checksums.push_back(text_at(row, generation_column_count, "checksum", where));
+      checksums.push_back(text_at(row, checksum_column, "checksum", where));
     }
     expected_evaluations.push_back(evaluations);
     contents.generations.push_back(std::move(record));
@@ -349,9 +401,11 @@ void read_evaluations(const sqlite::Database& database, StoreContents& contents,
   }
 }
 
-void check_checksums(const sqlite::Database& database, const std::vector<std::string>& checksums) {
+void check_checksums(const sqlite::Database& database, const std::vector<std::string>& checksums,
+                     int schema_version) {
   for (std::size_t g = 0; g < checksums.size(); ++g) {
-    if (checksums[g] != generation_checksum(database, static_cast<std::int64_t>(g))) {
+    if (checksums[g] !=
+        generation_checksum(database, static_cast<std::int64_t>(g), schema_version)) {
       Where(file_of(database), "table generations, generation " + std::to_string(g))
           .damaged(
               "checksum mismatch: a value of the generation or of one of its evaluations "
@@ -411,14 +465,14 @@ StoreContents load_store_contents(const sqlite::Database& database, FileCheck ch
     }
     contents.checksums = contents.schema_version >= 2;
     check_table(database, "run", run_columns, contents.checksums);
-    check_table(database, "generations", generation_columns, contents.checksums);
+    check_table(database, "generations", generation_columns_of(contents), contents.checksums);
     check_table(database, "evaluations", evaluation_columns, false);
     contents.run = read_run(database, contents, contents.summary);
     std::vector<std::int64_t> expected_evaluations;
     std::vector<std::string> checksums;
     read_generations(database, contents, expected_evaluations, checksums);
     read_evaluations(database, contents, expected_evaluations);
-    check_checksums(database, checksums);
+    check_checksums(database, checksums, contents.schema_version);
     check_run_against_history(database, contents);
   } catch (const sqlite::Error& e) {
     // The statements are this build's own, so a failure to prepare or run them on an intact

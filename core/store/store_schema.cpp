@@ -37,6 +37,15 @@ CREATE TABLE generations (
   wall_time_s     REAL NOT NULL,
   optimizer_state TEXT NOT NULL,
   committed_at    TEXT NOT NULL,
+  dispatch_s      REAL,
+  queueing_s      REAL,
+  evaluation_s    REAL,
+  collection_s    REAL,
+  commit_s        REAL,
+  workers_seen    INTEGER,
+  tasks_resent    INTEGER,
+  backups_sent    INTEGER,
+  backups_won     INTEGER,
   checksum        TEXT NOT NULL DEFAULT ''
 );
 CREATE TABLE evaluations (
@@ -74,10 +83,25 @@ void create_store_schema(sqlite::Database& database) {
   database.execute("PRAGMA user_version = " + std::to_string(store_schema_version));
 }
 
-void upgrade_store_schema(sqlite::Database& database) {
-  database.execute(
-      "ALTER TABLE run ADD COLUMN checksum TEXT NOT NULL DEFAULT '';"
-      "ALTER TABLE generations ADD COLUMN checksum TEXT NOT NULL DEFAULT ''");
+void upgrade_store_schema(sqlite::Database& database, int from_version) {
+  if (from_version < 2) {
+    database.execute(
+        "ALTER TABLE run ADD COLUMN checksum TEXT NOT NULL DEFAULT '';"
+        "ALTER TABLE generations ADD COLUMN checksum TEXT NOT NULL DEFAULT ''");
+  }
+  if (from_version < first_schema_with_timing) {
+    // NULL: not recorded. Wall times of generations computed before are gone.
+    database.execute(
+        "ALTER TABLE generations ADD COLUMN dispatch_s REAL;"
+        "ALTER TABLE generations ADD COLUMN queueing_s REAL;"
+        "ALTER TABLE generations ADD COLUMN evaluation_s REAL;"
+        "ALTER TABLE generations ADD COLUMN collection_s REAL;"
+        "ALTER TABLE generations ADD COLUMN commit_s REAL;"
+        "ALTER TABLE generations ADD COLUMN workers_seen INTEGER;"
+        "ALTER TABLE generations ADD COLUMN tasks_resent INTEGER;"
+        "ALTER TABLE generations ADD COLUMN backups_sent INTEGER;"
+        "ALTER TABLE generations ADD COLUMN backups_won INTEGER");
+  }
   std::vector<std::int64_t> generations;
   {
     sqlite::Statement select(database, "SELECT generation FROM generations");
@@ -90,7 +114,8 @@ void upgrade_store_schema(sqlite::Database& database) {
 
 void store_generation_checksum(sqlite::Database& database, std::int64_t generation) {
   sqlite::Statement update(database, "UPDATE generations SET checksum = ? WHERE generation = ?");
-  update.bind(1, generation_checksum(database, generation)).bind(2, generation);
+  update.bind(1, generation_checksum(database, generation, store_schema_version))
+      .bind(2, generation);
   update.run();
 }
 

@@ -50,6 +50,7 @@ class StoreRecorder final : public GenerationObserver {
     record.mean_fitness = outcome.mean_fitness;
     record.wall_time_s = outcome.wall_time_s;
     record.optimizer_state = outcome.optimizer.save();
+    record.timing = store::GenerationTiming{outcome.stats, 0.0};
     store_.commit(record, summary(outcome.optimizer, "running"));
   }
 

@@ -18,6 +18,7 @@
 #include "core/config/config.hpp"
 #include "core/store/bad_store_error.hpp"
 #include "core/store/run_reader.hpp"
+#include "core/store/store_checksums.hpp"
 #include "core/store/store_schema.hpp"
 #include "experiments/evocpg_schema.hpp"
 #include "tests/store/command.hpp"
@@ -43,6 +44,16 @@ store::GenerationRecord generation(int number) {
   g.mean_fitness = 0.7;
   g.wall_time_s = 0.01;
   g.optimizer_state = {{"generation", number + 1}, {"theta", {0.1, 0.2}}};
+  store::GenerationTiming timing;
+  timing.batch = {.dispatch_s = 0.001 * (number + 1),
+                  .queueing_s = 0.25,
+                  .evaluation_s = 1.0 / 3.0,
+                  .collection_s = 0.002,
+                  .workers_seen = 2 + number,
+                  .tasks_resent = 1,
+                  .backups_sent = 3,
+                  .backups_won = 2};
+  g.timing = timing;
   for (std::size_t i = 0; i < 3; ++i) {
     store::EvaluationRecord e;
     e.generation = number;
@@ -159,6 +170,51 @@ TEST_F(Store, ReadsBackEveryCommittedValueBitForBit) {
   EXPECT_EQ(s.best_parameters, summary(2, "finished").best_parameters);
 }
 
+TEST_F(Store, StoresWhereEachGenerationsTimeWent) {
+  auto store = store::SqliteRunStore::create(dir_);
+  store->begin(f1_config());
+  std::vector<double> commit_times;
+  for (int g = 0; g < 3; ++g) {
+    store::GenerationRecord record = generation(g);
+    record.timing->commit_s = 99.0;  // the store measures its own
+    if (g == 1) record.timing.reset();
+    const auto start = std::chrono::steady_clock::now();
+    store->commit(record, summary(g + 1, "running"));
+    commit_times.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  const store::RunReader reader(dir_);
+  ASSERT_EQ(reader.history().size(), 3u);
+  EXPECT_FALSE(reader.history()[1].timing.has_value()) << "a commit without timing gained one";
+  for (const int g : {0, 2}) {
+    const auto& stored = reader.history()[static_cast<std::size_t>(g)].timing;
+    ASSERT_TRUE(stored.has_value()) << g;
+    const BatchStats expected = generation(g).timing->batch;
+    EXPECT_EQ(stored->batch.dispatch_s, expected.dispatch_s);
+    EXPECT_EQ(stored->batch.queueing_s, expected.queueing_s);
+    EXPECT_EQ(stored->batch.evaluation_s, expected.evaluation_s);
+    EXPECT_EQ(stored->batch.collection_s, expected.collection_s);
+    EXPECT_EQ(stored->batch.workers_seen, expected.workers_seen);
+    EXPECT_EQ(stored->batch.tasks_resent, expected.tasks_resent);
+    EXPECT_EQ(stored->batch.backups_sent, expected.backups_sent);
+    EXPECT_EQ(stored->batch.backups_won, expected.backups_won);
+    // Part of the commit the test timed around it.
+    EXPECT_GT(stored->commit_s, 0.0) << g;
+    EXPECT_LE(stored->commit_s, commit_times[static_cast<std::size_t>(g)]) << g;
+  }
+  EXPECT_NO_THROW(store::RunReader(dir_, store::FileCheck::full));
+}
+
+TEST_F(Store, ATimingRecordedOnlyInPartIsRefused) {
+  write_run();
+  run_sql(store::store_file(dir_), "UPDATE generations SET commit_s = NULL WHERE generation = 1");
+  EXPECT_THAT(refusal_of_resume(f1_config()),
+              HasSubstr("table generations, generation 1: column commit_s: NULL, not a number"));
+  write_run_fresh();
+  run_sql(store::store_file(dir_), "UPDATE generations SET tasks_resent = -1 WHERE generation = 0");
+  EXPECT_THAT(refusal_of_resume(f1_config()), HasSubstr("column tasks_resent: not a count"));
+}
+
 TEST_F(Store, IsAVersionedWalDatabase) {
   write_run();
   auto store = store::SqliteRunStore::open(dir_);
@@ -229,11 +285,86 @@ TEST_F(Store, RefusesAnEditedRunRecordUntouched) {
   EXPECT_THAT(refusal_of_resume(f1_config()), HasSubstr("table run: checksum mismatch"));
 }
 
+constexpr const char* drop_timing =
+    "ALTER TABLE generations DROP COLUMN dispatch_s; "
+    "ALTER TABLE generations DROP COLUMN queueing_s; "
+    "ALTER TABLE generations DROP COLUMN evaluation_s; "
+    "ALTER TABLE generations DROP COLUMN collection_s; "
+    "ALTER TABLE generations DROP COLUMN commit_s; "
+    "ALTER TABLE generations DROP COLUMN workers_seen; "
+    "ALTER TABLE generations DROP COLUMN tasks_resent; "
+    "ALTER TABLE generations DROP COLUMN backups_sent; "
+    "ALTER TABLE generations DROP COLUMN backups_won; ";
+
 // A store of schema 1, as evocpg wrote it before checksums: the same tables without them.
 void downgrade_to_schema_1(const fs::path& file) {
+  run_sql(file, std::string(drop_timing) +
+                    "ALTER TABLE run DROP COLUMN checksum; ALTER TABLE generations DROP COLUMN "
+                    "checksum; PRAGMA user_version = 1");
+}
+
+// A store of schema 2, as evocpg wrote it before it recorded where a generation's time went:
+// no timing columns, and generation checksums over the other columns.
+void downgrade_to_schema_2(const fs::path& file) {
+  run_sql(file, std::string(drop_timing) + "PRAGMA user_version = 2");
+  store::sqlite::Database database(file, store::sqlite::Database::Mode::read_write);
+  std::vector<std::int64_t> generations;
+  {
+    store::sqlite::Statement select(database, "SELECT generation FROM generations");
+    while (select.step()) generations.push_back(select.integer(0));
+  }
+  for (const std::int64_t g : generations) {
+    store::sqlite::Statement update(database,
+                                    "UPDATE generations SET checksum = ? WHERE generation = ?");
+    update.bind(1, store::generation_checksum(database, g, 2)).bind(2, g);
+    update.run();
+  }
+}
+
+TEST_F(Store, ReadsASchema2StoreWithoutTimingAndAddsItWhenResumed) {
+  {
+    auto store = store::SqliteRunStore::create(dir_);
+    store->begin(f1_config());
+    store->commit(generation(0), summary(1, "running"));
+    store->commit(generation(1), summary(2, "running"));
+  }
+  const fs::path file = store::store_file(dir_);
+  downgrade_to_schema_2(file);
+  const std::string before = read_text(file);
+  {
+    const store::RunReader reader(dir_, store::FileCheck::full);
+    EXPECT_EQ(reader.schema_version(), 2);
+    EXPECT_TRUE(reader.checksums_verified());
+    ASSERT_EQ(reader.history().size(), 2u);
+    for (const auto& g : reader.history()) EXPECT_FALSE(g.timing.has_value());
+  }
+  EXPECT_EQ(read_text(file), before) << "reading changed a schema-2 store";
+  // Its checksums are still verified: an edit is refused.
+  run_sql(file, "UPDATE generations SET wall_time_s = 7 WHERE generation = 0");
+  EXPECT_THROW(store::RunReader{dir_}, store::BadStoreError);
+  run_sql(file, "UPDATE generations SET wall_time_s = 0.01 WHERE generation = 0");
+
+  {
+    auto store = store::SqliteRunStore::open(dir_);
+    const auto resume = store->begin(f1_config());
+    ASSERT_TRUE(resume.has_value());
+    EXPECT_EQ(resume->generations, 2);
+    store->commit(generation(2), summary(3, "running"));
+  }
+  const store::RunReader reader(dir_, store::FileCheck::full);
+  EXPECT_EQ(reader.schema_version(), store::store_schema_version);
+  ASSERT_EQ(reader.history().size(), 3u);
+  EXPECT_FALSE(reader.history()[0].timing.has_value());
+  EXPECT_FALSE(reader.history()[1].timing.has_value());
+  ASSERT_TRUE(reader.history()[2].timing.has_value());
+  EXPECT_EQ(reader.history()[2].timing->batch.workers_seen, 4);
+  // The generations from before keep being under a checksum in the new layout.
   run_sql(file,
-          "ALTER TABLE run DROP COLUMN checksum; ALTER TABLE generations DROP COLUMN checksum; "
-          "PRAGMA user_version = 1");
+          "UPDATE generations SET dispatch_s = 0, queueing_s = 0, evaluation_s = 0, "
+          "collection_s = 0, commit_s = 0, workers_seen = 1, tasks_resent = 0, backups_sent = 0, "
+          "backups_won = 0 WHERE generation = 0");
+  EXPECT_THAT(refusal_of_resume(f1_config()),
+              HasSubstr("table generations, generation 0: checksum mismatch"));
 }
 
 TEST_F(Store, ReadsASchema1StoreAndGivesItChecksumsWhenResumed) {
@@ -282,6 +413,8 @@ TEST_F(Store, EveryCommittedValueIsUnderAChecksum) {
         "UPDATE evaluations SET wall_time_s = 0.005 WHERE generation = 1 AND candidate = 0",
         "UPDATE generations SET committed_at = '2000-01-01T00:00:00Z' WHERE generation = 0",
         "UPDATE generations SET mean_fitness = 0.75 WHERE generation = 1",
+        "UPDATE generations SET queueing_s = 0.5 WHERE generation = 1",
+        "UPDATE generations SET workers_seen = 1 WHERE generation = 0",
         "UPDATE run SET termination = 'converged'"}) {
     write_run_fresh();
     run_sql(file, edit);
