@@ -7,6 +7,7 @@ add_library(evocpg_experiments
   compare/comparison.cpp
   compare/comparison_plan.cpp
   compare/comparison_report.cpp
+  run/eta.cpp
   run/evaluator_provider.cpp
   run/generation_loop.cpp
   run/optimization_run.cpp

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "experiments/run/eta.hpp"
+
 namespace evocpg {
 
 ProgressReporter::ProgressReporter(int total_generations, const Evaluator& evaluator, bool terminal,
@@ -34,10 +36,11 @@ std::string format_duration(double seconds) {
 void ProgressReporter::report(const GenerationProgress& p) {
   elapsed_s_ += p.wall_time_s;
   evaluations_ += p.evaluations;
+  generation_times_.push_back(p.wall_time_s);
   ++reported_;
   const double rate = elapsed_s_ > 0 ? static_cast<double>(evaluations_) / elapsed_s_ : 0.0;
   const int done = std::min(p.generation + 1, total_);
-  const double eta = elapsed_s_ / reported_ * (total_ - done);
+  const double eta = eta_seconds(generation_times_, total_ - done);
   std::string line = fmt::format("gen {:>4}/{}  best {:<12.6g} mean {:<12.6g} {:>8.1f} eval/s  ",
                                  p.generation, total_ - 1, p.best, p.mean, rate);
   if (p.workers > 0) line += fmt::format("workers {}  ", p.workers);

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "core/eval/evaluator.hpp"
 #include "experiments/run/generation_loop.hpp"
@@ -41,6 +42,7 @@ class ProgressReporter final : public GenerationObserver {
   std::FILE* out_;
   double elapsed_s_ = 0.0;
   std::size_t evaluations_ = 0;
+  std::vector<double> generation_times_;  // of the generations reported, for the ETA
   int reported_ = 0;
 };
 

@@ -1,0 +1,18 @@
+#include "experiments/run/eta.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+namespace evocpg {
+
+double eta_seconds(std::span<const double> generation_times, int remaining_generations) {
+  if (remaining_generations <= 0) return 0.0;
+  if (generation_times.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t recent = std::min(generation_times.size(), eta_recent_generations);
+  const auto last = generation_times.last(recent);
+  const double mean = std::accumulate(last.begin(), last.end(), 0.0) / static_cast<double>(recent);
+  return mean * remaining_generations;
+}
+
+}  // namespace evocpg
