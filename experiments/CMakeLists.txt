@@ -13,6 +13,7 @@ add_library(evocpg_experiments
   run/optimization_run.cpp
   run/progress.cpp
   run/run_execution.cpp
+  run/run_status.cpp
   run/stop_signal.cpp
   run/sweep.cpp
   walk_trace_files.cpp
@@ -39,6 +40,7 @@ add_library(evocpg_cli STATIC
   cli/resume_command.cpp
   cli/run_command.cpp
   cli/show_command.cpp
+  cli/status_command.cpp
   cli/sweep_command.cpp
   cli/trace_command.cpp
   cli/paper_experiment_command.cpp

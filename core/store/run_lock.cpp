@@ -2,11 +2,16 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <utility>
@@ -55,6 +60,46 @@ std::string holder_of(int descriptor) {
 
 std::filesystem::path RunLock::file(const std::filesystem::path& directory) {
   return directory / "writer.lock";
+}
+
+bool RunLock::held(const std::filesystem::path& directory) {
+  const std::filesystem::path path = file(directory);
+  struct stat lock_file {};
+  if (::stat(path.c_str(), &lock_file) != 0) return false;
+  std::ifstream locks("/proc/locks");
+  if (!locks) {
+    // Without the kernel's table, a shared lock taken and released at once: a writer starting
+    // in that instant would be refused, so this is only the last resort.
+    const int descriptor = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (descriptor < 0) return false;
+    const bool taken = flock(descriptor, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+    ::close(descriptor);
+    return taken;
+  }
+  // The holder's pid, as it wrote it: on a stacked file system (overlayfs) the table names
+  // the device underneath, so an entry of this inode is taken as this file's when either
+  // its device or its pid matches.
+  std::string holder_pid;
+  if (std::ifstream text(path); text) text >> holder_pid;
+  std::string line;
+  while (std::getline(locks, line)) {
+    // "1: FLOCK  ADVISORY  WRITE 1234 fe:00:5408778 0 EOF"; a waiter's line has "->" first.
+    std::istringstream fields(line);
+    std::string number, kind, mode, access, pid, where;
+    fields >> number >> kind;
+    if (kind != "FLOCK") continue;
+    fields >> mode >> access >> pid >> where;
+    unsigned major_number = 0, minor_number = 0;
+    unsigned long long inode = 0;
+    if (std::sscanf(where.c_str(), "%x:%x:%llu", &major_number, &minor_number, &inode) != 3) {
+      continue;
+    }
+    if (inode != lock_file.st_ino) continue;
+    const bool same_device =
+        major_number == major(lock_file.st_dev) && minor_number == minor(lock_file.st_dev);
+    if (same_device || pid == holder_pid) return true;
+  }
+  return false;
 }
 
 RunLock::RunLock(const std::filesystem::path& directory) {

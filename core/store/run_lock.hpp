@@ -20,6 +20,11 @@ class RunLock {
   RunLock& operator=(const RunLock&) = delete;
 
   static std::filesystem::path file(const std::filesystem::path& directory);
+  // Whether a process holds the lock of `directory` now, told without taking it (a reader
+  // that took it even for an instant could refuse a writer starting then) and without
+  // writing anything: from the kernel's table of locks, /proc/locks. False when the
+  // directory has no lock file.
+  static bool held(const std::filesystem::path& directory);
 
  private:
   int descriptor_ = -1;

@@ -36,6 +36,7 @@ int run_command_line(int argc, char** argv) {
   TraceArgs trace;
   ShowArgs show;
   CheckArgs check;
+  StatusArgs status;
   WorkerArgs worker;
   ResumeArgs resume;
   ExportArgs export_args;
@@ -49,6 +50,7 @@ int run_command_line(int argc, char** argv) {
   add_trace(app, trace);
   add_show(app, show);
   add_check(app, check);
+  add_status(app, status);
   add_resume(app, resume);
   add_export(app, export_args);
   add_sweep(app, sweep);
@@ -74,6 +76,7 @@ int run_command_line(int argc, char** argv) {
     if (name == "trace") return trace_command(trace);
     if (name == "show") return show_command(show);
     if (name == "check") return check_command(check);
+    if (name == "status") return status_command(status);
     if (name == "resume") return resume_command(resume);
     if (name == "export") return export_command(export_args);
     if (name == "config") return config_command(config_args);

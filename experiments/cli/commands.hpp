@@ -37,6 +37,12 @@ struct ShowArgs {
   std::string directory;
   bool json = false;
 };
+struct StatusArgs {
+  std::string directory;
+  bool json = false;
+  bool watch = false;
+  double interval_s = 2.0;
+};
 struct CheckArgs {
   std::string directory;
 };
@@ -90,6 +96,7 @@ void add_trace(CLI::App& app, TraceArgs& args);
 void add_show(CLI::App& app, ShowArgs& args);
 void add_worker(CLI::App& app, WorkerArgs& args);
 void add_check(CLI::App& app, CheckArgs& args);
+void add_status(CLI::App& app, StatusArgs& args);
 void add_resume(CLI::App& app, ResumeArgs& args);
 void add_export(CLI::App& app, ExportArgs& args);
 void add_sweep(CLI::App& app, SweepArgs& args);
@@ -103,6 +110,7 @@ int trace_command(const TraceArgs& args);
 int show_command(const ShowArgs& args);
 int worker_command(const WorkerArgs& args);
 int check_command(const CheckArgs& args);
+int status_command(const StatusArgs& args);
 int resume_command(const ResumeArgs& args);
 int export_command(const ExportArgs& args);
 int sweep_command(const SweepArgs& args);

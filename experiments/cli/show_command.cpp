@@ -13,8 +13,36 @@ void add_show(CLI::App& app, ShowArgs& args) {
   command->add_flag("--json", args.json, "Print the summary as JSON");
 }
 
+namespace {
+
+// Where each generation's time went, one row per generation; generations committed before
+// stores recorded it show only their wall time.
+void print_timing(const std::vector<store::GenerationRecord>& history) {
+  if (history.empty()) return;
+  fmt::print("time per generation (s; queueing and evaluation summed over tasks)\n");
+  fmt::print("  {:>5} {:>9} {:>9} {:>9} {:>10} {:>10} {:>9} {:>7} {:>6} {:>7}\n", "gen", "wall",
+             "dispatch", "queueing", "evaluation", "collection", "commit", "workers", "resent",
+             "backups");
+  for (const store::GenerationRecord& g : history) {
+    if (!g.timing) {
+      fmt::print("  {:>5} {:>9.3f} {:>9} {:>9} {:>10} {:>10} {:>9} {:>7} {:>6} {:>7}\n",
+                 g.generation, g.wall_time_s, "-", "-", "-", "-", "-", "-", "-", "-");
+      continue;
+    }
+    const BatchStats& b = g.timing->batch;
+    fmt::print(
+        "  {:>5} {:>9.3f} {:>9.4f} {:>9.4f} {:>10.3f} {:>10.4f} {:>9.4f} {:>7} {:>6} {:>7}\n",
+        g.generation, g.wall_time_s, b.dispatch_s, b.queueing_s, b.evaluation_s, b.collection_s,
+        g.timing->commit_s, b.workers_seen, b.tasks_resent,
+        fmt::format("{}/{}", b.backups_won, b.backups_sent));
+  }
+}
+
+}  // namespace
+
 int show_command(const ShowArgs& args) {
-  const store::RunSummary summary = store::RunReader(args.directory).summary();
+  const store::RunReader reader(args.directory);
+  const store::RunSummary& summary = reader.summary();
   if (args.json) {
     std::cout << store::to_json(summary).dump(2) << '\n';
     return 0;
@@ -28,6 +56,7 @@ int show_command(const ShowArgs& args) {
       fmt::print("  {:<20} {:.10g}\n", name, value);
     }
   }
+  print_timing(reader.history());
   return 0;
 }
 

@@ -22,6 +22,11 @@ evocpg_add_test(store_integrity_tests SOURCES store_integrity_test.cpp
                 LIBS evocpg_store_test_support LABEL integration)
 add_dependencies(store_integrity_tests evocpg)
 
+# show's timing per generation and status of runs and sweeps, finished and live.
+evocpg_add_test(run_status_cli_tests SOURCES run_status_cli_test.cpp
+                LIBS evocpg_store_test_support LABEL integration)
+add_dependencies(run_status_cli_tests evocpg)
+
 # The CI smoke optimisation: f2 over DDS with spawned workers, kill-and-resume included.
 evocpg_add_test(smoke_tests SOURCES smoke_test.cpp LIBS evocpg_store_test_support LABEL smoke)
 add_dependencies(smoke_tests evocpg)

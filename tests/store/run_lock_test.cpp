@@ -57,6 +57,18 @@ TEST_F(RunLockTest, IsFreeAgainOnceReleased) {
   EXPECT_EQ(refusal(), std::nullopt);
 }
 
+TEST_F(RunLockTest, ReadersTellWhetherItIsHeldWithoutTakingIt) {
+  EXPECT_FALSE(store::RunLock::held(dir_)) << "a directory without a lock file";
+  {
+    const store::RunLock first(dir_);
+    const std::string text = read_text(store::RunLock::file(dir_));
+    EXPECT_TRUE(store::RunLock::held(dir_));
+    EXPECT_EQ(read_text(store::RunLock::file(dir_)), text);
+  }
+  EXPECT_FALSE(store::RunLock::held(dir_)) << "a released lock";
+  EXPECT_EQ(refusal(), std::nullopt);
+}
+
 TEST_F(RunLockTest, AMovedLockIsStillHeld) {
   store::RunLock first(dir_);
   const store::RunLock moved(std::move(first));

@@ -1,0 +1,139 @@
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "core/json/json_number.hpp"
+#include "experiments/cli/commands.hpp"
+#include "experiments/run/progress.hpp"
+#include "experiments/run/run_status.hpp"
+#include "experiments/run/stop_signal.hpp"
+
+namespace evocpg::cli {
+
+namespace {
+
+nlohmann::json optional_number(const std::optional<double>& value) {
+  return value ? json_number(*value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json to_json(const RunStatus& run) {
+  return {{"directory", run.directory.string()},
+          {"state", run.state},
+          {"generations", run.generations},
+          {"planned_generations", run.planned_generations},
+          {"best_fitness", optional_number(run.best_fitness)},
+          {"evaluations", run.evaluations},
+          {"evaluations_per_s", json_number(run.evaluations_per_s)},
+          {"eta_s", json_number(run.eta_s)},
+          {"workers_seen",
+           run.workers_seen ? nlohmann::json(*run.workers_seen) : nlohmann::json(nullptr)}};
+}
+
+nlohmann::json to_json(const SweepStatus& sweep) {
+  nlohmann::json points = nlohmann::json::array();
+  for (const RunStatus& point : sweep.points) points.push_back(to_json(point));
+  return {{"kind", "sweep"},
+          {"directory", sweep.directory.string()},
+          {"state", sweep.state},
+          {"eta_s", json_number(sweep.eta_s)},
+          {"points", points}};
+}
+
+std::string of_total(const RunStatus& run) {
+  return run.planned_generations > 0
+             ? fmt::format("{} of {}", run.generations, run.planned_generations)
+             : fmt::format("{} of ?", run.generations);
+}
+
+std::string best_text(const RunStatus& run) {
+  return run.best_fitness ? fmt::format("{:.10g}", *run.best_fitness) : "-";
+}
+
+std::string text_of(const RunStatus& run) {
+  std::string text = fmt::format("run          {}\nstate        {}\ngenerations  {}\n",
+                                 run.directory.string(), run.state, of_total(run));
+  text += fmt::format("best         {}\n", best_text(run));
+  text += fmt::format("evaluations  {}", run.evaluations);
+  if (std::isfinite(run.evaluations_per_s))
+    text += fmt::format(" ({:.1f}/s)", run.evaluations_per_s);
+  text += fmt::format("\nETA          {}\n", format_duration(run.eta_s));
+  if (run.workers_seen) {
+    text += fmt::format("workers      {} in the last generation\n", *run.workers_seen);
+  }
+  return text;
+}
+
+std::string text_of(const SweepStatus& sweep) {
+  std::string text =
+      fmt::format("sweep        {}\nstate        {}\nETA          {}\n", sweep.directory.string(),
+                  sweep.state, format_duration(sweep.eta_s));
+  text += fmt::format("{:<18} {:<12} {:<14} {}\n", "run", "state", "generations", "best");
+  for (const RunStatus& point : sweep.points) {
+    text += fmt::format("{:<18} {:<12} {:<14} {}\n", point.directory.string(), point.state,
+                        point.state == "pending" ? "-" : of_total(point), best_text(point));
+  }
+  return text;
+}
+
+// One look at the directory: what to print, and whether something still runs there.
+struct Snapshot {
+  std::string text;
+  bool running = false;
+};
+
+Snapshot look_at(const StatusArgs& args) {
+  if (is_sweep_directory(args.directory)) {
+    const SweepStatus sweep = read_sweep_status(args.directory);
+    return {args.json ? to_json(sweep).dump() + "\n" : text_of(sweep), sweep.state == "running"};
+  }
+  const RunStatus run = read_run_status(args.directory);
+  nlohmann::json json = to_json(run);
+  json["kind"] = "run";
+  return {args.json ? json.dump() + "\n" : text_of(run), run.state == "running"};
+}
+
+// False when a signal asked to stop watching.
+bool wait_for_next_look(double interval_s) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(interval_s);
+  while (std::chrono::steady_clock::now() < until) {
+    if (stop_requested.cancelled()) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return !stop_requested.cancelled();
+}
+
+}  // namespace
+
+void add_status(CLI::App& app, StatusArgs& args) {
+  CLI::App* command = app.add_subcommand(
+      "status", "Progress of a run or sweep directory: state, generations, best, rate, ETA");
+  command->add_option("directory", args.directory, "Run or sweep directory")->required();
+  command->add_flag("--json", args.json, "Print one JSON object (one per line with --watch)");
+  command->add_flag("--watch", args.watch,
+                    "Refresh until the run or sweep no longer runs, or Ctrl-C");
+  command->add_option("--interval", args.interval_s, "Seconds between refreshes of --watch")
+      ->check(CLI::Range(0.05, 3600.0));
+}
+
+int status_command(const StatusArgs& args) {
+  if (args.watch) install_stop_handlers();
+  // In place only on a terminal; a pipe gets each look after the previous one.
+  const bool in_place = args.watch && !args.json && ::isatty(STDOUT_FILENO) == 1;
+  int shown_lines = 0;
+  for (;;) {
+    const Snapshot snapshot = look_at(args);
+    if (in_place && shown_lines > 0) fmt::print("\x1b[{}F\x1b[J", shown_lines);
+    fmt::print("{}", snapshot.text);
+    std::fflush(stdout);
+    shown_lines = static_cast<int>(std::count(snapshot.text.begin(), snapshot.text.end(), '\n'));
+    if (!args.watch || !snapshot.running || !wait_for_next_look(args.interval_s)) return 0;
+  }
+}
+
+}  // namespace evocpg::cli

@@ -1,0 +1,138 @@
+#include "experiments/run/run_status.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <numeric>
+
+#include "core/config/config.hpp"
+#include "core/store/run_lock.hpp"
+#include "core/store/run_reader.hpp"
+#include "core/store/store_schema.hpp"
+#include "experiments/evocpg_schema.hpp"
+#include "experiments/run/eta.hpp"
+#include "experiments/usage_error.hpp"
+#include "optimizers/optimizer_factory.hpp"
+
+namespace evocpg {
+
+namespace {
+
+constexpr double unknown = std::numeric_limits<double>::quiet_NaN();
+
+// From the stored config, as the run planned it; a config this build no longer reads tells
+// nothing.
+int planned_generations_of(const store::RunReader& reader) {
+  try {
+    return planned_generations(config::Config::parse(
+        reader.run().config_yaml, reader.run().config_source, {}, evocpg_schema()));
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
+std::string state_of(const std::filesystem::path& directory, const std::string& stored) {
+  if (store::RunLock::held(directory)) return "running";
+  return stored == "running" ? "stopped" : stored;
+}
+
+// The `run` column of summary.csv: config hashes, which need no quoting.
+std::vector<std::string> sweep_points(const std::filesystem::path& directory) {
+  std::ifstream csv(directory / "summary.csv");
+  if (!csv) throw UsageError((directory / "summary.csv").string() + ": cannot read");
+  std::vector<std::string> points;
+  std::string line;
+  std::getline(csv, line);  // the header
+  while (std::getline(csv, line)) {
+    if (!line.empty()) points.push_back(line.substr(0, line.find(',')));
+  }
+  return points;
+}
+
+}  // namespace
+
+bool is_sweep_directory(const std::filesystem::path& directory) {
+  std::error_code error;
+  return std::filesystem::is_regular_file(directory / "summary.csv", error) &&
+         !std::filesystem::exists(store::store_file(directory), error);
+}
+
+RunStatus read_run_status(const std::filesystem::path& directory) {
+  RunStatus status;
+  status.directory = directory;
+  if (!store::holds_run(directory) && store::RunLock::held(directory)) {
+    status.state = "running";
+    status.evaluations_per_s = unknown;
+    status.eta_s = unknown;
+    return status;
+  }
+  const store::RunReader reader(directory);
+  const store::RunSummary& summary = reader.summary();
+  status.state = state_of(directory, summary.status);
+  status.generations = summary.generations;
+  status.planned_generations = planned_generations_of(reader);
+  if (summary.has_best) status.best_fitness = summary.best_fitness;
+  status.evaluations = summary.evaluations;
+  for (const auto& generation : reader.history()) {
+    status.generation_times.push_back(generation.wall_time_s);
+  }
+  const double elapsed =
+      std::accumulate(status.generation_times.begin(), status.generation_times.end(), 0.0);
+  status.evaluations_per_s =
+      elapsed > 0 ? static_cast<double>(status.evaluations) / elapsed : unknown;
+  if (status.state == "finished") {
+    status.eta_s = 0.0;
+  } else if (status.planned_generations > 0) {
+    status.eta_s =
+        eta_seconds(status.generation_times, status.planned_generations - status.generations);
+  } else {
+    status.eta_s = unknown;
+  }
+  if (!reader.history().empty() && reader.history().back().timing) {
+    status.workers_seen = reader.history().back().timing->batch.workers_seen;
+  }
+  return status;
+}
+
+SweepStatus read_sweep_status(const std::filesystem::path& directory) {
+  SweepStatus sweep;
+  sweep.directory = directory;
+  bool all_finished = true;
+  double started_runs_s = 0.0;  // the started points' whole runs, each at its pace
+  int started = 0;
+  int pending = 0;
+  double remaining_s = 0.0;
+  for (const std::string& name : sweep_points(directory)) {
+    const std::filesystem::path point = directory / name;
+    RunStatus status;
+    if (store::holds_run(point) || store::RunLock::held(point)) {
+      status = read_run_status(point);
+    } else {
+      status.state = "pending";
+      status.evaluations_per_s = unknown;
+      status.eta_s = unknown;
+    }
+    status.directory = name;
+    all_finished &= status.state == "finished";
+    if (status.state == "pending") {
+      ++pending;
+    } else if (!status.generation_times.empty() && status.planned_generations > 0) {
+      started_runs_s += eta_seconds(status.generation_times, status.planned_generations);
+      ++started;
+      remaining_s += status.eta_s;
+    } else if (status.state != "finished") {
+      remaining_s = unknown;
+    }
+    sweep.points.push_back(std::move(status));
+  }
+  if (store::RunLock::held(directory)) {
+    sweep.state = "running";
+  } else {
+    sweep.state = all_finished ? "finished" : "stopped";
+  }
+  if (pending > 0) remaining_s += started > 0 ? pending * started_runs_s / started : unknown;
+  sweep.eta_s = all_finished ? 0.0 : remaining_s;
+  return sweep;
+}
+
+}  // namespace evocpg

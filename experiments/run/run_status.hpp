@@ -1,0 +1,45 @@
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace evocpg {
+
+// What a run directory says of its progress (`evocpg status`), read without changing a byte
+// of it, while a run writes to it or after.
+struct RunStatus {
+  std::filesystem::path directory;
+  // running (a process holds its writer lock), finished, interrupted, stopped (recorded as
+  // running, yet nobody writes it: killed or crashed; resume continues it), pending (a sweep's
+  // point without a store yet).
+  std::string state;
+  int generations = 0;          // committed
+  int planned_generations = 0;  // what the optimiser plans; 0 when the stored config tells none
+  std::optional<double> best_fitness;
+  std::size_t evaluations = 0;
+  double evaluations_per_s = 0.0;   // over the committed generations' wall times; NaN: none yet
+  double eta_s = 0.0;               // eta_seconds() of the committed generations; NaN: unknown
+  std::optional<int> workers_seen;  // in the last generation, when the store recorded it
+  std::vector<double> generation_times;  // wall time of each committed generation
+};
+
+// A sweep directory (summary.csv and one run directory per point, experiments/run/sweep.hpp).
+struct SweepStatus {
+  std::filesystem::path directory;
+  std::string state;              // running (the sweep holds its lock), finished, stopped
+  std::vector<RunStatus> points;  // in summary.csv's order; directory relative to the sweep's
+  // The unfinished points' ETAs; a pending point counts as a whole run at the mean pace of the
+  // points started. NaN while no point has a committed generation.
+  double eta_s = 0.0;
+};
+
+bool is_sweep_directory(const std::filesystem::path& directory);
+// BadStoreError for a directory without an intact store (unless a writer holds its lock and
+// has not created the store yet: a run starting, 0 generations).
+RunStatus read_run_status(const std::filesystem::path& directory);
+SweepStatus read_sweep_status(const std::filesystem::path& directory);
+
+}  // namespace evocpg
