@@ -60,7 +60,7 @@ class Cli : public ::testing::Test {
 
 TEST_F(Cli, EverySubcommandHasHelp) {
   for (const std::string sub :
-       {"run", "eval", "trace", "show", "resume", "export", "sweep", "experiment compare",
+       {"run", "eval", "trace", "show", "status", "resume", "export", "sweep", "experiment compare",
         "experiment table1", "experiment fig6", "experiment fig7", "experiment fig8",
         "experiment robustness", "experiment animation", "experiment all"}) {
     const Outcome o = evocpg(sub + " --help");

@@ -69,6 +69,7 @@ TEST_F(Completion, OffersSubcommandsButNotItsOwn) {
   EXPECT_THAT(top, Contains("run"));
   EXPECT_THAT(top, Contains("worker"));
   EXPECT_THAT(top, Contains("config"));
+  EXPECT_THAT(top, Contains("status"));
   EXPECT_THAT(top, Not(Contains("complete")));
   EXPECT_THAT(complete({"re"}), ElementsAre("resume"));
   EXPECT_THAT(complete({"config", ""}), ElementsAre("check", "reference", "show"));
