@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <set>
 
 namespace evocpg {
 
@@ -50,6 +51,14 @@ std::vector<TaskResult> LocalEvaluator::evaluate(const std::vector<Task>& tasks,
     for (std::size_t i = 0; i < tasks.size() && !cancellation.cancelled(); ++i) evaluate_one(i, 0);
   }
   if (std::find(finished.begin(), finished.end(), 0) != finished.end()) throw Cancelled();
+  BatchStats stats;
+  std::set<std::string> threads_seen;
+  for (const TaskResult& result : results) {
+    stats.evaluation_s += result.wall_time_s;
+    threads_seen.insert(result.worker);
+  }
+  stats.workers_seen = static_cast<int>(threads_seen.size());
+  last_stats_ = stats;
   return results;
 }
 

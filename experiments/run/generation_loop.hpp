@@ -18,6 +18,7 @@ struct GenerationOutcome {
   double mean_fitness = 0.0;   // of the results, summed in batch order (0 for none)
   double wall_time_s = 0.0;    // ask, evaluate and tell
   int workers = 0;             // the evaluator's at the end of the generation
+  BatchStats stats;            // where the evaluation's time went (the evaluator's record)
 };
 
 // What follows a run as it goes: the run store, the progress line, a comparison's anytime
