@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "core/store/run_reader.hpp"
+#include "core/store/store_schema.hpp"
 #include "tests/store/command.hpp"
 #include "tests/store/run_history.hpp"
 #include "tests/store/store_files.hpp"
@@ -163,6 +164,31 @@ TEST_F(RunStatusCli, DdsRunsRecordTheirWorkersAndTheMastersTime) {
   }
   const nlohmann::json status = status_json(run);
   EXPECT_EQ(status.at("workers_seen"), reader.history().back().timing->batch.workers_seen);
+}
+
+TEST_F(RunStatusCli, AStoreOfTheLayoutBeforeTimingIsShownWithoutIt) {
+  const fs::path run = dir_ / "run";
+  ASSERT_EQ(evocpg({"run", f1(), "qea.generations=1", "--out", run.string()}), 0);
+  downgrade_to_schema_2(store::store_file(run));
+  const auto before = directory_contents(run);
+  ASSERT_EQ(evocpg({"show", run.string()}), 0) << read_text(log());
+  const std::vector<std::string> shown = lines_of(read_text(log()));
+  ASSERT_GE(shown.size(), 2u);
+  for (std::size_t i = shown.size() - 2; i < shown.size(); ++i) {
+    std::istringstream row(shown[i]);
+    int generation = -1;
+    double wall = -1;
+    std::string dispatch;
+    row >> generation >> wall >> dispatch;
+    EXPECT_EQ(generation, static_cast<int>(i - (shown.size() - 2))) << shown[i];
+    EXPECT_GE(wall, 0.0);
+    EXPECT_EQ(dispatch, "-") << shown[i];
+  }
+  const nlohmann::json status = status_json(run);
+  EXPECT_EQ(status.at("state"), "finished");
+  EXPECT_EQ(status.at("generations"), 2);
+  EXPECT_TRUE(status.at("workers_seen").is_null());
+  EXPECT_EQ(directory_contents(run), before) << "a reader upgraded the store";
 }
 
 TEST_F(RunStatusCli, AFinishedRun) {

@@ -18,7 +18,6 @@
 #include "core/config/config.hpp"
 #include "core/store/bad_store_error.hpp"
 #include "core/store/run_reader.hpp"
-#include "core/store/store_checksums.hpp"
 #include "core/store/store_schema.hpp"
 #include "experiments/evocpg_schema.hpp"
 #include "tests/store/command.hpp"
@@ -283,42 +282,6 @@ TEST_F(Store, RefusesAnEditedRunRecordUntouched) {
   write_run();
   sql("UPDATE run SET config_hash = '0123456789abcdef'");
   EXPECT_THAT(refusal_of_resume(f1_config()), HasSubstr("table run: checksum mismatch"));
-}
-
-constexpr const char* drop_timing =
-    "ALTER TABLE generations DROP COLUMN dispatch_s; "
-    "ALTER TABLE generations DROP COLUMN queueing_s; "
-    "ALTER TABLE generations DROP COLUMN evaluation_s; "
-    "ALTER TABLE generations DROP COLUMN collection_s; "
-    "ALTER TABLE generations DROP COLUMN commit_s; "
-    "ALTER TABLE generations DROP COLUMN workers_seen; "
-    "ALTER TABLE generations DROP COLUMN tasks_resent; "
-    "ALTER TABLE generations DROP COLUMN backups_sent; "
-    "ALTER TABLE generations DROP COLUMN backups_won; ";
-
-// A store of schema 1, as evocpg wrote it before checksums: the same tables without them.
-void downgrade_to_schema_1(const fs::path& file) {
-  run_sql(file, std::string(drop_timing) +
-                    "ALTER TABLE run DROP COLUMN checksum; ALTER TABLE generations DROP COLUMN "
-                    "checksum; PRAGMA user_version = 1");
-}
-
-// A store of schema 2, as evocpg wrote it before it recorded where a generation's time went:
-// no timing columns, and generation checksums over the other columns.
-void downgrade_to_schema_2(const fs::path& file) {
-  run_sql(file, std::string(drop_timing) + "PRAGMA user_version = 2");
-  store::sqlite::Database database(file, store::sqlite::Database::Mode::read_write);
-  std::vector<std::int64_t> generations;
-  {
-    store::sqlite::Statement select(database, "SELECT generation FROM generations");
-    while (select.step()) generations.push_back(select.integer(0));
-  }
-  for (const std::int64_t g : generations) {
-    store::sqlite::Statement update(database,
-                                    "UPDATE generations SET checksum = ? WHERE generation = ?");
-    update.bind(1, store::generation_checksum(database, g, 2)).bind(2, g);
-    update.run();
-  }
 }
 
 TEST_F(Store, ReadsASchema2StoreWithoutTimingAndAddsItWhenResumed) {

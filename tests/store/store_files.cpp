@@ -6,6 +6,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/store/sqlite_database.hpp"
+#include "core/store/sqlite_statement.hpp"
+#include "core/store/store_checksums.hpp"
 #include "tests/store/command.hpp"
 
 namespace evocpg::testing {
@@ -34,6 +37,43 @@ void run_sql(const std::filesystem::path& database, const std::string& statement
   sqlite3_free(error);
   sqlite3_close(db);
   if (code != SQLITE_OK) throw std::runtime_error(statements + ": " + message);
+}
+
+namespace {
+
+constexpr const char* drop_timing =
+    "ALTER TABLE generations DROP COLUMN dispatch_s; "
+    "ALTER TABLE generations DROP COLUMN queueing_s; "
+    "ALTER TABLE generations DROP COLUMN evaluation_s; "
+    "ALTER TABLE generations DROP COLUMN collection_s; "
+    "ALTER TABLE generations DROP COLUMN commit_s; "
+    "ALTER TABLE generations DROP COLUMN workers_seen; "
+    "ALTER TABLE generations DROP COLUMN tasks_resent; "
+    "ALTER TABLE generations DROP COLUMN backups_sent; "
+    "ALTER TABLE generations DROP COLUMN backups_won; ";
+
+}  // namespace
+
+void downgrade_to_schema_1(const std::filesystem::path& file) {
+  run_sql(file, std::string(drop_timing) +
+                    "ALTER TABLE run DROP COLUMN checksum; ALTER TABLE generations DROP COLUMN "
+                    "checksum; PRAGMA user_version = 1");
+}
+
+void downgrade_to_schema_2(const std::filesystem::path& file) {
+  run_sql(file, std::string(drop_timing) + "PRAGMA user_version = 2");
+  store::sqlite::Database database(file, store::sqlite::Database::Mode::read_write);
+  std::vector<std::int64_t> generations;
+  {
+    store::sqlite::Statement select(database, "SELECT generation FROM generations");
+    while (select.step()) generations.push_back(select.integer(0));
+  }
+  for (const std::int64_t g : generations) {
+    store::sqlite::Statement update(database,
+                                    "UPDATE generations SET checksum = ? WHERE generation = ?");
+    update.bind(1, store::generation_checksum(database, g, 2)).bind(2, g);
+    update.run();
+  }
 }
 
 int run_as_nobody(const std::vector<std::string>& arguments, const std::filesystem::path& log) {

@@ -15,6 +15,13 @@ std::map<std::string, std::string> directory_contents(const std::filesystem::pat
 // throws std::runtime_error with SQLite's message when they fail.
 void run_sql(const std::filesystem::path& database, const std::string& statements);
 
+// A store of schema 1, as evocpg wrote it before checksums: the same tables without them
+// (nor the timing columns of schema 3).
+void downgrade_to_schema_1(const std::filesystem::path& file);
+// A store of schema 2, as evocpg wrote it before it recorded where a generation's time went:
+// no timing columns, and generation checksums over the other columns.
+void downgrade_to_schema_2(const std::filesystem::path& file);
+
 // Runs `program ARGS` to completion as the unprivileged user `nobody` (setpriv), output
 // appended to `log`; its exit status, or -1 when it did not exit normally.
 int run_as_nobody(const std::vector<std::string>& arguments, const std::filesystem::path& log);
