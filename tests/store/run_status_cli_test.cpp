@@ -158,9 +158,13 @@ TEST_F(RunStatusCli, DdsRunsRecordTheirWorkersAndTheMastersTime) {
     // Each sending waits at most its generation's wall time before it begins.
     EXPECT_GE(b.queueing_s, 0.0);
     EXPECT_LE(b.queueing_s,
-              static_cast<double>(g.evaluations.size() + b.tasks_resent) * g.wall_time_s)
+              static_cast<double>(g.evaluations.size() + b.tasks_resent + b.backups_sent) *
+                  g.wall_time_s)
         << g.generation;
-    EXPECT_EQ(b.backups_sent, 0);
+    // At the end of a generation an idle worker may take a copy of a task queued behind
+    // another on the busy one; a copy wins at most once per task it was sent for.
+    EXPECT_GE(b.backups_won, 0);
+    EXPECT_LE(b.backups_won, b.backups_sent);
   }
   const nlohmann::json status = status_json(run);
   EXPECT_EQ(status.at("workers_seen"), reader.history().back().timing->batch.workers_seen);
