@@ -8,6 +8,7 @@ add_library(evocpg_objectives
   knapsack.cpp
   objective_registry.cpp
   problem.cpp
+  sleep_objective.cpp
   walk_spec.cpp
 )
 evocpg_fuzz_coverage(knapsack.cpp)

@@ -11,6 +11,7 @@
 #include "objectives/f1_objective.hpp"
 #include "objectives/f2_objective.hpp"
 #include "objectives/knapsack.hpp"
+#include "objectives/sleep_objective.hpp"
 
 namespace evocpg {
 
@@ -107,6 +108,7 @@ std::vector<ObjectiveType> builtin_objectives() {
       dejong_type(DeJongFunction::kStep, "De Jong F3"),
       dejong_type(DeJongFunction::kQuartic, "De Jong F4"),
       {"knapsack", "0/1 knapsack", knapsack_keys(), knapsack_count_limits(), knapsack_problem},
+      sleep_objective_type(),
   };
 }
 

@@ -1,3 +1,4 @@
-# tests of objectives/: the walk spec, De Jong F1-F4 and the knapsack
+# tests of objectives/: the walk spec, De Jong F1-F4, the knapsack and the sleep benchmark
 evocpg_add_test(objectives_tests SOURCES walk_spec_test.cpp dejong_test.cpp knapsack_test.cpp
+                sleep_objective_test.cpp
                 LIBS evocpg_experiments)

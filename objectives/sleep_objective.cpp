@@ -1,0 +1,114 @@
+#include "objectives/sleep_objective.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <thread>
+#include <utility>
+
+#include "core/config/config_error.hpp"
+#include "core/config/key_declarations.hpp"
+#include "core/eval/random.hpp"
+#include "objectives/dejong.hpp"
+
+namespace evocpg {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::vector<config::FieldSpec> sleep_keys() {
+  using namespace config::declare;
+  return {
+      real("sleep.min_ms", 20.0, at_least(0), at_most(3.6e6), "ms",
+           "Shortest evaluation of the sleep benchmark objective."),
+      real("sleep.max_ms", 200.0, at_least(0), at_most(3.6e6), "ms",
+           "Longest evaluation of the sleep benchmark objective (at least sleep.min_ms)."),
+      choice("sleep.spread", "uniform", {"uniform", "log_uniform"},
+             "How the durations are spread over [sleep.min_ms, sleep.max_ms], drawn from each "
+             "task's seed; log_uniform needs sleep.min_ms > 0."),
+      integer("sleep.dimensions", 3, at_least(1), at_most(1000),
+              "Variables of the sphere function the sleep objective returns, each in "
+              "[-5.12, 5.12] with 18 bits."),
+  };
+}
+
+SleepSettings sleep_settings(const config::Config& config) {
+  SleepSettings settings;
+  settings.min_ms = config.real("sleep.min_ms");
+  settings.max_ms = config.real("sleep.max_ms");
+  settings.spread = config.text("sleep.spread") == "log_uniform" ? SleepSpread::kLogUniform
+                                                                 : SleepSpread::kUniform;
+  settings.dimensions = static_cast<int>(config.integer("sleep.dimensions"));
+  if (settings.max_ms < settings.min_ms) {
+    throw config::ConfigError(config.where("sleep.max_ms"), "sleep.max_ms",
+                              "less than sleep.min_ms");
+  }
+  if (settings.spread == SleepSpread::kLogUniform && settings.min_ms <= 0) {
+    throw config::ConfigError(config.where("sleep.min_ms"), "sleep.min_ms",
+                              "must be above 0 for sleep.spread=log_uniform");
+  }
+  return settings;
+}
+
+SearchSpace sphere_space(int dimensions) {
+  SearchSpace space;
+  for (int v = 1; v <= dimensions; ++v) {
+    std::string name = "x";
+    name += std::to_string(v);
+    space.parameters.push_back(ParameterSpec{std::move(name), -5.12, 5.12, 18});
+  }
+  return space;
+}
+
+}  // namespace
+
+std::chrono::nanoseconds sleep_duration(const SleepSettings& settings, std::uint64_t seed) {
+  Rng rng(seed);
+  const double u = rng.uniform01();
+  const double ms = settings.spread == SleepSpread::kLogUniform
+                        ? settings.min_ms * std::pow(settings.max_ms / settings.min_ms, u)
+                        : settings.min_ms + (settings.max_ms - settings.min_ms) * u;
+  // u < 1, but pow and the rounding of the product may still land a hair outside.
+  const double bounded = std::fmin(settings.max_ms, std::fmax(settings.min_ms, ms));
+  return std::chrono::nanoseconds(std::llround(bounded * 1e6));
+}
+
+Evaluation SleepObjective::evaluate(std::span<const double> values, std::uint64_t seed,
+                                    const Cancellation& cancellation) const {
+  const std::chrono::nanoseconds duration = sleep_duration(settings_, seed);
+  const auto end = Clock::now() + duration;
+  for (auto now = Clock::now(); now < end; now = Clock::now()) {
+    if (cancellation.cancelled()) {
+      return {failure_fitness(), EvalStatus::cancelled, "cancelled while sleeping", {}};
+    }
+    std::this_thread::sleep_for(std::min<Clock::duration>(end - now, cancellation_poll));
+  }
+  return {dejong_sphere(values),
+          EvalStatus::ok,
+          "",
+          {{"sleep_s", std::chrono::duration<double>(duration).count()}}};
+}
+
+double SleepObjective::failure_fitness() const {
+  return HUGE_VAL;
+}
+
+ObjectiveType sleep_objective_type() {
+  return {"sleep",
+          "benchmark: sleeps a duration drawn from the task's seed, returns a sphere",
+          sleep_keys(),
+          {},
+          [](const config::Config& config) {
+            require_no_parameters(config);
+            const SleepSettings settings = sleep_settings(config);
+            Problem problem;
+            problem.space = sphere_space(settings.dimensions);
+            problem.objective = std::make_unique<SleepObjective>(settings);
+            problem.minimize = true;
+            return problem;
+          }};
+}
+
+}  // namespace evocpg
