@@ -3,12 +3,21 @@
 //   throughput: a near-null objective (De Jong F1, ~0.1 us) with 1, 2 and 4 workers
 //   overhead:   one worker, one slot: the full cycle master -> worker -> master per task
 //   requeue:    SIGKILL of a worker holding a task until the master re-queues it
+// `dist_bench overhead [REPEATS]` runs only the overhead line, REPEATS times (1), so that two
+// builds can be compared in alternation.
 #include <signal.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <optional>
+#include <sstream>
+#include <string>
 
 #include "core/dist/dds_evaluator.hpp"
 #include "experiments/evocpg_schema.hpp"
@@ -27,6 +36,28 @@ config::Config null_objective() {
                               {}, evocpg::evocpg_schema());
 }
 
+double process_cpu_s() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+// User and system time of a child still running (waitpid's rusage needs it to have exited).
+double child_cpu_s(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  const auto close = text.rfind(')');  // the command name may hold spaces
+  if (close == std::string::npos) return 0.0;
+  std::istringstream fields(text.substr(close + 2));
+  std::string field;
+  double ticks = 0.0;
+  for (int i = 3; fields >> field && i <= 15; ++i) {
+    if (i == 14 || i == 15) ticks += std::stod(field);  // utime, stime
+  }
+  return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
 void throughput(int workers, int slots, std::size_t tasks_per_batch) {
   const int domain = use_loopback_domain();
   const config::Config config = null_objective();
@@ -42,16 +73,23 @@ void throughput(int workers, int slots, std::size_t tasks_per_batch) {
   evaluator.evaluate(spread_tasks(config, 500, 0),
                      Cancellation::never());  // joins, matching, warm caches
   const std::vector<Task> tasks = spread_tasks(config, tasks_per_batch, 1);
+  double workers_cpu_start = 0.0;
+  for (const ChildProcess& p : processes) workers_cpu_start += child_cpu_s(p.pid());
+  const double master_cpu_start = process_cpu_s();
   const auto start = Clock::now();
   const std::vector<TaskResult> results = evaluator.evaluate(tasks, Cancellation::never());
   const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  const double master_cpu = process_cpu_s() - master_cpu_start;
+  double workers_cpu = -workers_cpu_start;
+  for (const ChildProcess& p : processes) workers_cpu += child_cpu_s(p.pid());
   double evaluating = 0.0;
   for (const auto& r : results) evaluating += r.wall_time_s;
   const double n = static_cast<double>(tasks.size());
   std::printf(
       "null objective, %d worker(s), %d slot(s): %8.0f tasks/s, %6.1f us per task "
-      "(%.2f us of it evaluating)\n",
-      workers, slots, n / elapsed, 1e6 * elapsed / n, 1e6 * evaluating / n);
+      "(%.2f us of it evaluating); CPU per task: master %.1f us, workers %.1f us\n",
+      workers, slots, n / elapsed, 1e6 * elapsed / n, 1e6 * evaluating / n, 1e6 * master_cpu / n,
+      1e6 * workers_cpu / n);
 }
 
 void kill_to_requeue(double lease_s) {
@@ -93,7 +131,12 @@ void kill_to_requeue(double lease_s) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "overhead") {
+    const int repeats = argc > 2 ? std::atoi(argv[2]) : 1;
+    for (int r = 0; r < repeats; ++r) throughput(1, 1, 5000);
+    return 0;
+  }
   throughput(1, 1, 5000);
   for (const int workers : {1, 2, 4}) throughput(workers, 2, 20000);
   for (const int workers : {1, 2, 4}) throughput(workers, 8, 20000);
