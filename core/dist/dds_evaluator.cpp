@@ -73,13 +73,13 @@ class DdsEvaluator::Impl {
         result_reader_(create_queue_reader(run_subscriber_.get(), topics_.result.get())),
         state_condition_(dds_create_readcondition(state_reader_.get(), DDS_ANY_STATE),
                          "dds_create_readcondition"),
-        started_condition_(dds_create_readcondition(started_reader_.get(), DDS_ANY_STATE),
-                           "dds_create_readcondition"),
         result_condition_(dds_create_readcondition(result_reader_.get(), DDS_ANY_STATE),
                           "dds_create_readcondition"),
         waitset_(participant_.participant.get()) {
+    // Start notices do not wake the master: each is taken before anything it can decide
+    // (the result that follows it, the loss or the timeout of its worker) is handled, so
+    // waking for it would only cost a second wake-up per task.
     waitset_.attach(state_condition_.get());
-    waitset_.attach(started_condition_.get());
     waitset_.attach(result_condition_.get());
     announce(config);
   }
@@ -330,7 +330,6 @@ class DdsEvaluator::Impl {
   Entity started_reader_;
   Entity result_reader_;
   Entity state_condition_;
-  Entity started_condition_;
   Entity result_condition_;
   WaitSet waitset_;
 
