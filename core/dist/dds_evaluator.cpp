@@ -99,6 +99,7 @@ class DdsEvaluator::Impl {
       waited_for_min_workers_ = true;
     }
     auto last_report = Clock::now();
+    int triggered = -1;  // nothing waited for yet: every worker's match is looked at
     while (scheduler_.remaining() > 0) {
       if (cancellation.cancelled()) {
         // Nothing more is sent. What the workers still compute for this batch is dropped as
@@ -107,7 +108,7 @@ class DdsEvaluator::Impl {
         scheduler_.abandon_batch();
         throw Cancelled();
       }
-      handle_everything();
+      handle_everything(triggered);
       if (scheduler_.remaining() == 0) break;
       const auto now = Clock::now();
       if (workers_.empty() && now - last_report > std::chrono::seconds(5)) {
@@ -115,8 +116,10 @@ class DdsEvaluator::Impl {
                      scheduler_.remaining());
         last_report = now;
       }
-      waitset_.wait(std::min<std::chrono::nanoseconds>(scheduler_.time_to_next_deadline(now),
-                                                       cancellation_poll));
+      triggered_.resize(workers_.size() + 2);
+      triggered = waitset_.wait(std::min<std::chrono::nanoseconds>(
+                                    scheduler_.time_to_next_deadline(now), cancellation_poll),
+                                triggered_);
     }
     return scheduler_.take_results();
   }
@@ -161,13 +164,18 @@ class DdsEvaluator::Impl {
     }
   }
 
-  void handle_everything() {
+  // `triggered`: what the last wait returned, -1 when there was none.
+  void handle_everything(int triggered) {
     // Start notices and results before worker losses: what a lost worker said before it
     // went decides which of its tasks it had started.
     handle_start_notices();
     handle_results();
     handle_states();
-    refresh_matches();
+    if (triggered < 0 || static_cast<std::size_t>(triggered) > triggered_.size()) {
+      refresh_matches();
+    } else {
+      refresh_triggered_matches(static_cast<std::size_t>(triggered));
+    }
     scheduler_.expire(Clock::now());
     dispatch();
     live_workers_.store(scheduler_.workers());
@@ -224,18 +232,37 @@ class DdsEvaluator::Impl {
     worker_of_instance_[instance] = id;
     spdlog::info("run {}: worker {} joined ({}, pid {}, {} slots)", run_id_, id, state.host,
                  state.pid, state.slots);
+    const dds_entity_t writer = worker.writer.get();
     workers_.emplace(id, std::move(worker));
     scheduler_.join(id, state.slots, Clock::now());
+    // A match made before the writer was attached may not wake the waitset again.
+    refresh_match(id, writer);
     emit(DdsEventKind::worker_joined, id, state.host);
   }
 
   void refresh_matches() {
-    for (auto& [id, worker] : workers_) {
-      dds_publication_matched_status_t status;
-      check(dds_get_publication_matched_status(worker.writer.get(), &status),
-            "dds_get_publication_matched_status");
-      scheduler_.set_matched(id, status.current_count > 0, Clock::now());
+    for (auto& [id, worker] : workers_) refresh_match(id, worker.writer.get());
+  }
+
+  // Only the task writers whose match changed: looking at every worker's at each wake-up
+  // made the master's cost per task grow with the number of workers.
+  void refresh_triggered_matches(std::size_t triggered) {
+    for (std::size_t i = 0; i < triggered; ++i) {
+      const auto entity = static_cast<dds_entity_t>(triggered_[i]);
+      for (auto& [id, worker] : workers_) {
+        if (worker.writer.get() == entity) {
+          refresh_match(id, entity);
+          break;
+        }
+      }
     }
+  }
+
+  void refresh_match(const std::string& id, dds_entity_t writer) {
+    dds_publication_matched_status_t status;
+    check(dds_get_publication_matched_status(writer, &status),
+          "dds_get_publication_matched_status");
+    scheduler_.set_matched(id, status.current_count > 0, Clock::now());
   }
 
   void remove_worker(const std::string& id, DdsEventKind why, const std::string& detail) {
@@ -334,6 +361,7 @@ class DdsEvaluator::Impl {
   WaitSet waitset_;
 
   std::map<std::string, RemoteWorker> workers_;
+  std::vector<dds_attach_t> triggered_;  // what the last wait woke for
   std::map<dds_instance_handle_t, std::string> worker_of_instance_;
   std::set<std::string> refused_;
   std::atomic<int> live_workers_{0};

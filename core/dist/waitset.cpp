@@ -24,6 +24,13 @@ int WaitSet::wait(std::chrono::nanoseconds timeout) {
   return check(count, "dds_waitset_wait");
 }
 
+int WaitSet::wait(std::chrono::nanoseconds timeout, std::span<dds_attach_t> triggered) {
+  const dds_duration_t relative = std::max<dds_duration_t>(0, timeout.count());
+  const dds_return_t count =
+      dds_waitset_wait(waitset_.get(), triggered.data(), triggered.size(), relative);
+  return check(count, "dds_waitset_wait");
+}
+
 GuardCondition::GuardCondition(dds_entity_t participant)
     : condition_(dds_create_guardcondition(participant), "dds_create_guardcondition") {}
 

@@ -3,6 +3,7 @@
 #include <dds/dds.h>
 
 #include <chrono>
+#include <span>
 
 #include "core/dist/entity.hpp"
 
@@ -19,6 +20,10 @@ class WaitSet {
   void detach(dds_entity_t entity);
   // Waits at most `timeout`; returns how many attached entities triggered (0: timed out).
   int wait(std::chrono::nanoseconds timeout);
+  // The same, and `triggered` receives those entities (each attached with itself as its
+  // dds_attach_t); when more triggered than it has room for, it is filled and the return
+  // value says how many there were.
+  int wait(std::chrono::nanoseconds timeout, std::span<dds_attach_t> triggered);
 
   dds_entity_t get() const { return waitset_.get(); }
 
