@@ -7,6 +7,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <deque>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <random>
@@ -52,9 +53,11 @@ struct Session {
   // Cancelled when the run ends or this worker leaves it: its tasks, running or queued, are
   // abandoned, since nobody would take their results.
   Cancellation ended;
+  // Called by Cyclone on its receive thread when tasks arrive; declared before the reader so
+  // that it outlives it.
+  std::function<void()> on_tasks;
   Entity task_subscriber;
   Entity task_reader;
-  Entity task_condition;
   Entity run_publisher;
   Entity state_writer;
   Entity started_writer;
@@ -104,7 +107,11 @@ class DdsWorker::Impl {
     state_.host = borrow(host_);
   }
 
-  ~Impl() { stop_threads(); }
+  ~Impl() {
+    // No task listener may run once the queue it feeds is gone.
+    for (auto& [run_id, session] : sessions_) session->task_reader.reset();
+    stop_threads();
+  }
 
   void run() {
     spdlog::info("worker {}: on DDS domain {}, {} slots, {} threads", id_, options_.domain,
@@ -192,9 +199,18 @@ class DdsWorker::Impl {
     session->lease = to_duration(lease_s);
     session->task_subscriber = create_subscriber(participant, worker_partition(run_id, id_));
     session->task_reader = create_queue_reader(session->task_subscriber.get(), topics_.task.get());
-    session->task_condition =
-        Entity(dds_create_readcondition(session->task_reader.get(), DDS_ANY_STATE),
-               "dds_create_readcondition");
+    // Tasks go from Cyclone's receive thread straight to the evaluation threads: through
+    // this loop they cost one more thread wake-up each, on the path of every task.
+    session->on_tasks = [this, weak = std::weak_ptr<Session>(session)] {
+      if (const std::shared_ptr<Session> live = weak.lock()) take_tasks(live);
+    };
+    dds_listener_t* listener = dds_create_listener(&session->on_tasks);
+    dds_lset_data_available(listener, [](dds_entity_t, void* on_tasks) {
+      (*static_cast<std::function<void()>*>(on_tasks))();
+    });
+    const dds_return_t listening = dds_set_listener(session->task_reader.get(), listener);
+    dds_delete_listener(listener);
+    check(listening, "dds_set_listener");
     session->run_publisher = create_publisher(participant, run_partition(run_id));
     session->state_writer = create_state_writer(
         session->run_publisher.get(), topics_.worker_state.get(), to_duration(lease_s), false);
@@ -208,7 +224,6 @@ class DdsWorker::Impl {
           "dds_set_status_mask");
     check(dds_set_status_mask(session->result_writer.get(), DDS_PUBLICATION_MATCHED_STATUS),
           "dds_set_status_mask");
-    waitset_.attach(session->task_condition.get());
     waitset_.attach(session->task_reader.get());
     waitset_.attach(session->started_writer.get());
     waitset_.attach(session->result_writer.get());
@@ -239,20 +254,22 @@ class DdsWorker::Impl {
       session.state_written = true;
     }
     session.master_matched = tasks_matched.current_count > 0;
-    take_tasks(session);
+    // The listener takes them as they come; this only covers any that came before it was set.
+    take_tasks(sessions_.at(session.run_id));
   }
 
-  void take_tasks(Session& session) {
-    std::shared_ptr<Session> shared = sessions_.at(session.run_id);
-    take_all<evocpg_dds_Task>(session.task_reader.get(), [&](const evocpg_dds_Task& sample,
-                                                             const dds_sample_info_t& info) {
+  // On this loop's thread or Cyclone's: touches nothing but the session and the job queue.
+  void take_tasks(const std::shared_ptr<Session>& session) {
+    if (!session->task_reader) return;
+    take_all<evocpg_dds_Task>(session->task_reader.get(), [&](const evocpg_dds_Task& sample,
+                                                              const dds_sample_info_t& info) {
       if (!info.valid_data) return;
-      if (session.run_id != sample.run_id || id_ != sample.worker_id) {
+      if (session->run_id != sample.run_id || id_ != sample.worker_id) {
         spdlog::warn("worker {}: ignoring task {} addressed to {} in run {}", id_, sample.task_id,
                      sample.worker_id, sample.run_id);
         return;
       }
-      enqueue({shared, sample.task_id, sample.attempt, to_task(sample)});
+      enqueue({session, sample.task_id, sample.attempt, to_task(sample)});
     });
   }
 
@@ -260,8 +277,11 @@ class DdsWorker::Impl {
     session.ended.cancel();
     // Disposing (rather than just deleting) tells the master this is a clean exit.
     if (session.state_written) dds_dispose(session.state_writer.get(), &state_);
-    waitset_.detach(session.task_condition.get());
     waitset_.detach(session.task_reader.get());
+    // Deleting the reader waits for a listener call in progress, after which none comes: the
+    // last reference to the session can then never be dropped inside one (deleting the
+    // reader from within its own listener would wait for itself).
+    session.task_reader.reset();
     waitset_.detach(session.started_writer.get());
     waitset_.detach(session.result_writer.get());
   }
