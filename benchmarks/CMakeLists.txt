@@ -19,7 +19,9 @@ target_link_libraries(evocpg_sim_bench PRIVATE evocpg_sim benchmark::benchmark e
 target_compile_definitions(evocpg_sim_bench PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # DDS: tasks per second of a null objective, and two workers' efficiency on f2 walks. They
-# start workers as the DDS tests do, so they need the tests' support library.
+# start workers as the DDS tests do, so they need the tests' support library. At scale (64
+# workers on loopback or in network namespaces, the sleep objective), scale_bench.py drives
+# the built evocpg itself and needs no target here.
 if(TARGET evocpg_dist_test_support)
   add_executable(dist_bench dds_bench.cpp)
   target_link_libraries(dist_bench PRIVATE evocpg_dist_test_support evocpg_warnings evocpg_fp)
