@@ -67,6 +67,7 @@ struct Session {
   std::atomic<bool> notices_reach_master = false;
   bool state_written = false;
   bool master_matched = false;
+  std::uint32_t master_matches = 0;  // the task reader's total_count when last looked at
 };
 
 struct Job {
@@ -245,7 +246,11 @@ class DdsWorker::Impl {
     // volatile sample written before matching would be lost. When the master drops its task
     // writer (it took this worker for dead: a long stall or a cut link), writing the state
     // again rejoins.
-    const bool master_dropped_us = session.master_matched && tasks_matched.current_count == 0;
+    // A master that matched and dropped us again between two looks shows only in the count
+    // of matches: without it, a worker lost twice in quick succession never rejoined.
+    const bool master_dropped_us =
+        tasks_matched.current_count == 0 &&
+        (session.master_matched || tasks_matched.total_count > session.master_matches);
     const bool master_hears_us =
         results_matched.current_count > 0 && notices_matched.current_count > 0;
     if (master_hears_us && (!session.state_written || master_dropped_us)) {
@@ -254,6 +259,7 @@ class DdsWorker::Impl {
       session.state_written = true;
     }
     session.master_matched = tasks_matched.current_count > 0;
+    session.master_matches = tasks_matched.total_count;
     // The listener takes them as they come; this only covers any that came before it was set.
     take_tasks(sessions_.at(session.run_id));
   }
