@@ -208,9 +208,15 @@ class Master:
     def wait(self, timeout):
         try:
             status = self.process.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            os.killpg(self.process.pid, signal.SIGKILL)
+            self.process.wait()
+            raise RuntimeError(f"the master did not finish within {timeout:g} s (a worker that "
+                               "never joined? see its log)")
         finally:
             self.reader.join(timeout=5)
-            self.log.close()
+            if not self.reader.is_alive():
+                self.log.close()
         return status
 
 
