@@ -44,7 +44,8 @@ import time
 from pathlib import Path
 
 SOURCE = Path(__file__).resolve().parent.parent
-PROGRESS = re.compile(r"^\[?[#.]*\]?\s*gen\s+(\d+)/(\d+)")
+# A progress line, after the run's name when a sweep runs several points at once.
+PROGRESS = re.compile(r"^(?:\S+: )?\[?[#.]*\]?\s*gen\s+(\d+)/(\d+)")
 
 
 class Cleanup:
