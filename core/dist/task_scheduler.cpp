@@ -373,7 +373,9 @@ void TaskScheduler::dispatch_backups(const std::function<bool(const Dispatch&)>&
     return key(*a.assignment) < key(*b.assignment);
   });
   std::vector<std::uint64_t> copied;
-  for (auto& [id, worker] : workers_) {
+  for (auto& entry : workers_) {
+    const std::string& id = entry.first;
+    Worker& worker = entry.second;  // a name, not a binding: the lambda below captures it
     // Idle in this run: a worker with a task in flight is busy, and one of its own slots
     // is meant for prefetching, not for a copy.
     if (!worker.matched || worker.suspended || !worker.inflight.empty()) continue;
