@@ -27,9 +27,11 @@ set(EVOCPG_BUILD_ID
     "evocpg-${EVOCPG_PACKAGE_VERSION}-${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION}-${CMAKE_SYSTEM_PROCESSOR}")
 
 add_library(evocpg_dist
+  batch_accounting.cpp
   dds_evaluator.cpp
   dds_evaluator_options.cpp
   dds_event.cpp
+  dds_pool.cpp
   entity.cpp
   local_worker_processes.cpp
   protocol.cpp

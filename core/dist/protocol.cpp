@@ -18,12 +18,12 @@ std::string discovery_partition() {
   return "evocpg";
 }
 
-std::string run_partition(std::string_view run_id) {
-  return "evocpg/run/" + std::string(run_id);
+std::string pool_partition(std::string_view pool_id) {
+  return "evocpg/pool/" + std::string(pool_id);
 }
 
-std::string worker_partition(std::string_view run_id, std::string_view worker_id) {
-  return run_partition(run_id) + "/worker/" + std::string(worker_id);
+std::string worker_partition(std::string_view pool_id, std::string_view worker_id) {
+  return pool_partition(pool_id) + "/worker/" + std::string(worker_id);
 }
 
 namespace {
@@ -74,6 +74,9 @@ Topics create_topics(dds_entity_t participant) {
       Entity(dds_create_topic(participant, &evocpg_dds_WorkerState_desc, "evocpg_WorkerState",
                               nullptr, nullptr),
              "dds_create_topic WorkerState"),
+      Entity(dds_create_topic(participant, &evocpg_dds_PoolAnnouncement_desc,
+                              "evocpg_PoolAnnouncement", nullptr, nullptr),
+             "dds_create_topic PoolAnnouncement"),
       Entity(dds_create_topic(participant, &evocpg_dds_RunAnnouncement_desc,
                               "evocpg_RunAnnouncement", nullptr, nullptr),
              "dds_create_topic RunAnnouncement"),

@@ -14,22 +14,24 @@ namespace evocpg::dist {
 // Bumped whenever a wire type or the meaning of a field changes; master and worker must
 // agree on it exactly.
 // 2: workers announce each task they start (TaskStarted) before evaluating it.
-inline constexpr std::uint32_t protocol_version = 2;
+// 3: workers join a master's pool (PoolAnnouncement) once and list its runs they have joined
+//    in their WorkerState; slots count over the pool's runs.
+inline constexpr std::uint32_t protocol_version = 3;
 
 // Identifies the build that computes an evaluation (source revision, compiler, CPU
 // architecture). A worker of another build could compute different bits, so it is refused.
 std::string_view build_id();
 
-// Partitions carry the run id, so runs sharing a domain stay apart: announcements are in one
-// well-known partition; a run's worker states, start notices and results in the run's; a worker's
-// tasks in its own.
+// Partitions carry the pool id, so masters sharing a domain stay apart: announcements are in
+// one well-known partition; a pool's worker states, start notices and results in the pool's
+// (they name their run); a worker's tasks in its own partition of the pool.
 std::string discovery_partition();
-std::string run_partition(std::string_view run_id);
-std::string worker_partition(std::string_view run_id, std::string_view worker_id);
+std::string pool_partition(std::string_view pool_id);
+std::string worker_partition(std::string_view pool_id, std::string_view worker_id);
 
 // A use of a domain created with explicit Cyclone configuration. Cyclone creates a domain
 // with a configuration once per process, and a process may hold several participants of it
-// (the concurrent runs of a sweep, each its own master): they share the domain, which is
+// (the masters of tests and benchmarks, a worker beside them): they share the domain, which is
 // deleted with its last user.
 class SharedDomain {
  public:
@@ -54,6 +56,7 @@ DomainParticipant create_participant(int domain, const std::string& dds_config);
 // The topics of evocpg.idl on one participant.
 struct Topics {
   Entity worker_state;
+  Entity pool;
   Entity announcement;
   Entity task;
   Entity task_started;

@@ -253,9 +253,9 @@ std::chrono::nanoseconds TaskScheduler::time_to_next_deadline(Clock::time_point 
   std::chrono::nanoseconds wait = std::chrono::seconds(1);
   const auto timeout = task_timeout();
   // A backup becomes due only for a worker that could take it.
-  const bool idle_worker = std::any_of(workers_.begin(), workers_.end(), [](const auto& entry) {
+  const bool idle_worker = std::any_of(workers_.begin(), workers_.end(), [this](const auto& entry) {
     const Worker& worker = entry.second;
-    return worker.matched && !worker.suspended && worker.inflight.empty();
+    return worker.matched && !worker.suspended && occupied(entry.first, worker) == 0;
   });
   // Only a stalled task becomes due with time (a copy expected to win is sent at once).
   const std::optional<double> batch_median =
@@ -279,12 +279,27 @@ std::chrono::nanoseconds TaskScheduler::time_to_next_deadline(Clock::time_point 
 
 void TaskScheduler::dispatch(const std::function<bool(const Dispatch&)>& send,
                              Clock::time_point now) {
+  dispatch_queued(send, now);
+  dispatch_backups(send, now);
+}
+
+std::size_t TaskScheduler::held_by(const std::string& worker) const {
+  const auto found = workers_.find(worker);
+  return found == workers_.end() ? 0 : found->second.inflight.size();
+}
+
+std::size_t TaskScheduler::occupied(const std::string& id, const Worker& worker) const {
+  return occupancy_ ? occupancy_(id) : worker.inflight.size();
+}
+
+void TaskScheduler::dispatch_queued(const std::function<bool(const Dispatch&)>& send,
+                                    Clock::time_point now) {
   bool sent = true;
   while (!queue_.empty() && sent) {
     sent = false;
     for (auto& [id, worker] : workers_) {
       if (queue_.empty()) break;
-      if (!worker.matched || worker.suspended || worker.inflight.size() >= worker.slots) continue;
+      if (!worker.matched || worker.suspended || occupied(id, worker) >= worker.slots) continue;
       const std::size_t task = queue_.front();
       Progress& progress = progress_[task];
       const Dispatch sending{id, task, first_task_id_ + task, progress.sendings + 1};
@@ -307,7 +322,6 @@ void TaskScheduler::dispatch(const std::function<bool(const Dispatch&)>& send,
       sent = true;
     }
   }
-  if (policy_.backups && queue_.empty() && remaining_ > 0) dispatch_backups(send, now);
 }
 
 bool TaskScheduler::may_back_up(const Assignment& assignment) const {
@@ -352,6 +366,7 @@ bool TaskScheduler::worth_a_copy(const Assignment& original, const Worker& holde
 
 void TaskScheduler::dispatch_backups(const std::function<bool(const Dispatch&)>& send,
                                      Clock::time_point now) {
+  if (!policy_.backups || !queue_.empty() || remaining_ == 0) return;
   const std::optional<double> batch_median = batch_median_s();
   if (!batch_median) return;
   // Tasks with no copy yet: the longest-running first, then those not begun.
@@ -376,9 +391,9 @@ void TaskScheduler::dispatch_backups(const std::function<bool(const Dispatch&)>&
   for (auto& entry : workers_) {
     const std::string& id = entry.first;
     Worker& worker = entry.second;  // a name, not a binding: the lambda below captures it
-    // Idle in this run: a worker with a task in flight is busy, and one of its own slots
-    // is meant for prefetching, not for a copy.
-    if (!worker.matched || worker.suspended || !worker.inflight.empty()) continue;
+    // Idle: a worker with a task in flight (of any run of its pool) is busy, and one of its
+    // own slots is meant for prefetching, not for a copy.
+    if (!worker.matched || worker.suspended || occupied(id, worker) > 0) continue;
     const auto chosen = std::find_if(running.begin(), running.end(), [&](const Running& r) {
       return std::find(copied.begin(), copied.end(), r.assignment->task_id) == copied.end() &&
              worth_a_copy(*r.assignment, *r.holder, worker, *batch_median, now);

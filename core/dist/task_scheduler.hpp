@@ -115,6 +115,19 @@ class TaskScheduler {
   // `send` transmits one; a false return (the transport could not write) suspends that
   // worker and keeps the task.
   void dispatch(const std::function<bool(const Dispatch&)>& send, Clock::time_point now);
+  // The two halves of dispatch: a pool of several runs fills every run's queued tasks into
+  // free slots before any run's backups take an idle worker.
+  void dispatch_queued(const std::function<bool(const Dispatch&)>& send, Clock::time_point now);
+  void dispatch_backups(const std::function<bool(const Dispatch&)>& send, Clock::time_point now);
+
+  // --- slots shared with other runs ---
+  // Assignments (abandoned ones included) this run has on `worker`.
+  std::size_t held_by(const std::string& worker) const;
+  // How many of a worker's slots are taken, when runs share workers: the sum of held_by over
+  // the runs of the pool. Without it, only this run's assignments count.
+  void set_occupancy(std::function<std::size_t(const std::string& worker)> occupancy) {
+    occupancy_ = std::move(occupancy);
+  }
 
  private:
   // An abandoned assignment (the worker timed out, or the batch was given up) still holds
@@ -156,7 +169,7 @@ class TaskScheduler {
             Clock::time_point now);
   // The other copies of an answered task will only be late.
   void abandon_copies(std::uint64_t task_id);
-  void dispatch_backups(const std::function<bool(const Dispatch&)>& send, Clock::time_point now);
+  std::size_t occupied(const std::string& id, const Worker& worker) const;
   // An unanswered original of the current batch with no copy yet.
   bool may_back_up(const Assignment& assignment) const;
   // How long a task runs before it is taken as stalled.
@@ -186,6 +199,7 @@ class TaskScheduler {
   bool evaluations_seen_ = false;
   std::vector<double> batch_evaluations_s_;  // of the accepted results of the batch
   BatchCounts counts_;
+  std::function<std::size_t(const std::string&)> occupancy_;
 };
 
 }  // namespace evocpg::dist

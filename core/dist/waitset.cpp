@@ -38,6 +38,10 @@ void GuardCondition::trigger() {
   check(dds_set_guardcondition(condition_.get(), true), "dds_set_guardcondition");
 }
 
+void GuardCondition::reset() {
+  check(dds_set_guardcondition(condition_.get(), false), "dds_set_guardcondition");
+}
+
 bool GuardCondition::triggered() const {
   bool value = false;
   check(dds_read_guardcondition(condition_.get(), &value), "dds_read_guardcondition");

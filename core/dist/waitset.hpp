@@ -37,6 +37,7 @@ class GuardCondition {
   explicit GuardCondition(dds_entity_t participant);
   void trigger();
   bool triggered() const;
+  void reset();
   dds_entity_t get() const { return condition_.get(); }
 
  private:

@@ -81,6 +81,7 @@ EvaluatorProvider::EvaluatorProvider(const config::Config& config, int jobs)
   const dist::DdsEvaluatorOptions options = dist::DdsEvaluatorOptions::from_config(config);
   const int spawn = static_cast<int>(config.integer("evaluator.spawn"));
   capacity_ = std::max(spawn, options.min_workers);
+  pool_ = std::make_shared<dist::DdsPool>(options);
   if (spawn > 0) {
     // The children find the master through the same Cyclone configuration.
     if (!options.dds_config.empty()) setenv("CYCLONEDDS_URI", options.dds_config.c_str(), 1);
@@ -112,8 +113,10 @@ std::unique_ptr<Evaluator> EvaluatorProvider::make(const config::Config& config,
     return std::make_unique<LocalEvaluator>(*problem.objective, jobs_);
   }
 #ifdef EVOCPG_WITH_DDS
-  return std::make_unique<dist::DdsEvaluator>(config, problem.objective->failure_fitness(),
-                                              dist::DdsEvaluatorOptions::from_config(config));
+  const dist::DdsEvaluatorOptions options = dist::DdsEvaluatorOptions::from_config(config);
+  // A run on another domain, configuration or lease than the first has a pool of its own.
+  return std::make_unique<dist::DdsEvaluator>(config, problem.objective->failure_fitness(), options,
+                                              pool_ && pool_->serves(options) ? pool_ : nullptr);
 #else
   throw built_without_dds(config);
 #endif

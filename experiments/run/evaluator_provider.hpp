@@ -12,8 +12,9 @@
 namespace evocpg {
 
 namespace dist {
+class DdsPool;
 class LocalWorkerProcesses;
-}
+}  // namespace dist
 
 // The config keys of the evaluators (evaluator.*): where candidates are evaluated, never
 // what they evaluate to.
@@ -21,7 +22,8 @@ std::vector<config::FieldSpec> evaluator_keys();
 
 // Makes the evaluator each run of a command uses, as evaluator.kind says, and owns what the
 // runs share, so that the runs of a sweep or an experiment, one after another or at once,
-// use one pool: the local evaluator's threads, or the local DDS workers evaluator.spawn asks
+// use one pool: the local evaluator's threads, or one DDS pool (its workers join once for all
+// the runs, and count their slots over them) with the local DDS workers evaluator.spawn asks
 // for, started once and stopped when this goes away.
 class EvaluatorProvider {
  public:
@@ -45,6 +47,7 @@ class EvaluatorProvider {
   int capacity_ = 1;
   std::shared_ptr<EvaluationThreads> threads_;           // the local evaluator's, made on first use
   std::unique_ptr<dist::LocalWorkerProcesses> spawned_;  // only in a build with DDS
+  std::shared_ptr<dist::DdsPool> pool_;                  // for the runs whose options it serves
 };
 
 }  // namespace evocpg

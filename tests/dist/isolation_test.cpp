@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "core/dist/dds_evaluator.hpp"
+#include "core/dist/dds_pool.hpp"
 #include "core/dist/protocol.hpp"
 #include "core/dist/samples.hpp"
 #include "objectives/problem.hpp"
@@ -19,6 +20,12 @@ using dist::DdsEventKind;
 namespace fs = std::filesystem;
 
 class Isolation : public DdsTest {};
+
+int count_of(const std::string& text, const std::string& part) {
+  int count = 0;
+  for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++count;
+  return count;
+}
 
 TEST_F(Isolation, TwoRunsOnOneDomainDoNotSeeEachOthersTasks) {
   // Different objectives: a task or result crossing over would change a fitness.
@@ -47,6 +54,44 @@ TEST_F(Isolation, TwoRunsOnOneDomainDoNotSeeEachOthersTasks) {
   EXPECT_EQ(read_text(log("w2")).find("ignoring task"), std::string::npos);
 }
 
+TEST_F(Isolation, RunsOfOnePoolShareItsWorkersAndStayApart) {
+  // Different objectives: a task or result crossing over between the runs would change a
+  // fitness.
+  const config::Config f1 = paper_f1();
+  const config::Config dejong = dejong2();
+  dist::DdsEvaluatorOptions options;
+  options.domain = domain_;
+  options.min_workers = 2;
+  const auto pool = std::make_shared<dist::DdsPool>(options);
+  dist::DdsEvaluator run_a(f1, make_problem(f1).objective->failure_fitness(), options, pool);
+  dist::DdsEvaluator run_b(dejong, make_problem(dejong).objective->failure_fitness(), options,
+                           pool);
+  ASSERT_NE(run_a.run_id(), run_b.run_id());
+  ASSERT_EQ(run_a.pool_id(), run_b.pool_id());
+  ChildProcess w1 = start_worker(domain_, log("w1"));
+  ChildProcess w2 = start_worker(domain_, log("w2"));
+
+  for (std::uint64_t generation = 0; generation < 3; ++generation) {
+    const std::vector<Task> tasks_a = spread_tasks(f1, 40, generation);
+    const std::vector<Task> tasks_b = spread_tasks(dejong, 40, generation);
+    std::vector<TaskResult> results_a;
+    std::vector<TaskResult> results_b;
+    {
+      std::jthread a([&] { results_a = run_a.evaluate(tasks_a, Cancellation::never()); });
+      std::jthread b([&] { results_b = run_b.evaluate(tasks_b, Cancellation::never()); });
+    }
+    EXPECT_EQ(differences(local_results(f1, tasks_a), results_a), "");
+    EXPECT_EQ(differences(local_results(dejong, tasks_b), results_b), "");
+  }
+  // Each worker joined the pool once and both runs in it.
+  for (const char* name : {"w1", "w2"}) {
+    const std::string text = read_text(log(name));
+    EXPECT_EQ(count_of(text, "joining pool"), 1) << text;
+    EXPECT_EQ(count_of(text, "joining run"), 2) << text;
+    EXPECT_EQ(text.find("ignoring task"), std::string::npos) << text;
+  }
+}
+
 // A process that speaks the protocol on its own, to play a worker or a master of another
 // build.
 struct Impostor {
@@ -67,7 +112,7 @@ TEST_F(Isolation, WorkerOfAnotherBuildOrProtocolIsRefusedAndNeverFed) {
 
   Impostor impostor(domain_);
   dist::Entity publisher = dist::create_publisher(impostor.participant.participant.get(),
-                                                  dist::run_partition(evaluator.run_id()));
+                                                  dist::pool_partition(evaluator.pool_id()));
   dist::Entity writer = dist::create_state_writer(
       publisher.get(), impostor.topics.worker_state.get(), std::chrono::seconds(1), false);
   std::string other_build = "evocpg-0.0.0-another-build";
@@ -119,24 +164,37 @@ TEST_F(Isolation, WorkerOfAnotherBuildOrProtocolIsRefusedAndNeverFed) {
   }
 }
 
-TEST_F(Isolation, WorkerRefusesARunWhoseConfigHashItCannotReproduce) {
+TEST_F(Isolation, WorkerRefusesAPoolOfAnotherBuildAndARunWhoseConfigHashItCannotReproduce) {
   const config::Config config = paper_f1();
   Impostor master(domain_);
   dist::Entity publisher =
       dist::create_publisher(master.participant.participant.get(), dist::discovery_partition());
   dist::Entity writer = dist::create_state_writer(publisher.get(), master.topics.announcement.get(),
                                                   std::chrono::nanoseconds(0), true);
-  std::string run_id = "impostor-run";
+  dist::Entity pool_writer = dist::create_state_writer(publisher.get(), master.topics.pool.get(),
+                                                       std::chrono::nanoseconds(0), true);
+  std::string pool_id = "impostor-pool";
   std::string build_id(dist::build_id());
+  evocpg_dds_PoolAnnouncement pool{};
+  pool.pool_id = pool_id.data();
+  pool.protocol_version = dist::protocol_version;
+  pool.build_id = build_id.data();
+  pool.lease_s = 1.0;
+  dist::check(dds_write(pool_writer.get(), &pool), "dds_write");
+  std::string other_pool_id = "impostor-pool-of-another-build";
+  std::string other_build = "evocpg-0.0.0-another-build";
+  evocpg_dds_PoolAnnouncement other_pool = pool;
+  other_pool.pool_id = other_pool_id.data();
+  other_pool.build_id = other_build.data();
+  dist::check(dds_write(pool_writer.get(), &other_pool), "dds_write");
+  std::string run_id = "impostor-run";
   std::string yaml = config.to_yaml();
   std::string hash = "0123456789abcdef";
   evocpg_dds_RunAnnouncement announcement{};
   announcement.run_id = run_id.data();
-  announcement.protocol_version = dist::protocol_version;
-  announcement.build_id = build_id.data();
+  announcement.pool_id = pool_id.data();
   announcement.config_yaml = yaml.data();
   announcement.config_hash = hash.data();
-  announcement.lease_s = 1.0;
   dist::check(dds_write(writer.get(), &announcement), "dds_write");
 
   ChildProcess worker = start_worker(domain_, log("worker"));
@@ -147,6 +205,13 @@ TEST_F(Isolation, WorkerRefusesARunWhoseConfigHashItCannotReproduce) {
   EXPECT_TRUE(wait_for_text(log("worker"), expected, std::chrono::seconds(10)))
       << read_text(log("worker"));
   EXPECT_EQ(read_text(log("worker")).find("joining run impostor-run"), std::string::npos);
+  EXPECT_TRUE(wait_for_text(log("worker"),
+                            "refusing pool impostor-pool-of-another-build: build "
+                            "'evocpg-0.0.0-another-build' differs",
+                            std::chrono::seconds(10)))
+      << read_text(log("worker"));
+  EXPECT_EQ(read_text(log("worker")).find("joining pool impostor-pool-of-another-build"),
+            std::string::npos);
 }
 
 }  // namespace

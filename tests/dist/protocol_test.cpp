@@ -37,12 +37,12 @@ TEST(Protocol, EvaluatorKeysDoNotChangeTheConfigHash) {
                 .hash());
 }
 
-TEST(Protocol, PartitionsSeparateRunsAndWorkers) {
-  EXPECT_NE(run_partition("a"), run_partition("b"));
+TEST(Protocol, PartitionsSeparatePoolsAndWorkers) {
+  EXPECT_NE(pool_partition("a"), pool_partition("b"));
   EXPECT_NE(worker_partition("a", "w1"), worker_partition("b", "w1"));
   EXPECT_NE(worker_partition("a", "w1"), worker_partition("a", "w2"));
-  EXPECT_EQ(worker_partition("a", "w1").rfind(run_partition("a"), 0), 0u);
-  EXPECT_NE(run_partition("a"), discovery_partition());
+  EXPECT_EQ(worker_partition("a", "w1").rfind(pool_partition("a"), 0), 0u);
+  EXPECT_NE(pool_partition("a"), discovery_partition());
 }
 
 TEST(Protocol, BuildIdNamesRevisionCompilerAndArchitecture) {

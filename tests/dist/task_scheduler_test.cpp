@@ -554,5 +554,27 @@ TEST(SchedulerBackups, NoneWhenTurnedOff) {
   EXPECT_EQ(sent.size(), 2u);
 }
 
+// Runs of one pool count a worker's slots together: what another run holds there is taken,
+// for queued tasks and for backups alike.
+TEST_F(Scheduler, SlotsHeldByAnotherRunOfThePoolAreTaken) {
+  std::size_t held_elsewhere = 1;
+  scheduler_.set_occupancy([&](const std::string& worker) {
+    return scheduler_.held_by(worker) + (worker == "busy" ? held_elsewhere : 0);
+  });
+  scheduler_.start_batch(3);
+  join("busy", 2);
+  join("free", 1);
+  std::vector<Dispatch> sent = dispatch();
+  ASSERT_EQ(sent.size(), 2u) << "one slot of busy's is another run's";
+  EXPECT_EQ(
+      std::count_if(sent.begin(), sent.end(), [](const Dispatch& d) { return d.worker == "busy"; }),
+      1);
+  EXPECT_TRUE(dispatch().empty());
+  held_elsewhere = 0;  // the other run's task came back
+  sent = dispatch();
+  ASSERT_EQ(sent.size(), 1u);
+  EXPECT_EQ(sent[0].worker, "busy");
+}
+
 }  // namespace
 }  // namespace evocpg::dist
