@@ -13,6 +13,7 @@
 #include <random>
 #include <set>
 #include <stdexcept>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -250,7 +251,7 @@ class DdsPool::Impl {
         triggered_.resize(workers_.size() + 3);
         lock.unlock();
         triggered = waitset_.wait(wait, triggered_);
-        wake_.reset();
+        if (woken(triggered)) wake_.reset();
         lock.lock();
       }
     } catch (...) {
@@ -259,6 +260,15 @@ class DdsPool::Impl {
       failure_ = std::current_exception();
       throw;
     }
+  }
+
+  // Whether the wake-up condition is among what the last wait returned (when more triggered
+  // than were returned, it may be).
+  bool woken(int triggered) const {
+    if (static_cast<std::size_t>(triggered) > triggered_.size()) return true;
+    const auto wake = static_cast<dds_attach_t>(wake_.get());
+    return std::find(triggered_.begin(), triggered_.begin() + triggered, wake) !=
+           triggered_.begin() + triggered;
   }
 
   // Takes what arrived, expires and dispatches for every run. `triggered`: what the last
@@ -503,7 +513,7 @@ class DdsPool::Impl {
   // --- start notices and results ---------------------------------------------------------
 
   // Of a run this pool still has; what comes for a closed run is only late.
-  Run* run_named(const char* run_id) {
+  Run* run_named(std::string_view run_id) {
     const auto found = runs_.find(run_id);
     return found == runs_.end() ? nullptr : found->second.get();
   }
@@ -564,7 +574,7 @@ class DdsPool::Impl {
   std::condition_variable batch_done_;  // a batch finished, or the driver handed over
   const Run* driver_ = nullptr;
   std::exception_ptr failure_;
-  std::map<std::string, std::unique_ptr<Run>> runs_;
+  std::map<std::string, std::unique_ptr<Run>, std::less<>> runs_;  // by run id
   std::uint64_t batches_begun_ = 0;
   std::map<std::string, RemoteWorker> workers_;
   std::vector<dds_attach_t> triggered_;  // what the last wait woke for
