@@ -91,6 +91,7 @@ void TaskScheduler::start_batch(std::size_t size) {
   for (std::size_t i = 0; i < size; ++i) queue_.push_back(i);
   remaining_ = size;
   batch_evaluations_s_.clear();
+  batch_median_s_.reset();
   counts_ = {};
 }
 
@@ -163,6 +164,7 @@ void TaskScheduler::result(const std::string& worker, std::uint64_t task_id, std
   longest_evaluation_s_ = std::max(longest_evaluation_s_, result.wall_time_s);
   evaluations_seen_ = true;
   batch_evaluations_s_.push_back(result.wall_time_s);
+  batch_median_s_.reset();
   results_[task] = std::move(result);
   progress_[task].done = true;
   progress_[task].copies = 0;
@@ -254,8 +256,7 @@ std::chrono::nanoseconds TaskScheduler::time_to_next_deadline(Clock::time_point 
   const auto timeout = task_timeout();
   // A backup becomes due only for a worker that could take it.
   const bool idle_worker = std::any_of(workers_.begin(), workers_.end(), [this](const auto& entry) {
-    const Worker& worker = entry.second;
-    return worker.matched && !worker.suspended && occupied(entry.first, worker) == 0;
+    return free_slots(entry.first, entry.second) == entry.second.slots;
   });
   // Only a stalled task becomes due with time (a copy expected to win is sent at once).
   const std::optional<double> batch_median =
@@ -288,8 +289,10 @@ std::size_t TaskScheduler::held_by(const std::string& worker) const {
   return found == workers_.end() ? 0 : found->second.inflight.size();
 }
 
-std::size_t TaskScheduler::occupied(const std::string& id, const Worker& worker) const {
-  return occupancy_ ? occupancy_(id) : worker.inflight.size();
+std::size_t TaskScheduler::free_slots(const std::string& id, const Worker& worker) const {
+  if (!worker.matched || worker.suspended) return 0;
+  const std::size_t taken = occupancy_ ? occupancy_(id) : worker.inflight.size();
+  return taken >= worker.slots ? 0 : worker.slots - taken;
 }
 
 void TaskScheduler::dispatch_queued(const std::function<bool(const Dispatch&)>& send,
@@ -299,7 +302,7 @@ void TaskScheduler::dispatch_queued(const std::function<bool(const Dispatch&)>& 
     sent = false;
     for (auto& [id, worker] : workers_) {
       if (queue_.empty()) break;
-      if (!worker.matched || worker.suspended || occupied(id, worker) >= worker.slots) continue;
+      if (free_slots(id, worker) == 0) continue;
       const std::size_t task = queue_.front();
       Progress& progress = progress_[task];
       const Dispatch sending{id, task, first_task_id_ + task, progress.sendings + 1};
@@ -337,7 +340,8 @@ double TaskScheduler::stall_limit_s(double batch_median_s) const {
 
 std::optional<double> TaskScheduler::batch_median_s() const {
   if (batch_evaluations_s_.empty()) return std::nullopt;
-  return median(batch_evaluations_s_);
+  if (!batch_median_s_) batch_median_s_ = median(batch_evaluations_s_);
+  return batch_median_s_;
 }
 
 // The copy must be expected to answer first by a tenth of an evaluation, so that equal
@@ -393,7 +397,7 @@ void TaskScheduler::dispatch_backups(const std::function<bool(const Dispatch&)>&
     Worker& worker = entry.second;  // a name, not a binding: the lambda below captures it
     // Idle: a worker with a task in flight (of any run of its pool) is busy, and one of its
     // own slots is meant for prefetching, not for a copy.
-    if (!worker.matched || worker.suspended || occupied(id, worker) > 0) continue;
+    if (free_slots(id, worker) < worker.slots) continue;
     const auto chosen = std::find_if(running.begin(), running.end(), [&](const Running& r) {
       return std::find(copied.begin(), copied.end(), r.assignment->task_id) == copied.end() &&
              worth_a_copy(*r.assignment, *r.holder, worker, *batch_median, now);

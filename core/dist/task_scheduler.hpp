@@ -169,7 +169,9 @@ class TaskScheduler {
             Clock::time_point now);
   // The other copies of an answered task will only be late.
   void abandon_copies(std::uint64_t task_id);
-  std::size_t occupied(const std::string& id, const Worker& worker) const;
+  // What may be sent to the worker now: nothing when it is unmatched or suspended; all its
+  // slots when it is idle.
+  std::size_t free_slots(const std::string& id, const Worker& worker) const;
   // An unanswered original of the current batch with no copy yet.
   bool may_back_up(const Assignment& assignment) const;
   // How long a task runs before it is taken as stalled.
@@ -198,6 +200,8 @@ class TaskScheduler {
   double longest_evaluation_s_ = 0.0;
   bool evaluations_seen_ = false;
   std::vector<double> batch_evaluations_s_;  // of the accepted results of the batch
+  // Their median, computed once per new result rather than at every wake-up of the master.
+  mutable std::optional<double> batch_median_s_;
   BatchCounts counts_;
   std::function<std::size_t(const std::string&)> occupancy_;
 };

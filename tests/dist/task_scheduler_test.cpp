@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,23 @@ namespace {
 
 using namespace std::chrono_literals;
 using Clock = TaskScheduler::Clock;
+
+// For a scheduler of a test's own: workers of one slot, joined and matched, and a transport
+// that records what is sent.
+void join_matched(TaskScheduler& scheduler, std::initializer_list<const char*> workers,
+                  Clock::time_point now) {
+  for (const char* worker : workers) {
+    scheduler.join(worker, 1, now);
+    scheduler.set_matched(worker, true, now);
+  }
+}
+
+auto recorder(std::vector<Dispatch>& sent) {
+  return [&sent](const Dispatch& d) {
+    sent.push_back(d);
+    return true;
+  };
+}
 
 // The failure policy on a scheduler alone: a fake clock, workers as names, the transport as
 // a list of what was sent. Every rule of docs/design.md's failure policy has a test here.
@@ -458,15 +476,9 @@ TEST_F(Scheduler, ACopyGoesAtOnceForATaskOnAKnownSlowWorkerAndNeverBetweenEqualO
 
   // Two equal workers: a task that has run a little longer than its twin is not copied.
   TaskScheduler equal(policy(), "equal", {});
-  for (const char* worker : {"a", "b"}) {
-    equal.join(worker, 1, now_);
-    equal.set_matched(worker, true, now_);
-  }
+  join_matched(equal, {"a", "b"}, now_);
   std::vector<Dispatch> equal_sent;
-  const auto send = [&](const Dispatch& d) {
-    equal_sent.push_back(d);
-    return true;
-  };
+  const auto send = recorder(equal_sent);
   TaskResult result;
   result.wall_time_s = 0.1;
   for (int i = 0; i < 3; ++i) {
@@ -533,15 +545,9 @@ TEST(SchedulerBackups, NoneWhenTurnedOff) {
   TaskScheduler scheduler(policy, "test", {});
   Clock::time_point now{};
   scheduler.start_batch(2);
-  for (const char* worker : {"a", "b"}) {
-    scheduler.join(worker, 1, now);
-    scheduler.set_matched(worker, true, now);
-  }
+  join_matched(scheduler, {"a", "b"}, now);
   std::vector<Dispatch> sent;
-  const auto send = [&](const Dispatch& d) {
-    sent.push_back(d);
-    return true;
-  };
+  const auto send = recorder(sent);
   scheduler.dispatch(send, now);
   ASSERT_EQ(sent.size(), 2u);
   for (const Dispatch& d : sent) scheduler.started(d.worker, d.task_id, d.attempt, now);

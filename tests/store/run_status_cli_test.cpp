@@ -38,6 +38,19 @@ sweep:
     seed: [1, 2]
 )";
 
+// A generation's evaluation time is its results' wall times, summed in batch order, and its
+// workers those named in its evaluations.
+void expect_evaluations_account_for(const store::GenerationRecord& g) {
+  double evaluation_s = 0.0;
+  std::set<std::string> workers;
+  for (const auto& e : g.evaluations) {
+    evaluation_s += e.result.wall_time_s;
+    workers.insert(e.result.worker);
+  }
+  EXPECT_EQ(g.timing->batch.evaluation_s, evaluation_s) << g.generation;
+  EXPECT_EQ(g.timing->batch.workers_seen, static_cast<int>(workers.size())) << g.generation;
+}
+
 class RunStatusCli : public ::testing::Test {
  protected:
   void SetUp() override { dir_ = fresh_test_directory("evocpg-status"); }
@@ -98,16 +111,8 @@ TEST_F(RunStatusCli, StoresWhereEachGenerationsTimeWentAndShowPrintsIt) {
   for (const auto& g : reader.history()) {
     ASSERT_TRUE(g.timing.has_value()) << g.generation;
     const BatchStats& b = g.timing->batch;
-    // The local pool's evaluation time is its results' wall times, summed in batch order, and
-    // its workers the threads named in the evaluations.
-    double evaluation_s = 0.0;
-    std::set<std::string> workers;
-    for (const auto& e : g.evaluations) {
-      evaluation_s += e.result.wall_time_s;
-      workers.insert(e.result.worker);
-    }
-    EXPECT_EQ(b.evaluation_s, evaluation_s) << g.generation;
-    EXPECT_EQ(b.workers_seen, static_cast<int>(workers.size())) << g.generation;
+    // The local pool's workers are the threads named in the evaluations.
+    expect_evaluations_account_for(g);
     EXPECT_EQ(b.dispatch_s, 0.0);
     EXPECT_EQ(b.tasks_resent, 0);
     EXPECT_GT(g.timing->commit_s, 0.0);
@@ -144,22 +149,15 @@ TEST_F(RunStatusCli, DdsRunsRecordTheirWorkersAndTheMastersTime) {
   for (const auto& g : reader.history()) {
     ASSERT_TRUE(g.timing.has_value());
     const BatchStats& b = g.timing->batch;
-    double evaluation_s = 0.0;
-    std::set<std::string> workers;
-    for (const auto& e : g.evaluations) {
-      evaluation_s += e.result.wall_time_s;
-      workers.insert(e.result.worker);
-    }
-    EXPECT_EQ(b.evaluation_s, evaluation_s) << g.generation;
-    EXPECT_EQ(b.workers_seen, static_cast<int>(workers.size())) << g.generation;
+    expect_evaluations_account_for(g);
     EXPECT_GT(b.dispatch_s, 0.0) << g.generation;
     EXPECT_GT(b.collection_s, 0.0) << g.generation;
     EXPECT_LE(b.dispatch_s + b.collection_s, g.wall_time_s) << g.generation;
     // Each sending waits at most its generation's wall time before it begins.
     EXPECT_GE(b.queueing_s, 0.0);
-    EXPECT_LE(b.queueing_s,
-              static_cast<double>(g.evaluations.size() + b.tasks_resent + b.backups_sent) *
-                  g.wall_time_s)
+    EXPECT_LE(
+        b.queueing_s,
+        static_cast<double>(g.evaluations.size() + b.tasks_resent + b.backups_sent) * g.wall_time_s)
         << g.generation;
     // At the end of a generation an idle worker may take a copy of a task queued behind
     // another on the busy one; a copy wins at most once per task it was sent for.
