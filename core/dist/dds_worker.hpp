@@ -16,14 +16,14 @@ using ObjectiveFactory = std::function<std::unique_ptr<Objective>(const config::
 struct DdsWorkerOptions {
   int domain = 0;
   std::string dds_config;  // Cyclone XML or file:// URI; empty: CYCLONEDDS_URI
-  int slots = 2;           // tasks accepted at once per run (2: one prefetched)
+  int slots = 2;           // tasks accepted at once per master, over its runs (2: one prefetched)
   int threads = 1;         // evaluations running at once
 };
 
-// The `evocpg worker` loop: discovers announced runs, joins every run it can compute
-// exactly (same protocol, same build, config hash reproduced from the announced config, an
-// objective it can build), evaluates tasks with evaluate_task on `threads` threads and
-// sends the results back. Refusals are logged with their reason.
+// The `evocpg worker` loop: discovers announced pools and runs, joins every pool of its
+// protocol and build and, in it, every run it can compute exactly (config hash reproduced
+// from the announced config, an objective it can build), evaluates tasks with evaluate_task
+// on `threads` threads and sends the results back. Refusals are logged with their reason.
 class DdsWorker {
  public:
   // Announced configs are read against `schema`, the program's, which must outlive this.
@@ -33,7 +33,7 @@ class DdsWorker {
   DdsWorker(const DdsWorker&) = delete;
   DdsWorker& operator=(const DdsWorker&) = delete;
 
-  // Serves runs until request_stop(); then disposes its state in every run (so masters
+  // Serves runs until request_stop(); then disposes its state in every pool (so masters
   // re-queue its tasks at once) and returns.
   void run();
   // Safe from any thread (e.g. one waiting for SIGINT/SIGTERM).

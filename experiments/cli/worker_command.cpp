@@ -16,7 +16,9 @@ void add_worker(CLI::App& app, WorkerArgs& args) {
   command->add_option("--domain", args.domain, "DDS domain id")
       ->check(CLI::Range(0, 230))
       ->capture_default_str();
-  command->add_option("--slots", args.slots, "Tasks accepted at once per run (2: one prefetched)")
+  command
+      ->add_option("--slots", args.slots,
+                   "Tasks accepted at once per master, over its runs (2: one prefetched)")
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();
   command->add_option("--threads", args.threads, "Evaluations running at once")
