@@ -157,6 +157,7 @@ class DdsPool::Impl {
         // once the run's announcement is disposed.
         run.scheduler.abandon_batch();
         run.batch = nullptr;
+        deliver_events(run, lock);
         throw Cancelled();
       }
       if (driver_ == nullptr) {

@@ -13,11 +13,12 @@ namespace evocpg::dist {
 
 // The master side of distributed evaluation for every run of one process: one participant,
 // one set of endpoints per worker and one count of each worker's slots, shared by the runs
-// that evaluate at once (the points of a sweep, the seeds of an experiment). A worker joins
-// the pool once and each run as it is announced; a run ending costs the workers nothing
-// but its objective. Each run keeps its own failure policy (a TaskScheduler), and a worker's
-// free slots go to the run whose batch is oldest, so that generations finish in the order
-// they began; backups only take workers no run has a queued task for.
+// of a command, at once or one after another (the points of a sweep, the seeds of an
+// experiment). A worker joins the pool once and each run as it is announced; a run ending
+// costs the workers nothing but its objective. Each run keeps its own failure policy (a
+// TaskScheduler), and a worker's free slots go to the run whose batch is oldest, so that
+// generations finish in the order they began; backups only take workers no run has a
+// queued task for.
 //
 // No thread of its own: one of the runs waiting in evaluate() drives the pool (takes what
 // arrived, runs every run's timeouts, dispatches) until its own batch is done, and hands
@@ -36,8 +37,9 @@ class DdsPool {
   bool serves(const DdsEvaluatorOptions& options) const;
 
   // Announces a run of `config` to the workers. `options` gives the run's failure policy,
-  // min_workers and event callback (called on the run's evaluating thread, or on whichever
-  // run's thread drives the pool if that is the run's own).
+  // min_workers and event callback. Events reach the callback on the run's own thread: as
+  // they happen while that thread drives the pool, otherwise when it next wakes in
+  // evaluate().
   struct OpenRun {
     std::string id;
     std::shared_ptr<const std::atomic<int>> workers;  // in the run now; read from any thread
