@@ -80,16 +80,22 @@ class DdsPool::Impl {
         result_reader_(create_queue_reader(pool_subscriber_.get(), topics_.result.get())),
         state_condition_(dds_create_readcondition(state_reader_.get(), DDS_ANY_STATE),
                          "dds_create_readcondition"),
-        result_condition_(dds_create_readcondition(result_reader_.get(), DDS_ANY_STATE),
-                          "dds_create_readcondition"),
         wake_(participant_.participant.get()),
         waitset_(participant_.participant.get()) {
     // Start notices do not wake the master: each is taken before anything it can decide
     // (the result that follows it, the loss or the timeout of its worker) is handled, so
-    // waking for it would only cost a second wake-up per task.
+    // waking for it would only cost a second wake-up per task. Results come through the
+    // listener below.
     waitset_.attach(state_condition_.get());
-    waitset_.attach(result_condition_.get());
     waitset_.attach(wake_.get());
+    // Results are taken on Cyclone's receive thread when it can (take_arrivals): through the
+    // driving thread each would cost one more thread wake-up, on the path of every task.
+    dds_listener_t* listener = dds_create_listener(this);
+    dds_lset_data_available(
+        listener, [](dds_entity_t, void* pool) { static_cast<Impl*>(pool)->take_arrivals(); });
+    const dds_return_t listening = dds_set_listener(result_reader_.get(), listener);
+    dds_delete_listener(listener);
+    check(listening, "dds_set_listener");
     announcement_.pool_id = borrow(id_);
     announcement_.protocol_version = protocol_version;
     announcement_.build_id = borrow(build_);
@@ -99,6 +105,12 @@ class DdsPool::Impl {
   }
 
   ~Impl() {
+    {
+      const std::lock_guard lock(mutex_);
+      closing_ = true;
+    }
+    // Deleting the reader waits for a listener call in progress, after which none comes.
+    result_reader_.reset();
     // Disposing tells every worker at once that the pool is gone; deleting the participant
     // (and the domain, if ours) then removes everything else.
     dds_dispose(pool_writer_.get(), &announcement_);
@@ -287,9 +299,45 @@ class DdsPool::Impl {
       refresh_triggered_matches(static_cast<std::size_t>(triggered));
     }
     const auto now = Clock::now();
+    for (auto& [id, run] : runs_) run->scheduler.expire(now);
+    return dispatch_batches(now);
+  }
+
+  // On Cyclone's receive thread, when results arrive: what the driving thread would do with
+  // them. When it is at work already, or a run wants events (which belong on the run's own
+  // thread), the driver is woken to do it instead: the listener never waits for it, nor it
+  // for the listener. Between batches the results wait in the reader for the next driver.
+  void take_arrivals() noexcept {
+    try {
+      std::unique_lock lock(mutex_, std::try_to_lock);
+      if (!lock.owns_lock()) {
+        wake_.trigger();  // someone is at work: the driver looks once more
+        return;
+      }
+      if (closing_ || driver_ == nullptr || failure_) return;
+      for (const auto& [id, run] : runs_) {
+        if (run->options.on_event) {
+          wake_.trigger();
+          return;
+        }
+      }
+      handle_start_notices();
+      handle_results();
+      const bool others_done = dispatch_batches(Clock::now());
+      if (driver_->scheduler.remaining() == 0) wake_.trigger();
+      lock.unlock();
+      if (others_done) batch_done_.notify_all();
+    } catch (...) {
+      // The driving thread meets the same failure at its next DDS call.
+      spdlog::warn("pool {}: taking results on the receive thread failed", id_);
+    }
+  }
+
+  // Dispatches the runs' batches and returns whether a batch finished whose run is not
+  // driving.
+  bool dispatch_batches(Clock::time_point now) {
     std::vector<Run*> batches;
     for (auto& [id, run] : runs_) {
-      run->scheduler.expire(now);
       if (run->scheduler.remaining() > 0 && admit(*run, now)) batches.push_back(run.get());
     }
     // The oldest batch first: generations finish in the order they began.
@@ -567,13 +615,13 @@ class DdsPool::Impl {
   Entity started_reader_;
   Entity result_reader_;
   Entity state_condition_;
-  Entity result_condition_;
   GuardCondition wake_;
   WaitSet waitset_;
 
   mutable std::mutex mutex_;
   std::condition_variable batch_done_;  // a batch finished, or the driver handed over
   const Run* driver_ = nullptr;
+  bool closing_ = false;
   std::exception_ptr failure_;
   std::map<std::string, std::unique_ptr<Run>, std::less<>> runs_;  // by run id
   std::uint64_t batches_begun_ = 0;
