@@ -22,7 +22,8 @@ namespace evocpg::dist {
 //
 // No thread of its own: one of the runs waiting in evaluate() drives the pool (takes what
 // arrived, runs every run's timeouts, dispatches) until its own batch is done, and hands
-// over to another waiting run. A single run therefore costs what a master of its own did.
+// over to another waiting run. Results that arrive while the driver waits are taken, and the
+// next tasks sent, on Cyclone's receive thread, which saves a thread wake-up per task.
 class DdsPool {
  public:
   // The pool's part of `options`: domain, dds_config and lease_s.
