@@ -27,6 +27,22 @@ int count_of(const std::string& text, const std::string& part) {
   return count;
 }
 
+// Evaluates a generation of each run at once, and expects the local results of each.
+void expect_local_results_side_by_side(dist::DdsEvaluator& run_a, const config::Config& a,
+                                       dist::DdsEvaluator& run_b, const config::Config& b,
+                                       std::size_t tasks, std::uint64_t generation) {
+  const std::vector<Task> tasks_a = spread_tasks(a, tasks, generation);
+  const std::vector<Task> tasks_b = spread_tasks(b, tasks, generation);
+  std::vector<TaskResult> results_a;
+  std::vector<TaskResult> results_b;
+  {
+    std::jthread in_a([&] { results_a = run_a.evaluate(tasks_a, Cancellation::never()); });
+    std::jthread in_b([&] { results_b = run_b.evaluate(tasks_b, Cancellation::never()); });
+  }
+  EXPECT_EQ(differences(local_results(a, tasks_a), results_a), "") << generation;
+  EXPECT_EQ(differences(local_results(b, tasks_b), results_b), "") << generation;
+}
+
 TEST_F(Isolation, TwoRunsOnOneDomainDoNotSeeEachOthersTasks) {
   // Different objectives: a task or result crossing over would change a fitness.
   const config::Config f1 = paper_f1();
@@ -40,16 +56,7 @@ TEST_F(Isolation, TwoRunsOnOneDomainDoNotSeeEachOthersTasks) {
   ChildProcess w1 = start_worker(domain_, log("w1"));
   ChildProcess w2 = start_worker(domain_, log("w2"));
 
-  const std::vector<Task> tasks_a = spread_tasks(f1, 60, 0);
-  const std::vector<Task> tasks_b = spread_tasks(dejong, 60, 0);
-  std::vector<TaskResult> results_a;
-  std::vector<TaskResult> results_b;
-  {
-    std::jthread a([&] { results_a = run_a.evaluate(tasks_a, Cancellation::never()); });
-    std::jthread b([&] { results_b = run_b.evaluate(tasks_b, Cancellation::never()); });
-  }
-  EXPECT_EQ(differences(local_results(f1, tasks_a), results_a), "");
-  EXPECT_EQ(differences(local_results(dejong, tasks_b), results_b), "");
+  expect_local_results_side_by_side(run_a, f1, run_b, dejong, 60, 0);
   EXPECT_EQ(read_text(log("w1")).find("ignoring task"), std::string::npos);
   EXPECT_EQ(read_text(log("w2")).find("ignoring task"), std::string::npos);
 }
@@ -72,16 +79,7 @@ TEST_F(Isolation, RunsOfOnePoolShareItsWorkersAndStayApart) {
   ChildProcess w2 = start_worker(domain_, log("w2"));
 
   for (std::uint64_t generation = 0; generation < 3; ++generation) {
-    const std::vector<Task> tasks_a = spread_tasks(f1, 40, generation);
-    const std::vector<Task> tasks_b = spread_tasks(dejong, 40, generation);
-    std::vector<TaskResult> results_a;
-    std::vector<TaskResult> results_b;
-    {
-      std::jthread a([&] { results_a = run_a.evaluate(tasks_a, Cancellation::never()); });
-      std::jthread b([&] { results_b = run_b.evaluate(tasks_b, Cancellation::never()); });
-    }
-    EXPECT_EQ(differences(local_results(f1, tasks_a), results_a), "");
-    EXPECT_EQ(differences(local_results(dejong, tasks_b), results_b), "");
+    expect_local_results_side_by_side(run_a, f1, run_b, dejong, 40, generation);
   }
   // Each worker joined the pool once and both runs in it.
   for (const char* name : {"w1", "w2"}) {
