@@ -15,4 +15,8 @@ double eta_seconds(std::span<const double> generation_times, int remaining_gener
   return mean * remaining_generations;
 }
 
+double sweep_eta_seconds(double points_left_s, int running) {
+  return points_left_s / std::max(1, running);
+}
+
 }  // namespace evocpg

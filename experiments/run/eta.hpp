@@ -16,4 +16,10 @@ inline constexpr std::size_t eta_recent_generations = 10;
 // line of `run` and `evocpg status` both show this.
 double eta_seconds(std::span<const double> generation_times, int remaining_generations);
 
+// The time a sweep still needs. `points_left_s`: the unfinished started points' ETAs plus a
+// whole run for each pending point, all at the paces measured while `running` points ran at
+// once. Those paces already hold the sharing of the pool, so the points' times add up to
+// `running` times the sweep's: the sum over max(1, running). NaN stays NaN.
+double sweep_eta_seconds(double points_left_s, int running);
+
 }  // namespace evocpg

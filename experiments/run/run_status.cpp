@@ -101,6 +101,7 @@ SweepStatus read_sweep_status(const std::filesystem::path& directory) {
   double started_runs_s = 0.0;  // the started points' whole runs, each at its pace
   int started = 0;
   int pending = 0;
+  int running = 0;
   double remaining_s = 0.0;
   for (const std::string& name : sweep_points(directory)) {
     const std::filesystem::path point = directory / name;
@@ -114,6 +115,7 @@ SweepStatus read_sweep_status(const std::filesystem::path& directory) {
     }
     status.directory = name;
     all_finished &= status.state == "finished";
+    running += status.state == "running" ? 1 : 0;
     if (status.state == "pending") {
       ++pending;
     } else if (!status.generation_times.empty() && status.planned_generations > 0) {
@@ -131,7 +133,7 @@ SweepStatus read_sweep_status(const std::filesystem::path& directory) {
     sweep.state = all_finished ? "finished" : "stopped";
   }
   if (pending > 0) remaining_s += started > 0 ? pending * started_runs_s / started : unknown;
-  sweep.eta_s = all_finished ? 0.0 : remaining_s;
+  sweep.eta_s = all_finished ? 0.0 : sweep_eta_seconds(remaining_s, running);
   return sweep;
 }
 

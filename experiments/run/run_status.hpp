@@ -31,8 +31,9 @@ struct SweepStatus {
   std::filesystem::path directory;
   std::string state;              // running (the sweep holds its lock), finished, stopped
   std::vector<RunStatus> points;  // in summary.csv's order; directory relative to the sweep's
-  // The unfinished points' ETAs; a pending point counts as a whole run at the mean pace of the
-  // points started. NaN while no point has a committed generation.
+  // The unfinished points' ETAs, a pending point counting as a whole run at the mean pace of
+  // the points started, shared among the points running at once (sweep_eta_seconds). NaN
+  // while no point has a committed generation.
   double eta_s = 0.0;
 };
 

@@ -15,6 +15,17 @@
 namespace evocpg {
 namespace {
 
+TEST(Eta, OfASweepSharesThePointsTimeAmongThePointsRunningAtOnce) {
+  // Four points at once, 20 s left each at the pace they have while sharing the pool, and four
+  // pending ones of 40 s at that pace: 20 s, then 40 s.
+  EXPECT_EQ(sweep_eta_seconds(4 * 20.0 + 4 * 40.0, 4), 60.0);
+  // One point at a time (a sweep without --concurrent), or none running (a stopped sweep):
+  // the points one after another.
+  EXPECT_EQ(sweep_eta_seconds(50.0, 1), 50.0);
+  EXPECT_EQ(sweep_eta_seconds(50.0, 0), 50.0);
+  EXPECT_TRUE(std::isnan(sweep_eta_seconds(std::nan(""), 3)));
+}
+
 TEST(Eta, IsTheRemainingGenerationsAtTheRecentGenerationsPace) {
   // Slow generations long ago no longer count: only the last eta_recent_generations do.
   std::vector<double> times(5, 10.0);
