@@ -241,6 +241,9 @@ TEST_F(AcrossHosts, CuttingAWorkersLinkRequeuesItsTasksAndLeavesTheResultUnchang
       options.domain = domain_;
       options.dds_config = "file://" + xml.string();
       options.min_workers = 2;
+      // What is tested is the loss of the cut worker and the re-queueing of its tasks: a
+      // backup copy on the other worker can finish the run before the lease expires.
+      options.backups = false;
       std::size_t accepted = 0;
       options.on_event = [&](const DdsEvent& event) {
         events.push_back(event);
