@@ -31,8 +31,11 @@ int planned_generations_of(const store::RunReader& reader) {
   }
 }
 
-std::string state_of(const std::filesystem::path& directory, const std::string& stored) {
-  if (store::RunLock::held(directory)) return "running";
+// `locked`: whether a writer held the run's lock before its store was read. Looked at after
+// the read, the lock of a writer that ended in between would be gone while the store still
+// said "running", and an interrupted run would read as killed.
+std::string state_of(bool locked, const std::string& stored) {
+  if (locked) return "running";
   return stored == "running" ? "stopped" : stored;
 }
 
@@ -60,7 +63,8 @@ bool is_sweep_directory(const std::filesystem::path& directory) {
 RunStatus read_run_status(const std::filesystem::path& directory) {
   RunStatus status;
   status.directory = directory;
-  if (!store::holds_run(directory) && store::RunLock::held(directory)) {
+  const bool locked = store::RunLock::held(directory);
+  if (!store::holds_run(directory) && locked) {
     status.state = "running";
     status.evaluations_per_s = unknown;
     status.eta_s = unknown;
@@ -68,7 +72,7 @@ RunStatus read_run_status(const std::filesystem::path& directory) {
   }
   const store::RunReader reader(directory);
   const store::RunSummary& summary = reader.summary();
-  status.state = state_of(directory, summary.status);
+  status.state = state_of(locked, summary.status);
   status.generations = summary.generations;
   status.planned_generations = planned_generations_of(reader);
   if (summary.has_best) status.best_fitness = summary.best_fitness;
