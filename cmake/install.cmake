@@ -53,6 +53,7 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/evocpgConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/evocpgConfig.cmake
               ${PROJECT_BINARY_DIR}/evocpgConfigVersion.cmake
+              cmake/evocpg_find_mujoco.cmake
         DESTINATION ${evocpg_cmake_dir} COMPONENT development)
 
 install(TARGETS evocpg RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

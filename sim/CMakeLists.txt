@@ -11,11 +11,17 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 # urdfdom's own XML parser, read directly only to refuse what urdfdom would misread (robot_model.cpp).
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+# The second engine (sim.engine: mujoco). Debian's libmujoco-dev ships a CMake package.
+include(${PROJECT_SOURCE_DIR}/cmake/evocpg_find_mujoco.cmake)
+evocpg_find_mujoco(REQUIRED)
 
 add_library(evocpg_sim
   robot_model.cpp
   leg_ik.cpp
   world.cpp
+  bullet_world.cpp
+  mujoco_model.cpp
+  mujoco_world.cpp
   walk.cpp
 )
 evocpg_fuzz_coverage(robot_model.cpp)
@@ -23,4 +29,4 @@ evocpg_fuzz_coverage(robot_model.cpp)
 # trip -Werror.
 target_link_libraries(evocpg_sim
   PUBLIC evocpg_cpg evocpg_eval
-  PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TINYXML evocpg_warnings evocpg_fp)
+  PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TINYXML mujoco::mujoco evocpg_warnings evocpg_fp)

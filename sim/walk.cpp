@@ -136,7 +136,8 @@ WalkResult walk(const std::shared_ptr<const RobotModel>& model, const cpg::CpgMo
           : 0;
   InitialState initial;
   initial.joint_positions = targets;
-  World world(model, world_settings, initial);
+  const std::unique_ptr<World> built = make_world(model, world_settings, initial);
+  World& world = *built;
   world.set_joint_targets(targets);
 
   const double weight = s.mass * cpg::kGravity;

@@ -13,6 +13,10 @@
 
 namespace evocpg::sim {
 
+// Which physics engine rolls a walk out. Bullet is the engine the project is validated on;
+// MuJoCo steps the same robot about ten times cheaper with its own contact and servo models.
+enum class Engine { bullet, mujoco };
+
 struct SolverSettings {
   // 1 kHz: slower rates need far more iterations to keep the feet from sliding and sinking,
   // which costs more than the steps saved.
@@ -63,8 +67,42 @@ struct DivergenceLimits {
   double min_base_height = -1.0;        // m: below this it fell through the ground
 };
 
+// What only the MuJoCo engine reads (see experiments/README.md, "Two engines", for the
+// experiments behind each default). SolverSettings::time_step and gravity, the servo
+// bandwidths, the friction, the slope and the FSR filter are shared with Bullet.
+struct MujocoSettings {
+  enum class Integrator { euler, implicit };
+  // Euler: semi-implicit, with joint damping (which carries the servos' damping, see
+  // mujoco_model.hpp) integrated implicitly; twice as fast here as the implicit integrator,
+  // which also differentiates the Coriolis forces.
+  Integrator integrator = Integrator::euler;
+  enum class Solver { newton, cg, pgs };
+  Solver solver = Solver::newton;
+  bool elliptic_cone = false;  // false: MuJoCo's default pyramidal friction cone
+  int condim = 3;              // 1: frictionless, 3: sliding friction, 4: + torsional, 6: + rolling
+  double impratio = 1.0;       // frictional-to-normal impedance ratio
+  int iterations = 50;         // Newton solver iterations per step (stops early at tolerance)
+  double tolerance = 1e-8;     // solver's relative cost improvement at which it stops
+  // solref of the pad contacts: the time constant (s) and damping ratio of the spring-damper
+  // the constraint relaxes along, and solimp (d0, dwidth, width in m) of its impedance.
+  double contact_time_constant = 0.003;
+  double contact_damping_ratio = 1.0;
+  std::array<double, 3> contact_impedance{0.9, 0.95, 0.001};
+  // N m s/rad (N s/m on a slider) of the velocity servo that realises a joint's commanded
+  // velocity (see ServoGains): the stiffer, the closer to Bullet's motor, which reaches the
+  // commanded velocity within one step unless the effort limit stops it.
+  double leg_servo_damping = 50.0;
+  double upper_body_servo_damping = 2.0;
+  // kg m^2 of rotor inertia added to every driven joint: a geared servo's rotor, seen through
+  // its gearbox (N^2 J: 5e-3 for a 1e-6 kg m^2 rotor behind 70:1). Without it the light
+  // ankle and wrist links cannot take a stiff servo (the robot shakes and falls at kv >= 10).
+  double armature = 0.005;
+};
+
 struct WorldSettings {
+  Engine engine = Engine::bullet;
   SolverSettings solver;
+  MujocoSettings mujoco;
   ServoGains leg_servo{50.0, 1.0};
   ServoGains upper_body_servo{20.0, 1.0};  // RC servos are softer than harmonic drives
   std::optional<SoftContact> foot_contact = SoftContact{};  // nullopt: rigid pads
@@ -118,53 +156,71 @@ struct BaseState {
 // Normal ground-reaction force on each FSR pad, N, indexed [Side][Pad].
 using PadForces = std::array<std::array<double, kPadCount>, 2>;
 
-// One rollout's physics: a btMultiBodyDynamicsWorld with the robot on a flat ground plane,
-// built fresh for every rollout because Bullet is only bit-reproducible from a fresh world
-// (restoring a used one keeps solver caches and pair orderings). Single-threaded; a World
-// must not be shared between threads, different Worlds may run concurrently.
+// One rollout's physics: the robot on a ground plane, stepped by one engine. A World is built
+// fresh for every rollout, as Bullet is only bit-reproducible from a fresh world (restoring a
+// used one keeps solver caches and pair orderings). Single-threaded; a World must not be
+// shared between threads, different Worlds may run concurrently. Everything is in model
+// indices (links, joints, pads), whatever the engine builds internally.
 class World {
  public:
-  World(std::shared_ptr<const RobotModel> model, const WorldSettings& settings,
-        const InitialState& initial);
-  ~World();
+  World() = default;
+  virtual ~World() = default;
   World(const World&) = delete;
   World& operator=(const World&) = delete;
   World(World&&) = delete;
   World& operator=(World&&) = delete;
 
-  const RobotModel& model() const;
-  const WorldSettings& settings() const;
+  virtual const RobotModel& model() const = 0;
+  virtual const WorldSettings& settings() const = 0;
 
-  // Position targets for the joint servos; fixed and frozen joints ignore theirs.
-  void set_joint_target(int joint, double position);
+  // Position targets for the joint servos; fixed and frozen joints ignore theirs. A target
+  // beyond a joint limit is clamped to it; a non-finite one throws std::invalid_argument.
+  virtual void set_joint_target(int joint, double position) = 0;
   void set_joint_targets(std::span<const double> positions);  // one per model joint
 
   // Advances by exactly one physics step of settings().solver.time_step.
-  void step();
-  // A force (N, world frame) on the pelvis's centre of mass during the next step only, as
-  // Bullet clears applied forces after every step: a push.
-  void push_base(const Eigen::Vector3d& force);
-  std::int64_t step_count() const;
+  virtual void step() = 0;
+  // A force (N, world frame) on the pelvis's centre of mass during the next step only: a push.
+  virtual void push_base(const Eigen::Vector3d& force) = 0;
+  virtual std::int64_t step_count() const = 0;
   double time() const;
 
-  BaseState base_state() const;
-  // Pose of a link frame (the URDF link frame, not Bullet's COM frame) in the world.
-  Eigen::Isometry3d link_pose(int link) const;
-  double joint_position(int joint) const;  // frozen joints report their locked position
-  double joint_velocity(int joint) const;
+  virtual BaseState base_state() const = 0;
+  // Pose of a link frame (the URDF link frame, not the engine's COM frame) in the world.
+  virtual Eigen::Isometry3d link_pose(int link) const = 0;
+  virtual double joint_position(int joint) const = 0;  // frozen joints: their locked position
+  virtual double joint_velocity(int joint) const = 0;
   std::vector<double> joint_positions() const;
   // Pad forces of the last step (all zero before the first).
-  const PadForces& pad_forces() const;
+  virtual const PadForces& pad_forces() const = 0;
   // The same through the FSR low-pass (settings().fsr_filter_time_constant), starting at 0.
-  const PadForces& filtered_pad_forces() const;
+  virtual const PadForces& filtered_pad_forces() const = 0;
 
-  // Why the state is no longer physical (non-finite or beyond settings().divergence), or
-  // nullopt while it is fine.
+  // Why the state is no longer physical (non-finite, beyond settings().divergence, or
+  // refused by the engine), or nullopt while it is fine.
   std::optional<std::string> divergence() const;
 
- private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+ protected:
+  // What the engine itself found wrong with the last step, checked before the limits.
+  virtual std::optional<std::string> engine_divergence() const { return std::nullopt; }
 };
+
+// Builds the world of settings.engine. Throws std::invalid_argument on settings no engine can
+// build (no model, a wrong number of initial positions, a non-positive step) and
+// std::runtime_error when the engine refuses the model.
+std::unique_ptr<World> make_world(std::shared_ptr<const RobotModel> model,
+                                  const WorldSettings& settings, const InitialState& initial);
+
+// Where the pelvis starts: over initial.base_xy, turned by base_yaw, high enough that the
+// lowest collision shape floats initial.ground_clearance above the (possibly sloped) ground.
+Eigen::Isometry3d initial_pelvis_pose(const RobotModel& model, const WorldSettings& settings,
+                                      const InitialState& initial);
+
+// The unit normal of the ground plane through the origin (+z on flat ground).
+Eigen::Vector3d ground_normal(const WorldSettings& settings);
+
+// One step of the FSR's first-order low-pass: filtered += dt / (tau + dt) * (raw - filtered).
+void low_pass_pad_forces(const PadForces& raw, double time_constant, double dt,
+                         PadForces& filtered);
 
 }  // namespace evocpg::sim

@@ -13,3 +13,4 @@ evocpg_add_test(sim_leg_ik_test SOURCES leg_ik_test.cpp LIBS evocpg_sim)
 evocpg_add_test(sim_world_test SOURCES world_test.cpp LIBS evocpg_sim)
 
 evocpg_add_test(sim_walk_test SOURCES walk_test.cpp LIBS evocpg_sim LABEL integration)
+evocpg_add_test(sim_mujoco_world_test SOURCES mujoco_world_test.cpp LIBS evocpg_sim)

@@ -1,4 +1,4 @@
-// The walking rollout (eqs 1-24 on HSR-IX in Bullet): scoring, failure statuses, determinism,
+// The walking rollout (eqs 1-24 on HSR-IX in both engines): scoring, failure statuses, determinism,
 // and the paper's double-support claim on short walks.
 #include "sim/walk.hpp"
 
@@ -32,8 +32,9 @@ cpg::CpgModel fig7_cpg(double uz) {
   return *built.model;
 }
 
-WalkSettings short_walk(double seconds) {
+WalkSettings short_walk(double seconds, Engine engine) {
   WalkSettings s;
+  s.world.engine = engine;
   s.world.solver.iterations = 50;
   s.duration = seconds;
   return s;
@@ -45,7 +46,18 @@ Evaluation without_wall_times(Evaluation e) {
   return e;
 }
 
-TEST(Walk, IsBitIdenticalForTheSameInputs) {
+// What both engines must give alike: the paper's claims, scoring, determinism, statuses.
+class EveryEngine : public ::testing::TestWithParam<Engine> {
+ protected:
+  WalkSettings short_walk(double seconds) const { return sim::short_walk(seconds, GetParam()); }
+};
+
+INSTANTIATE_TEST_SUITE_P(Walk, EveryEngine, ::testing::Values(Engine::bullet, Engine::mujoco),
+                         [](const ::testing::TestParamInfo<Engine>& info) {
+                           return info.param == Engine::bullet ? "Bullet" : "Mujoco";
+                         });
+
+TEST_P(EveryEngine, IsBitIdenticalForTheSameInputs) {
   const cpg::CpgModel cpg = fig7_cpg(0.4);
   WalkSettings settings = short_walk(2.0);
   settings.feedback_enabled = true;
@@ -60,7 +72,7 @@ TEST(Walk, IsBitIdenticalForTheSameInputs) {
 
 // The paper's claim (Fig. 7): u_z = 0.4 walks with more than 20 % double support; u_z = 0 has
 // under 5 % and, on this robot, falls within its first steps.
-TEST(Walk, DoubleSupportBandMakesTheWalk) {
+TEST_P(EveryEngine, DoubleSupportBandMakesTheWalk) {
   const Evaluation banded = walk(hsr_ix(), fig7_cpg(0.4), short_walk(8.0)).evaluation;
   EXPECT_EQ(banded.status, EvalStatus::ok);
   EXPECT_EQ(banded.metrics.at("fell"), 0.0);
@@ -77,7 +89,7 @@ TEST(Walk, DoubleSupportBandMakesTheWalk) {
   EXPECT_GT(plain.fitness, 1000.0);
 }
 
-TEST(Walk, EquationTwentyFourSumsSampledAttitude) {
+TEST_P(EveryEngine, EquationTwentyFourSumsSampledAttitude) {
   const Evaluation e = walk(hsr_ix(), fig7_cpg(0.4), short_walk(2.0)).evaluation;
   const double samples = 2.0 / 0.01;
   EXPECT_NEAR(e.metrics.at("pitch_abs_mean"), e.metrics.at("f_p") / samples * 180.0 / M_PI, 1e-9);
@@ -86,7 +98,7 @@ TEST(Walk, EquationTwentyFourSumsSampledAttitude) {
   EXPECT_DOUBLE_EQ(e.metrics.at("sim_time"), 2.0);
 }
 
-TEST(Walk, AHardLateralPushFellsTheRobotAndASoftOneDoesNot) {
+TEST_P(EveryEngine, AHardLateralPushFellsTheRobotAndASoftOneDoesNot) {
   const cpg::CpgModel cpg = fig7_cpg(0.4);
   WalkSettings settings = short_walk(5.0);
   const Evaluation unpushed = without_wall_times(walk(hsr_ix(), cpg, settings).evaluation);
@@ -102,7 +114,7 @@ TEST(Walk, AHardLateralPushFellsTheRobotAndASoftOneDoesNot) {
   EXPECT_GT(hard.metrics.at("time_walked"), 2.0);  // it fell after the push, not before
 }
 
-TEST(Walk, WalksUpAndDownATwoDegreeSlope) {
+TEST_P(EveryEngine, WalksUpAndDownATwoDegreeSlope) {
   for (const double slope : {0.0349, -0.0349}) {
     WalkSettings settings = short_walk(5.0);
     settings.world.ground_slope = slope;
@@ -114,7 +126,7 @@ TEST(Walk, WalksUpAndDownATwoDegreeSlope) {
 
 // A slope rising behind the robot (direction pi) is the downhill slope of the walking
 // direction, and one rising to a side makes the robot drift down it.
-TEST(Walk, ASlopeRisesTowardsItsDirection) {
+TEST_P(EveryEngine, ASlopeRisesTowardsItsDirection) {
   WalkSettings downhill = short_walk(3.0);
   downhill.world.ground_slope = -0.0349;
   WalkSettings behind = short_walk(3.0);
@@ -139,7 +151,7 @@ TEST(Walk, ASlopeRisesTowardsItsDirection) {
 
 // What scripts/animate_walk.py draws: every link's origin, the feet on the ground and the
 // head above the pelvis.
-TEST(Walk, TraceRecordsEveryLinkOrigin) {
+TEST_P(EveryEngine, TraceRecordsEveryLinkOrigin) {
   WalkSettings settings = short_walk(0.5);
   settings.record_trace = true;
   const WalkResult result = walk(hsr_ix(), fig7_cpg(0.4), settings);
@@ -155,7 +167,7 @@ TEST(Walk, TraceRecordsEveryLinkOrigin) {
   }
 }
 
-TEST(Walk, ExplodingPhysicsIsAStatusNotACrash) {
+TEST_P(EveryEngine, ExplodingPhysicsIsAStatusNotACrash) {
   WalkSettings settings = short_walk(1.0);
   settings.world.divergence.max_base_speed = 1e-9;  // any motion counts as a blow-up
   settings.settle = 0.0;
@@ -165,7 +177,7 @@ TEST(Walk, ExplodingPhysicsIsAStatusNotACrash) {
   EXPECT_DOUBLE_EQ(e.fitness, 2.0 * settings.fall_penalty);
 }
 
-TEST(Walk, ControlPeriodMustBeWholePhysicsSteps) {
+TEST_P(EveryEngine, ControlPeriodMustBeWholePhysicsSteps) {
   WalkSettings settings = short_walk(1.0);
   settings.control_period = 0.0015;
   const Evaluation e = walk(hsr_ix(), fig7_cpg(0.4), settings).evaluation;
@@ -173,7 +185,7 @@ TEST(Walk, ControlPeriodMustBeWholePhysicsSteps) {
   EXPECT_THAT(e.reason, HasSubstr("whole number of physics steps"));
 }
 
-TEST(Walk, TraceRecordsEveryControlPeriod) {
+TEST_P(EveryEngine, TraceRecordsEveryControlPeriod) {
   WalkSettings settings = short_walk(1.0);
   settings.record_trace = true;
   const WalkResult r = walk(hsr_ix(), fig7_cpg(0.4), settings);

@@ -30,6 +30,11 @@ std::shared_ptr<const RobotModel> hsr_ix() {
   return model;
 }
 
+WorldSettings in_engine(Engine engine, WorldSettings settings = {}) {
+  settings.engine = engine;
+  return settings;
+}
+
 InitialState walking_ready() {
   InitialState initial;
   initial.joint_positions = walking_ready_pose(*hsr_ix(), kZc);
@@ -68,7 +73,8 @@ struct StandingResult {
 
 // Holds the walking-ready pose for 3 s and averages the pad forces over the last second.
 StandingResult stand_for_3s(const WorldSettings& settings) {
-  World world(hsr_ix(), settings, walking_ready());
+  const std::unique_ptr<World> built = make_world(hsr_ix(), settings, walking_ready());
+  World& world = *built;
   StandingResult result;
   result.start = world.base_state();
   run(world, 2.0);
@@ -94,8 +100,26 @@ void expect_stood_still(const StandingResult& result) {
   EXPECT_LT(std::abs(result.end.yaw), 0.01);
 }
 
-TEST(World, StartsWithTheSolesOnTheGround) {
-  World world(hsr_ix(), WorldSettings{}, walking_ready());
+// What both engines must do alike: everything the walk, the IK and f2 rely on.
+class EveryEngine : public ::testing::TestWithParam<Engine> {
+ protected:
+  WorldSettings settings() const { return in_engine(GetParam()); }
+  std::unique_ptr<World> build(const WorldSettings& settings, const InitialState& initial) const {
+    return make_world(hsr_ix(), in_engine(GetParam(), settings), initial);
+  }
+  std::unique_ptr<World> build(const InitialState& initial = walking_ready()) const {
+    return build(WorldSettings{}, initial);
+  }
+};
+
+INSTANTIATE_TEST_SUITE_P(World, EveryEngine, ::testing::Values(Engine::bullet, Engine::mujoco),
+                         [](const ::testing::TestParamInfo<Engine>& info) {
+                           return info.param == Engine::bullet ? "Bullet" : "Mujoco";
+                         });
+
+TEST_P(EveryEngine, StartsWithTheSolesOnTheGround) {
+  const std::unique_ptr<World> built = build();
+  World& world = *built;
   const BaseState base = world.base_state();
   EXPECT_NEAR(base.position.z(), kZc + 0.030 + 1e-4, 1e-12);
   EXPECT_TRUE(base.orientation.toRotationMatrix().isIdentity(1e-12));
@@ -106,7 +130,8 @@ TEST(World, StartsWithTheSolesOnTheGround) {
 }
 
 // The multibody's COM-centred link frames, mapped back, must give the URDF's kinematics.
-void expect_link_poses_match_the_model(const std::shared_ptr<const RobotModel>& model) {
+void expect_link_poses_match_the_model(const std::shared_ptr<const RobotModel>& model,
+                                       Engine engine) {
   Rng rng(3);
   InitialState initial;
   for (const Joint& joint : model->joints()) {
@@ -114,7 +139,8 @@ void expect_link_poses_match_the_model(const std::shared_ptr<const RobotModel>& 
   }
   initial.base_xy = Eigen::Vector2d(0.3, -0.2);
   initial.base_yaw = 0.7;
-  const World world(model, WorldSettings{}, initial);
+  const std::unique_ptr<const World> built = make_world(model, in_engine(engine), initial);
+  const World& world = *built;
   const Eigen::Isometry3d pelvis = world.link_pose(0);
   EXPECT_NEAR(pelvis.translation().x(), 0.3, 1e-12);
   EXPECT_NEAR(world.base_state().yaw, 0.7, 1e-12);
@@ -129,11 +155,11 @@ void expect_link_poses_match_the_model(const std::shared_ptr<const RobotModel>& 
   }
 }
 
-TEST(World, LinkPosesMatchTheModel) {
-  expect_link_poses_match_the_model(hsr_ix());
+TEST_P(EveryEngine, LinkPosesMatchTheModel) {
+  expect_link_poses_match_the_model(hsr_ix(), GetParam());
 }
 
-TEST(World, LinkPosesMatchTheModelWithRotatedInertia) {
+TEST_P(EveryEngine, LinkPosesMatchTheModelWithRotatedInertia) {
   std::ifstream in(std::filesystem::path(EVOCPG_SOURCE_DIR) / "sim/models/hsr_ix.urdf");
   std::ostringstream text;
   text << in.rdbuf();
@@ -150,11 +176,11 @@ TEST(World, LinkPosesMatchTheModelWithRotatedInertia) {
                "value=\"0.3\"/>\n      <inertia ixx=\"3.381250e-04\" ixy=\"2e-5\" "
                "ixz=\"-1e-5\"");
   expect_link_poses_match_the_model(
-      std::make_shared<const RobotModel>(RobotModel::from_string(urdf)));
+      std::make_shared<const RobotModel>(RobotModel::from_string(urdf)), GetParam());
 }
 
-TEST(World, StandsThreeSecondsWithEvenPadForces) {
-  const StandingResult result = stand_for_3s(WorldSettings{});
+TEST_P(EveryEngine, StandsThreeSecondsWithEvenPadForces) {
+  const StandingResult result = stand_for_3s(settings());
   expect_stood_still(result);
 
   const double weight = hsr_ix()->total_mass() * kGravity;
@@ -179,16 +205,17 @@ TEST(World, StandsOnRigidPadsToo) {
   EXPECT_NEAR(total_force(result.mean_forces), weight, 0.02 * weight);
 }
 
-TEST(World, StandsWithTheUpperBodyFrozen) {
+TEST_P(EveryEngine, StandsWithTheUpperBodyFrozen) {
   const RobotModel& model = *hsr_ix();
-  WorldSettings settings;
+  WorldSettings settings = this->settings();
   settings.frozen_joints = still_upper_body_joints(model);
   ASSERT_EQ(settings.frozen_joints.size(), 12u);
   InitialState initial = walking_ready();
   const int elbow = model.joint_index("l_elbow_pitch");
   initial.joint_positions[static_cast<std::size_t>(elbow)] = -0.5;
 
-  World world(hsr_ix(), settings, initial);
+  const std::unique_ptr<World> built = build(settings, initial);
+  World& world = *built;
   world.set_joint_target(elbow, 0.0);  // ignored: the elbow is locked
   run(world, 1.0);
   EXPECT_DOUBLE_EQ(world.joint_position(elbow), -0.5);
@@ -224,8 +251,10 @@ TEST(World, MergedRigidLinksAreTheSameRobot) {
   initial.joint_positions[static_cast<std::size_t>(elbow)] = -0.5;
   initial.joint_positions[static_cast<std::size_t>(shoulder)] = 0.3;
 
-  World a(hsr_ix(), separate, initial);
-  World b(hsr_ix(), merged, initial);
+  const std::unique_ptr<World> built_a = make_world(hsr_ix(), separate, initial);
+  const std::unique_ptr<World> built_b = make_world(hsr_ix(), merged, initial);
+  World& a = *built_a;
+  World& b = *built_b;
   EXPECT_LT(largest_link_offset(a, b), 1e-12);
   EXPECT_EQ(a.joint_positions(), b.joint_positions());
   EXPECT_NEAR((a.base_state().position - b.base_state().position).norm(), 0.0, 1e-12);
@@ -243,11 +272,12 @@ TEST(World, MergedRigidLinksAreTheSameRobot) {
 
 // Knocked over, the robot comes to rest on its body; without body contact only the feet
 // touch the ground, and the body sinks through it.
-TEST(World, WithoutBodyContactOnlyTheFeetMeetTheGround) {
-  const auto lowest_pelvis = [](bool body_contact) {
-    WorldSettings settings;
+TEST_P(EveryEngine, WithoutBodyContactOnlyTheFeetMeetTheGround) {
+  const auto lowest_pelvis = [this](bool body_contact) {
+    WorldSettings settings = this->settings();
     settings.body_contact = body_contact;
-    World world(hsr_ix(), settings, walking_ready());
+    const std::unique_ptr<World> built = build(settings, walking_ready());
+    World& world = *built;
     double lowest = world.base_state().position.z();
     for (int i = 0; i < 2000; ++i) {
       if (i < 100) world.push_base(Eigen::Vector3d(0.0, 60.0, 0.0));
@@ -277,9 +307,10 @@ TEST(World, SolverOptionsChangeTheStepsAndTheRobotStillStands) {
   }
 }
 
-TEST(World, ServosTrackTargetsWithinLimits) {
+TEST_P(EveryEngine, ServosTrackTargetsWithinLimits) {
   const RobotModel& model = *hsr_ix();
-  World world(hsr_ix(), WorldSettings{}, walking_ready());
+  const std::unique_ptr<World> built = build();
+  World& world = *built;
   const int shoulder = model.joint_index("r_shoulder_pitch");
   const int elbow = model.joint_index("r_elbow_pitch");
   world.set_joint_target(shoulder, -0.6);
@@ -300,14 +331,15 @@ TEST(World, ServosTrackTargetsWithinLimits) {
 // Every servo must move its own joint: a constraint whose links both lack a collider is in no
 // simulation island and Bullet never solves it (the hip roll joints sit between two
 // geometry-less housings). In free fall nothing but the servo moves a joint.
-TEST(World, EveryServoDrivesItsJointInFreeFall) {
+TEST_P(EveryEngine, EveryServoDrivesItsJointInFreeFall) {
   const RobotModel& model = *hsr_ix();
   for (int j = 0; j < model.joint_count(); ++j) {
     const Joint& joint = model.joint(j);
     if (!joint.movable()) continue;
     InitialState initial = walking_ready();
     initial.ground_clearance = 2.0;
-    World world(hsr_ix(), WorldSettings{}, initial);
+    const std::unique_ptr<World> built = build(initial);
+    World& world = *built;
     const double start = initial.joint_positions[static_cast<std::size_t>(j)];
     const double target = std::clamp(start + 0.2, joint.lower, joint.upper);
     world.set_joint_target(j, target);
@@ -316,10 +348,11 @@ TEST(World, EveryServoDrivesItsJointInFreeFall) {
   }
 }
 
-TEST(World, PadsReadZeroInTheAirAndTheWeightAfterLanding) {
+TEST_P(EveryEngine, PadsReadZeroInTheAirAndTheWeightAfterLanding) {
   InitialState initial = walking_ready();
   initial.ground_clearance = 0.05;
-  World world(hsr_ix(), WorldSettings{}, initial);
+  const std::unique_ptr<World> built = build(initial);
+  World& world = *built;
   run(world, 0.05);  // free fall of 1.2 cm: still in the air
   EXPECT_DOUBLE_EQ(total_force(world.pad_forces()), 0.0);
   run(world, 1.5);
@@ -352,9 +385,10 @@ struct Snapshot {
   std::vector<double> joints;
 };
 
-Snapshot run_scripted(double amplitude) {
+Snapshot run_scripted(Engine engine, double amplitude) {
   const InitialState initial = walking_ready();
-  World world(hsr_ix(), WorldSettings{}, initial);
+  const std::unique_ptr<World> built = make_world(hsr_ix(), in_engine(engine), initial);
+  World& world = *built;
   for (int step = 0; step < 2000; ++step) {
     world.set_joint_targets(targets_at(initial.joint_positions, step, amplitude));
     world.step();
@@ -371,26 +405,27 @@ Snapshot run_scripted(double amplitude) {
   return snapshot;
 }
 
-TEST(World, FreshWorldsAreBitIdentical) {
-  const Snapshot first = run_scripted(0.5);
-  const Snapshot second = run_scripted(0.5);
+TEST_P(EveryEngine, FreshWorldsAreBitIdentical) {
+  const Snapshot first = run_scripted(GetParam(), 0.5);
+  const Snapshot second = run_scripted(GetParam(), 0.5);
   EXPECT_EQ(std::memcmp(first.base.data(), second.base.data(), sizeof(first.base)), 0);
   ASSERT_EQ(first.joints.size(), second.joints.size());
   EXPECT_EQ(
       std::memcmp(first.joints.data(), second.joints.data(), first.joints.size() * sizeof(double)),
       0);
   // The comparison can tell runs apart: other targets give another state.
-  const Snapshot other = run_scripted(0.4);
+  const Snapshot other = run_scripted(GetParam(), 0.4);
   EXPECT_NE(std::memcmp(first.base.data(), other.base.data(), sizeof(first.base)), 0);
 }
 
-// Rollouts run in parallel during evolution; Bullet must keep no shared state that couples
+// Rollouts run in parallel during evolution; an engine must keep no shared state that couples
 // concurrent worlds.
-TEST(World, ConcurrentWorldsMatchASerialRun) {
-  const Snapshot serial = run_scripted(0.5);
+TEST_P(EveryEngine, ConcurrentWorldsMatchASerialRun) {
+  const Engine engine = GetParam();
+  const Snapshot serial = run_scripted(engine, 0.5);
   std::array<Snapshot, 2> in_threads;
-  std::thread first([&] { in_threads[0] = run_scripted(0.5); });
-  std::thread second([&] { in_threads[1] = run_scripted(0.5); });
+  std::thread first([&] { in_threads[0] = run_scripted(engine, 0.5); });
+  std::thread second([&] { in_threads[1] = run_scripted(engine, 0.5); });
   first.join();
   second.join();
   for (const Snapshot& snapshot : in_threads) {
@@ -401,38 +436,38 @@ TEST(World, ConcurrentWorldsMatchASerialRun) {
   }
 }
 
-TEST(World, DivergenceNamesTheReason) {
-  WorldSettings settings;
-  EXPECT_FALSE(World(hsr_ix(), settings, walking_ready()).divergence());
+TEST_P(EveryEngine, DivergenceNamesTheReason) {
+  WorldSettings settings = this->settings();
+  EXPECT_FALSE(build(settings, walking_ready())->divergence());
 
   settings.divergence.max_base_speed = 0.5;
   InitialState dropped = walking_ready();
   dropped.ground_clearance = 1.0;
-  World falling(hsr_ix(), settings, dropped);
-  for (int i = 0; i < 100; ++i) falling.step();  // 0.1 s of free fall: about 1 m/s
-  const std::optional<std::string> reason = falling.divergence();
+  const std::unique_ptr<World> falling = build(settings, dropped);
+  for (int i = 0; i < 100; ++i) falling->step();  // 0.1 s of free fall: about 1 m/s
+  const std::optional<std::string> reason = falling->divergence();
   ASSERT_TRUE(reason);
   EXPECT_THAT(*reason, HasSubstr("base speed"));
 
-  WorldSettings sunk;
+  WorldSettings sunk = this->settings();
   sunk.divergence.min_base_height = 0.5;
-  const std::optional<std::string> below = World(hsr_ix(), sunk, walking_ready()).divergence();
+  const std::optional<std::string> below = build(sunk, walking_ready())->divergence();
   ASSERT_TRUE(below);
   EXPECT_THAT(*below, HasSubstr("below the ground"));
 }
 
-TEST(World, RejectsInconsistentArguments) {
+TEST_P(EveryEngine, RejectsInconsistentArguments) {
   InitialState short_pose;
   short_pose.joint_positions = {0.0};
-  EXPECT_THROW(World(hsr_ix(), WorldSettings{}, short_pose), std::invalid_argument);
-  WorldSettings no_steps;
+  EXPECT_THROW(build(short_pose), std::invalid_argument);
+  WorldSettings no_steps = settings();
   no_steps.solver.time_step = 0.0;
-  EXPECT_THROW(World(hsr_ix(), no_steps, walking_ready()), std::invalid_argument);
-  EXPECT_THROW(World(nullptr, WorldSettings{}, walking_ready()), std::invalid_argument);
+  EXPECT_THROW(build(no_steps, walking_ready()), std::invalid_argument);
+  EXPECT_THROW(make_world(nullptr, settings(), walking_ready()), std::invalid_argument);
   // Thrown halfway through building: the partly built world must come apart cleanly.
-  WorldSettings bad_frozen;
+  WorldSettings bad_frozen = settings();
   bad_frozen.frozen_joints = {99};
-  EXPECT_THROW(World(hsr_ix(), bad_frozen, walking_ready()), std::out_of_range);
+  EXPECT_THROW(build(bad_frozen, walking_ready()), std::out_of_range);
 }
 
 }  // namespace

@@ -1,0 +1,134 @@
+// What only the MuJoCo engine has: the MJCF it builds from the RobotModel, the faults MuJoCo
+// itself reports, and its refusals. What both engines share is in world_test.cpp.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "sim/leg_ik.hpp"
+#include "sim/mujoco_model.hpp"
+#include "sim/walk.hpp"
+#include "sim/world.hpp"
+
+namespace evocpg::sim {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::shared_ptr<const RobotModel> hsr_ix() {
+  static const auto model = std::make_shared<const RobotModel>(
+      RobotModel::from_file(std::filesystem::path(EVOCPG_SOURCE_DIR) / "sim/models/hsr_ix.urdf"));
+  return model;
+}
+
+WorldSettings mujoco() {
+  WorldSettings settings;
+  settings.engine = Engine::mujoco;
+  return settings;
+}
+
+InitialState walking_ready() {
+  InitialState initial;
+  initial.joint_positions = walking_ready_pose(*hsr_ix(), 0.2395);
+  return initial;
+}
+
+int count_elements(const std::string& xml, const std::string& tag) {
+  int count = 0;
+  const std::string opening = "<" + tag + " ";
+  for (std::size_t at = xml.find(opening); at != std::string::npos;
+       at = xml.find(opening, at + 1)) {
+    ++count;
+  }
+  return count;
+}
+
+// One body per URDF link, a free base, one joint and one servo per joint that moves and is not
+// frozen, and the eight FSR pads by name.
+TEST(MujocoModel, IsTheRobotModelsRobot) {
+  const RobotModel& model = *hsr_ix();
+  const std::vector<int> frozen = still_upper_body_joints(model);
+  std::vector<std::optional<double>> locked(static_cast<std::size_t>(model.joint_count()));
+  for (int j : frozen) locked[static_cast<std::size_t>(j)] = 0.0;
+  int driven = 0;
+  for (int j = 0; j < model.joint_count(); ++j) {
+    if (model.joint(j).movable() && !locked[static_cast<std::size_t>(j)]) ++driven;
+  }
+  ASSERT_EQ(driven, 14);  // 12 leg joints and the two shoulder pitches
+
+  const std::string xml = mujoco_model_xml(model, mujoco(), locked);
+  EXPECT_EQ(count_elements(xml, "body"), model.link_count());
+  EXPECT_EQ(count_elements(xml, "freejoint"), 1);
+  EXPECT_EQ(count_elements(xml, "joint"), driven);
+  EXPECT_EQ(count_elements(xml, "motor") + count_elements(xml, "velocity"), driven);
+  for (Side side : kSides) {
+    for (int pad = 0; pad < kPadCount; ++pad) {
+      EXPECT_THAT(xml, HasSubstr("name=\"" + mujoco_pad_geom_name(model, side, pad) + "\""));
+    }
+  }
+  EXPECT_EQ(mujoco_pad_geom_name(model, Side::right, 0), "r_foot/fsr_front_left");
+}
+
+// A non-finite force makes a bad acceleration, after which MuJoCo resets the state to the
+// model's initial pose: a physical-looking state that is not the walk's, so it must be
+// reported, not walked on.
+TEST(MujocoWorld, ABadAccelerationIsDivergence) {
+  const std::unique_ptr<World> world = make_world(hsr_ix(), mujoco(), walking_ready());
+  world->step();
+  EXPECT_FALSE(world->divergence());
+  world->push_base(Eigen::Vector3d(std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0));
+  world->step();
+  const std::optional<std::string> reason = world->divergence();
+  ASSERT_TRUE(reason);
+  EXPECT_THAT(*reason, HasSubstr("MuJoCo: bad acceleration"));
+}
+
+TEST(MujocoWorld, ABlowUpIsAWalkStatusNotACrash) {
+  WalkSettings settings;
+  settings.world = mujoco();
+  settings.duration = 1.0;
+  settings.push = Push{0.2, std::numeric_limits<double>::infinity(), 0.1};
+  cpg::GaitParams gait;
+  gait.ax = 0.015;
+  gait.ay = 0.03;
+  gait.az = 0.01;
+  gait.uz = 0.4;
+  const cpg::CpgModelResult cpg = cpg::make_cpg_model(cpg::MatsuokaParams{}, gait);
+  ASSERT_TRUE(cpg.model);
+  const Evaluation e = walk(hsr_ix(), *cpg.model, settings).evaluation;
+  EXPECT_EQ(e.status, EvalStatus::physics_diverged);
+  EXPECT_THAT(e.reason, HasSubstr("MuJoCo"));
+}
+
+// What the MuJoCo compiler refuses fails the world's construction with its message, and
+// never reaches its default error handler (which ends the process).
+TEST(MujocoWorld, SettingsMujocoRefusesThrowWithItsMessage) {
+  WorldSettings settings = mujoco();
+  settings.mujoco.condim = 2;
+  try {
+    make_world(hsr_ix(), settings, walking_ready());
+    FAIL() << "condim 2 was accepted";
+  } catch (const std::runtime_error& error) {
+    EXPECT_THAT(error.what(), HasSubstr("MuJoCo"));
+    EXPECT_THAT(error.what(), HasSubstr("condim"));
+  }
+}
+
+// The engines differ in contact and servo models, not in the robot: standing still, both carry
+// the robot's weight at the same height within a millimetre.
+TEST(MujocoWorld, StandsWhereBulletStands) {
+  const auto stand = [](const WorldSettings& settings) {
+    const std::unique_ptr<World> world = make_world(hsr_ix(), settings, walking_ready());
+    for (int i = 0; i < 2000; ++i) world->step();
+    return world->base_state();
+  };
+  const BaseState bullet = stand(WorldSettings{});
+  const BaseState mujoco_state = stand(mujoco());
+  EXPECT_NEAR(mujoco_state.position.z(), bullet.position.z(), 1e-3);
+  EXPECT_LT((mujoco_state.position - bullet.position).head<2>().norm(), 2e-3);
+}
+
+}  // namespace
+}  // namespace evocpg::sim
