@@ -58,6 +58,23 @@ constexpr std::array kRealKeys{
     RealKey{"sim.ground_slope", [](WalkSpec& s, double v) { s.walk.world.ground_slope = v; }},
     RealKey{"sim.ground_slope_direction",
             [](WalkSpec& s, double v) { s.walk.world.ground_slope_direction = v; }},
+    RealKey{"mujoco.contact_time_constant",
+            [](WalkSpec& s, double v) { s.walk.world.mujoco.contact_time_constant = v; }},
+    RealKey{"mujoco.contact_damping_ratio",
+            [](WalkSpec& s, double v) { s.walk.world.mujoco.contact_damping_ratio = v; }},
+    RealKey{"mujoco.impedance_d0",
+            [](WalkSpec& s, double v) { s.walk.world.mujoco.contact_impedance[0] = v; }},
+    RealKey{"mujoco.impedance_dwidth",
+            [](WalkSpec& s, double v) { s.walk.world.mujoco.contact_impedance[1] = v; }},
+    RealKey{"mujoco.impedance_width",
+            [](WalkSpec& s, double v) { s.walk.world.mujoco.contact_impedance[2] = v; }},
+    RealKey{"mujoco.impratio", [](WalkSpec& s, double v) { s.walk.world.mujoco.impratio = v; }},
+    RealKey{"mujoco.tolerance", [](WalkSpec& s, double v) { s.walk.world.mujoco.tolerance = v; }},
+    RealKey{"mujoco.leg_servo_damping",
+            [](WalkSpec& s, double v) { s.walk.world.mujoco.leg_servo_damping = v; }},
+    RealKey{"mujoco.arm_servo_damping",
+            [](WalkSpec& s, double v) { s.walk.world.mujoco.upper_body_servo_damping = v; }},
+    RealKey{"mujoco.armature", [](WalkSpec& s, double v) { s.walk.world.mujoco.armature = v; }},
     RealKey{"walk.duration", [](WalkSpec& s, double v) { s.walk.duration = v; }},
     RealKey{"walk.settle", [](WalkSpec& s, double v) { s.walk.settle = v; }},
     RealKey{"walk.ramp", [](WalkSpec& s, double v) { s.walk.ramp = v; }},
@@ -159,6 +176,44 @@ std::vector<config::FieldSpec> walk_spec_keys() {
               "Build the upper-body joints the gait never moves (all but the shoulder "
               "pitches) as rigid."),
 
+      // The second engine (sim.engine: mujoco); see experiments/README.md, "Two engines".
+      // Added after runs were stored: at their defaults they leave a config's hash as it was.
+      added_later(choice("sim.engine", "bullet", {"bullet", "mujoco"},
+                         "Physics engine of the walk: Bullet (validated) or MuJoCo.")),
+      added_later(choice("mujoco.integrator", "euler", {"euler", "implicit"},
+                         "MuJoCo integrator: semi-implicit Euler (joint damping implicit) or "
+                         "implicit in velocity.")),
+      added_later(
+          choice("mujoco.solver", "newton", {"newton", "cg", "pgs"}, "MuJoCo constraint solver.")),
+      added_later(
+          choice("mujoco.cone", "pyramidal", {"pyramidal", "elliptic"}, "MuJoCo friction cone.")),
+      added_later(integer("mujoco.condim", 3, at_least(1), at_most(6),
+                          "Contact dimensionality: 1 frictionless, 3 sliding friction, 4 + "
+                          "torsional, 6 + rolling.")),
+      added_later(integer("mujoco.iterations", 50, at_least(1), at_most(1000),
+                          "MuJoCo constraint-solver iterations per step (at most).")),
+      added_later(real("mujoco.tolerance", 1e-8, at_least(0), below(1), "",
+                       "MuJoCo solver tolerance (relative improvement at which it stops).")),
+      added_later(real("mujoco.contact_time_constant", 0.003, above(0), at_most(1), "s",
+                       "solref[0] of the pad contacts: time constant of their spring-damper.")),
+      added_later(real("mujoco.contact_damping_ratio", 1.0, above(0), {}, "",
+                       "solref[1] of the pad contacts: damping ratio (1: critical).")),
+      added_later(real("mujoco.impedance_d0", 0.9, above(0), below(1), "",
+                       "solimp[0] of the pad contacts: impedance at zero penetration.")),
+      added_later(real("mujoco.impedance_dwidth", 0.95, above(0), below(1), "",
+                       "solimp[1] of the pad contacts: impedance at impedance_width.")),
+      added_later(real("mujoco.impedance_width", 0.001, above(0), {}, "m",
+                       "solimp[2] of the pad contacts: penetration over which it changes.")),
+      added_later(real("mujoco.impratio", 1.0, above(0), {}, "",
+                       "Frictional-to-normal constraint impedance ratio.")),
+      added_later(real("mujoco.leg_servo_damping", 50.0, above(0), {}, "N m s/rad",
+                       "Gain kv of the leg servos' velocity loop (force = kv (commanded - "
+                       "actual velocity), within the URDF effort).")),
+      added_later(real("mujoco.arm_servo_damping", 2.0, above(0), {}, "N m s/rad",
+                       "Gain kv of the upper-body servos' velocity loop.")),
+      added_later(real("mujoco.armature", 0.005, at_least(0), {}, "kg m^2",
+                       "Rotor inertia added to every driven joint.")),
+
       // The walk that f2 scores (eq 24).
       real("walk.duration", 30.0, above(0), at_most(kOneDay), "s",
            "Walking time after the settle."),
@@ -233,6 +288,23 @@ WalkSpec compile_walk_spec(const config::Config& config) {
   spec.walk.world.merge_rigid_links = config.boolean("sim.merge_rigid_links");
   spec.walk.world.body_contact = config.boolean("sim.body_contact");
   spec.soft_contact = config.boolean("sim.soft_contact");
+  sim::WorldSettings& world = spec.walk.world;
+  world.engine = config.text("sim.engine") == "mujoco" ? sim::Engine::mujoco : sim::Engine::bullet;
+  world.mujoco.integrator = config.text("mujoco.integrator") == "implicit"
+                                ? sim::MujocoSettings::Integrator::implicit
+                                : sim::MujocoSettings::Integrator::euler;
+  const std::string& solver = config.text("mujoco.solver");
+  world.mujoco.solver = solver == "cg"    ? sim::MujocoSettings::Solver::cg
+                        : solver == "pgs" ? sim::MujocoSettings::Solver::pgs
+                                          : sim::MujocoSettings::Solver::newton;
+  world.mujoco.elliptic_cone = config.text("mujoco.cone") == "elliptic";
+  const auto condim = config.integer("mujoco.condim");
+  if (condim != 1 && condim != 3 && condim != 4 && condim != 6) {
+    throw config::ConfigError(config.where("mujoco.condim"), "mujoco.condim",
+                              "must be 1, 3, 4 or 6, not " + std::to_string(condim));
+  }
+  world.mujoco.condim = static_cast<int>(condim);
+  world.mujoco.iterations = static_cast<int>(config.integer("mujoco.iterations"));
   return spec;
 }
 

@@ -605,6 +605,10 @@ std::string Config::canonical() const {
   for (const auto& [path, entry] : values_) {
     const FieldSpec* field = schema_->find(path);
     if (field && !field->affects_results) continue;
+    if (field && !field->hashed_at_default &&
+        to_text(entry.value) == to_text(field->default_value)) {
+      continue;
+    }
     out << path << ": " << to_text(entry.value) << '\n';
   }
   for (const auto& p : parameters_) {

@@ -50,6 +50,13 @@ inline FieldSpec presentation(FieldSpec field) {
   return field;
 }
 
+// A key added to a schema that stored runs were hashed without, whose default reproduces
+// what those runs computed: at its default it leaves Config::hash() unchanged.
+inline FieldSpec added_later(FieldSpec field) {
+  field.hashed_at_default = false;
+  return field;
+}
+
 constexpr Bound above(double v) {
   return {v, false};
 }

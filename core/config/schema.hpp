@@ -30,6 +30,9 @@ struct FieldSpec {
   // False for keys that cannot change any result (evaluator placement, trace output), so a
   // run keeps its identity when it is resumed with another evaluator.
   bool affects_results = true;
+  // False for keys added after runs were stored whose default keeps what came before: at the
+  // default they are left out of the canonical text, so those runs keep their hash and resume.
+  bool hashed_at_default = true;
 };
 
 class Schema {

@@ -14,6 +14,7 @@ namespace evocpg::config {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 std::string error_of(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
   try {
@@ -145,6 +146,30 @@ TEST(Config, HashIgnoresFormattingAndPresentationKeys) {
       Config::parse("cpg: {tau: 1.0000000000000002}\n", "c", {}, evocpg::evocpg_schema());
   EXPECT_NE(a.hash(), c.hash());
   EXPECT_EQ(a.hash().size(), 16u);
+}
+
+// sim.engine and mujoco.* came after runs were stored: at their defaults they must leave a
+// config's hash as it was (the literal is that config's hash before they existed), or no
+// stored run would resume; away from them they are part of what a run computes.
+TEST(Config, KeysAddedLaterLeaveTheHashOfStoredRunsAlone) {
+  const std::string text =
+      "objective: f2\ncpg: {tau: 1.3}\nparameters:\n  feedback.k1: {min: -0.005, max: 0.005, "
+      "bits: 8}\n";
+  const Config stored = Config::parse(text, "a", {}, evocpg::evocpg_schema());
+  EXPECT_EQ(stored.hash(), "3ad5213eed2b9157");
+  EXPECT_THAT(stored.canonical(), Not(HasSubstr("sim.engine")));
+  EXPECT_THAT(stored.canonical(), Not(HasSubstr("mujoco.")));
+  const Config explicit_default =
+      Config::parse(text + "sim: {engine: bullet}\nmujoco: {armature: 0.005}\n", "b", {},
+                    evocpg::evocpg_schema());
+  EXPECT_EQ(explicit_default.hash(), stored.hash());
+  const Config other =
+      Config::parse(text + "sim: {engine: mujoco}\n", "c", {}, evocpg::evocpg_schema());
+  EXPECT_NE(other.hash(), stored.hash());
+  EXPECT_THAT(other.canonical(), HasSubstr("sim.engine: \"mujoco\""));
+  const Config stiffer =
+      Config::parse(text + "mujoco: {armature: 0.01}\n", "d", {}, evocpg::evocpg_schema());
+  EXPECT_NE(stiffer.hash(), stored.hash());
 }
 
 TEST(Config, EffectiveYamlReadsBackToTheSameConfig) {
