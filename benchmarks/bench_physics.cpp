@@ -2,10 +2,11 @@
 //
 //   evocpg_sim_bench [--benchmark_filter=...]
 //
-// Arguments of BM_Step: solver iterations, whether the upper-body joints other than the
-// shoulder pitches are frozen (1) or motorised (0), and whether the pads are soft (1) or
-// rigid (0). The robot holds the walking-ready pose while its arms swing and its hips sway,
-// so motors, limits and the eight pad contacts are all active.
+// Arguments of BM_Step: the engine (0 Bullet, 1 MuJoCo), solver iterations (Bullet only),
+// whether the upper-body joints other than the shoulder pitches are frozen (1) or motorised
+// (0), and whether the pads are soft (1) or rigid (0; Bullet only). The robot holds the
+// walking-ready pose while its arms swing and its hips sway, so motors, limits and the eight pad
+// contacts are all active.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -30,13 +31,15 @@ std::shared_ptr<const RobotModel> hsr_ix() {
 void BM_Step(benchmark::State& state) {
   const RobotModel& model = *hsr_ix();
   WorldSettings settings;
-  settings.solver.iterations = static_cast<int>(state.range(0));
-  if (state.range(1) != 0) settings.frozen_joints = still_upper_body_joints(model);
-  if (state.range(2) == 0) settings.foot_contact.reset();
+  settings.engine = state.range(0) == 0 ? Engine::bullet : Engine::mujoco;
+  settings.solver.iterations = static_cast<int>(state.range(1));
+  if (state.range(2) != 0) settings.frozen_joints = still_upper_body_joints(model);
+  if (state.range(3) == 0) settings.foot_contact.reset();
   InitialState initial;
   initial.joint_positions = walking_ready_pose(model, 0.2395);
 
-  World world(hsr_ix(), settings, initial);
+  const std::unique_ptr<World> built = make_world(hsr_ix(), settings, initial);
+  World& world = *built;
   const int l_shoulder = model.joint_index("l_shoulder_pitch");
   const int r_shoulder = model.joint_index("r_shoulder_pitch");
   const int l_hip_roll = model.joint_index("l_hip_roll");
@@ -61,22 +64,27 @@ void BM_Step(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(steps) * dt, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Step)
-    ->ArgNames({"iterations", "frozen", "soft"})
-    ->ArgsProduct({{10, 20, 50}, {0, 1}, {1}})
-    ->Args({20, 0, 0})
-    ->Args({20, 1, 0})
+    ->ArgNames({"engine", "iterations", "frozen", "soft"})
+    ->ArgsProduct({{0}, {10, 20, 50}, {0, 1}, {1}})
+    ->Args({0, 20, 0, 0})
+    ->Args({0, 20, 1, 0})
+    ->ArgsProduct({{1}, {20}, {0, 1}, {1}})
     ->Unit(benchmark::kMicrosecond);
 
-// Cost of building a fresh world, paid once per rollout.
+// Cost of building a fresh world, paid once per rollout (for MuJoCo: generating the MJCF,
+// compiling it and making the simulation data). Argument: the engine (0 Bullet, 1 MuJoCo).
 void BM_BuildWorld(benchmark::State& state) {
   InitialState initial;
   initial.joint_positions = walking_ready_pose(*hsr_ix(), 0.2395);
+  WorldSettings settings;
+  settings.engine = state.range(0) == 0 ? Engine::bullet : Engine::mujoco;
+  settings.frozen_joints = still_upper_body_joints(*hsr_ix());
   for (auto _ : state) {
-    World world(hsr_ix(), WorldSettings{}, initial);
-    benchmark::DoNotOptimize(world.time());
+    const std::unique_ptr<World> world = make_world(hsr_ix(), settings, initial);
+    benchmark::DoNotOptimize(world->time());
   }
 }
-BENCHMARK(BM_BuildWorld)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BuildWorld)->ArgName("engine")->DenseRange(0, 1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace evocpg::sim

@@ -1,6 +1,6 @@
 // Simulated seconds per CPU second of the Fig. 7 walk on one core, at the default physics
-// settings, at the settings before the solver and model speed-ups, and with each speed-up
-// alone. CPU time, not wall time, so a loaded machine does not read as a slow walk; compare
+// settings, at the settings before the solver and model speed-ups, with each speed-up alone,
+// and in MuJoCo. CPU time, not wall time, so a loaded machine does not read as a slow walk; compare
 // the settings interleaved and as medians:
 //   build/benchmarks/evocpg_bench --benchmark_filter=Walk --benchmark_repetitions=5
 //     --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
@@ -33,7 +33,7 @@ std::vector<std::string> before_plus(std::vector<std::string> extra) {
   return overrides;
 }
 
-const std::array<PhysicsSetting, 8> kSettings = {{
+const std::array<PhysicsSetting, 10> kSettings = {{
     {"default", {}},
     {"before", kBeforeSpeedUps},
     {"before+warmstart20", before_plus({"sim.articulated_warmstarting=true", "sim.iterations=20"})},
@@ -42,6 +42,9 @@ const std::array<PhysicsSetting, 8> kSettings = {{
     {"before+feet_only_contact", before_plus({"sim.body_contact=false"})},
     {"default_2ms_40", {"sim.dt=0.002", "cpg.dt=0.002", "sim.iterations=40"}},
     {"default_rigid_pads", {"sim.soft_contact=false"}},
+    // The second engine at its defaults, and with the integrator it was first tried with.
+    {"mujoco", {"sim.engine=mujoco"}},
+    {"mujoco_implicit", {"sim.engine=mujoco", "mujoco.integrator=implicit"}},
 }};
 
 double thread_cpu_seconds() {
