@@ -133,5 +133,25 @@ TEST_F(RecordedResults, SmokeF2OverDdsWorkersAndLocalThreads) {
   expect_recorded("smoke", dds);
 }
 
+// The same optimisation in MuJoCo: bit-identical over DDS workers, over two local threads
+// and over one. (The recording is of Debian's MuJoCo 2.2.2.)
+TEST_F(RecordedResults, SmokeF2InMujocoOverDdsWorkersAndLocalThreads) {
+  const std::string config = std::string(EVOCPG_SOURCE_DIR) + "/configs/smoke.yaml";
+  const std::string domain = "evaluator.domain=" + std::to_string(use_loopback_domain());
+  evocpg({"run", config, "sim.engine=mujoco", domain, "--out", (dir_ / "dds").string()});
+  evocpg({"run", config, "sim.engine=mujoco", "evaluator.kind=local", "--jobs", "2", "--out",
+          (dir_ / "local").string()});
+  evocpg({"run", config, "sim.engine=mujoco", "evaluator.kind=local", "--jobs", "1", "--out",
+          (dir_ / "serial").string()});
+  const nlohmann::json dds = stored_run(dir_ / "dds");
+  EXPECT_EQ(stored_run(dir_ / "local"), dds);
+  EXPECT_EQ(stored_run(dir_ / "serial"), dds);
+  // Another engine, another walk: not Bullet's recorded history.
+  const nlohmann::json bullet = nlohmann::json::parse(
+      read_text(fs::path(EVOCPG_SOURCE_DIR) / "tests/cli/recorded/smoke.json"));
+  EXPECT_NE(dds.at("history"), bullet.at("history"));
+  expect_recorded("smoke_mujoco", dds);
+}
+
 }  // namespace
 }  // namespace evocpg::testing
