@@ -1,4 +1,4 @@
-#include "sim/bullet_world.hpp"
+#include "sim/engines.hpp"
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>

@@ -108,7 +108,8 @@ class MjcfBuilder {
     add_defaults(root);
     TiXmlElement* world = add(root, "worldbody");
     add_ground(world);
-    add_link(world, 0, initial_root_pose());
+    // The base is placed by the World from its InitialState, not by the model.
+    add_link(world, 0, Eigen::Isometry3d::Identity());
     add_actuators(root);
     TiXmlPrinter printer;
     printer.SetIndent("  ");
@@ -117,9 +118,6 @@ class MjcfBuilder {
   }
 
  private:
-  // The base is placed by the World from its InitialState, not by the model.
-  static Eigen::Isometry3d initial_root_pose() { return Eigen::Isometry3d::Identity(); }
-
   void add_options(TiXmlElement* root) const {
     const MujocoSettings& mj = settings_.mujoco;
     TiXmlElement* option = add(root, "option");
@@ -204,7 +202,7 @@ class MjcfBuilder {
           element->SetAttribute("limited", "true");
           element->SetAttribute("range", numbers({joint.lower, joint.upper}));
         }
-        if (servo_as_joint_damping() && joint.movable()) {
+        if (servo_as_joint_damping()) {
           element->SetAttribute("damping", number(servo_damping(joint)));
         }
         if (settings_.mujoco.armature > 0.0) {

@@ -1,4 +1,4 @@
-#include "sim/mujoco_world.hpp"
+#include "sim/engines.hpp"
 
 #include <mujoco/mujoco.h>
 

@@ -275,7 +275,7 @@ WalkResult walk(const std::shared_ptr<const RobotModel>& model, const cpg::CpgMo
     if (fell) e.reason = "fell after " + std::to_string(time_walked) + " s";
   }
   // The only metrics that are not a function of the inputs: how long this machine took, in
-  // all and inside Bullet (the rest is CPG, IK, FSR feedback and bookkeeping).
+  // all and inside the physics engine (the rest is CPG, IK, FSR feedback and bookkeeping).
   e.metrics["wall_time"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   e.metrics["wall_time_physics"] = physics_wall_s;

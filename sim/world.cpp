@@ -4,8 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sim/bullet_world.hpp"
-#include "sim/mujoco_world.hpp"
+#include "sim/engines.hpp"
 
 namespace evocpg::sim {
 

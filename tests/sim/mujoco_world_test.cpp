@@ -11,17 +11,12 @@
 #include "sim/mujoco_model.hpp"
 #include "sim/walk.hpp"
 #include "sim/world.hpp"
+#include "tests/sim/hsr_ix.hpp"
 
 namespace evocpg::sim {
 namespace {
 
 using ::testing::HasSubstr;
-
-std::shared_ptr<const RobotModel> hsr_ix() {
-  static const auto model = std::make_shared<const RobotModel>(
-      RobotModel::from_file(std::filesystem::path(EVOCPG_SOURCE_DIR) / "sim/models/hsr_ix.urdf"));
-  return model;
-}
 
 WorldSettings mujoco() {
   WorldSettings settings;

@@ -8,17 +8,12 @@
 #include <filesystem>
 
 #include "cpg/cpg_controller.hpp"
+#include "tests/sim/hsr_ix.hpp"
 
 namespace evocpg::sim {
 namespace {
 
 using ::testing::HasSubstr;
-
-std::shared_ptr<const RobotModel> hsr_ix() {
-  static const auto model = std::make_shared<const RobotModel>(
-      RobotModel::from_file(std::filesystem::path(EVOCPG_SOURCE_DIR) / "sim/models/hsr_ix.urdf"));
-  return model;
-}
 
 // Fig. 7's CPG (A_x = 1.5 cm, A_y = 3 cm, A_z = 1 cm, A_tau = 1) with the given u_z.
 cpg::CpgModel fig7_cpg(double uz) {

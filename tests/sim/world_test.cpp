@@ -15,6 +15,7 @@
 #include "core/eval/random.hpp"
 #include "sim/leg_ik.hpp"
 #include "sim/walk.hpp"
+#include "tests/sim/hsr_ix.hpp"
 
 namespace evocpg::sim {
 namespace {
@@ -23,12 +24,6 @@ using ::testing::HasSubstr;
 
 constexpr double kZc = 0.2395;
 constexpr double kGravity = 9.81;
-
-std::shared_ptr<const RobotModel> hsr_ix() {
-  static const auto model = std::make_shared<const RobotModel>(
-      RobotModel::from_file(std::filesystem::path(EVOCPG_SOURCE_DIR) / "sim/models/hsr_ix.urdf"));
-  return model;
-}
 
 WorldSettings in_engine(Engine engine, WorldSettings settings = {}) {
   settings.engine = engine;
