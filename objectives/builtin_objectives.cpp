@@ -101,7 +101,7 @@ std::vector<ObjectiveType> builtin_objectives() {
   return {
       {"f1", "eq 23 (no physics)", walk_spec_keys(), walk_spec_count_limits(),
        over_config_keys<F1Objective>},
-      {"f2", "eq 24 (a walk of HSR-IX in Bullet)", walk_spec_keys(), walk_spec_count_limits(),
+      {"f2", "eq 24 (a walk of HSR-IX in Bullet or MuJoCo)", walk_spec_keys(), walk_spec_count_limits(),
        over_config_keys<F2Objective>},
       dejong_type(DeJongFunction::kSphere, "De Jong F1"),
       dejong_type(DeJongFunction::kRosenbrock, "De Jong F2"),

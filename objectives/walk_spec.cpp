@@ -139,27 +139,28 @@ std::vector<config::FieldSpec> walk_spec_keys() {
               "follows neuron i without feed); false integrates all eight neurons."),
       real("f1.penalty", 100.0, {}, {}, "", "Fitness of a network that does not oscillate."),
 
-      // The robot in headless Bullet (f2 and its trace).
+      // The robot in headless physics (f2 and its trace): Bullet, or MuJoCo with sim.engine.
+      // The keys whose doc says "Bullet:" are Bullet's alone; MuJoCo's own are mujoco.*.
       text("sim.model", "", "URDF of the robot; empty is the built-in HSR-IX (sim/models)."),
       real("sim.dt", 0.001, at_least(kMinStep), at_most(0.01), "s", "Physics step."),
       integer("sim.iterations", 20, at_least(1), at_most(10000),
-              "Constraint-solver iterations per step (see experiments/README.md for the "
+              "Bullet: constraint-solver iterations per step (see experiments/README.md for the "
               "convergence study behind 20)."),
       boolean("sim.articulated_warmstarting", true,
-              "Start the solver's motor, limit and contact rows of the robot from last step's "
+              "Bullet: start the solver's motor, limit and contact rows of the robot from last step's "
               "impulses (Bullet's SOLVER_USE_ARTICULATED_WARMSTARTING)."),
       boolean("sim.implicit_cone_friction", false,
-              "Solve each contact's two friction directions as one cone row (Bullet's default) "
+              "Bullet: solve each contact's two friction directions as one cone row (its default) "
               "instead of two independent rows."),
       boolean("sim.merge_rigid_links", true,
-              "Build links behind frozen and fixed joints into their parent's body (one mass, "
+              "Bullet: build links behind frozen and fixed joints into their parent's body (one mass, "
               "one compound collider)."),
       boolean("sim.body_contact", false,
               "Links other than the feet collide with the ground (false: only the FSR feet do)."),
       boolean("sim.soft_contact", true,
-              "Damped-spring contact under the FSR pads (rigid pads when false)."),
-      real("sim.contact_stiffness", 3e4, above(0), {}, "N/m", "Pad contact stiffness."),
-      real("sim.contact_damping", 1e3, above(0), {}, "N s/m", "Pad contact damping."),
+              "Bullet: damped-spring contact under the FSR pads (rigid pads when false)."),
+      real("sim.contact_stiffness", 3e4, above(0), {}, "N/m", "Bullet: pad contact stiffness."),
+      real("sim.contact_damping", 1e3, above(0), {}, "N s/m", "Bullet: pad contact damping."),
       real("sim.friction", 1.0, at_least(0), {}, "", "Coulomb friction with the ground."),
       real("sim.leg_bandwidth", 50.0, above(0), {}, "1/s",
            "Position bandwidth of the leg servos (harmonic drives)."),
