@@ -46,6 +46,7 @@ add_library(evocpg_cli STATIC
   cli/trace_command.cpp
   cli/paper_experiment_command.cpp
   paper/animation.cpp
+  paper/engines.cpp
   paper/fig8.cpp
   paper/paper_experiment.cpp
   paper/robustness.cpp

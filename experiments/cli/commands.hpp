@@ -90,6 +90,7 @@ struct PaperExperimentArgs {
   bool full = false;
   std::vector<std::string> evaluator_settings;
   std::string source;
+  std::string engine;  // sim.engine of every walk; empty: the configs' own (Bullet)
 };
 
 void add_run(CLI::App& app, RunArgs& args);

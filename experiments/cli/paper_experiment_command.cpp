@@ -1,5 +1,6 @@
-// `evocpg experiment table1|fig6|fig7|fig8|robustness|animation|all`: the paper's Table I and
-// Figs 6-8 and the robustness trials, each into its own directory under --out.
+// `evocpg experiment table1|fig6|fig7|fig8|robustness|animation|engines|all`: the paper's
+// Table I and Figs 6-8, the robustness trials and the two-engine comparison, each into its own
+// directory under --out.
 #include <fmt/format.h>
 
 #include <chrono>
@@ -40,6 +41,10 @@ const std::vector<NamedExperiment>& experiments() {
        "the tuned feedback",
        &paper::robustness},
       {"animation", "An animated GIF of the best walk, side and front views", &paper::animation},
+      {"engines",
+       "Figs 7 and 8 and the robustness trials in Bullet and in MuJoCo, the same gaits side "
+       "by side, and gains tuned in one engine walked in the other",
+       &paper::engines},
   };
   return list;
 }
@@ -83,6 +88,10 @@ void add_paper_experiments(CLI::App& experiment, PaperExperimentArgs& args) {
                      ? std::string()
                      : "expected evaluator.KEY=VALUE, got " + setting;
         });
+    command
+        ->add_option("--engine", args.engine,
+                     "Physics engine of every walk (sim.engine), instead of the configs' own")
+        ->check(CLI::IsMember({"bullet", "mujoco"}));
     command->add_option("--source", args.source,
                         "Directory whose configs/ and scripts/ are used (default: evocpg's own, "
                         "the repository or <prefix>/share/evocpg)");
@@ -95,7 +104,8 @@ int paper_experiment_command(const PaperExperimentArgs& args) {
       args.source.empty() ? data_directory() : std::filesystem::path(args.source);
   const paper::ExperimentOptions options{
       args.out,   source,          args.workers, args.dds,
-      args.seeds, args.concurrent, args.full,    args.evaluator_settings};
+      args.seeds, args.concurrent, args.full,    args.evaluator_settings,
+      args.engine};
   install_stop_handlers();
   const auto started = std::chrono::steady_clock::now();
   bool plots_failed = false;

@@ -55,7 +55,9 @@ std::filesystem::path Experiment::file(const std::string& file) const {
 
 config::Config Experiment::load(const std::string& config_file,
                                 const std::vector<std::string>& overrides) const {
-  std::vector<std::string> all = overrides;
+  std::vector<std::string> all;
+  if (!options_.engine.empty()) all.push_back("sim.engine=" + options_.engine);
+  all.insert(all.end(), overrides.begin(), overrides.end());
   if (options_.dds) {
     all.push_back("evaluator.kind=dds");
     all.push_back(fmt::format("evaluator.spawn={}", options_.workers));

@@ -16,7 +16,7 @@ namespace evocpg {
 class EvaluatorProvider;
 }
 
-// `evocpg experiment table1|fig6|fig7|fig8|robustness|animation|all`: the paper's results
+// `evocpg experiment table1|fig6|fig7|fig8|robustness|animation|engines|all`: the paper's results
 // (and the robustness trials beyond it) regenerated into one directory, each as CSVs, PNGs
 // and a section of summary.json. experiments/README.md is the report built from them.
 namespace evocpg::paper {
@@ -35,6 +35,9 @@ struct ExperimentOptions {
   // evaluator.* overrides for every run (DDS domain, Cyclone configuration, timeouts): they
   // change where the work runs, never a result.
   std::vector<std::string> evaluator_settings;
+  // sim.engine of every config loaded (empty: the configs' own); an experiment's own
+  // overrides still win, so `engines` can walk one engine's gains in the other.
+  std::string engine;
 };
 
 // SIGINT/SIGTERM during an experiment: what is committed stays, exit status 130.
@@ -108,6 +111,9 @@ void fig8(Experiment& experiment);
 // Both need the gains of fig8 (and run it first when DIR has none).
 void robustness(Experiment& experiment);
 void animation(Experiment& experiment);
+// fig7, fig8 and robustness in each engine (DIR/engines/<engine>/, each with its own
+// summary.json), then the same gaits side by side and the tuned gains walked across engines.
+void engines(Experiment& experiment);
 
 // The tuned feedback gains Fig. 8 recorded in DIR, running fig8 first when there are none.
 std::vector<std::pair<std::string, double>> tuned_gains(Experiment& experiment);

@@ -251,6 +251,25 @@ TEST_F(Cli, ExperimentFig6WritesTraceFigureAndSummary) {
   EXPECT_GT(fig6.at("pelvis_lateral_excursion").get<double>(), 0.02);
 }
 
+// --engine walks every config of an experiment in that engine: Fig. 6's walk in MuJoCo is the
+// walk `eval` gives with sim.engine=mujoco, and not Bullet's.
+TEST_F(Cli, ExperimentEngineOptionWalksInThatEngine) {
+  const fs::path out = dir_ / "paper";
+  const Outcome o = evocpg("experiment fig6 --engine mujoco --out " + out.string());
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const nlohmann::json fig6 = nlohmann::json::parse(slurp(out / "summary.json")).at("fig6");
+  const std::string config = std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/fig7-uz04.yaml";
+  const auto f2_of = [&](const std::string& engine) {
+    const Outcome walked =
+        evocpg("eval --json " + config + " walk.duration=6 sim.engine=" + engine);
+    EXPECT_EQ(walked.exit_code, 0) << walked.err;
+    return nlohmann::json::parse(walked.out).at("fitness").get<double>();
+  };
+  EXPECT_EQ(fig6.at("f2").get<double>(), f2_of("mujoco"));
+  EXPECT_NE(fig6.at("f2").get<double>(), f2_of("bullet"));
+  EXPECT_NE(evocpg("experiment fig6 --engine ode --out " + out.string()).exit_code, 0);
+}
+
 // A plot that cannot be made is reported with exit status 1 after the numbers are written,
 // and an experiment's section replaces only its own in summary.json.
 TEST_F(Cli, ExperimentKeepsItsNumbersWhenAPlotFails) {
