@@ -1,5 +1,3 @@
-#include "sim/engines.hpp"
-
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletCollision/CollisionShapes/btCylinderShape.h>
@@ -19,6 +17,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/engines.hpp"
 #include "sim/leg_ik.hpp"
 
 namespace evocpg::sim {

@@ -1,5 +1,3 @@
-#include "sim/engines.hpp"
-
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
@@ -9,6 +7,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "sim/engines.hpp"
 #include "sim/mujoco_model.hpp"
 
 namespace evocpg::sim {

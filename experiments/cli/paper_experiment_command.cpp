@@ -21,6 +21,9 @@ struct NamedExperiment {
   const char* name;
   const char* description;
   ExperimentFunction run;
+  // Part of `all`. The engine comparison is not: it runs Figs 7 and 8 and the robustness
+  // trials again in each engine, which would double `all`'s time.
+  bool in_all = true;
 };
 
 // In the order `all` runs them: robustness and animation use Fig. 8's gains.
@@ -44,7 +47,7 @@ const std::vector<NamedExperiment>& experiments() {
       {"engines",
        "Figs 7 and 8 and the robustness trials in Bullet and in MuJoCo, the same gaits side "
        "by side, and gains tuned in one engine walked in the other",
-       &paper::engines},
+       &paper::engines, false},
   };
   return list;
 }
@@ -56,7 +59,7 @@ void add_paper_experiments(CLI::App& experiment, PaperExperimentArgs& args) {
   for (const NamedExperiment& named : experiments()) {
     commands.emplace_back(named.name, named.description);
   }
-  commands.emplace_back("all", "Every one of them, in this order, into one --out");
+  commands.emplace_back("all", "Every one of them but engines, in this order, into one --out");
   for (const auto& [name, description] : commands) {
     CLI::App* command = experiment.add_subcommand(name, description);
     command->add_option("--out", args.out, "Directory of the results (CSV, PNG, summary.json)")
@@ -111,7 +114,7 @@ int paper_experiment_command(const PaperExperimentArgs& args) {
   bool plots_failed = false;
   try {
     for (const NamedExperiment& named : experiments()) {
-      if (args.name != "all" && args.name != named.name) continue;
+      if (args.name == "all" ? !named.in_all : args.name != named.name) continue;
       const auto begun = std::chrono::steady_clock::now();
       paper::Experiment experiment(options, named.name);
       named.run(experiment);
