@@ -75,16 +75,6 @@ MassFrame mass_frame(const Inertial& inertial) {
   return frame;
 }
 
-Eigen::Isometry3d joint_motion(const Joint& joint, double position) {
-  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
-  if (joint.type == JointType::revolute || joint.type == JointType::continuous) {
-    motion.linear() = Eigen::AngleAxisd(position, joint.axis).toRotationMatrix();
-  } else if (joint.type == JointType::prismatic) {
-    motion.translation() = position * joint.axis;
-  }
-  return motion;
-}
-
 std::unique_ptr<btCollisionShape> make_shape(const Geometry& geometry) {
   if (const Box* box = std::get_if<Box>(&geometry)) {
     return std::make_unique<btBoxShape>(to_bt(0.5 * box->size));

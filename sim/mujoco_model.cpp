@@ -46,16 +46,6 @@ void set_pose(TiXmlElement* element, const Eigen::Isometry3d& pose) {
   element->SetAttribute("quat", quaternion_text(pose.linear()));
 }
 
-Eigen::Isometry3d joint_motion(const Joint& joint, double position) {
-  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
-  if (joint.type == JointType::prismatic) {
-    motion.translation() = position * joint.axis;
-  } else if (joint.movable()) {
-    motion.linear() = Eigen::AngleAxisd(position, joint.axis).toRotationMatrix();
-  }
-  return motion;
-}
-
 void add_inertial(TiXmlElement* body, const Inertial& inertial) {
   // fullinertia is read in the body frame, so the URDF's inertial rotation is applied here
   // and MuJoCo finds the principal axes itself.
@@ -202,8 +192,8 @@ class MjcfBuilder {
           element->SetAttribute("limited", "true");
           element->SetAttribute("range", numbers({joint.lower, joint.upper}));
         }
-        if (servo_as_joint_damping()) {
-          element->SetAttribute("damping", number(servo_damping(joint)));
+        if (mujoco_servo_damping_on_joint(settings_.mujoco)) {
+          element->SetAttribute("damping", number(mujoco_servo_damping(settings_.mujoco, joint)));
         }
         if (settings_.mujoco.armature > 0.0) {
           element->SetAttribute("armature", number(settings_.mujoco.armature));
@@ -232,20 +222,6 @@ class MjcfBuilder {
     }
   }
 
-  double servo_damping(const Joint& joint) const {
-    return joint.group == JointGroup::leg ? settings_.mujoco.leg_servo_damping
-                                          : settings_.mujoco.upper_body_servo_damping;
-  }
-
-  // The servo force kv (commanded velocity - qdot) has a damping term that must be integrated
-  // implicitly to stay stable on the light links at 1 kHz. The implicit integrator does so for
-  // an actuator's velocity gain; Euler only for joint damping, so with Euler the -kv qdot term
-  // is the joint's damping and the actuator a torque motor (the World keeps their sum within
-  // the effort limit).
-  bool servo_as_joint_damping() const {
-    return settings_.mujoco.integrator == MujocoSettings::Integrator::euler;
-  }
-
   // One actuator per driven joint. Implicit: a velocity servo, force = kv (ctrl - qdot) with
   // |force| <= effort and the World setting ctrl to the velocity Bullet's motor would ask for,
   // |ctrl| <= velocity limit. Euler: a motor whose torque ctrl the World sets to kv times
@@ -255,11 +231,12 @@ class MjcfBuilder {
     for (int j = 0; j < model_.joint_count(); ++j) {
       const Joint& joint = model_.joint(j);
       if (!joint.movable() || locked_[static_cast<std::size_t>(j)]) continue;
-      TiXmlElement* servo = add(actuators, servo_as_joint_damping() ? "motor" : "velocity");
+      const bool motor = mujoco_servo_damping_on_joint(settings_.mujoco);
+      TiXmlElement* servo = add(actuators, motor ? "motor" : "velocity");
       servo->SetAttribute("name", joint.name);
       servo->SetAttribute("joint", joint.name);
-      if (!servo_as_joint_damping()) {
-        servo->SetAttribute("kv", number(servo_damping(joint)));
+      if (!motor) {
+        servo->SetAttribute("kv", number(mujoco_servo_damping(settings_.mujoco, joint)));
         servo->SetAttribute("ctrllimited", "true");
         servo->SetAttribute("ctrlrange", numbers({-joint.velocity, joint.velocity}));
         servo->SetAttribute("forcelimited", "true");
@@ -280,6 +257,15 @@ std::string mujoco_pad_geom_name(const RobotModel& model, Side side, int pad) {
   const FsrPad& fsr = foot.pads.at(static_cast<std::size_t>(pad));
   return model.link(foot.link).name + "/" +
          model.link(foot.link).collisions.at(static_cast<std::size_t>(fsr.collision_index)).name;
+}
+
+double mujoco_servo_damping(const MujocoSettings& settings, const Joint& joint) {
+  return joint.group == JointGroup::leg ? settings.leg_servo_damping
+                                        : settings.upper_body_servo_damping;
+}
+
+bool mujoco_servo_damping_on_joint(const MujocoSettings& settings) {
+  return settings.integrator == MujocoSettings::Integrator::euler;
 }
 
 std::string mujoco_model_xml(const RobotModel& model, const WorldSettings& settings,

@@ -23,4 +23,14 @@ std::string mujoco_model_xml(const RobotModel& model, const WorldSettings& setti
 
 std::string mujoco_pad_geom_name(const RobotModel& model, Side side, int pad);
 
+// The gain kv of a joint's servo, kv (commanded velocity - qdot) within the joint's effort.
+double mujoco_servo_damping(const MujocoSettings& settings, const Joint& joint);
+
+// The servo's damping term -kv qdot must be integrated implicitly to stay stable on the light
+// links at 1 kHz. The implicit integrator does so for an actuator's velocity gain; Euler only
+// for joint damping. So with Euler (true here) the -kv qdot term is the joint's damping and
+// the actuator a torque motor, which the World sets so that their sum stays within the
+// effort; otherwise the actuator is a velocity servo.
+bool mujoco_servo_damping_on_joint(const MujocoSettings& settings);
+
 }  // namespace evocpg::sim

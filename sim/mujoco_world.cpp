@@ -268,10 +268,8 @@ class MujocoWorld final : public World {
   // stays within the effort limit.
   double servo_control(int joint) const {
     const Joint& model_joint = model_->joint(joint);
-    const MujocoSettings& mj = settings_.mujoco;
-    if (mj.integrator != MujocoSettings::Integrator::euler) return commanded_velocity(joint);
-    const double kv =
-        model_joint.group == JointGroup::leg ? mj.leg_servo_damping : mj.upper_body_servo_damping;
+    if (!mujoco_servo_damping_on_joint(settings_.mujoco)) return commanded_velocity(joint);
+    const double kv = mujoco_servo_damping(settings_.mujoco, model_joint);
     const double velocity =
         std::clamp(commanded_velocity(joint), -model_joint.velocity, model_joint.velocity);
     const double qdot = data_->qvel[mj_model_->jnt_dofadr[joint_[static_cast<std::size_t>(joint)]]];

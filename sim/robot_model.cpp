@@ -438,6 +438,16 @@ int RobotModel::joint_index(std::string_view name) const {
   return *index;
 }
 
+Eigen::Isometry3d joint_motion(const Joint& joint, double position) {
+  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+  if (joint.type == JointType::revolute || joint.type == JointType::continuous) {
+    motion.linear() = Eigen::AngleAxisd(position, joint.axis).toRotationMatrix();
+  } else if (joint.type == JointType::prismatic) {
+    motion.translation() = position * joint.axis;
+  }
+  return motion;
+}
+
 std::vector<Eigen::Isometry3d> link_poses(const RobotModel& model,
                                           std::span<const double> joint_positions) {
   if (joint_positions.size() != model.joints().size()) {
@@ -446,14 +456,9 @@ std::vector<Eigen::Isometry3d> link_poses(const RobotModel& model,
   std::vector<Eigen::Isometry3d> poses(model.links().size(), Eigen::Isometry3d::Identity());
   for (std::size_t j = 0; j < model.joints().size(); ++j) {
     const Joint& joint = model.joints()[j];
-    Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
-    if (joint.type == JointType::revolute || joint.type == JointType::continuous) {
-      motion.linear() = Eigen::AngleAxisd(joint_positions[j], joint.axis).toRotationMatrix();
-    } else if (joint.type == JointType::prismatic) {
-      motion.translation() = joint_positions[j] * joint.axis;
-    }
     poses[static_cast<std::size_t>(joint.child_link)] =
-        poses[static_cast<std::size_t>(joint.parent_link)] * joint.origin * motion;
+        poses[static_cast<std::size_t>(joint.parent_link)] * joint.origin *
+        joint_motion(joint, joint_positions[j]);
   }
   return poses;
 }

@@ -150,6 +150,10 @@ class RobotModel {
   friend class RobotModelBuilder;
 };
 
+// The motion a joint at `position` (rad or m) adds between its frame and its child link's:
+// a rotation about the axis, a translation along it, none for a fixed joint.
+Eigen::Isometry3d joint_motion(const Joint& joint, double position);
+
 // Pose of every link frame relative to the root link frame, for joint positions indexed by
 // joint (entries of fixed joints are ignored).
 std::vector<Eigen::Isometry3d> link_poses(const RobotModel& model,
