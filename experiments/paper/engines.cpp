@@ -46,14 +46,6 @@ nlohmann::json run_in_engine(const Experiment& parent, const std::string& engine
   return {{"fig8", reader.recorded("fig8")}, {"robustness", reader.recorded("robustness")}};
 }
 
-std::vector<std::pair<std::string, double>> best_gains(const nlohmann::json& fig8_section) {
-  std::vector<std::pair<std::string, double>> gains;
-  for (const auto& [key, value] : fig8_section.at("best").at("gains").items()) {
-    gains.emplace_back(key, value.get<double>());
-  }
-  return gains;
-}
-
 // A metric of the walk, 0 when it has none (a walk that could not be built).
 double metric(const Evaluation& e, const char* name) {
   const auto found = e.metrics.find(name);
@@ -79,33 +71,28 @@ void engines(Experiment& experiment) {
     std::string gait;
     std::string tuned_in;  // empty: not a tuned-gains walk
     std::string engine;
+    std::string config;
+    std::vector<std::string> overrides;
     Evaluation evaluation;
   };
   std::vector<Walked> walks;
   for (const Gait& gait : gaits()) {
-    for (const char* engine : kEngines) walks.push_back({gait.name, "", engine, {}});
-  }
-  for (const char* tuned_in : kEngines) {
     for (const char* engine : kEngines) {
-      walks.push_back({"fig8 QEA feedback", tuned_in, engine, {}});
+      walks.push_back({gait.name, "", engine, gait.config, gait.overrides, {}});
+    }
+  }
+  for (std::size_t from = 0; from < kEngines.size(); ++from) {
+    const std::vector<std::string> gains = feedback_overrides(best_gains(own[from].at("fig8")));
+    for (const char* engine : kEngines) {
+      walks.push_back({"fig8 QEA feedback", kEngines[from], engine, kFig8Config, gains, {}});
     }
   }
   experiment.parallel(walks.size(), [&](std::size_t i) {
     Walked& walked = walks[i];
     std::vector<std::string> overrides{"sim.engine=" + walked.engine};
-    std::string config = kFig8Config;
-    if (walked.tuned_in.empty()) {
-      for (const Gait& gait : gaits()) {
-        if (gait.name != walked.gait) continue;
-        config = gait.config;
-        overrides.insert(overrides.end(), gait.overrides.begin(), gait.overrides.end());
-      }
-    } else {
-      const std::size_t from = walked.tuned_in == kEngines[0] ? 0 : 1;
-      const auto gains = feedback_overrides(best_gains(own[from].at("fig8")));
-      overrides.insert(overrides.end(), gains.begin(), gains.end());
-    }
-    walked.evaluation = experiment.walk(experiment.load(config, overrides), false).evaluation;
+    overrides.insert(overrides.end(), walked.overrides.begin(), walked.overrides.end());
+    walked.evaluation =
+        experiment.walk(experiment.load(walked.config, overrides), false).evaluation;
   });
 
   CsvWriter table(experiment.file("engines_walks.csv"));

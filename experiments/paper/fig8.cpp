@@ -189,8 +189,12 @@ std::vector<std::pair<std::string, double>> tuned_gains(Experiment& experiment) 
     fig8(fig8_experiment);
     section = experiment.recorded("fig8");
   }
+  return best_gains(section);
+}
+
+std::vector<std::pair<std::string, double>> best_gains(const nlohmann::json& fig8_section) {
   std::vector<std::pair<std::string, double>> gains;
-  for (const auto& [key, value] : section.at("best").at("gains").items()) {
+  for (const auto& [key, value] : fig8_section.at("best").at("gains").items()) {
     gains.emplace_back(key, value.get<double>());
   }
   return gains;

@@ -117,6 +117,8 @@ void engines(Experiment& experiment);
 
 // The tuned feedback gains Fig. 8 recorded in DIR, running fig8 first when there are none.
 std::vector<std::pair<std::string, double>> tuned_gains(Experiment& experiment);
+// The best seed's gains of a recorded Fig. 8 section.
+std::vector<std::pair<std::string, double>> best_gains(const nlohmann::json& fig8_section);
 // Overrides that walk a config with feedback on and these gains.
 std::vector<std::string> feedback_overrides(
     const std::vector<std::pair<std::string, double>>& gains);
