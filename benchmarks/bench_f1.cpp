@@ -9,7 +9,7 @@
 #include "core/eval/local_evaluator.hpp"
 #include "experiments/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
-#include "optimizers/optimizer_factory.hpp"
+#include "optimizers/optimizer_registry.hpp"
 
 namespace {
 

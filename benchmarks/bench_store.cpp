@@ -10,7 +10,7 @@
 #include "core/store/store_schema.hpp"
 #include "experiments/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
-#include "optimizers/optimizer_factory.hpp"
+#include "optimizers/optimizer_registry.hpp"
 
 namespace {
 

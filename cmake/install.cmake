@@ -6,8 +6,9 @@
 include(CMakePackageConfigHelpers)
 
 set(evocpg_libraries
-  evocpg_warnings evocpg_fp evocpg_eval evocpg_data evocpg_json evocpg_config evocpg_store
-  evocpg_cpg evocpg_sim evocpg_objectives evocpg_qea evocpg_optimizer_interface
+  evocpg_warnings evocpg_fp evocpg_eval evocpg_data evocpg_json evocpg_optimize evocpg_config
+  evocpg_store
+  evocpg_cpg evocpg_sim evocpg_objectives evocpg_qea
   evocpg_optimizers evocpg_experiments evocpg_cli)
 if(TARGET evocpg_dist)
   list(APPEND evocpg_libraries evocpg_dds_wire evocpg_dist)
@@ -15,8 +16,8 @@ endif()
 
 # The core layers as one target, for a program that only reads configs and run stores.
 add_library(evocpg_core INTERFACE)
-target_link_libraries(evocpg_core INTERFACE evocpg_eval evocpg_data evocpg_json evocpg_config
-                                            evocpg_store)
+target_link_libraries(evocpg_core INTERFACE evocpg_eval evocpg_data evocpg_json evocpg_optimize
+                                            evocpg_config evocpg_store)
 list(APPEND evocpg_libraries evocpg_core)
 
 # The same names in the build tree as installed, so a program builds alike both ways.

@@ -24,7 +24,7 @@ set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME evocpg-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 # What find_package(evocpg) finds in turn (cmake/evocpgConfig.cmake.in).
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
-    "evocpg (= ${EVOCPG_PACKAGE_VERSION}), cmake, pkg-config, libeigen3-dev, libyaml-cpp-dev, libcli11-dev, libfmt-dev, libspdlog-dev, nlohmann-json3-dev, libnlopt-cxx-dev, libsqlite3-dev, libbullet-dev, liburdfdom-dev, libtinyxml-dev, libmujoco-dev")
+    "evocpg (= ${EVOCPG_PACKAGE_VERSION}), cmake, pkg-config, libeigen3-dev, libyaml-cpp-dev, libcli11-dev, libfmt-dev, libspdlog-dev, nlohmann-json3-dev, libnlopt-cxx-dev, libpagmo-dev, libsqlite3-dev, libbullet-dev, liburdfdom-dev, libtinyxml-dev, libmujoco-dev")
 if(TARGET evocpg_dist)
   string(APPEND CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS ", cyclonedds-dev")
 endif()

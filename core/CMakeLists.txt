@@ -24,6 +24,12 @@ add_library(evocpg_json json/json_number.cpp)
 target_link_libraries(evocpg_json PUBLIC evocpg_eval nlohmann_json::nlohmann_json
                                   PRIVATE evocpg_warnings evocpg_fp)
 
+# The optimiser contracts: ask/tell, the incumbent every optimiser keeps, and the layout of the
+# saved state they share.
+add_library(evocpg_optimize optimize/incumbent.cpp optimize/saved_state.cpp)
+target_link_libraries(evocpg_optimize PUBLIC evocpg_eval evocpg_json nlohmann_json::nlohmann_json
+                                      PRIVATE evocpg_warnings evocpg_fp)
+
 add_library(evocpg_config
   config/config.cpp
   config/config_error.cpp

@@ -9,7 +9,7 @@
 #include "experiments/run/evaluator_provider.hpp"
 #include "experiments/walk_trace_files.hpp"
 #include "objectives/objective_registry.hpp"
-#include "optimizers/optimizer_factory.hpp"
+#include "optimizers/optimizer_registry.hpp"
 
 namespace evocpg {
 
@@ -66,8 +66,13 @@ config::Schema assemble() {
     add_keys(fields, type.keys, "objective " + type.name);
     add_limits(limits, type.count_limits);
   }
-  add_keys(fields, optimizer_keys(), "the optimisers");
-  add_limits(limits, optimizer_count_limits());
+  OptimizerRegistry& optimizers = optimizer_registry();
+  optimizers.seal();
+  add_keys(fields, {optimizer_kind_key(optimizers)}, "the optimisers");
+  for (const OptimizerType& type : optimizers.types()) {
+    add_keys(fields, type.keys, "optimizer " + type.name);
+    add_limits(limits, type.count_limits);
+  }
   add_keys(fields, evaluator_keys(), "the evaluators");
   add_keys(fields, trace_keys(), "evocpg trace");
   add_limits(limits, trace_count_limits());

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/config/config.hpp"
+#include "core/config/plugin_registry.hpp"
 #include "core/config/schema.hpp"
 #include "objectives/problem.hpp"
 
@@ -26,20 +27,7 @@ struct ObjectiveType {
   std::function<Problem(const config::Config&)> make;
 };
 
-class ObjectiveRegistry {
- public:
-  // Throws std::logic_error for a name already taken, or once a schema has been built from
-  // the registry (configs read before would not know the new keys).
-  void add(ObjectiveType type);
-  const ObjectiveType* find(std::string_view name) const;
-  const std::vector<ObjectiveType>& types() const { return types_; }
-  // Called when a schema is made of the registered types; add() is refused from then on.
-  void seal() { sealed_ = true; }
-
- private:
-  std::vector<ObjectiveType> types_;
-  bool sealed_ = false;
-};
+using ObjectiveRegistry = config::PluginRegistry<ObjectiveType>;
 
 // The objectives of this program: the built-in ones (builtin_objectives.hpp), then whatever
 // the program added before it read its first config.

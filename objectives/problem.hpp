@@ -1,25 +1,11 @@
 #pragma once
 
-#include <memory>
-#include <string>
 #include <vector>
 
 #include "core/config/config.hpp"
-#include "core/eval/objective.hpp"
-#include "core/eval/search_space.hpp"
+#include "core/eval/problem.hpp"
 
 namespace evocpg {
-
-// Everything the generation loop needs to know about what it optimises: the objective, the
-// space its candidates live in, the direction, and a repair for constrained encodings.
-struct Problem {
-  std::unique_ptr<Objective> objective;
-  SearchSpace space;
-  Repair repair;  // empty unless the encoding has constraints (knapsack)
-  bool minimize = true;
-  // For objectives over config keys: the keys, in the order of the search space.
-  std::vector<std::string> config_paths;
-};
 
 // Builds the problem the config's `objective` names, as the objective registry makes it.
 // Throws config::ConfigError for a config that cannot describe it (a benchmark given a

@@ -30,12 +30,6 @@ std::uint64_t fold_point(std::uint64_t hash, const std::vector<double>& point) {
   return hash;
 }
 
-nlohmann::json settings_to_json(const NloptSettings& settings) {
-  return {{"algorithm", settings.algorithm},   {"max_evaluations", settings.max_evaluations},
-          {"population", settings.population}, {"initial_step", settings.initial_step},
-          {"minimize", settings.minimize},     {"seed", settings.seed}};
-}
-
 }  // namespace
 
 // What the solver thread and the optimiser share: the history to answer from before asking,
@@ -48,11 +42,9 @@ struct NloptOptimizer::Replay {
 };
 
 NloptOptimizer::NloptOptimizer(SearchSpace space, NloptSettings settings)
-    : IncumbentOptimizer("NloptOptimizer::best"),
-      space_(std::move(space)),
+    : IncumbentOptimizer("NloptOptimizer", kStateFormat, std::move(space)),
       settings_(std::move(settings)),
       points_hash_(kFnvOffset) {
-  space_.validate();
   settings_.validate();
   if (space_.parameters.empty()) throw std::invalid_argument("NloptOptimizer: empty space");
   for (const ParameterSpec& parameter : space_.parameters) {
@@ -169,34 +161,21 @@ void NloptOptimizer::finish(std::string reason) {
   solver_.reset();
 }
 
-nlohmann::json NloptOptimizer::save() const {
+nlohmann::json NloptOptimizer::settings_json() const {
+  return to_json(settings_);
+}
+
+nlohmann::json NloptOptimizer::save_fields() const {
   nlohmann::json told = nlohmann::json::array();
   for (const double value : told_) told.push_back(json_number(value));
-  nlohmann::json best = nullptr;
-  if (incumbent_.has_best()) {
-    const Solution& told = incumbent_.best("NloptOptimizer::save");
-    best = {{"values", told.values}, {"fitness", json_number(told.fitness)}};
-  }
-  return {{"format", kStateFormat},
-          {"settings", settings_to_json(settings_)},
-          {"lower", lower_},
+  return {{"lower", lower_},
           {"upper", upper_},
           {"start", start_},
           {"told", told},
-          {"points_hash", points_hash_},
-          {"best", best},
-          {"done", incumbent_.done()},
-          {"termination_reason", incumbent_.termination_reason()}};
+          {"points_hash", points_hash_}};
 }
 
-void NloptOptimizer::load(const nlohmann::json& state) {
-  if (state.value("format", std::string()) != kStateFormat) {
-    throw std::invalid_argument(std::string("NloptOptimizer::load: not a state of format ") +
-                                kStateFormat);
-  }
-  if (state.at("settings") != settings_to_json(settings_)) {
-    throw std::invalid_argument("NloptOptimizer::load: state was saved with other settings");
-  }
+void NloptOptimizer::load_fields(const nlohmann::json& state) {
   if (state.at("lower").get<std::vector<double>>() != lower_ ||
       state.at("upper").get<std::vector<double>>() != upper_ ||
       state.at("start").get<std::vector<double>>() != start_) {
@@ -206,18 +185,11 @@ void NloptOptimizer::load(const nlohmann::json& state) {
   auto replay = std::make_shared<Replay>();
   for (const auto& value : state.at("told")) replay->fitness.push_back(number_from_json(value));
   const auto points_hash = state.at("points_hash").get<std::uint64_t>();
-  const bool done = state.at("done").get<bool>();
-  Solution best;
-  const bool has_best = !state.at("best").is_null();
-  if (has_best) {
-    best.values = state.at("best").at("values").get<std::vector<double>>();
-    best.fitness = number_from_json(state.at("best").at("fitness"));
-  }
 
   // Everything is checked before any member changes, so a bad state leaves this optimiser as
   // it was.
   std::unique_ptr<PointRequestThread> solver;
-  if (!done) {
+  if (!state.at("done").get<bool>()) {
     solver = start_solver(replay);
     if (solver->finished() || replay->next != replay->fitness.size() ||
         replay->points_hash != points_hash) {
@@ -229,8 +201,6 @@ void NloptOptimizer::load(const nlohmann::json& state) {
   told_ = replay->fitness;
   points_hash_ = points_hash;
   batch_.clear();
-  incumbent_.restore(has_best, std::move(best), done,
-                     state.at("termination_reason").get<std::string>());
   solver_ = std::move(solver);
 }
 

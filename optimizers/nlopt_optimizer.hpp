@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "core/eval/search_space.hpp"
-#include "optimizers/incumbent.hpp"
+#include "core/optimize/incumbent.hpp"
+#include "core/optimize/optimizer.hpp"
 #include "optimizers/nlopt_settings.hpp"
-#include "optimizers/optimizer.hpp"
 #include "optimizers/point_request_thread.hpp"
 
 namespace evocpg {
@@ -46,22 +46,22 @@ class NloptOptimizer final : public IncumbentOptimizer {
   // once done().
   void tell(const std::vector<double>& fitness) override;
 
-  nlohmann::json save() const override;
-  // Accepts only a state saved with the same settings over a space of the same bounds; throws
-  // std::runtime_error when the replay does not reproduce the saved points.
-  void load(const nlohmann::json& state) override;
-
   const std::vector<double>& start() const { return start_; }
   int evaluations() const { return static_cast<int>(told_.size()); }
 
  private:
   struct Replay;
 
+  nlohmann::json settings_json() const override;
+  nlohmann::json save_fields() const override;
+  // Accepts only a state saved with the same settings over a space of the same bounds; throws
+  // std::runtime_error when the replay does not reproduce the saved points.
+  void load_fields(const nlohmann::json& state) override;
+
   std::unique_ptr<PointRequestThread> start_solver(std::shared_ptr<Replay> replay);
   double minimised(double fitness) const;
   void finish(std::string reason);
 
-  SearchSpace space_;
   NloptSettings settings_;
   std::vector<double> lower_;
   std::vector<double> upper_;

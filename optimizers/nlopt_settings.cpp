@@ -21,4 +21,10 @@ void NloptSettings::validate() const {
   }
 }
 
+nlohmann::json to_json(const NloptSettings& settings) {
+  return {{"algorithm", settings.algorithm},   {"max_evaluations", settings.max_evaluations},
+          {"population", settings.population}, {"initial_step", settings.initial_step},
+          {"minimize", settings.minimize},     {"seed", settings.seed}};
+}
+
 }  // namespace evocpg

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -25,5 +26,8 @@ struct NloptSettings {
 
   friend bool operator==(const NloptSettings&, const NloptSettings&) = default;
 };
+
+// The settings a saved state records (all but the start, which it records itself).
+nlohmann::json to_json(const NloptSettings& settings);
 
 }  // namespace evocpg

@@ -4,11 +4,14 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/optimize/saved_state.hpp"
+
 namespace evocpg {
 
 namespace {
 
-constexpr const char* kStateFormat = "evocpg.polished_qea/1";
+constexpr const char* kStateFormat = "evocpg.polished_qea/2";
+constexpr const char* kStateFormatBeforeSharedFields = "evocpg.polished_qea/1";
 
 }  // namespace
 
@@ -90,17 +93,16 @@ Solution PolishedQea::best() const {
 }
 
 nlohmann::json PolishedQea::save() const {
-  return {{"format", kStateFormat},
-          {"qea", qea_.save()},
-          {"polish", polish_ ? polish_->save() : nlohmann::json(nullptr)},
-          {"generation", generation_},
-          {"polish_evaluations", polish_evaluations_}};
+  return saved_state(*this, kStateFormat, to_json(polish_settings_),
+                     {{"qea", qea_.save()},
+                      {"polish", polish_ ? polish_->save() : nlohmann::json(nullptr)},
+                      {"generation", generation_},
+                      {"polish_evaluations", polish_evaluations_}});
 }
 
 void PolishedQea::load(const nlohmann::json& state) {
-  if (state.value("format", std::string()) != kStateFormat) {
-    throw std::invalid_argument(std::string("PolishedQea::load: not a state of format ") +
-                                kStateFormat);
+  if (state.value("format", std::string()) != kStateFormatBeforeSharedFields) {
+    check_saved_state(state, "PolishedQea", kStateFormat, to_json(polish_settings_));
   }
   qea_.load(state.at("qea"));
   std::unique_ptr<NloptOptimizer> polish;

@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "core/eval/search_space.hpp"
+#include "core/optimize/optimizer.hpp"
 #include "optimizers/nlopt_optimizer.hpp"
 #include "optimizers/nlopt_settings.hpp"
-#include "optimizers/optimizer.hpp"
 #include "qea/qea.hpp"
 #include "qea/qea_settings.hpp"
 
@@ -37,7 +37,10 @@ class PolishedQea final : public Optimizer {
   bool has_best() const override { return qea_.has_best(); }
   Solution best() const override;
 
+  // In the layout every optimiser shares (core/optimize/saved_state.hpp), its settings those of
+  // the polish; the best and the end are recomputed from QEA's and the polish's states.
   nlohmann::json save() const override;
+  // Also reads the layout of before (evocpg.polished_qea/1, without the shared fields).
   void load(const nlohmann::json& state) override;
 
   bool polishing() const { return polish_ != nullptr; }

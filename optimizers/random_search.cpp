@@ -6,24 +6,12 @@
 #include <utility>
 
 #include "core/eval/seeding.hpp"
-#include "core/json/json_number.hpp"
 
 namespace evocpg {
 
 namespace {
 
 constexpr const char* kStateFormat = "evocpg.random_search/1";
-
-std::vector<std::uint8_t> bits_from_string(const std::string& text, int expected) {
-  if (static_cast<int>(text.size()) != expected ||
-      text.find_first_not_of("01") != std::string::npos) {
-    throw std::invalid_argument("RandomSearch::load: bit string '" + text + "' is not " +
-                                std::to_string(expected) + " bits");
-  }
-  std::vector<std::uint8_t> bits(text.size());
-  for (std::size_t i = 0; i < text.size(); ++i) bits[i] = text[i] == '1' ? 1 : 0;
-  return bits;
-}
 
 nlohmann::json settings_to_json(const RandomSearchSettings& settings) {
   return {{"max_evaluations", settings.max_evaluations},
@@ -42,12 +30,10 @@ void RandomSearchSettings::validate() const {
 }
 
 RandomSearch::RandomSearch(SearchSpace space, RandomSearchSettings settings, Repair repair)
-    : IncumbentOptimizer("RandomSearch::best"),
-      space_(std::move(space)),
+    : IncumbentOptimizer("RandomSearch", kStateFormat, std::move(space)),
       settings_(settings),
       repair_(std::move(repair)),
       rng_(mix64(settings.seed)) {
-  space_.validate();
   settings_.validate();
   total_bits_ = space_.total_bits();
   draw_batch();
@@ -96,50 +82,35 @@ void RandomSearch::tell(const std::vector<double>& fitness) {
   draw_batch();
 }
 
-nlohmann::json RandomSearch::save() const {
+nlohmann::json RandomSearch::settings_json() const {
+  return settings_to_json(settings_);
+}
+
+nlohmann::json RandomSearch::save_fields() const {
   nlohmann::json batch = nlohmann::json::array();
   for (const Candidate& candidate : batch_) batch.push_back(to_bit_text(candidate.bits));
-  nlohmann::json best = nullptr;
-  if (incumbent_.has_best()) {
-    const Solution& told = incumbent_.best("RandomSearch::save");
-    best = {{"bits", to_bit_text(told.bits)}, {"fitness", json_number(told.fitness)}};
-  }
-  return {{"format", kStateFormat},
-          {"settings", settings_to_json(settings_)},
-          {"total_bits", total_bits_},
+  return {{"total_bits", total_bits_},
           {"generation", generation_},
           {"evaluations", evaluations_},
           {"rng", rng_.save()},
-          {"batch", batch},
-          {"best", best},
-          {"done", incumbent_.done()},
-          {"termination_reason", incumbent_.termination_reason()}};
+          {"batch", batch}};
 }
 
-void RandomSearch::load(const nlohmann::json& state) {
-  if (state.value("format", std::string()) != kStateFormat) {
-    throw std::invalid_argument(std::string("RandomSearch::load: not a state of format ") +
-                                kStateFormat);
-  }
-  if (state.at("settings") != settings_to_json(settings_) ||
-      state.at("total_bits").get<int>() != total_bits_) {
-    throw std::invalid_argument(
-        "RandomSearch::load: state was saved with other settings or another space");
+void RandomSearch::load_fields(const nlohmann::json& state) {
+  if (state.at("total_bits").get<int>() != total_bits_) {
+    throw std::invalid_argument("RandomSearch::load: state was saved over another space");
   }
   std::vector<Candidate> batch;
   for (const auto& text : state.at("batch")) {
     Candidate candidate;
     candidate.index = batch.size();
-    candidate.bits = bits_from_string(text.get<std::string>(), total_bits_);
+    try {
+      candidate.bits = bits_from_text(text.get<std::string>(), total_bits_);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("RandomSearch::load: ") + e.what());
+    }
     candidate.values = space_.decode(candidate.bits);
     batch.push_back(std::move(candidate));
-  }
-  Solution best;
-  const bool has_best = !state.at("best").is_null();
-  if (has_best) {
-    best.bits = bits_from_string(state.at("best").at("bits").get<std::string>(), total_bits_);
-    best.values = space_.decode(best.bits);
-    best.fitness = number_from_json(state.at("best").at("fitness"));
   }
   Rng rng;
   rng.load(state.at("rng").get<std::string>());
@@ -147,8 +118,6 @@ void RandomSearch::load(const nlohmann::json& state) {
   evaluations_ = state.at("evaluations").get<int>();
   rng_ = rng;
   batch_ = std::move(batch);
-  incumbent_.restore(has_best, std::move(best), state.at("done").get<bool>(),
-                     state.at("termination_reason").get<std::string>());
 }
 
 }  // namespace evocpg

@@ -7,8 +7,8 @@
 
 #include "core/eval/random.hpp"
 #include "core/eval/search_space.hpp"
-#include "optimizers/incumbent.hpp"
-#include "optimizers/optimizer.hpp"
+#include "core/optimize/incumbent.hpp"
+#include "core/optimize/optimizer.hpp"
 
 namespace evocpg {
 
@@ -39,14 +39,14 @@ class RandomSearch final : public IncumbentOptimizer {
   // done().
   void tell(const std::vector<double>& fitness) override;
 
-  nlohmann::json save() const override;
-  // Accepts only a state saved with the same settings over a space of the same size.
-  void load(const nlohmann::json& state) override;
-
  private:
+  nlohmann::json settings_json() const override;
+  nlohmann::json save_fields() const override;
+  // Accepts only a state saved with the same settings over a space of the same size.
+  void load_fields(const nlohmann::json& state) override;
+
   void draw_batch();
 
-  SearchSpace space_;
   RandomSearchSettings settings_;
   Repair repair_;
   int total_bits_ = 0;

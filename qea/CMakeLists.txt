@@ -1,5 +1,5 @@
 # Han & Kim's quantum-inspired evolutionary algorithm behind the ask/tell interface of
-# optimizers/optimizer.hpp.
+# core/optimize/optimizer.hpp.
 add_library(evocpg_qea
   qea_settings.cpp
   rotation_gate.cpp
@@ -7,5 +7,5 @@ add_library(evocpg_qea
 )
 evocpg_fuzz_coverage(qea.cpp)
 target_link_libraries(evocpg_qea
-  PUBLIC evocpg_optimizer_interface
+  PUBLIC evocpg_optimize
   PRIVATE evocpg_json evocpg_warnings evocpg_fp)

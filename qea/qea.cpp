@@ -17,22 +17,6 @@ namespace {
 
 constexpr const char* kStateFormat = "evocpg.qea.v1";
 
-std::vector<std::uint8_t> bits_from_string(const std::string& text, int expected_bits) {
-  if (text.size() != static_cast<std::size_t>(expected_bits)) {
-    throw std::invalid_argument("Qea::load: bit string of length " + std::to_string(text.size()) +
-                                ", expected " + std::to_string(expected_bits));
-  }
-  std::vector<std::uint8_t> bits(text.size());
-  for (std::size_t k = 0; k < text.size(); ++k) {
-    if (text[k] != '0' && text[k] != '1') {
-      throw std::invalid_argument("Qea::load: bit string contains '" + std::string(1, text[k]) +
-                                  "'");
-    }
-    bits[k] = text[k] == '1' ? 1 : 0;
-  }
-  return bits;
-}
-
 nlohmann::json settings_to_json(const QeaSettings& settings) {
   return {{"population", settings.population},
           {"observations", settings.observations},
@@ -50,13 +34,11 @@ nlohmann::json settings_to_json(const QeaSettings& settings) {
 }  // namespace
 
 Qea::Qea(SearchSpace space, QeaSettings settings, Repair repair)
-    : IncumbentOptimizer("Qea::best"),
-      space_(std::move(space)),
+    : IncumbentOptimizer("Qea", kStateFormat, std::move(space)),
       settings_(settings),
       repair_(std::move(repair)),
       rng_(settings.seed) {
   settings_.validate();
-  space_.validate();
   bits_per_individual_ = space_.total_bits();
   // Han & Kim 2002, initialise Q(0): every Q-bit at alpha = beta = 1/sqrt(2).
   theta_.assign(static_cast<std::size_t>(settings_.population) * bits_per_individual_,
@@ -261,7 +243,11 @@ Solution Qea::solution_of(const Candidate& candidate, double fitness) const {
   return Solution{candidate.bits, candidate.values, fitness};
 }
 
-nlohmann::json Qea::save() const {
+nlohmann::json Qea::settings_json() const {
+  return settings_to_json(settings_);
+}
+
+nlohmann::json Qea::save_fields() const {
   nlohmann::json batch = nlohmann::json::array();
   for (const Candidate& candidate : batch_) batch.push_back(to_bit_text(candidate.bits));
   nlohmann::json stored = nlohmann::json::array();
@@ -269,35 +255,15 @@ nlohmann::json Qea::save() const {
     stored.push_back(
         {{"bits", to_bit_text(solution.bits)}, {"fitness", json_number(solution.fitness)}});
   }
-  nlohmann::json best = nullptr;
-  if (has_best()) {
-    const Solution& b = incumbent_.best("Qea::save");
-    best = {{"bits", to_bit_text(b.bits)}, {"fitness", json_number(b.fitness)}};
-  }
-  return {{"format", kStateFormat},
-          {"settings", settings_to_json(settings_)},
-          {"bits_per_individual", bits_per_individual_},
+  return {{"bits_per_individual", bits_per_individual_},
           {"generation", generation_},
           {"rng", rng_.save()},
           {"q_angles", theta_},
           {"batch", batch},
-          {"stored_bests", stored},
-          {"best", best},
-          {"done", done()},
-          {"termination_reason", termination_reason()}};
+          {"stored_bests", stored}};
 }
 
-void Qea::load(const nlohmann::json& state) {
-  if (state.value("format", std::string()) != kStateFormat) {
-    throw std::invalid_argument(std::string("Qea::load: not a state of format ") + kStateFormat);
-  }
-  const nlohmann::json expected_settings = settings_to_json(settings_);
-  for (const auto& [field, value] : expected_settings.items()) {
-    if (state.at("settings").at(field) != value) {
-      throw std::invalid_argument("Qea::load: state was saved with a different QeaSettings." +
-                                  field);
-    }
-  }
+void Qea::load_fields(const nlohmann::json& state) {
   if (state.at("bits_per_individual").get<int>() != bits_per_individual_) {
     throw std::invalid_argument(
         "Qea::load: state has " + std::to_string(state.at("bits_per_individual").get<int>()) +
@@ -318,22 +284,27 @@ void Qea::load(const nlohmann::json& state) {
     throw std::invalid_argument("Qea::load: batch has " + std::to_string(batch_json.size()) +
                                 " candidates, expected " + std::to_string(batch_size));
   }
+  const auto bits_of = [this](const nlohmann::json& text) {
+    try {
+      return bits_from_text(text.get<std::string>(), bits_per_individual_);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("Qea::load: ") + e.what());
+    }
+  };
   std::vector<Candidate> batch(batch_size);
   for (std::size_t index = 0; index < batch_size; ++index) {
     batch[index].index = index;
-    batch[index].bits =
-        bits_from_string(batch_json[index].get<std::string>(), bits_per_individual_);
+    batch[index].bits = bits_of(batch_json[index]);
     batch[index].values = space_.decode(batch[index].bits);
   }
-  const auto read_solution = [this](const nlohmann::json& json) {
+  std::vector<Solution> stored;
+  for (const nlohmann::json& json : state.at("stored_bests")) {
     Solution solution;
-    solution.bits = bits_from_string(json.at("bits").get<std::string>(), bits_per_individual_);
+    solution.bits = bits_of(json.at("bits"));
     solution.values = space_.decode(solution.bits);
     solution.fitness = number_from_json(json.at("fitness"));
-    return solution;
-  };
-  std::vector<Solution> stored;
-  for (const nlohmann::json& json : state.at("stored_bests")) stored.push_back(read_solution(json));
+    stored.push_back(std::move(solution));
+  }
   const bool has_best = !state.at("best").is_null();
   const std::size_t expected_stored = has_best ? settings_.population : 0;
   if (stored.size() != expected_stored) {
@@ -351,8 +322,6 @@ void Qea::load(const nlohmann::json& state) {
   theta_ = std::move(theta);
   batch_ = std::move(batch);
   stored_bests_ = std::move(stored);
-  incumbent_.restore(has_best, has_best ? read_solution(state.at("best")) : Solution{}, done,
-                     state.at("termination_reason").get<std::string>());
 }
 
 }  // namespace evocpg::qea

@@ -8,8 +8,8 @@
 
 #include "core/eval/random.hpp"
 #include "core/eval/search_space.hpp"
-#include "optimizers/incumbent.hpp"
-#include "optimizers/optimizer.hpp"
+#include "core/optimize/incumbent.hpp"
+#include "core/optimize/optimizer.hpp"
 #include "qea/qea_settings.hpp"
 
 namespace evocpg::qea {
@@ -35,11 +35,6 @@ class Qea final : public IncumbentOptimizer {
   // done().
   void tell(const std::vector<double>& fitness) override;
 
-  nlohmann::json save() const override;
-  // Accepts only a state saved by a Qea with the same search space size and settings.
-  void load(const nlohmann::json& state) override;
-
-  const SearchSpace& space() const { return space_; }
   const QeaSettings& settings() const { return settings_; }
   int bits_per_individual() const { return bits_per_individual_; }
   // Q-bit angles of one individual: alpha_k = cos(theta_k), beta_k = sin(theta_k).
@@ -51,6 +46,11 @@ class Qea final : public IncumbentOptimizer {
   double best_observation_probability() const;
 
  private:
+  nlohmann::json settings_json() const override;
+  nlohmann::json save_fields() const override;
+  // Accepts only a state saved by a Qea with the same search space size and settings.
+  void load_fields(const nlohmann::json& state) override;
+
   void observe_batch();
   void store_initial_bests(const std::vector<double>& fitness);
   void rotate_towards_stored_bests(const std::vector<double>& fitness);
@@ -62,7 +62,6 @@ class Qea final : public IncumbentOptimizer {
   double worst_fitness() const;
   Solution solution_of(const Candidate& candidate, double fitness) const;
 
-  SearchSpace space_;
   QeaSettings settings_;
   Repair repair_;
   int bits_per_individual_ = 0;

@@ -75,6 +75,21 @@ std::vector<double> SearchSpace::decode(const std::vector<std::uint8_t>& bits) c
   return values;
 }
 
+std::vector<std::uint8_t> bits_from_text(const std::string& text, int expected_bits) {
+  if (text.size() != static_cast<std::size_t>(expected_bits)) {
+    throw std::invalid_argument("bit string of length " + std::to_string(text.size()) +
+                                ", expected " + std::to_string(expected_bits));
+  }
+  std::vector<std::uint8_t> bits(text.size());
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    if (text[k] != '0' && text[k] != '1') {
+      throw std::invalid_argument("bit string contains '" + std::string(1, text[k]) + "'");
+    }
+    bits[k] = text[k] == '1' ? 1 : 0;
+  }
+  return bits;
+}
+
 std::string to_bit_text(const std::vector<std::uint8_t>& bits) {
   std::string text(bits.size(), '0');
   for (std::size_t i = 0; i < bits.size(); ++i) text[i] = bits[i] ? '1' : '0';

@@ -19,6 +19,8 @@ struct ParameterSpec {
 
 // A bit string as '0'/'1' characters, MSB first: how checkpoints and run stores write it.
 std::string to_bit_text(const std::vector<std::uint8_t>& bits);
+// The inverse; throws std::invalid_argument unless `text` is `expected_bits` '0'/'1' characters.
+std::vector<std::uint8_t> bits_from_text(const std::string& text, int expected_bits);
 
 struct SearchSpace {
   std::vector<ParameterSpec> parameters;

@@ -9,7 +9,7 @@
 #include "experiments/evocpg_schema.hpp"
 #include "experiments/run/evaluator_provider.hpp"
 #include "objectives/problem.hpp"
-#include "optimizers/optimizer_factory.hpp"
+#include "optimizers/optimizer_registry.hpp"
 
 namespace evocpg::cli {
 

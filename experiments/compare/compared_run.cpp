@@ -10,7 +10,7 @@
 #include "experiments/evocpg_schema.hpp"
 #include "experiments/run/generation_loop.hpp"
 #include "objectives/problem.hpp"
-#include "optimizers/optimizer_factory.hpp"
+#include "optimizers/optimizer_registry.hpp"
 
 namespace evocpg::compare {
 

@@ -21,7 +21,7 @@
 #include "experiments/run/stop_signal.hpp"
 #include "experiments/walk_trace_files.hpp"
 #include "objectives/f2_objective.hpp"
-#include "optimizers/optimizer_factory.hpp"
+#include "optimizers/optimizer_registry.hpp"
 
 extern char** environ;
 

@@ -8,6 +8,7 @@
 #include "experiments/csv_writer.hpp"
 #include "experiments/paper/paper_experiment.hpp"
 #include "objectives/problem.hpp"
+#include "optimizers/optimizer_registry.hpp"
 
 namespace evocpg::paper {
 
@@ -66,9 +67,7 @@ void table1(Experiment& experiment) {
   section["paper"] = describe(f1_at(problem, kPaperW1, kPaperW2), kPaperW1, kPaperW2);
   section["beta"] = base.real("cpg.beta");
   section["u0"] = base.real("cpg.u0");
-  section["evaluations_per_run"] = base.integer("qea.population") *
-                                   base.integer("qea.observations") *
-                                   (base.integer("qea.generations") + 1);
+  section["evaluations_per_run"] = planned(base).evaluations;
 
   CsvWriter table(experiment.file("table1.csv"));
   table.row({"run", "w1", "w2", "f1", "phase_lag_fraction", "amplitude_12", "amplitude_34",

@@ -5,7 +5,7 @@
 
 #include "core/eval/cancellation.hpp"
 #include "core/eval/evaluator.hpp"
-#include "optimizers/optimizer.hpp"
+#include "core/optimize/optimizer.hpp"
 
 namespace evocpg {
 

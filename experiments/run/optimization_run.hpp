@@ -5,10 +5,10 @@
 #include "core/config/config.hpp"
 #include "core/eval/cancellation.hpp"
 #include "core/eval/evaluator.hpp"
+#include "core/optimize/optimizer.hpp"
 #include "core/store/run_store.hpp"
 #include "experiments/run/generation_loop.hpp"
 #include "objectives/problem.hpp"
-#include "optimizers/optimizer.hpp"
 
 namespace evocpg {
 

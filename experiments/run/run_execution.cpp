@@ -9,7 +9,7 @@
 #include "experiments/run/progress.hpp"
 #include "experiments/run/stop_signal.hpp"
 #include "objectives/problem.hpp"
-#include "optimizers/optimizer_factory.hpp"
+#include "optimizers/optimizer_registry.hpp"
 
 namespace evocpg {
 

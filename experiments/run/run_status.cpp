@@ -12,7 +12,7 @@
 #include "experiments/evocpg_schema.hpp"
 #include "experiments/run/eta.hpp"
 #include "experiments/usage_error.hpp"
-#include "optimizers/optimizer_factory.hpp"
+#include "optimizers/optimizer_registry.hpp"
 
 namespace evocpg {
 

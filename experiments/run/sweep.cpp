@@ -16,7 +16,7 @@
 #include "experiments/run/stop_signal.hpp"
 #include "experiments/usage_error.hpp"
 #include "objectives/problem.hpp"
-#include "optimizers/optimizer_factory.hpp"
+#include "optimizers/optimizer_registry.hpp"
 
 namespace evocpg {
 

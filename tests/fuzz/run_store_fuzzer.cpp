@@ -13,7 +13,7 @@
 #include "core/store/store_schema.hpp"
 #include "experiments/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
-#include "optimizers/optimizer_factory.hpp"
+#include "optimizers/optimizer_registry.hpp"
 #include "tests/fuzz/scratch_directory.hpp"
 
 namespace {

@@ -1,8 +1,12 @@
-# tests of optimizers/: NLopt behind ask/tell, random search, QEA with a polish
+# tests of optimizers/: NLopt behind ask/tell, random search, QEA with a polish, pagmo2's
+# algorithms, and the registry of optimiser types
 evocpg_add_test(optimizers_point_request_thread_test SOURCES point_request_thread_test.cpp
                 LIBS evocpg_optimizers THREADED)
 evocpg_add_test(optimizers_nlopt_optimizer_test SOURCES nlopt_optimizer_test.cpp
-                LIBS evocpg_optimizers)
-evocpg_add_test(optimizers_random_search_test SOURCES random_search_test.cpp LIBS evocpg_optimizers)
-evocpg_add_test(optimizers_polished_qea_test SOURCES polished_qea_test.cpp LIBS evocpg_optimizers)
-evocpg_add_test(optimizers_incumbent_test SOURCES incumbent_test.cpp LIBS evocpg_optimizers)
+                LIBS evocpg_optimizers evocpg_objectives)
+evocpg_add_test(optimizers_random_search_test SOURCES random_search_test.cpp
+                LIBS evocpg_optimizers evocpg_objectives)
+evocpg_add_test(optimizers_polished_qea_test SOURCES polished_qea_test.cpp
+                LIBS evocpg_optimizers evocpg_objectives)
+evocpg_add_test(optimizers_pagmo_optimizer_test SOURCES pagmo_optimizer_test.cpp
+                LIBS evocpg_optimizers evocpg_objectives Pagmo::pagmo)

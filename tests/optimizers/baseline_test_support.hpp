@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "optimizers/optimizer.hpp"
+#include "core/optimize/optimizer.hpp"
 
 namespace evocpg::qea::testing {
 

@@ -1,11 +1,13 @@
 #pragma once
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
-#include "optimizers/optimizer.hpp"
+#include "core/eval/search_space.hpp"
+#include "core/optimize/optimizer.hpp"
 
 namespace evocpg {
 
@@ -53,22 +55,46 @@ class Incumbent {
 };
 
 // An optimiser whose best and end are an Incumbent: done(), termination_reason(), has_best()
-// and best() answered once for all of them. best() throws std::logic_error before the first
-// tell().
+// and best() answered once for all of them, and its saved state written and read in the
+// layout every optimiser shares (core/optimize/saved_state.hpp). An optimiser of one's own
+// derives from it and implements ask(), tell() and its own fields of the saved state.
+// best() throws std::logic_error before the first tell().
 class IncumbentOptimizer : public Optimizer {
  public:
   bool done() const override { return incumbent_.done(); }
   std::string termination_reason() const override { return incumbent_.termination_reason(); }
   bool has_best() const override { return incumbent_.has_best(); }
-  Solution best() const override { return incumbent_.best(name_); }
+  Solution best() const override;
+
+  nlohmann::json save() const final;
+  // Refuses (std::invalid_argument) a state of another format, of other settings or of
+  // another space, and leaves the optimiser as it was.
+  void load(const nlohmann::json& state) final;
+
+  const SearchSpace& space() const { return space_; }
 
  protected:
-  explicit IncumbentOptimizer(const char* name) : name_(name) {}
+  // `name` prefixes messages ("Qea" gives "Qea::best: nothing evaluated yet"); `format` names
+  // the layout of the saved state. Throws std::invalid_argument for an invalid space.
+  IncumbentOptimizer(const char* name, const char* format, SearchSpace space);
+
+  // What the optimiser was made with, as JSON: a state saved with other settings is refused.
+  virtual nlohmann::json settings_json() const = 0;
+  // The optimiser's own fields of its saved state (not format, settings, best, done or
+  // termination_reason).
+  virtual nlohmann::json save_fields() const = 0;
+  // Reads what save_fields() wrote; checks everything before changing a member, so that a
+  // state it refuses leaves the optimiser as it was.
+  virtual void load_fields(const nlohmann::json& state) = 0;
+
+  const char* name() const { return name_; }
 
   Incumbent incumbent_;
+  SearchSpace space_;
 
  private:
-  const char* name_;  // for the message of a best() asked too early
+  const char* name_;
+  const char* format_;
 };
 
 }  // namespace evocpg

@@ -1,5 +1,5 @@
 // The best-so-far and end of a search that every optimiser keeps.
-#include "optimizers/incumbent.hpp"
+#include "core/optimize/incumbent.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,0 +1,515 @@
+#include "optimizers/pagmo_algorithms.hpp"
+
+#include <algorithm>
+#include <pagmo/algorithm.hpp>
+#include <pagmo/algorithms/bee_colony.hpp>
+#include <pagmo/algorithms/cmaes.hpp>
+#include <pagmo/algorithms/de.hpp>
+#include <pagmo/algorithms/de1220.hpp>
+#include <pagmo/algorithms/gaco.hpp>
+#include <pagmo/algorithms/pso.hpp>
+#include <pagmo/algorithms/pso_gen.hpp>
+#include <pagmo/algorithms/sade.hpp>
+#include <pagmo/algorithms/sga.hpp>
+#include <pagmo/algorithms/simulated_annealing.hpp>
+#include <pagmo/algorithms/xnes.hpp>
+#include <pagmo/bfe.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/config/config_error.hpp"
+#include "core/config/key_declarations.hpp"
+
+namespace evocpg {
+
+namespace {
+
+using config::FieldSpec;
+
+// The keys of an algorithm's settings, `pagmo.<algorithm>.<setting>`, added after runs were
+// stored: at pagmo's defaults they leave every stored config's hash alone.
+class Settings {
+ public:
+  explicit Settings(std::string algorithm) : prefix_("pagmo." + std::move(algorithm) + ".") {}
+
+  Settings& real(const std::string& name, double def, std::optional<config::Bound> lo,
+                 std::optional<config::Bound> hi, std::string doc) {
+    keys_.push_back(config::declare::added_later(
+        config::declare::real(prefix_ + name, def, lo, hi, "", std::move(doc))));
+    return *this;
+  }
+  Settings& integer(const std::string& name, std::int64_t def, config::Bound lo, config::Bound hi,
+                    std::string doc) {
+    keys_.push_back(config::declare::added_later(
+        config::declare::integer(prefix_ + name, def, lo, hi, std::move(doc))));
+    return *this;
+  }
+  Settings& boolean(const std::string& name, bool def, std::string doc) {
+    keys_.push_back(config::declare::added_later(
+        config::declare::boolean(prefix_ + name, def, std::move(doc))));
+    return *this;
+  }
+  Settings& choice(const std::string& name, std::string def, std::vector<std::string> choices,
+                   std::string doc) {
+    keys_.push_back(config::declare::added_later(config::declare::choice(
+        prefix_ + name, std::move(def), std::move(choices), std::move(doc))));
+    return *this;
+  }
+  Settings& text(const std::string& name, std::string def, std::string doc) {
+    keys_.push_back(config::declare::added_later(
+        config::declare::text(prefix_ + name, std::move(def), std::move(doc))));
+    return *this;
+  }
+  // The convergence tolerances of cmaes, xnes, sade, de1220 and de: an evolve that finds its
+  // population flatter than either returns without evaluating, which ends the search.
+  Settings& tolerances() {
+    using namespace config::declare;
+    return real("ftol", 1e-6, at_least(0), {},
+                "Stop when the population's best and worst fitness differ by less (0 never).")
+        .real("xtol", 1e-6, at_least(0), {},
+              "Stop when the population's spread in the parameters is less (0 never).");
+  }
+  std::vector<FieldSpec> keys() const { return keys_; }
+
+ private:
+  std::string prefix_;
+  std::vector<FieldSpec> keys_;
+};
+
+// Reads the settings of one algorithm from a config.
+class Reader {
+ public:
+  Reader(const config::Config& config, std::string algorithm)
+      : config_(config), prefix_("pagmo." + std::move(algorithm) + ".") {}
+
+  double real(const std::string& name) const { return config_.real(prefix_ + name); }
+  unsigned count(const std::string& name) const {
+    return static_cast<unsigned>(config_.integer(prefix_ + name));
+  }
+  bool boolean(const std::string& name) const { return config_.boolean(prefix_ + name); }
+  std::string text(const std::string& name) const { return config_.text(prefix_ + name); }
+  // pagmo's -1 means "set from the problem's dimension"; any other value must lie in [0, 1].
+  double automatic_or_fraction(const std::string& name) const {
+    const double value = real(name);
+    if (value != -1.0 && !(value >= 0.0 && value <= 1.0))
+      refuse(name, "-1 (automatic) or a value in [0, 1]");
+    return value;
+  }
+  [[noreturn]] void refuse(const std::string& name, const std::string& what) const {
+    throw config::ConfigError(config_.where(prefix_ + name), prefix_ + name, "must be " + what);
+  }
+  const config::Config& config() const { return config_; }
+
+ private:
+  const config::Config& config_;
+  std::string prefix_;
+};
+
+// pagmo checks its settings when the algorithm is made; what it refuses is named by the
+// config's pagmo.algorithm key, with pagmo's reason.
+template <class Make>
+pagmo::algorithm made(const config::Config& config, Make make) {
+  try {
+    return pagmo::algorithm(make());
+  } catch (const std::invalid_argument& e) {
+    throw config::ConfigError(config.where("pagmo.algorithm"), "pagmo.algorithm",
+                              std::string("pagmo refuses the settings: ") + e.what());
+  }
+}
+
+PagmoAlgorithm cmaes() {
+  using namespace config::declare;
+  return {
+      .name = "cmaes",
+      .summary = "covariance matrix adaptation evolution strategy (Hansen)",
+      .generational = true,
+      .integers = false,
+      .keys =
+          Settings("cmaes")
+              .real("cc", -1, at_least(-1.0), at_most(1),
+                    "Backward time horizon of the evolution path (-1: automatic).")
+              .real("cs", -1, at_least(-1.0), at_most(1), "Step-size cumulation (-1: automatic).")
+              .real("c1", -1, at_least(-1.0), at_most(1),
+                    "Learning rate of the rank-one update (-1: automatic).")
+              .real("cmu", -1, at_least(-1.0), at_most(1),
+                    "Learning rate of the rank-mu update (-1: automatic).")
+              .real("sigma0", 0.5, above(0), {},
+                    "Initial step size, as a fraction of each parameter's range.")
+              .tolerances()
+              .boolean("force_bounds", true,
+                       "Clamp the points it draws into [min, max] before they are evaluated, so "
+                       "that it learns from the points evaluated (pagmo's default is false).")
+              .keys(),
+      .min_population = [](const config::Config&) { return 5; },
+      .make =
+          [](const config::Config& config) {
+            const Reader s(config, "cmaes");
+            return made(config, [&] {
+              return pagmo::cmaes(1, s.automatic_or_fraction("cc"), s.automatic_or_fraction("cs"),
+                                  s.automatic_or_fraction("c1"), s.automatic_or_fraction("cmu"),
+                                  s.real("sigma0"), s.real("ftol"), s.real("xtol"), true,
+                                  s.boolean("force_bounds"));
+            });
+          },
+  };
+}
+
+PagmoAlgorithm xnes() {
+  using namespace config::declare;
+  return {
+      .name = "xnes",
+      .summary = "exponential natural evolution strategy (Glasmachers et al.)",
+      .generational = true,
+      .integers = false,
+      .keys = Settings("xnes")
+                  .real("eta_mu", -1, at_least(-1.0), at_most(1),
+                        "Learning rate of the mean (-1: automatic, 1).")
+                  .real("eta_sigma", -1, at_least(-1.0), at_most(1),
+                        "Learning rate of the step size (-1: automatic).")
+                  .real("eta_b", -1, at_least(-1.0), at_most(1),
+                        "Learning rate of the covariance (-1: automatic).")
+                  .real("sigma0", -1, at_least(-1.0), at_most(1),
+                        "Initial search width as a fraction of each parameter's range (-1: 0.5).")
+                  .tolerances()
+                  .boolean("force_bounds", true,
+                           "Clamp the points it draws into [min, max] before they are evaluated "
+                           "(pagmo's default is false).")
+                  .keys(),
+      .min_population = [](const config::Config&) { return 5; },
+      .make =
+          [](const config::Config& config) {
+            const Reader s(config, "xnes");
+            return made(config, [&] {
+              return pagmo::xnes(
+                  1, s.automatic_or_fraction("eta_mu"), s.automatic_or_fraction("eta_sigma"),
+                  s.automatic_or_fraction("eta_b"), s.automatic_or_fraction("sigma0"),
+                  s.real("ftol"), s.real("xtol"), true, s.boolean("force_bounds"));
+            });
+          },
+  };
+}
+
+PagmoAlgorithm sade() {
+  using namespace config::declare;
+  return {
+      .name = "sade",
+      .summary = "self-adaptive differential evolution (jDE or iDE adaptation)",
+      .generational = true,
+      .integers = false,
+      .keys = Settings("sade")
+                  .integer("variant", 2, at_least(1), at_most(18),
+                           "Mutation variant (1-18; 2 is rand/1/exp).")
+                  .integer("variant_adptv", 1, at_least(1), at_most(2), "Adaptation: 1 jDE, 2 iDE.")
+                  .tolerances()
+                  .keys(),
+      .min_population = [](const config::Config&) { return 7; },
+      .make =
+          [](const config::Config& config) {
+            const Reader s(config, "sade");
+            return made(config, [&] {
+              return pagmo::sade(1, s.count("variant"), s.count("variant_adptv"), s.real("ftol"),
+                                 s.real("xtol"), true);
+            });
+          },
+  };
+}
+
+std::vector<unsigned> variants_of(const Reader& s, const std::string& name) {
+  std::vector<unsigned> variants;
+  std::stringstream list(s.text(name));
+  std::string item;
+  while (std::getline(list, item, ',')) {
+    std::size_t used = 0;
+    int variant = 0;
+    try {
+      variant = std::stoi(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || item.find_first_not_of(" 0123456789") != std::string::npos || variant < 1 ||
+        variant > 18) {
+      s.refuse(name, "a comma-separated list of variants in 1-18");
+    }
+    variants.push_back(static_cast<unsigned>(variant));
+  }
+  if (variants.empty()) s.refuse(name, "a comma-separated list of variants in 1-18");
+  return variants;
+}
+
+PagmoAlgorithm de1220() {
+  using namespace config::declare;
+  return {
+      .name = "de1220",
+      .summary = "differential evolution that adapts its variant too (pagmo's DE 1220)",
+      .generational = true,
+      .integers = false,
+      .archive_complete = false,
+      .keys = Settings("de1220")
+                  .text("allowed_variants", "2,3,7,10,13,14,15,16",
+                        "Mutation variants it adapts among (comma-separated, each in 1-18).")
+                  .integer("variant_adptv", 1, at_least(1), at_most(2), "Adaptation: 1 jDE, 2 iDE.")
+                  .tolerances()
+                  .keys(),
+      .min_population = [](const config::Config&) { return 7; },
+      .make =
+          [](const config::Config& config) {
+            const Reader s(config, "de1220");
+            const std::vector<unsigned> variants = variants_of(s, "allowed_variants");
+            return made(config, [&] {
+              return pagmo::de1220(1, variants, s.count("variant_adptv"), s.real("ftol"),
+                                   s.real("xtol"), true);
+            });
+          },
+  };
+}
+
+PagmoAlgorithm de() {
+  using namespace config::declare;
+  return {
+      .name = "de",
+      .summary = "differential evolution (Storn & Price)",
+      .generational = true,
+      .integers = false,
+      .keys = Settings("de")
+                  .real("F", 0.8, at_least(0), at_most(1), "Weight of the difference vector.")
+                  .real("CR", 0.9, at_least(0), at_most(1), "Crossover probability.")
+                  .integer("variant", 2, at_least(1), at_most(10),
+                           "Mutation variant (1-10; 2 is rand/1/exp).")
+                  .tolerances()
+                  .keys(),
+      .min_population = [](const config::Config&) { return 5; },
+      .make =
+          [](const config::Config& config) {
+            const Reader s(config, "de");
+            return made(config, [&] {
+              return pagmo::de(1, s.real("F"), s.real("CR"), s.count("variant"), s.real("ftol"),
+                               s.real("xtol"));
+            });
+          },
+  };
+}
+
+// pso and pso_gen take the same settings.
+Settings particle_swarm_settings(const std::string& name) {
+  using namespace config::declare;
+  return Settings(name)
+      .real("omega", 0.7298, at_least(0), at_most(1),
+            "Inertia weight, or the constriction coefficient (variants 5, 6).")
+      .real("eta1", 2.05, at_least(0), at_most(4), "Pull towards the particle's own best.")
+      .real("eta2", 2.05, at_least(0), at_most(4), "Pull towards its neighbours' best.")
+      .real("max_vel", 0.5, above(0), at_most(1), "Largest velocity, as a fraction of each range.")
+      .integer("variant", 5, at_least(1), at_most(6), "Velocity update variant (1-6).")
+      .integer("neighb_type", 2, at_least(1), at_most(4),
+               "Swarm topology: 1 gbest, 2 lbest, 3 von Neumann, 4 adaptive random.")
+      .integer("neighb_param", 4, at_least(1), at_most(kMaxBatch),
+               "Neighbourhood size (lbest, adaptive random).");
+}
+
+template <class Swarm>
+pagmo::algorithm swarm_of(const config::Config& config, const std::string& name) {
+  const Reader s(config, name);
+  return made(config, [&] {
+    return Swarm(1, s.real("omega"), s.real("eta1"), s.real("eta2"), s.real("max_vel"),
+                 s.count("variant"), s.count("neighb_type"), s.count("neighb_param"), true);
+  });
+}
+
+PagmoAlgorithm pso_gen() {
+  return {
+      .name = "pso_gen",
+      .summary = "particle swarm that moves every particle, then evaluates the swarm",
+      .generational = true,
+      .integers = false,
+      .archive_complete = false,
+      .keys = particle_swarm_settings("pso_gen").keys(),
+      .min_population = [](const config::Config&) { return 2; },
+      .make =
+          [](const config::Config& config) {
+            pagmo::algorithm algorithm = swarm_of<pagmo::pso_gen>(config, "pso_gen");
+            algorithm.extract<pagmo::pso_gen>()->set_bfe(pagmo::bfe{});
+            return algorithm;
+          },
+  };
+}
+
+PagmoAlgorithm pso() {
+  return {
+      .name = "pso",
+      .summary = "particle swarm that moves and evaluates one particle at a time",
+      .generational = false,
+      .integers = false,
+      .archive_complete = false,
+      .keys = particle_swarm_settings("pso").keys(),
+      .min_population = [](const config::Config&) { return 2; },
+      .make = [](const config::Config& config) { return swarm_of<pagmo::pso>(config, "pso"); },
+  };
+}
+
+PagmoAlgorithm gaco() {
+  using namespace config::declare;
+  return {
+      .name = "gaco",
+      .summary = "extended ant colony optimisation (Schlueter); integers too",
+      .generational = true,
+      .integers = true,
+      .keys = Settings("gaco")
+                  .integer("ker", 63, at_least(1), at_most(kMaxBatch),
+                           "Solutions kept in the archive; the population must be at least this.")
+                  .real("q", 1.0, at_least(0), {}, "Convergence speed.")
+                  .real("oracle", 0.0, {}, {}, "Oracle of the penalty method.")
+                  .real("acc", 0.01, at_least(0), {}, "Accuracy of the penalties' spacing.")
+                  .integer("threshold", 1, at_least(1), at_most(1e8),
+                           "Generations after which q becomes 0.01.")
+                  .integer("n_gen_mark", 7, at_least(1), at_most(1e8),
+                           "Convergence speed of the standard deviations.")
+                  .integer("impstop", 100000, at_least(0), at_most(1e9),
+                           "Stop after this many generations without improvement (0 never).")
+                  .integer("evalstop", 100000, at_least(0), at_most(1e9),
+                           "Stop after this many evaluations without improvement (0 never).")
+                  .real("focus", 0.0, at_least(0), {}, "Greediness towards the best solution.")
+                  .keys(),
+      .min_population =
+          [](const config::Config& config) {
+            return static_cast<int>(config.integer("pagmo.gaco.ker"));
+          },
+      .make =
+          [](const config::Config& config) {
+            const Reader s(config, "gaco");
+            pagmo::algorithm algorithm = made(config, [&] {
+              return pagmo::gaco(1, s.count("ker"), s.real("q"), s.real("oracle"), s.real("acc"),
+                                 s.count("threshold"), s.count("n_gen_mark"), s.count("impstop"),
+                                 s.count("evalstop"), s.real("focus"), true);
+            });
+            algorithm.extract<pagmo::gaco>()->set_bfe(pagmo::bfe{});
+            return algorithm;
+          },
+  };
+}
+
+PagmoAlgorithm sga() {
+  using namespace config::declare;
+  return {
+      .name = "sga",
+      .summary = "simple genetic algorithm; integers too",
+      .generational = true,
+      .integers = true,
+      .keys =
+          Settings("sga")
+              .real("cr", 0.9, at_least(0), at_most(1), "Crossover probability.")
+              .real("eta_c", 1.0, at_least(1), at_most(100), "Distribution index of sbx crossover.")
+              .real("m", 0.02, at_least(0), at_most(1), "Mutation probability.")
+              .real("param_m", 1.0, at_least(0), {},
+                    "Distribution index (polynomial, in [1, 100]) or width (gaussian, in [0, 1]) "
+                    "of mutation.")
+              .integer("param_s", 2, at_least(1), at_most(kMaxBatch),
+                       "Tournament size, or the best kept by truncated selection.")
+              .choice("crossover", "exponential", {"exponential", "binomial", "single", "sbx"},
+                      "Crossover operator.")
+              .choice("mutation", "polynomial", {"polynomial", "gaussian", "uniform"},
+                      "Mutation operator.")
+              .choice("selection", "tournament", {"tournament", "truncated"}, "Selection operator.")
+              .keys(),
+      .min_population =
+          [](const config::Config& config) {
+            return std::max(2, static_cast<int>(config.integer("pagmo.sga.param_s")));
+          },
+      .make =
+          [](const config::Config& config) {
+            const Reader s(config, "sga");
+            return made(config, [&] {
+              return pagmo::sga(1, s.real("cr"), s.real("eta_c"), s.real("m"), s.real("param_m"),
+                                s.count("param_s"), s.text("crossover"), s.text("mutation"),
+                                s.text("selection"));
+            });
+          },
+  };
+}
+
+PagmoAlgorithm simulated_annealing() {
+  using namespace config::declare;
+  return {
+      .name = "simulated_annealing",
+      .summary =
+          "Corana's simulated annealing on the population's best; each evolve anneals "
+          "from Ts to Tf anew",
+      .generational = false,
+      .integers = false,
+      .keys = Settings("simulated_annealing")
+                  .real("Ts", 10.0, above(0), {}, "Starting temperature.")
+                  .real("Tf", 0.1, above(0), {}, "Final temperature (below Ts).")
+                  .integer("n_T_adj", 10, at_least(1), at_most(1e6),
+                           "Temperature adjustments of a schedule.")
+                  .integer("n_range_adj", 1, at_least(1), at_most(1e6),
+                           "Range adjustments at each temperature.")
+                  .integer("bin_size", 20, at_least(1), at_most(1e6),
+                           "Mutations per acceptance-rate estimate.")
+                  .real("start_range", 1.0, above(0), at_most(1),
+                        "Starting mutation range, as a fraction of each range.")
+                  .keys(),
+      .min_population = [](const config::Config&) { return 1; },
+      .make =
+          [](const config::Config& config) {
+            const Reader s(config, "simulated_annealing");
+            if (!(s.real("Tf") < s.real("Ts")))
+              s.refuse("Tf", "below pagmo.simulated_annealing.Ts");
+            return made(config, [&] {
+              return pagmo::simulated_annealing(s.real("Ts"), s.real("Tf"), s.count("n_T_adj"),
+                                                s.count("n_range_adj"), s.count("bin_size"),
+                                                s.real("start_range"));
+            });
+          },
+  };
+}
+
+// pagmo's bee colony counts each food source's failed trials inside one evolve and forgets
+// them after it, so one evolve must hold many generations for a source ever to be given up:
+// it is given the whole budget's.
+PagmoAlgorithm bee_colony() {
+  using namespace config::declare;
+  return {
+      .name = "bee_colony",
+      .summary = "artificial bee colony (Karaboga); one evolve holds the whole budget",
+      .generational = false,
+      .integers = false,
+      .keys = Settings("bee_colony")
+                  .integer("limit", 20, at_least(1), at_most(1e8),
+                           "Failed trials after which a food source is given up.")
+                  .keys(),
+      .min_population = [](const config::Config&) { return 2; },
+      .make =
+          [](const config::Config& config) {
+            const Reader s(config, "bee_colony");
+            return made(config, [&] {
+              return pagmo::bee_colony(static_cast<unsigned>(kMaxEvaluations), s.count("limit"));
+            });
+          },
+  };
+}
+
+}  // namespace
+
+const std::vector<PagmoAlgorithm>& pagmo_algorithms() {
+  static const std::vector<PagmoAlgorithm> algorithms = {
+      cmaes(),     xnes(), sade(), de1220(), de(),
+      pso_gen(),   pso(),  gaco(), sga(),    simulated_annealing(),
+      bee_colony()};
+  return algorithms;
+}
+
+const PagmoAlgorithm* find_pagmo_algorithm(const std::string& name) {
+  const auto& all = pagmo_algorithms();
+  const auto found = std::find_if(all.begin(), all.end(), [&](const PagmoAlgorithm& algorithm) {
+    return algorithm.name == name;
+  });
+  return found == all.end() ? nullptr : &*found;
+}
+
+nlohmann::json pagmo_algorithm_settings(const PagmoAlgorithm& algorithm,
+                                        const config::Config& config) {
+  nlohmann::json settings = nlohmann::json::object();
+  for (const FieldSpec& key : algorithm.keys)
+    settings[key.path] = config::to_text(config.value(key.path));
+  return settings;
+}
+
+}  // namespace evocpg

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/config/config.hpp"
+#include "core/config/schema.hpp"
+
+namespace pagmo {
+class algorithm;
+}
+
+namespace evocpg {
+
+// One of pagmo2's single-objective algorithms as `pagmo.algorithm` offers it: its settings as
+// config keys `pagmo.<name>.*` with pagmo's defaults, and what it needs of the population and
+// the problem.
+struct PagmoAlgorithm {
+  std::string name;     // pagmo's own: cmaes, xnes, sade, ...
+  std::string summary;  // one line for the documentation of pagmo.algorithm
+  // Whether a generation's points are all drawn before any is evaluated (cmaes, de, sga, ...):
+  // then a batch is the whole generation. Otherwise each point depends on the fitness of the
+  // one before (simulated annealing, pso, bee_colony), and the algorithm asks one point at a
+  // time unless pagmo.speculate says otherwise.
+  bool generational = true;
+  // Whether it searches integer dimensions too (pagmo's integer part): the bit strings of a
+  // binary problem such as the knapsack.
+  bool integers = false;
+  // Whether pagmo's serialisation of it holds everything it remembers (PagmoSettings).
+  bool archive_complete = true;
+  std::vector<config::FieldSpec> keys;
+  // The least population it works on, from its settings (gaco: its kernel).
+  std::function<int(const config::Config&)> min_population;
+  // With gen = 1 and its memory on where it has one (an evolve is one generation), seeded
+  // later. Throws config::ConfigError naming a setting that pagmo refuses.
+  std::function<pagmo::algorithm(const config::Config&)> make;
+};
+
+// The algorithms pagmo.algorithm offers, cmaes first (the default).
+const std::vector<PagmoAlgorithm>& pagmo_algorithms();
+const PagmoAlgorithm* find_pagmo_algorithm(const std::string& name);
+
+// The settings `make` reads, as JSON: what a saved state was made with.
+nlohmann::json pagmo_algorithm_settings(const PagmoAlgorithm& algorithm,
+                                        const config::Config& config);
+
+}  // namespace evocpg
