@@ -7,7 +7,6 @@
 #include <pagmo/algorithms/de.hpp>
 #include <pagmo/algorithms/de1220.hpp>
 #include <pagmo/algorithms/gaco.hpp>
-#include <pagmo/algorithms/pso.hpp>
 #include <pagmo/algorithms/pso_gen.hpp>
 #include <pagmo/algorithms/sade.hpp>
 #include <pagmo/algorithms/sga.hpp>
@@ -243,7 +242,6 @@ PagmoAlgorithm de1220() {
       .summary = "differential evolution that adapts its variant too (pagmo's DE 1220)",
       .generational = true,
       .integers = false,
-      .archive_complete = false,
       .keys = Settings("de1220")
                   .text("allowed_variants", "2,3,7,10,13,14,15,16",
                         "Mutation variants it adapts among (comma-separated, each in 1-18).")
@@ -289,7 +287,6 @@ PagmoAlgorithm de() {
   };
 }
 
-// pso and pso_gen take the same settings.
 Settings particle_swarm_settings(const std::string& name) {
   using namespace config::declare;
   return Settings(name)
@@ -305,43 +302,25 @@ Settings particle_swarm_settings(const std::string& name) {
                "Neighbourhood size (lbest, adaptive random).");
 }
 
-template <class Swarm>
-pagmo::algorithm swarm_of(const config::Config& config, const std::string& name) {
-  const Reader s(config, name);
-  return made(config, [&] {
-    return Swarm(1, s.real("omega"), s.real("eta1"), s.real("eta2"), s.real("max_vel"),
-                 s.count("variant"), s.count("neighb_type"), s.count("neighb_param"), true);
-  });
-}
-
 PagmoAlgorithm pso_gen() {
   return {
       .name = "pso_gen",
       .summary = "particle swarm that moves every particle, then evaluates the swarm",
       .generational = true,
       .integers = false,
-      .archive_complete = false,
       .keys = particle_swarm_settings("pso_gen").keys(),
       .min_population = [](const config::Config&) { return 2; },
       .make =
           [](const config::Config& config) {
-            pagmo::algorithm algorithm = swarm_of<pagmo::pso_gen>(config, "pso_gen");
+            const Reader s(config, "pso_gen");
+            pagmo::algorithm algorithm = made(config, [&] {
+              return pagmo::pso_gen(1, s.real("omega"), s.real("eta1"), s.real("eta2"),
+                                    s.real("max_vel"), s.count("variant"), s.count("neighb_type"),
+                                    s.count("neighb_param"), true);
+            });
             algorithm.extract<pagmo::pso_gen>()->set_bfe(pagmo::bfe{});
             return algorithm;
           },
-  };
-}
-
-PagmoAlgorithm pso() {
-  return {
-      .name = "pso",
-      .summary = "particle swarm that moves and evaluates one particle at a time",
-      .generational = false,
-      .integers = false,
-      .archive_complete = false,
-      .keys = particle_swarm_settings("pso").keys(),
-      .min_population = [](const config::Config&) { return 2; },
-      .make = [](const config::Config& config) { return swarm_of<pagmo::pso>(config, "pso"); },
   };
 }
 
@@ -462,26 +441,27 @@ PagmoAlgorithm simulated_annealing() {
 }
 
 // pagmo's bee colony counts each food source's failed trials inside one evolve and forgets
-// them after it, so one evolve must hold many generations for a source ever to be given up:
-// it is given the whole budget's.
+// them after it, so that a source is given up only within an evolve of several generations.
 PagmoAlgorithm bee_colony() {
   using namespace config::declare;
   return {
       .name = "bee_colony",
-      .summary = "artificial bee colony (Karaboga); one evolve holds the whole budget",
+      .summary = "artificial bee colony (Karaboga)",
       .generational = false,
       .integers = false,
       .keys = Settings("bee_colony")
                   .integer("limit", 20, at_least(1), at_most(1e8),
                            "Failed trials after which a food source is given up.")
+                  .integer("gen", 20, at_least(1), at_most(1e6),
+                           "Generations of one evolve: pagmo forgets the failed trials between "
+                           "evolves, so a source is given up only within one.")
                   .keys(),
       .min_population = [](const config::Config&) { return 2; },
       .make =
           [](const config::Config& config) {
             const Reader s(config, "bee_colony");
-            return made(config, [&] {
-              return pagmo::bee_colony(static_cast<unsigned>(kMaxEvaluations), s.count("limit"));
-            });
+            return made(config,
+                        [&] { return pagmo::bee_colony(s.count("gen"), s.count("limit")); });
           },
   };
 }
@@ -490,8 +470,7 @@ PagmoAlgorithm bee_colony() {
 
 const std::vector<PagmoAlgorithm>& pagmo_algorithms() {
   static const std::vector<PagmoAlgorithm> algorithms = {
-      cmaes(),     xnes(), sade(), de1220(), de(),
-      pso_gen(),   pso(),  gaco(), sga(),    simulated_annealing(),
+      cmaes(),     xnes(), sade(), de1220(), de(), pso_gen(), gaco(), sga(), simulated_annealing(),
       bee_colony()};
   return algorithms;
 }

@@ -22,14 +22,12 @@ struct PagmoAlgorithm {
   std::string summary;  // one line for the documentation of pagmo.algorithm
   // Whether a generation's points are all drawn before any is evaluated (cmaes, de, sga, ...):
   // then a batch is the whole generation. Otherwise each point depends on the fitness of the
-  // one before (simulated annealing, pso, bee_colony), and the algorithm asks one point at a
-  // time unless pagmo.speculate says otherwise.
+  // one before (simulated annealing, bee_colony), and the algorithm asks one point at a time
+  // unless pagmo.speculate says otherwise.
   bool generational = true;
   // Whether it searches integer dimensions too (pagmo's integer part): the bit strings of a
   // binary problem such as the knapsack.
   bool integers = false;
-  // Whether pagmo's serialisation of it holds everything it remembers (PagmoSettings).
-  bool archive_complete = true;
   std::vector<config::FieldSpec> keys;
   // The least population it works on, from its settings (gaco: its kernel).
   std::function<int(const config::Config&)> min_population;

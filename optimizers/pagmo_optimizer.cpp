@@ -2,19 +2,14 @@
 
 #include <algorithm>
 #include <bit>
-#include <boost/archive/iterators/base64_from_binary.hpp>
-#include <boost/archive/iterators/binary_from_base64.hpp>
-#include <boost/archive/iterators/transform_width.hpp>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <pagmo/algorithm.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
-#include <pagmo/s11n.hpp>
 #include <pagmo/threading.hpp>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -22,7 +17,12 @@
 #include "core/eval/seeding.hpp"
 #include "core/json/json_number.hpp"
 
-namespace evocpg::pagmo_detail {
+namespace evocpg {
+
+namespace {
+
+constexpr const char* kStateFormat = "evocpg.pagmo/1";
+constexpr std::uint64_t kFnvOffset = 0xcbf29ce484222325ULL;
 
 using Point = std::vector<double>;
 using PointKey = std::vector<std::uint64_t>;
@@ -34,6 +34,23 @@ PointKey key_of(const Point& point) {
   return key;
 }
 
+Point point_of(const PointKey& key) {
+  Point point(key.size());
+  std::transform(key.begin(), key.end(), point.begin(),
+                 [](std::uint64_t bits) { return std::bit_cast<double>(bits); });
+  return point;
+}
+
+std::uint64_t fold_point(std::uint64_t hash, const PointKey& point) {
+  for (const std::uint64_t bits : point) {
+    for (int byte = 0; byte < 8; ++byte) {
+      hash ^= (bits >> (8 * byte)) & 0xffU;
+      hash *= 0x100000001b3ULL;
+    }
+  }
+  return hash;
+}
+
 // Thrown by the problem once the batch it collects is full: the step is cut short there.
 struct BatchFull {};
 
@@ -42,15 +59,31 @@ struct Oracle {
   std::map<PointKey, double> told;  // minimised fitness of each point told in this step
   std::vector<Point> wanted;        // points asked and not told, in the order first asked
   std::set<PointKey> wanted_keys;
-  std::size_t asked = 0;  // fitness calls of the current attempt
+  std::vector<PointKey> asked;  // distinct points the current attempt asked, in order
+  std::set<PointKey> asked_keys;
   std::size_t max_batch = 1;
+  // A replay answers each point not yet told in this step with the next of these.
+  const std::vector<double>* replayed = nullptr;
+  std::size_t next_replayed = 0;
+
+  void begin_attempt() {
+    wanted.clear();
+    wanted_keys.clear();
+    asked.clear();
+    asked_keys.clear();
+  }
 
   // A point told gets its fitness; any other is wanted, and until it is told it is taken to
   // be worse than everything (+inf): the guess under which the points after it are asked.
   double answer(const Point& point) {
-    ++asked;
-    const PointKey key = key_of(point);
+    PointKey key = key_of(point);
+    if (asked_keys.insert(key).second) asked.push_back(key);
     if (const auto found = told.find(key); found != told.end()) return found->second;
+    if (replayed && next_replayed < replayed->size()) {
+      const double fitness = (*replayed)[next_replayed++];
+      told.emplace(std::move(key), fitness);
+      return fitness;
+    }
     if (wanted_keys.insert(key).second) {
       wanted.push_back(point);
       if (wanted.size() >= max_batch) throw BatchFull{};
@@ -66,22 +99,19 @@ struct Oracle {
 class SpeculativeProblem {
  public:
   SpeculativeProblem() = default;
-  SpeculativeProblem(Point lower, Point upper, std::size_t integer_dimensions)
-      : lower_(std::move(lower)),
+  SpeculativeProblem(std::shared_ptr<Oracle> oracle, Point lower, Point upper,
+                     std::size_t integer_dimensions)
+      : oracle_(std::move(oracle)),
+        lower_(std::move(lower)),
         upper_(std::move(upper)),
         integer_dimensions_(integer_dimensions) {}
 
-  void attach(std::shared_ptr<Oracle> oracle) { oracle_ = std::move(oracle); }
-
   pagmo::vector_double fitness(const pagmo::vector_double& x) const { return {oracle_->answer(x)}; }
   pagmo::vector_double batch_fitness(const pagmo::vector_double& points) const {
-    const std::size_t n = lower_.size();
+    const auto n = static_cast<std::ptrdiff_t>(lower_.size());
     pagmo::vector_double fitness;
-    fitness.reserve(points.size() / n);
-    for (std::size_t first = 0; first < points.size(); first += n) {
-      fitness.push_back(
-          oracle_->answer(Point(points.begin() + static_cast<std::ptrdiff_t>(first),
-                                points.begin() + static_cast<std::ptrdiff_t>(first + n))));
+    for (auto first = points.begin(); first != points.end(); first += n) {
+      fitness.push_back(oracle_->answer(Point(first, first + n)));
     }
     return fitness;
   }
@@ -92,54 +122,12 @@ class SpeculativeProblem {
   std::string get_name() const { return "evocpg objective"; }
   pagmo::thread_safety get_thread_safety() const { return pagmo::thread_safety::none; }
 
-  // The oracle is not state: a loaded problem is attached to its optimiser's.
-  template <typename Archive>
-  void serialize(Archive& archive, unsigned) {
-    archive& lower_& upper_& integer_dimensions_;
-  }
-
  private:
+  std::shared_ptr<Oracle> oracle_;
   Point lower_;
   Point upper_;
   std::size_t integer_dimensions_ = 0;
-  std::shared_ptr<Oracle> oracle_;
 };
-
-}  // namespace evocpg::pagmo_detail
-
-PAGMO_S11N_PROBLEM_EXPORT(evocpg::pagmo_detail::SpeculativeProblem)
-
-namespace evocpg {
-
-namespace {
-
-constexpr const char* kStateFormat = "evocpg.pagmo/1";
-
-using pagmo_detail::Oracle;
-using pagmo_detail::Point;
-using pagmo_detail::SpeculativeProblem;
-
-std::string to_base64(const std::string& bytes) {
-  using namespace boost::archive::iterators;
-  using Encoder = base64_from_binary<transform_width<std::string::const_iterator, 6, 8>>;
-  std::string text(Encoder(bytes.begin()), Encoder(bytes.end()));
-  text.append((4 - text.size() % 4) % 4, '=');
-  return text;
-}
-
-std::string from_base64(std::string text) {
-  using namespace boost::archive::iterators;
-  using Decoder = transform_width<binary_from_base64<std::string::const_iterator>, 8, 6>;
-  const std::size_t padding = text.size() - std::min(text.size(), text.find_last_not_of('=') + 1);
-  if (text.size() % 4 != 0 || padding > 2 ||
-      text.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/") <
-          text.size() - padding) {
-    throw std::invalid_argument("PagmoOptimizer::load: the pagmo state is not base64");
-  }
-  text.resize(text.size() - padding);
-  std::string bytes(Decoder(text.begin()), Decoder(text.end()));
-  return bytes;
-}
 
 double minimised(double fitness, bool minimize) {
   if (std::isnan(fitness)) return std::numeric_limits<double>::infinity();
@@ -162,11 +150,9 @@ void PagmoSettings::validate() const {
   if (max_batch < 1) throw std::invalid_argument("PagmoSettings.max_batch must be at least 1");
 }
 
-// The search between steps: the algorithm and the population at the start of the current
-// step, and the oracle answering for it.
+// The search: the algorithm and population at the start of the current step, the oracle
+// answering for it, and what the completed steps used.
 struct PagmoOptimizer::Search {
-  using Told = std::map<pagmo_detail::PointKey, double>;
-
   std::shared_ptr<Oracle> oracle = std::make_shared<Oracle>();
   pagmo::problem problem;
   pagmo::algorithm algorithm;
@@ -175,24 +161,13 @@ struct PagmoOptimizer::Search {
   int steps = 0;
   unsigned population_seed = 0;
   pagmo::population::size_type population_size = 0;
-  // For an algorithm whose archive is not complete (pagmo's archive of pso does not even
-  // hold that its memory is on): the algorithm as made, and the fitnesses told in each step
-  // since, in order.
-  bool replays = false;
-  pagmo::algorithm origin;
-  std::vector<Told> completed;
-
-  void attach_population() {
-    population.get_problem().extract<SpeculativeProblem>()->attach(oracle);
-  }
+  std::vector<double> used;  // fitness of each point a completed step asked, in order
+  std::uint64_t points_hash = kFnvOffset;
 
   // Runs the current step on copies. True when it needed only told points: the copies are
-  // the state now. False with the oracle's `wanted` holding what to evaluate first. `asked`
-  // tells whether the step called the problem at all.
+  // the state now. False with the oracle's `wanted` holding what to evaluate first.
   bool attempt() {
-    oracle->wanted.clear();
-    oracle->wanted_keys.clear();
-    oracle->asked = 0;
+    oracle->begin_attempt();
     pagmo::algorithm next_algorithm = algorithm;
     pagmo::population next_population;
     try {
@@ -201,7 +176,7 @@ struct PagmoOptimizer::Search {
       } else {
         next_population = pagmo::population(problem, population_size, population_seed);
       }
-    } catch (const pagmo_detail::BatchFull&) {
+    } catch (const BatchFull&) {
     } catch (...) {
       // Past a point not told, pagmo computes on guesses; whatever it then throws is theirs.
       if (oracle->wanted.empty()) throw;
@@ -211,32 +186,11 @@ struct PagmoOptimizer::Search {
     population = std::move(next_population);
     initialized = true;
     ++steps;
-    if (replays) completed.push_back(std::move(oracle->told));
+    for (const PointKey& point : oracle->asked) {
+      used.push_back(oracle->told.at(point));
+      points_hash = fold_point(points_hash, point);
+    }
     oracle->told.clear();
-    return true;
-  }
-
-  std::string archive() const {
-    std::ostringstream bytes;
-    {
-      boost::archive::binary_oarchive out(bytes);
-      out << algorithm << population;
-    }
-    return bytes.str();
-  }
-  void restore(const std::string& bytes) {
-    std::istringstream in(bytes);
-    boost::archive::binary_iarchive archive(in);
-    archive >> algorithm >> population;
-  }
-
-  // Runs the completed steps again from the start, each on the fitnesses it was told; false
-  // when one of them asks for a point it was not told.
-  bool replay(std::vector<Told> steps_told) {
-    for (Told& told : steps_told) {
-      oracle->told = std::move(told);
-      if (!attempt()) return false;
-    }
     return true;
   }
 };
@@ -246,31 +200,10 @@ PagmoOptimizer::PagmoOptimizer(SearchSpace space, const pagmo::algorithm& algori
     : IncumbentOptimizer("PagmoOptimizer", kStateFormat, std::move(space)),
       settings_(std::move(settings)),
       repair_(std::move(repair)),
-      search_(std::make_unique<Search>()) {
+      origin_(std::make_unique<pagmo::algorithm>(algorithm)) {
   settings_.validate();
-  Point lower;
-  Point upper;
-  std::size_t integer_dimensions = 0;
-  if (settings_.integers) {
-    lower.assign(static_cast<std::size_t>(space_.total_bits()), 0.0);
-    upper.assign(lower.size(), 1.0);
-    integer_dimensions = lower.size();
-  } else {
-    for (const ParameterSpec& parameter : space_.parameters) {
-      lower.push_back(parameter.min);
-      upper.push_back(parameter.max);
-    }
-  }
-  SpeculativeProblem udp(std::move(lower), std::move(upper), integer_dimensions);
-  udp.attach(search_->oracle);
-  search_->problem = pagmo::problem(std::move(udp));
-  search_->algorithm = algorithm;
-  search_->algorithm.set_seed(algorithm_seed(settings_.seed));
-  search_->population_seed = population_seed(settings_.seed);
-  search_->population_size = static_cast<pagmo::population::size_type>(settings_.population);
-  search_->oracle->max_batch = static_cast<std::size_t>(settings_.max_batch);
-  search_->replays = !settings_.archive_complete;
-  if (search_->replays) search_->origin = search_->algorithm;
+  origin_->set_seed(algorithm_seed(settings_.seed));
+  search_ = fresh_search();
   advance();
 }
 
@@ -288,6 +221,30 @@ int PagmoOptimizer::steps() const {
   return search_->steps;
 }
 
+std::unique_ptr<PagmoOptimizer::Search> PagmoOptimizer::fresh_search() const {
+  Point lower;
+  Point upper;
+  std::size_t integer_dimensions = 0;
+  if (settings_.integers) {
+    lower.assign(static_cast<std::size_t>(space_.total_bits()), 0.0);
+    upper.assign(lower.size(), 1.0);
+    integer_dimensions = lower.size();
+  } else {
+    for (const ParameterSpec& parameter : space_.parameters) {
+      lower.push_back(parameter.min);
+      upper.push_back(parameter.max);
+    }
+  }
+  auto search = std::make_unique<Search>();
+  search->problem = pagmo::problem(
+      SpeculativeProblem(search->oracle, std::move(lower), std::move(upper), integer_dimensions));
+  search->algorithm = *origin_;
+  search->population_seed = population_seed(settings_.seed);
+  search->population_size = static_cast<pagmo::population::size_type>(settings_.population);
+  search->oracle->max_batch = static_cast<std::size_t>(settings_.max_batch);
+  return search;
+}
+
 const std::vector<Candidate>& PagmoOptimizer::ask() {
   if (done()) throw std::logic_error("PagmoOptimizer::ask: the optimiser is done");
   return batch_;
@@ -301,8 +258,7 @@ void PagmoOptimizer::tell(const std::vector<double>& fitness) {
   }
   const std::vector<Point>& points = search_->oracle->wanted;
   for (std::size_t i = 0; i < batch_.size(); ++i) {
-    search_->oracle->told[pagmo_detail::key_of(points[i])] =
-        minimised(fitness[i], settings_.minimize);
+    search_->oracle->told[key_of(points[i])] = minimised(fitness[i], settings_.minimize);
     if (incumbent_.beaten_by(fitness[i], settings_.minimize)) {
       incumbent_.set_best({batch_[i].bits, batch_[i].values, fitness[i]});
     }
@@ -323,7 +279,7 @@ void PagmoOptimizer::advance() {
       make_batch(wanted);
       return;
     }
-    if (search_->oracle->asked == 0 && search_->steps > 1) {
+    if (search_->oracle->asked.empty()) {
       incumbent_.finish(settings_.algorithm +
                         " stopped: a generation asked for no point (its tolerances, such as "
                         "ftol and xtol, were reached)");
@@ -366,96 +322,66 @@ nlohmann::json PagmoOptimizer::settings_json() const {
       {"minimize", settings_.minimize},     {"seed", settings_.seed}};
 }
 
-namespace {
-
-nlohmann::json told_to_json(const std::map<pagmo_detail::PointKey, double>& told) {
-  nlohmann::json points = nlohmann::json::array();
-  for (const auto& [key, fitness] : told) {
-    Point point(key.size());
-    std::transform(key.begin(), key.end(), point.begin(),
-                   [](std::uint64_t bits) { return std::bit_cast<double>(bits); });
-    points.push_back({{"x", point}, {"f", json_number(fitness)}});
-  }
-  return points;
-}
-
-std::map<pagmo_detail::PointKey, double> told_from_json(const nlohmann::json& points) {
-  std::map<pagmo_detail::PointKey, double> told;
-  for (const auto& point : points) {
-    told[pagmo_detail::key_of(point.at("x").get<Point>())] = number_from_json(point.at("f"));
-  }
-  return told;
-}
-
-}  // namespace
-
 nlohmann::json PagmoOptimizer::save_fields() const {
-  nlohmann::json fields = {{"told", told_to_json(search_->oracle->told)},
-                           {"batch", search_->oracle->wanted},
-                           {"steps", search_->steps},
-                           {"generation", generation_},
-                           {"evaluations", evaluations_}};
-  if (search_->replays) {
-    nlohmann::json completed = nlohmann::json::array();
-    for (const auto& told : search_->completed) completed.push_back(told_to_json(told));
-    fields["completed"] = completed;
-  } else {
-    fields["pagmo"] = to_base64(search_->archive());
-    fields["initialized"] = search_->initialized;
+  nlohmann::json used = nlohmann::json::array();
+  for (const double fitness : search_->used) used.push_back(json_number(fitness));
+  nlohmann::json told = nlohmann::json::array();
+  for (const auto& [point, fitness] : search_->oracle->told) {
+    told.push_back({{"x", point_of(point)}, {"f", json_number(fitness)}});
   }
-  return fields;
+  return {{"used", used},
+          {"points_hash", search_->points_hash},
+          {"steps", search_->steps},
+          {"told", told},
+          {"batch", search_->oracle->wanted},
+          {"generation", generation_},
+          {"evaluations", evaluations_}};
 }
 
 void PagmoOptimizer::load_fields(const nlohmann::json& state) {
-  // A fresh search from the saved one; this optimiser changes only once it has asked for
-  // exactly the saved batch again.
-  auto search = std::make_unique<Search>();
-  search->oracle->max_batch = search_->oracle->max_batch;
-  search->problem = search_->problem;
-  search->problem.extract<SpeculativeProblem>()->attach(search->oracle);
-  search->population_seed = search_->population_seed;
-  search->population_size = search_->population_size;
-  search->replays = search_->replays;
+  // A fresh search replayed from the algorithm as made; this optimiser changes only once it
+  // has asked for exactly the saved points again.
+  std::vector<double> used;
+  for (const auto& fitness : state.at("used")) used.push_back(number_from_json(fitness));
+  std::map<PointKey, double> told;
+  for (const auto& point : state.at("told")) {
+    told[key_of(point.at("x").get<Point>())] = number_from_json(point.at("f"));
+  }
+  const auto saved_batch = state.at("batch").get<std::vector<Point>>();
+  const bool done = state.at("done").get<bool>();
   const auto cannot_resume = [this] {
     return std::runtime_error("PagmoOptimizer::load: " + settings_.algorithm +
                               " did not ask for the saved points again (another pagmo "
                               "build?); the run cannot be resumed exactly");
   };
-  if (search->replays) {
-    search->origin = search_->origin;
-    search->algorithm = search_->origin;
-    std::vector<Search::Told> completed;
-    for (const auto& told : state.at("completed")) completed.push_back(told_from_json(told));
-    if (!search->replay(std::move(completed))) throw cannot_resume();
-  } else {
-    try {
-      search->restore(from_base64(state.at("pagmo").get<std::string>()));
-    } catch (const std::invalid_argument&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw std::invalid_argument(std::string("PagmoOptimizer::load: damaged pagmo state (") +
-                                  e.what() + ")");
-    }
-    search->initialized = state.at("initialized").get<bool>();
-    if (search->initialized) search->attach_population();
+
+  std::unique_ptr<Search> search = fresh_search();
+  Oracle& oracle = *search->oracle;
+  oracle.replayed = &used;
+  while (oracle.next_replayed < used.size()) {
+    if (!search->attempt()) throw cannot_resume();
   }
-  search->steps = state.at("steps").get<int>();
-  search->oracle->told = told_from_json(state.at("told"));
-  const auto saved_batch = state.at("batch").get<std::vector<Point>>();
-  const bool done = state.at("done").get<bool>();
+  oracle.replayed = nullptr;
+  if (search->used != used || search->points_hash != state.at("points_hash").get<std::uint64_t>() ||
+      search->steps != state.at("steps").get<int>()) {
+    throw cannot_resume();
+  }
+  oracle.told = std::move(told);
   if (!done) {
-    std::vector<Point>& wanted = search->oracle->wanted;
-    if (search->attempt() || wanted.size() < saved_batch.size() ||
-        !std::equal(saved_batch.begin(), saved_batch.end(), wanted.begin())) {
+    if (search->attempt() || oracle.wanted.size() < saved_batch.size() ||
+        !std::equal(saved_batch.begin(), saved_batch.end(), oracle.wanted.begin())) {
       throw cannot_resume();
     }
-    wanted.resize(saved_batch.size());
+    oracle.wanted.resize(saved_batch.size());
   }
   search_ = std::move(search);
   generation_ = state.at("generation").get<int>();
   evaluations_ = state.at("evaluations").get<int>();
-  make_batch(search_->oracle->wanted);
-  if (done) batch_.clear();
+  if (done) {
+    batch_.clear();
+  } else {
+    make_batch(search_->oracle->wanted);
+  }
 }
 
 }  // namespace evocpg

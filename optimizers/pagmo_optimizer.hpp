@@ -28,11 +28,6 @@ struct PagmoSettings {
   // Bit strings (each bit a dimension of pagmo's integer part) instead of the parameters'
   // continuous [min, max]: for binary problems, whose candidates a repair keeps feasible.
   bool integers = false;
-  // Whether pagmo's serialisation of the algorithm holds all it remembers between evolves.
-  // pagmo 2.18's leaves out de1220's adapted variants, and pso's and pso_gen's velocities,
-  // particle memories and even that their memory is on: their saved state is every fitness
-  // told, replayed from the algorithm as made.
-  bool archive_complete = true;
   bool minimize = true;
   std::uint64_t seed = 1;
 
@@ -44,23 +39,24 @@ struct PagmoSettings {
 //
 // pagmo has no ask/tell: an algorithm's evolve() calls the problem's fitness for each point
 // itself, one after another. Each step of the search (the initial population, then one
-// generation: evolve with gen = 1 and the algorithm's memory on) is therefore run on copies
-// of the algorithm and population, against a problem that answers from the fitnesses told
-// so far. At the first point it has not been told, the problem notes it and answers as if it
-// were worse than any point (+inf), and goes on noting the points the algorithm asks after
-// it, up to max_batch: that is the next batch. Once told, the step is run again from the
-// same copies. A step whose every point was told is what pagmo itself would have computed,
-// bit for bit, and becomes the state. So an algorithm that generates its whole generation
-// before evaluating any of it (cmaes, xnes, de, sga, ...) asks for it in one batch, and one
-// whose next point depends on the last fitness asks ahead on the guess that it did not
-// improve, and asks again where the guess was wrong; a point asked and not used still
-// counts against the budget.
+// evolve, which is one generation: gen = 1 with the algorithm's memory on) is therefore run
+// on copies of the algorithm and population, against a problem that answers from the
+// fitnesses told so far. At the first point it has not been told, the problem notes it and
+// answers as if it were worse than any point (+inf), and goes on noting the points the
+// algorithm asks after it, up to max_batch: that is the next batch. Once told, the step is
+// run again from the same copies. A step whose every point was told is what pagmo itself
+// would have computed, bit for bit, and becomes the state. So an algorithm that draws its
+// whole generation before evaluating any of it (cmaes, xnes, de, sga, ...) asks for it in
+// one batch, and one whose next point depends on the last fitness asks ahead on the guess
+// that it did not improve, and asks again where the guess was wrong; a point asked and not
+// used still counts against the budget. A point asked twice in one step is evaluated once.
 //
-// The state between steps is the algorithm and population in pagmo's own serialisation
-// (Boost binary archives) with the fitnesses told in the current step, so save()/load()
-// resume a run bit for bit without replaying its history; where that serialisation is not
-// complete (PagmoSettings::archive_complete), every step's fitnesses, which load() replays
-// from the algorithm as made.
+// pagmo's own serialisation cannot be the saved state: it leaves out what some algorithms
+// remember (de1220's adapted variants; pso_gen's velocities, and that its memory is on), and
+// writes memory cmaes never initialises, so that two equal runs would store different bytes.
+// The saved state is instead the fitness of every point the completed steps used, in the
+// order asked (8 bytes an evaluation), with a hash of the points, and the current step's
+// told points: load() replays the steps from the algorithm as made, as NLopt's state does.
 //
 // The values asked are clamped to [min, max]: the algorithm learns the fitness of the point
 // it proposed as that of its clamp. A NaN fitness (a failed evaluation) is +inf to pagmo
@@ -68,7 +64,7 @@ struct PagmoSettings {
 class PagmoOptimizer final : public IncumbentOptimizer {
  public:
   // Throws std::invalid_argument for an invalid space or settings, and what pagmo throws
-  // for a problem or population the algorithm refuses (too few individuals, integers).
+  // for a problem the algorithm refuses.
   PagmoOptimizer(SearchSpace space, const pagmo::algorithm& algorithm, PagmoSettings settings,
                  Repair repair = {});
   ~PagmoOptimizer() override;
@@ -94,13 +90,16 @@ class PagmoOptimizer final : public IncumbentOptimizer {
 
   nlohmann::json settings_json() const override;
   nlohmann::json save_fields() const override;
+  // Throws std::runtime_error when the replay does not ask for the saved points again.
   void load_fields(const nlohmann::json& state) override;
 
+  std::unique_ptr<Search> fresh_search() const;
   void advance();
   void make_batch(const std::vector<std::vector<double>>& points);
 
   PagmoSettings settings_;
   Repair repair_;
+  std::unique_ptr<pagmo::algorithm> origin_;  // as made and seeded: where a replay starts
   std::unique_ptr<Search> search_;
   int generation_ = 0;
   int evaluations_ = 0;

@@ -30,8 +30,8 @@ std::vector<config::FieldSpec> pagmo_keys() {
                           "qea.population x qea.observations.")),
       added_later(boolean(
           "pagmo.speculate", false,
-          "For the algorithms whose next point depends on the last fitness (pso, "
-          "simulated_annealing, bee_colony): ask up to a population of points at once, each "
+          "For the algorithms whose next point depends on the last fitness "
+          "(simulated_annealing, bee_colony): ask up to a population of points at once, each "
           "on the guess that the points before it did not improve; a wrong guess costs the "
           "evaluations asked after it. False asks one point at a time.")),
       evaluation_budget_key(),
@@ -83,7 +83,6 @@ std::unique_ptr<Optimizer> make_pagmo(const config::Config& config, const Proble
   settings.max_evaluations = evaluation_budget(config);
   settings.max_batch = max_batch(config);
   settings.integers = problem.binary();
-  settings.archive_complete = algorithm.archive_complete;
   settings.minimize = problem.minimize;
   settings.seed = static_cast<std::uint64_t>(config.integer("seed"));
   return std::make_unique<PagmoOptimizer>(problem.space, algorithm.make(config), settings,

@@ -218,7 +218,7 @@ TEST(PagmoOptimizer, AGenerationalAlgorithmAsksAWholeGenerationAtOnce) {
 }
 
 TEST(PagmoOptimizer, SpeculatingAsksAheadAndStillComputesWhatPagmoComputes) {
-  for (const std::string name : {"pso", "simulated_annealing", "bee_colony"}) {
+  for (const std::string name : {"simulated_annealing", "bee_colony"}) {
     std::vector<std::string> overrides = small_run(150);
     overrides.push_back("pagmo.speculate=true");
     auto optimizer = maker(name, overrides)();
@@ -275,16 +275,24 @@ TEST(PagmoOptimizer, AFailedEvaluationIsWorstAndNeverBest) {
   EXPECT_FALSE(std::isnan(optimizer->best().fitness));
 }
 
-TEST(PagmoOptimizer, ItsStateDoesNotGrowWithTheRun) {
+TEST(PagmoOptimizer, ItsStateHoldsOneNumberAnEvaluationBesideOneGeneration) {
   auto optimizer = maker("cmaes", small_run(2000))();
   std::size_t early = 0;
+  int early_evaluations = 0;
+  int evaluations = 0;
   for (int generation = 0; !optimizer->done(); ++generation) {
     std::vector<double> fitness;
     for (const Candidate& candidate : optimizer->ask()) fitness.push_back(sphere(candidate) + 1.0);
     optimizer->tell(fitness);
-    if (generation == 5) early = optimizer->save().dump().size();
+    evaluations += static_cast<int>(fitness.size());
+    if (generation == 5) {
+      early = optimizer->save().dump().size();
+      early_evaluations = evaluations;
+    }
   }
-  EXPECT_LT(optimizer->save().dump().size(), early + early / 10);
+  const double bytes_per_evaluation = static_cast<double>(optimizer->save().dump().size() - early) /
+                                      (evaluations - early_evaluations);
+  EXPECT_LT(bytes_per_evaluation, 25.0);
 }
 
 TEST(PagmoOptimizer, BinaryProblemsSearchRepairedBitStrings) {
@@ -311,16 +319,27 @@ TEST(PagmoOptimizer, BinaryProblemsSearchRepairedBitStrings) {
   }
 }
 
-TEST(PagmoOptimizer, RefusesAStateOfOtherSettings) {
+TEST(PagmoOptimizer, RefusesAStateOfOtherSettingsOrOneItsReplayDoesNotReproduce) {
   auto first = maker("cmaes")();
-  first->tell(std::vector<double>(first->ask().size(), 1.0));
+  for (int i = 0; i < 3; ++i) {
+    std::vector<double> fitness;
+    for (const Candidate& candidate : first->ask()) fitness.push_back(sphere(candidate));
+    first->tell(fitness);
+  }
+  const nlohmann::json state = first->save();
   std::vector<std::string> other = small_run();
   other.push_back("pagmo.cmaes.sigma0=0.3");
-  auto second = maker("cmaes", other)();
-  EXPECT_THROW(second->load(first->save()), std::invalid_argument);
-  nlohmann::json damaged = first->save();
-  damaged["pagmo"] = "not base64!";
-  EXPECT_THROW(maker("cmaes")()->load(damaged), std::invalid_argument);
+  EXPECT_THROW(maker("cmaes", other)()->load(state), std::invalid_argument);
+
+  nlohmann::json altered = state;
+  altered["used"][12] = 0.5;  // another fitness: the replay asks other points
+  EXPECT_THROW(maker("cmaes")()->load(altered), std::runtime_error);
+  altered = state;
+  altered["points_hash"] = state.at("points_hash").get<std::uint64_t>() + 1;
+  EXPECT_THROW(maker("cmaes")()->load(altered), std::runtime_error);
+  auto loaded = maker("cmaes")();
+  loaded->load(state);
+  EXPECT_EQ(loaded->save(), state);
 }
 
 }  // namespace

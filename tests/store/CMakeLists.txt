@@ -12,7 +12,7 @@ evocpg_add_test(store_tests SOURCES sqlite_run_store_test.cpp
 evocpg_add_test(store_cli_tests SOURCES kill_resume_test.cpp store_cli_test.cpp sweep_test.cpp
                                          run_lock_cli_test.cpp
                 LIBS evocpg_store_test_support LABEL integration THREADED
-                HEAVY KillAndResume.* RunLockCli.*
+                HEAVY KillAndResume.* Pagmo/PagmoKillAndResume.* RunLockCli.*
                       SweepCli.AKilledSweepContinuesWithoutRedoingFinishedRuns
                       SweepCli.RunsEveryPointAndSummarisesThem)
 add_dependencies(store_cli_tests evocpg)

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "core/store/store_schema.hpp"
+#include "optimizers/pagmo_algorithms.hpp"
 #include "tests/store/command.hpp"
 #include "tests/store/run_history.hpp"
 
@@ -97,6 +98,53 @@ TEST_F(KillAndResume, DdsEvaluatorWithSpawnedWorkersGivesTheUninterruptedRunBitF
        "evaluator.dds_config=" + loopback},
       4, std::chrono::milliseconds(2500));
 }
+
+// Every pagmo algorithm offered: one history on one thread, on two, over two DDS workers,
+// and killed and resumed several times.
+class PagmoKillAndResume : public KillAndResume,
+                           public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(PagmoKillAndResume, OneHistoryOnOneAndTwoThreadsOverDdsAndAfterKills) {
+  const PagmoAlgorithm& algorithm = *find_pagmo_algorithm(GetParam());
+  // A generation of ten at a time, or one point at a time: about 400 generations either way,
+  // long enough for kills to land amid the run (sga's generations often repeat a point,
+  // which is asked once).
+  const int evaluations = algorithm.name == "sga" ? 2000 : algorithm.generational ? 4000 : 400;
+  const std::string config = std::string(EVOCPG_SOURCE_DIR) + "/configs/benchmarks/dejong_f1.yaml";
+  const std::vector<std::string> run = {
+      "optimizer.kind=pagmo", "pagmo.algorithm=" + algorithm.name, "pagmo.population=10",
+      "pagmo.gaco.ker=5", "optimizer.evaluations=" + std::to_string(evaluations), "seed=7",
+      // cmaes and xnes would stop early at De Jong F1's minimum.
+      "pagmo.cmaes.ftol=0", "pagmo.cmaes.xtol=0", "pagmo.xnes.ftol=0", "pagmo.xnes.xtol=0"};
+  std::vector<std::string> two_threads = run;
+  two_threads.push_back("evaluator.jobs=2");
+  compare_with_killed_run(config, two_threads, 4, std::chrono::milliseconds(400));
+  const nlohmann::json expected = run_history(dir_ / "reference");
+
+  std::vector<std::string> one_thread = {"run", config};
+  one_thread.insert(one_thread.end(), run.begin(), run.end());
+  one_thread.insert(one_thread.end(), {"evaluator.jobs=1", "--out", (dir_ / "serial").string()});
+  ASSERT_EQ(run_evocpg(one_thread, dir_ / "serial.log"), 0) << read_text(dir_ / "serial.log");
+  EXPECT_EQ(run_history(dir_ / "serial"), expected);
+
+  const std::string loopback = std::string(EVOCPG_SOURCE_DIR) + "/configs/dds/loopback.xml";
+  std::vector<std::string> dds = {"run", config};
+  dds.insert(dds.end(), run.begin(), run.end());
+  dds.insert(dds.end(), {"evaluator.kind=dds", "evaluator.spawn=2", "evaluator.min_workers=2",
+                         "evaluator.domain=" + std::to_string(use_loopback_domain()),
+                         "evaluator.dds_config=" + loopback, "--out", (dir_ / "dds").string()});
+  ASSERT_EQ(run_evocpg(dds, dir_ / "dds.log"), 0) << read_text(dir_ / "dds.log");
+  EXPECT_EQ(run_history(dir_ / "dds"), expected);
+}
+
+std::vector<std::string> pagmo_algorithm_names() {
+  std::vector<std::string> names;
+  for (const PagmoAlgorithm& algorithm : pagmo_algorithms()) names.push_back(algorithm.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Pagmo, PagmoKillAndResume, ::testing::ValuesIn(pagmo_algorithm_names()),
+                         [](const auto& info) { return info.param; });
 
 }  // namespace
 }  // namespace evocpg::testing
