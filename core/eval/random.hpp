@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <random>
 #include <sstream>
 #include <string>
@@ -23,6 +25,13 @@ class Rng {
     std::uint64_t x = engine_();
     while (x >= limit) x = engine_();
     return x % n;
+  }
+
+  // Standard normal, by Box and Muller from two uniforms (no value is kept for the next
+  // call, so the engine is the whole state).
+  double normal() {
+    const double radius = std::sqrt(-2.0 * std::log1p(-uniform01()));
+    return radius * std::cos(2.0 * std::numbers::pi * uniform01());
   }
 
   std::string save() const {

@@ -96,6 +96,46 @@ TEST_F(ConfigCommand, CheckRefusesWhatTheRunWouldRefuse) {
   EXPECT_EQ(evocpg({"config", "check", missing_model.string()}).first, 2);
 }
 
+// pagmo's settings, and what an algorithm needs of its population and its problem, refused
+// before the first evaluation at the line of the key.
+TEST_F(ConfigCommand, CheckRefusesPagmoSettingsThatCannotWorkNamingFileLineAndKey) {
+  const std::string dejong = "objective: dejong1\noptimizer:\n  kind: pagmo\npagmo:\n";
+  const std::vector<std::pair<std::string, std::string>> refused = {
+      {dejong + "  cmaes:\n    sigma0: -0.1\n", "bad.yaml:6:5: pagmo.cmaes.sigma0: out of range"},
+      {dejong + "  cmaes:\n    cc: -0.5\n",
+       "bad.yaml:6:5: pagmo.cmaes.cc: must be -1 (automatic) or a value in [0, 1]"},
+      {dejong + "  population: 4\n",
+       "bad.yaml:5:3: pagmo.population: cmaes needs a population of at least 5, not 4"},
+      {dejong + "  algorithm: sade\n  population: 6\n",
+       "bad.yaml:6:3: pagmo.population: sade needs a population of at least 7, not 6"},
+      {dejong + "  algorithm: gaco\n  population: 20\n",
+       "pagmo.population: gaco needs a population of at least 63, not 20"},
+      {dejong + "  algorithm: de1220\n  de1220:\n    allowed_variants: 2,x\n",
+       "bad.yaml:7:5: pagmo.de1220.allowed_variants: must be a comma-separated list"},
+      {dejong + "  algorithm: simulated_annealing\n  simulated_annealing:\n    Tf: 20\n",
+       "bad.yaml:7:5: pagmo.simulated_annealing.Tf: must be below"},
+      {dejong + "  algorithm: nsga2\n", "bad.yaml:5:3: pagmo.algorithm"},
+      {"objective: knapsack\noptimizer:\n  kind: pagmo\npagmo:\n  algorithm: xnes\n",
+       "bad.yaml:5:3: pagmo.algorithm: xnes searches continuous parameters; objective knapsack "
+       "is binary"},
+  };
+  for (const auto& [text, message] : refused) {
+    const fs::path file = write("bad.yaml", text);
+    const auto [status, output] = evocpg({"config", "check", file.string()});
+    EXPECT_EQ(status, 2) << text;
+    EXPECT_THAT(output, HasSubstr(message)) << text;
+  }
+  // What they take: integers for sga and gaco, a population of qea.population x
+  // qea.observations by default.
+  const fs::path knapsack = write("knapsack.yaml",
+                                  "objective: knapsack\noptimizer:\n  kind: pagmo\n"
+                                  "pagmo:\n  algorithm: sga\n");
+  EXPECT_EQ(evocpg({"config", "check", knapsack.string()}).first, 0);
+  const fs::path fourteen =
+      write("sade.yaml", dejong + "  algorithm: sade\nqea:\n  population: 7\n  observations: 2\n");
+  EXPECT_EQ(evocpg({"config", "check", fourteen.string()}).first, 0);
+}
+
 TEST_F(ConfigCommand, CheckCountsTheSweepPoints) {
   const auto [status, output] = evocpg(
       {"config", "check", (fs::path(EVOCPG_SOURCE_DIR) / "configs/sweeps/uz.yaml").string()});

@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # tests/install/installed_evocpg_test.sh install|package SOURCE BUILD
-#   install: `cmake --install` into a fresh prefix, the example objective built against it with
-#            find_package(evocpg);
+#   install: `cmake --install` into a fresh prefix, the example objective and the example
+#            optimiser built against it with find_package(evocpg);
 #   package: the .deb of scripts/package, unpacked into a fresh root; its Depends are Debian
 #            runtime packages only, and every library the program links belongs to one of them.
 # Then, with the source and build trees hidden (an empty tmpfs over each, in a private mount
 # namespace), the installed evocpg evaluates a walk from its own share/evocpg and runs the
-# smoke optimisation over two DDS workers it spawns, and (install) the example runs its own
-# objective: what is installed suffices.
+# smoke optimisation over two DDS workers it spawns, and (install) the examples run their own
+# objective and optimiser: what is installed suffices.
 set -euo pipefail
 mode="$1"
 source_tree="$(cd "$2" && pwd)"
@@ -25,13 +25,15 @@ case "$mode" in
     cmake --install "$build_tree" --prefix "$work/prefix" >"$work/install.log"
     prefix="$work/prefix"
     compiler="$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build_tree/CMakeCache.txt")"
-    cmake -S "$source_tree/examples/sphere_objective" -B "$work/sphere" \
-      -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER="$compiler" \
-      -DCMAKE_BUILD_TYPE=Release >"$work/sphere-configure.log" ||
-      fail "the example does not configure against the installed package: $(cat "$work/sphere-configure.log")"
-    cmake --build "$work/sphere" -j2 >"$work/sphere-build.log" 2>&1 ||
-      fail "the example does not build against the installed package: $(tail -20 "$work/sphere-build.log")"
-    cp "$source_tree/examples/sphere_objective/sphere.yaml" "$work/"
+    for example in sphere_objective one_plus_lambda_es; do
+      cmake -S "$source_tree/examples/$example" -B "$work/$example" \
+        -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER="$compiler" \
+        -DCMAKE_BUILD_TYPE=Release >"$work/$example-configure.log" ||
+        fail "$example does not configure against the installed package: $(cat "$work/$example-configure.log")"
+      cmake --build "$work/$example" -j2 >"$work/$example-build.log" 2>&1 ||
+        fail "$example does not build against the installed package: $(tail -20 "$work/$example-build.log")"
+      cp "$source_tree/examples/$example/"*.yaml "$work/"
+    done
     ;;
   package)
     "$source_tree/scripts/package" "$build_tree" "$work/debs" >"$work/debs.txt"
@@ -91,10 +93,12 @@ grep -q '^  time_walked  *2$' "$work/eval.txt"
   --out "$work/smoke" >"$work/smoke.txt"
 grep -q 'finished after 3 generations, 24 evaluations' "$work/smoke.txt"
 grep -q '^best fitness $smoke_best ' "$work/smoke.txt"
-if [ -x "$work/sphere/evocpg-sphere" ]; then
-  "$work/sphere/evocpg-sphere" run "$work/sphere.yaml" qea.generations=20 --out "$work/sphere-run" \
-    >"$work/sphere.txt"
+if [ -x "$work/sphere_objective/evocpg-sphere" ]; then
+  "$work/sphere_objective/evocpg-sphere" run "$work/sphere.yaml" qea.generations=20 \
+    --out "$work/sphere-run" >"$work/sphere.txt"
   grep -q 'finished after 21 generations' "$work/sphere.txt"
+  "$work/one_plus_lambda_es/evocpg-es" run "$work/es.yaml" --out "$work/es-run" >"$work/es.txt"
+  grep -q 'finished after 500 generations, 2000 evaluations' "$work/es.txt"
 fi
 CHECKS
 # A private mount namespace: as an unprivileged user through a user namespace, else as root.

@@ -3,7 +3,7 @@
 # evocpg, as a new worker host gets it: a minimal bookworm in ROOT (made with debootstrap when
 # missing; default /var/tmp/evocpg-chroot), `apt-get install ./evocpg_….deb` inside it, then
 # a walk, and the smoke optimisation over two DDS workers. With the evocpg-dev .deb beside
-# DEB, that too with build-essential, and the example objective built against it alone. Needs root and Debian's archive, so
+# DEB, that too with build-essential, and the example objective and optimiser built against it alone. Needs root and Debian's archive, so
 # it is run by hand before a release rather than by ctest (tests/install/ checks the same
 # package in a clean prefix on every run).
 set -euo pipefail
@@ -30,8 +30,9 @@ echo "the package alone runs a walk and DDS workers on a fresh Debian 12"
 dev="$(dirname "$deb")/$(basename "$deb" | sed 's/^evocpg_/evocpg-dev_/')"
 [ -f "$dev" ] || exit 0
 cp "$dev" "$root/tmp/"
-rm -rf "$root/tmp/sphere_objective"
-cp -r "$(dirname "${BASH_SOURCE[0]}")/../../examples/sphere_objective" "$root/tmp/"
+rm -rf "$root/tmp/sphere_objective" "$root/tmp/one_plus_lambda_es"
+cp -r "$(dirname "${BASH_SOURCE[0]}")/../../examples/sphere_objective" \
+  "$(dirname "${BASH_SOURCE[0]}")/../../examples/one_plus_lambda_es" "$root/tmp/"
 chroot "$root" /bin/bash -euo pipefail -c "
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends build-essential \
     /tmp/$(basename "$dev")
@@ -40,5 +41,9 @@ chroot "$root" /bin/bash -euo pipefail -c "
   cmake --build /tmp/sphere-build -j2
   /tmp/sphere-build/evocpg-sphere run /tmp/sphere_objective/sphere.yaml qea.generations=20 \
     --out /tmp/sphere-run
+  rm -rf /tmp/es-build /tmp/es-run
+  cmake -S /tmp/one_plus_lambda_es -B /tmp/es-build -DCMAKE_BUILD_TYPE=Release
+  cmake --build /tmp/es-build -j2
+  /tmp/es-build/evocpg-es run /tmp/one_plus_lambda_es/es.yaml --out /tmp/es-run
 "
 echo "evocpg-dev alone builds a program of one's own on a fresh Debian 12"
