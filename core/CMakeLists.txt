@@ -5,6 +5,8 @@ add_library(evocpg_eval
   eval/evaluation.cpp
   eval/evaluation_threads.cpp
   eval/local_evaluator.cpp
+  eval/objective.cpp
+  eval/part_evaluator.cpp
   eval/parallel_for.cpp
   eval/search_space.cpp
 )

@@ -8,6 +8,7 @@ add_library(evocpg_objectives
   knapsack.cpp
   objective_registry.cpp
   problem.cpp
+  scenarios.cpp
   sleep_objective.cpp
   walk_spec.cpp
 )

@@ -11,6 +11,7 @@
 #include "objectives/f1_objective.hpp"
 #include "objectives/f2_objective.hpp"
 #include "objectives/knapsack.hpp"
+#include "objectives/scenarios.hpp"
 #include "objectives/sleep_objective.hpp"
 
 namespace evocpg {
@@ -24,6 +25,25 @@ Problem over_config_keys(const config::Config& config) {
   problem.objective = std::make_unique<Walking>(config);
   problem.minimize = true;
   return problem;
+}
+
+// The walk's sections and the disturbance scenarios of `scenarios:`.
+std::vector<config::FieldSpec> f2_keys() {
+  std::vector<config::FieldSpec> keys = walk_spec_keys();
+  const std::vector<config::FieldSpec> scenarios = scenario_keys();
+  keys.insert(keys.end(), scenarios.begin(), scenarios.end());
+  return keys;
+}
+
+std::vector<config::CountLimit> f2_count_limits() {
+  using namespace config::declare;
+  std::vector<config::CountLimit> limits = walk_spec_count_limits();
+  // K walks an evaluation, each bounded on its own by the walk's limits.
+  limits.push_back(at_most_count(
+      "control steps of an evaluation's scenario walks",
+      {sum_of({"walk.settle", "walk.duration"}), over("cpg.dt"), sum_of({"scenarios.count"})},
+      kMaxControlSteps));
+  return limits;
 }
 
 std::vector<config::FieldSpec> dejong_keys() {
@@ -101,8 +121,8 @@ std::vector<ObjectiveType> builtin_objectives() {
   return {
       {"f1", "eq 23 (no physics)", walk_spec_keys(), walk_spec_count_limits(),
        over_config_keys<F1Objective>},
-      {"f2", "eq 24 (a walk of HSR-IX in Bullet or MuJoCo)", walk_spec_keys(), walk_spec_count_limits(),
-       over_config_keys<F2Objective>},
+      {"f2", "eq 24 (a walk of HSR-IX in Bullet or MuJoCo, or the mean over disturbance scenarios)",
+       f2_keys(), f2_count_limits(), over_config_keys<F2Objective>},
       dejong_type(DeJongFunction::kSphere, "De Jong F1"),
       dejong_type(DeJongFunction::kRosenbrock, "De Jong F2"),
       dejong_type(DeJongFunction::kStep, "De Jong F3"),

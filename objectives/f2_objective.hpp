@@ -7,6 +7,7 @@
 #include "core/config/config.hpp"
 #include "core/eval/objective.hpp"
 #include "cpg/cpg_controller.hpp"
+#include "objectives/scenarios.hpp"
 #include "objectives/walk_spec.hpp"
 #include "sim/robot_model.hpp"
 #include "sim/walk.hpp"
@@ -17,6 +18,10 @@ namespace evocpg {
 // compiled from the config, and the walk it describes is rolled out on the robot. The robot
 // model is parsed once and shared by every evaluation; so is the CPG model when no optimised
 // key can change it (the feedback gains of the paper's second QEA process).
+//
+// With scenarios (scenarios.count K > 0) an evaluation is K walks of the candidate, each a
+// part of its own under the scenario of its index in the generation's set, and its fitness
+// the mean of their eq 24 (experiments/README.md, "Evolving robustness").
 class F2Objective final : public Objective {
  public:
   // The config's own spec and `parameters:` (a key the spec does not hold is a ConfigError).
@@ -26,16 +31,27 @@ class F2Objective final : public Objective {
                       const Cancellation& cancellation) const override;
   double failure_fitness() const override;
 
+  int parts() const override { return scenarios_.count > 0 ? scenarios_.count : 1; }
+  Evaluation evaluate_part(std::span<const double> values, std::uint64_t seed, int generation,
+                           int part, const Cancellation& cancellation) const override;
+  Evaluation combine(std::span<const Evaluation> parts, int generation) const override;
+
+  // The walk of `values` under `scenario` (the held-out trials of experiment robust).
+  Evaluation evaluate_under(std::span<const double> values, const Scenario& scenario,
+                            const Cancellation& cancellation = Cancellation::never()) const;
+  const ScenarioDistribution& scenarios() const { return scenarios_; }
+
   // The config's own walk (no optimised values applied), with its time series if asked.
   sim::WalkResult walk(bool record_trace,
                        const Cancellation& cancellation = Cancellation::never()) const;
   const sim::RobotModel& robot() const { return *robot_; }
 
  private:
-  sim::WalkResult walk(const WalkSpec& spec, bool record_trace,
-                       const Cancellation& cancellation) const;
+  sim::WalkResult walk(const WalkSpec& spec, bool record_trace, const Cancellation& cancellation,
+                       const Scenario* scenario = nullptr) const;
 
   WalkSpec spec_;
+  ScenarioDistribution scenarios_;
   std::vector<SpecSetter> setters_;
   std::shared_ptr<const sim::RobotModel> robot_;
   std::optional<cpg::CpgModelResult> shared_cpg_;

@@ -267,7 +267,7 @@ sim::WalkSettings WalkSpec::settings() const {
   } else {
     settings.world.foot_contact.reset();
   }
-  if (push.impulse != 0.0) settings.push = push;
+  if (push.impulse != 0.0) settings.pushes.push_back(push);
   return settings;
 }
 

@@ -489,4 +489,31 @@ VerticalExtent collision_vertical_extent(const RobotModel& model,
   return extent;
 }
 
+RobotModel RobotModel::with_error(const ModelError& error) const {
+  const auto positive = [](double scale) { return std::isfinite(scale) && scale > 0.0; };
+  if (!positive(error.effort_scale)) {
+    throw std::invalid_argument("model error: the effort scale must be positive");
+  }
+  if (!error.link_mass_scale.empty() && error.link_mass_scale.size() != links_.size()) {
+    throw std::invalid_argument("model error: " + std::to_string(error.link_mass_scale.size()) +
+                                " mass scales for " + std::to_string(links_.size()) + " links");
+  }
+  RobotModel erred = *this;
+  if (!error.link_mass_scale.empty()) {
+    erred.total_mass_ = 0.0;
+    for (std::size_t i = 0; i < erred.links_.size(); ++i) {
+      const double scale = error.link_mass_scale[i];
+      if (!positive(scale))
+        throw std::invalid_argument("model error: a mass scale must be positive");
+      erred.links_[i].inertial.mass *= scale;
+      erred.links_[i].inertial.inertia *= scale;
+      erred.total_mass_ += erred.links_[i].inertial.mass;
+    }
+  }
+  if (error.effort_scale != 1.0) {
+    for (Joint& joint : erred.joints_) joint.effort *= error.effort_scale;
+  }
+  return erred;
+}
+
 }  // namespace evocpg::sim

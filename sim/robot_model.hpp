@@ -112,6 +112,14 @@ struct LegChain {
   std::array<double, kLegJointCount> upper{};
 };
 
+// How a model is wrong about the robot it describes, for robustness scenarios: each link's
+// mass scaled by its factor (its inertia with it, as if of the same shape and a denser or
+// lighter material), and every joint's effort limit by one factor.
+struct ModelError {
+  std::vector<double> link_mass_scale;  // one per link; empty: all 1
+  double effort_scale = 1.0;
+};
+
 // An immutable description of the robot, parsed once and shared by every rollout.
 // Links are stored depth-first from the root (the pelvis), so a parent always precedes its
 // children; joint j is the parent joint of link j + 1.
@@ -134,6 +142,9 @@ class RobotModel {
   int joint_index(std::string_view name) const;  // throws std::out_of_range
 
   double total_mass() const { return total_mass_; }
+  // This model with `error` applied. Throws std::invalid_argument for a scale that is not
+  // positive and finite, or a list of scales of another length than the links.
+  RobotModel with_error(const ModelError& error) const;
   const LegChain& leg(Side side) const { return legs_[static_cast<std::size_t>(side)]; }
   const Foot& foot(Side side) const { return feet_[static_cast<std::size_t>(side)]; }
 

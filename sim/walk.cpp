@@ -2,9 +2,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <numbers>
 #include <optional>
 
+#include "core/eval/random.hpp"
 #include "sim/leg_ik.hpp"
 
 namespace evocpg::sim {
@@ -86,6 +88,43 @@ double commanded_advance(const cpg::GaitPose& before, const cpg::GaitPose& after
   return left_stance ? before.pxl - after.pxl : before.pxr - after.pxr;
 }
 
+// The force (N, world frame) of the pushes under way at `t`: each along its direction in the
+// start frame turned by the start heading, its impulse spread evenly over its duration.
+Eigen::Vector3d push_force(const std::vector<Push>& pushes, double t, double start_yaw) {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  const double c = std::cos(start_yaw);
+  const double s = std::sin(start_yaw);
+  for (const Push& push : pushes) {
+    if (push.duration <= 0.0 || t < push.time || t >= push.time + push.duration) continue;
+    const Eigen::Vector2d& d = push.direction;
+    force += Eigen::Vector3d(c * d.x() - s * d.y(), s * d.x() + c * d.y(), 0.0) *
+             (push.impulse / push.duration);
+  }
+  return force;
+}
+
+// The pad forces the controller reads: the filtered ones with the FSR's bias and noise.
+class FsrSensor {
+ public:
+  explicit FsrSensor(const FsrError& error) : error_(error), rng_(error.seed) {}
+
+  const PadForces& read(const PadForces& filtered) {
+    if (error_.noise == 0.0 && error_.bias == PadForces{}) return filtered;
+    for (std::size_t side = 0; side < 2; ++side) {
+      for (std::size_t pad = 0; pad < kPadCount; ++pad) {
+        const double noise = error_.noise == 0.0 ? 0.0 : error_.noise * rng_.normal();
+        reading_[side][pad] = filtered[side][pad] + error_.bias[side][pad] + noise;
+      }
+    }
+    return reading_;
+  }
+
+ private:
+  FsrError error_;
+  Rng rng_;
+  PadForces reading_{};
+};
+
 }  // namespace
 
 double failed_walk_fitness(const WalkSettings& settings) {
@@ -155,6 +194,10 @@ WalkResult walk(const std::shared_ptr<const RobotModel>& model, const cpg::CpgMo
   double time_walked = 0.0;
   BaseState start_state;
   BaseState state = world.base_state();
+  FsrSensor fsr(s.fsr_error);
+  // Targets computed but not yet received by the servos, oldest first.
+  std::deque<std::vector<double>> late_targets(
+      static_cast<std::size_t>(std::max(0, s.control_delay)), targets);
 
   for (long k = -settle_steps; k < walk_steps; ++k) {
     // One relaxed load per control period, beside a control step and its physics steps.
@@ -171,8 +214,8 @@ WalkResult walk(const std::shared_ptr<const RobotModel>& model, const cpg::CpgMo
       if (s.feedback_enabled) {
         const cpg::CpgVector y = controller.outputs();
         feeds = cpg::feedback_feeds(
-            cpg::posture_signals(fsr_reading(world.filtered_pad_forces()), s.mass), s.gains,
-            y[0] - y[1]);
+            cpg::posture_signals(fsr_reading(fsr.read(world.filtered_pad_forces())), s.mass),
+            s.gains, y[0] - y[1]);
       }
       const double t = static_cast<double>(k) * s.control_period;
       const cpg::GaitPose before = scaled_pose(controller.pose(), zc, ramp_share(t, s.ramp));
@@ -180,19 +223,20 @@ WalkResult walk(const std::shared_ptr<const RobotModel>& model, const cpg::CpgMo
                                              ramp_share(t + s.control_period, s.ramp));
       commanded += commanded_advance(before, pose);
       if (set_gait_targets(*model, arms, pose, targets)) ++ik_clamped;
-      world.set_joint_targets(targets);
+      if (late_targets.empty()) {
+        world.set_joint_targets(targets);
+      } else {
+        late_targets.push_back(targets);
+        world.set_joint_targets(late_targets.front());
+        late_targets.pop_front();
+      }
     }
     const auto physics_start = std::chrono::steady_clock::now();
     const double t_control = static_cast<double>(k) * s.control_period;
-    const bool pushed = s.push && s.push->duration > 0.0 && t_control >= s.push->time &&
-                        t_control < s.push->time + s.push->duration;
-    Eigen::Vector3d push_force = Eigen::Vector3d::Zero();
-    if (pushed) {
-      push_force = Eigen::Vector3d(-std::sin(start_state.yaw), std::cos(start_state.yaw), 0.0) *
-                   (s.push->impulse / s.push->duration);
-    }
+    const Eigen::Vector3d force = push_force(s.pushes, t_control, start_state.yaw);
+    const bool pushed = force != Eigen::Vector3d::Zero();
     for (long i = 0; i < physics_per_control && !diverged; ++i) {
-      if (pushed) world.push_base(push_force);
+      if (pushed) world.push_base(force);
       world.step();
       diverged = world.divergence();
     }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -14,11 +15,23 @@
 
 namespace evocpg::sim {
 
-// A lateral shove of the pelvis during the walk, for robustness trials.
+// A shove of the pelvis during the walk, for robustness trials and disturbance scenarios.
 struct Push {
   double time = 0.0;      // s after the CPG starts
-  double impulse = 0.0;   // N s, along the robot's +y (to its left) at the start heading
+  double impulse = 0.0;   // N s
   double duration = 0.1;  // s over which the impulse is spread (a constant force)
+  // Unit vector in the horizontal plane of the robot's start heading (x forward, y to its
+  // left): (0, 1) pushes it to its left.
+  Eigen::Vector2d direction = Eigen::Vector2d::UnitY();
+};
+
+// What the controller's FSR readings get wrong: a bias per pad, and white noise added at
+// every control period (drawn from `seed`), on top of the low-pass of WorldSettings. The
+// walk's own measurements (double support, the trace) read the true filtered forces.
+struct FsrError {
+  double noise = 0.0;  // N: standard deviation per pad and control period
+  PadForces bias{};    // N, indexed [Side][Pad]
+  std::uint64_t seed = 0;
 };
 
 // How a walk is run and scored (eq 24). Everything about the robot is in the RobotModel and
@@ -55,7 +68,11 @@ struct WalkSettings {
   // P of eq 24 for a fall: fall_penalty * (2 - time_walked / duration), so any fall costs
   // more than the fall_penalty and a later fall less than an earlier one.
   double fall_penalty = 1000.0;
-  std::optional<Push> push;
+  std::vector<Push> pushes;  // may overlap: their forces add
+  // Control periods between computing the joint targets and the servos receiving them: a
+  // controller that is late, as a bus or a slow loop makes it.
+  int control_delay = 0;
+  FsrError fsr_error;
   bool record_trace = false;
 };
 

@@ -550,6 +550,8 @@ class DdsPool::Impl {
     sample.values._buffer = const_cast<double*>(source.values.data());
     sample.values._release = false;
     sample.seed = source.seed;
+    sample.generation = source.generation;
+    sample.part = source.part;
     const dds_return_t written = dds_write(worker.writer.get(), &sample);
     if (written != DDS_RETCODE_OK) {
       spdlog::warn("run {}: sending task {} to worker {} failed: {}", run.id, sample.task_id,

@@ -16,7 +16,8 @@ namespace evocpg::dist {
 // 2: workers announce each task they start (TaskStarted) before evaluating it.
 // 3: workers join a master's pool (PoolAnnouncement) once and list its runs they have joined
 //    in their WorkerState; slots count over the pool's runs.
-inline constexpr std::uint32_t protocol_version = 3;
+// 4: a task names the candidate's generation and the part of its evaluation it is.
+inline constexpr std::uint32_t protocol_version = 4;
 
 // Identifies the build that computes an evaluation (source revision, compiler, CPU
 // architecture). A worker of another build could compute different bits, so it is refused.

@@ -57,6 +57,8 @@ Task to_task(const evocpg_dds_Task& sample) {
   Task task;
   task.values.assign(sample.values._buffer, sample.values._buffer + sample.values._length);
   task.seed = sample.seed;
+  task.generation = sample.generation;
+  task.part = sample.part;
   return task;
 }
 

@@ -14,6 +14,9 @@ struct Task {
   std::size_t index = 0;  // position in the batch; results come back in this order
   std::vector<double> values;
   std::uint64_t seed = 0;
+  int generation = 0;  // of the candidate, for the objectives whose parts depend on it
+  // One part of the candidate's evaluation (Objective::parts), or the whole of it: -1.
+  int part = -1;
 };
 
 struct TaskResult {

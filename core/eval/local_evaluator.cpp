@@ -12,7 +12,11 @@ TaskResult evaluate_task(const Objective& objective, const Task& task,
   const auto start = std::chrono::steady_clock::now();
   TaskResult result;
   try {
-    result.evaluation = objective.evaluate(task.values, task.seed, cancellation);
+    result.evaluation =
+        task.part < 0
+            ? evaluate_whole(objective, task.values, task.seed, task.generation, cancellation)
+            : objective.evaluate_part(task.values, task.seed, task.generation, task.part,
+                                      cancellation);
     if (std::isnan(result.evaluation.fitness) &&
         result.evaluation.status != EvalStatus::cancelled) {
       result.evaluation = {objective.failure_fitness(), EvalStatus::failed,

@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "objectives/knapsack.hpp"
+#include "optimizers/pagmo_algorithms.hpp"
 
 namespace evocpg::compare {
 
@@ -14,7 +15,9 @@ const std::vector<std::string> kNloptAlgorithms = {
 
 // QEA with `per_generation` evaluations per generation and `generations` after the initial
 // one, and every other optimiser at the same number of evaluations. The hybrid gives a tenth
-// of the budget (rounded to whole QEA generations) to its polish.
+// of the budget (rounded to whole QEA generations) to its polish. pagmo's algorithms evolve a
+// population of `per_generation` (gaco's kernel as large), those that search integers only on
+// a binary problem.
 std::vector<ComparedOptimizer> contestants(int per_generation, int generations, bool continuous) {
   const int budget = per_generation * (generations + 1);
   std::vector<ComparedOptimizer> list;
@@ -35,6 +38,13 @@ std::vector<ComparedOptimizer> contestants(int per_generation, int generations, 
                       {"optimizer.kind=nlopt", "optimizer.algorithm=" + algorithm,
                        "optimizer.evaluations=" + std::to_string(budget)}});
     }
+  }
+  for (const PagmoAlgorithm& algorithm : pagmo_algorithms()) {
+    if (!continuous && !algorithm.integers) continue;
+    list.push_back({algorithm.name,
+                    {"optimizer.kind=pagmo", "pagmo.algorithm=" + algorithm.name,
+                     "optimizer.evaluations=" + std::to_string(budget),
+                     "pagmo.gaco.ker=" + std::to_string(per_generation)}});
   }
   return list;
 }

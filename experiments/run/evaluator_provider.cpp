@@ -6,6 +6,7 @@
 
 #include "core/config/key_declarations.hpp"
 #include "core/eval/local_evaluator.hpp"
+#include "core/eval/part_evaluator.hpp"
 #include "experiments/usage_error.hpp"
 #ifdef EVOCPG_WITH_DDS
 #include "core/dist/dds_evaluator.hpp"
@@ -56,6 +57,11 @@ std::vector<config::FieldSpec> evaluator_keys() {
       presentation(real("evaluator.backup_after", 2.0, at_least(1), at_most(1000), "",
                         "A task has stalled once it has run this many times the median "
                         "evaluation of its generation so far, and two leases.")),
+      presentation(boolean("evaluator.split_parts", true,
+                           "Hand out each part of a candidate's evaluation (its walk in each "
+                           "disturbance scenario, scenarios.count) as a task of its own, and "
+                           "combine them in the master; false evaluates a candidate's parts one "
+                           "after another in one task. Either gives the same bits.")),
   };
 }
 
@@ -107,6 +113,15 @@ void EvaluatorProvider::check(const config::Config& config) {
 
 std::unique_ptr<Evaluator> EvaluatorProvider::make(const config::Config& config,
                                                    const Problem& problem) const {
+  std::unique_ptr<Evaluator> evaluator = make_whole(config, problem);
+  if (problem.objective->parts() > 1 && config.boolean("evaluator.split_parts")) {
+    return std::make_unique<PartEvaluator>(std::move(evaluator), *problem.objective);
+  }
+  return evaluator;
+}
+
+std::unique_ptr<Evaluator> EvaluatorProvider::make_whole(const config::Config& config,
+                                                         const Problem& problem) const {
   if (config.text("evaluator.kind") == "local") {
     // No shared threads when the first run's config asked for DDS.
     if (threads_) return std::make_unique<LocalEvaluator>(*problem.objective, threads_);

@@ -43,6 +43,9 @@ class EvaluatorProvider {
   int capacity() const { return capacity_; }
 
  private:
+  // One task a candidate; make() splits the candidates of an objective of several parts.
+  std::unique_ptr<Evaluator> make_whole(const config::Config& config, const Problem& problem) const;
+
   int jobs_;
   int capacity_ = 1;
   std::shared_ptr<EvaluationThreads> threads_;           // the local evaluator's, made on first use

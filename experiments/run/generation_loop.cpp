@@ -21,7 +21,8 @@ bool run_generations(Optimizer& optimizer, Evaluator& evaluator, std::uint64_t r
     for (const auto& candidate : batch) {
       tasks.push_back(
           {candidate.index, candidate.values,
-           derive_seed(run_seed, static_cast<std::uint64_t>(generation), candidate.index)});
+           derive_seed(run_seed, static_cast<std::uint64_t>(generation), candidate.index),
+           generation, -1});
     }
     std::vector<TaskResult> results;
     try {

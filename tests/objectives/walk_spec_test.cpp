@@ -64,14 +64,15 @@ TEST(WalkSpec, AValueSetThroughItsSetterEqualsTheSameValueInTheConfig) {
 
 TEST(WalkSpec, PushAndSoftContactAreAddedOnlyWhenTheConfigAsksForThem) {
   const WalkSpec plain = compile_walk_spec(config::Config::defaults(evocpg::evocpg_schema()));
-  EXPECT_FALSE(plain.settings().push.has_value());
+  EXPECT_TRUE(plain.settings().pushes.empty());
   ASSERT_TRUE(plain.settings().world.foot_contact.has_value());
   const WalkSpec pushed = compile_walk_spec(
       config::Config::parse("walk: {push_impulse: 0.5, push_time: 2}\nsim: {soft_contact: false}\n",
                             "t.yaml", {}, evocpg::evocpg_schema()));
-  ASSERT_TRUE(pushed.settings().push.has_value());
-  EXPECT_EQ(pushed.settings().push->impulse, 0.5);
-  EXPECT_EQ(pushed.settings().push->time, 2.0);
+  ASSERT_EQ(pushed.settings().pushes.size(), 1u);
+  EXPECT_EQ(pushed.settings().pushes[0].impulse, 0.5);
+  EXPECT_EQ(pushed.settings().pushes[0].time, 2.0);
+  EXPECT_EQ(pushed.settings().pushes[0].direction, Eigen::Vector2d(0.0, 1.0));  // lateral
   EXPECT_FALSE(pushed.settings().world.foot_contact.has_value());
 }
 

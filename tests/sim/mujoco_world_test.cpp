@@ -84,7 +84,7 @@ TEST(MujocoWorld, ABlowUpIsAWalkStatusNotACrash) {
   WalkSettings settings;
   settings.world = mujoco();
   settings.duration = 1.0;
-  settings.push = Push{0.2, std::numeric_limits<double>::infinity(), 0.1};
+  settings.pushes = {Push{0.2, std::numeric_limits<double>::infinity(), 0.1}};
   cpg::GaitParams gait;
   gait.ax = 0.015;
   gait.ay = 0.03;

@@ -97,13 +97,13 @@ TEST_P(EveryEngine, AHardLateralPushFellsTheRobotAndASoftOneDoesNot) {
   const cpg::CpgModel cpg = fig7_cpg(0.4);
   WalkSettings settings = short_walk(5.0);
   const Evaluation unpushed = without_wall_times(walk(hsr_ix(), cpg, settings).evaluation);
-  settings.push = Push{2.0, 0.0, 0.1};  // a push of no impulse changes nothing
+  settings.pushes = {Push{2.0, 0.0, 0.1}};  // a push of no impulse changes nothing
   EXPECT_EQ(without_wall_times(walk(hsr_ix(), cpg, settings).evaluation).metrics, unpushed.metrics);
-  settings.push = Push{2.0, 0.3, 0.1};
+  settings.pushes = {Push{2.0, 0.3, 0.1}};
   const Evaluation soft = walk(hsr_ix(), cpg, settings).evaluation;
   EXPECT_EQ(soft.metrics.at("fell"), 0.0);
   EXPECT_NE(soft.fitness, unpushed.fitness);
-  settings.push = Push{2.0, 3.0, 0.1};
+  settings.pushes = {Push{2.0, 3.0, 0.1}};
   const Evaluation hard = walk(hsr_ix(), cpg, settings).evaluation;
   EXPECT_EQ(hard.metrics.at("fell"), 1.0);
   EXPECT_GT(hard.metrics.at("time_walked"), 2.0);  // it fell after the push, not before

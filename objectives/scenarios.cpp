@@ -1,0 +1,241 @@
+#include "objectives/scenarios.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/config/config_error.hpp"
+#include "core/config/key_declarations.hpp"
+#include "core/eval/random.hpp"
+#include "core/eval/seeding.hpp"
+
+namespace evocpg {
+
+namespace {
+
+constexpr double kTurn = 2.0 * std::numbers::pi;
+
+// The draws of one kind of disturbance, in a stream of their own.
+enum class Stream : std::uint64_t { pushes = 1, slope, friction, mass, servo, effort, delay, fsr };
+
+Rng stream(std::uint64_t scenario, Stream kind) {
+  return Rng(mix64(scenario ^ mix64(static_cast<std::uint64_t>(kind))));
+}
+
+double draw(Rng& rng, const Range& range) {
+  return range.min == range.max ? range.min : rng.uniform(range.min, range.max);
+}
+
+Range range_of(const config::Config& config, const std::string& min_key,
+               const std::string& max_key) {
+  const Range range{config.real(min_key), config.real(max_key)};
+  if (range.min > range.max) {
+    throw config::ConfigError(config.where(min_key), min_key,
+                              "above " + max_key + " (" + config::to_text(config.value(max_key)) +
+                                  "): a range's min may not exceed its max");
+  }
+  return range;
+}
+
+}  // namespace
+
+std::vector<config::FieldSpec> scenario_keys() {
+  using namespace config::declare;
+  const auto key = [](config::FieldSpec field) { return added_later(std::move(field)); };
+  return {
+      key(integer("scenarios.count", 0, at_least(0), at_most(1000),
+                  "Walks an f2 evaluation scores, each under a disturbance drawn from the "
+                  "ranges below; 0 scores the config's one walk (the paper's f2).")),
+      key(integer("scenarios.seed", 1, at_least(0), {},
+                  "Seed of the scenarios, apart from the run seed (held-out sets use another).")),
+      key(integer("scenarios.redraw_every", 1, at_least(0), at_most(1e8),
+                  "Generations between new scenario sets; every candidate of a generation "
+                  "faces the same set (common random numbers); 0: one set for the whole run.")),
+      key(choice("scenarios.engine", "config", {"config", "bullet", "mujoco", "both"},
+                 "Engine of the scenario walks: sim.engine's, one of the two, or both in turn "
+                 "(even scenarios in Bullet, odd ones in MuJoCo).")),
+      key(integer("scenarios.push.count", 1, at_least(0), at_most(100), "Pushes per walk.")),
+      key(real("scenarios.push.impulse_min", 0.0, at_least(0), {}, "N s",
+               "Least impulse of a push (0 to 0: no push).")),
+      key(real("scenarios.push.impulse_max", 0.0, at_least(0), {}, "N s",
+               "Largest impulse of a push.")),
+      key(real("scenarios.push.direction_min", 0.0, at_least(-7.0), at_most(7.0), "rad",
+               "Push directions, from straight ahead towards the robot's left (pi/2: to its "
+               "left, pi: from the front)...")),
+      key(real("scenarios.push.direction_max", kTurn, at_least(-7.0), at_most(7.0), "rad",
+               "...to this; 0 to 2 pi: any direction in the horizontal plane.")),
+      key(real("scenarios.push.time_min", 0.0, at_least(0), at_most(kOneDay), "s",
+               "Earliest start of a push after the CPG starts.")),
+      key(real("scenarios.push.time_max", 0.0, at_least(0), at_most(kOneDay), "s",
+               "Latest start of a push.")),
+      key(real("scenarios.push.duration", 0.1, above(0), at_most(kOneDay), "s",
+               "Time a push's impulse is spread over.")),
+      key(real("scenarios.slope.angle_min", 0.0, above(-0.5), below(0.5), "rad",
+               "Least slope of the ground (as sim.ground_slope).")),
+      key(real("scenarios.slope.angle_max", 0.0, above(-0.5), below(0.5), "rad",
+               "Largest slope of the ground.")),
+      key(real("scenarios.slope.direction_min", 0.0, at_least(-7.0), at_most(7.0), "rad",
+               "Directions the ground rises towards (as sim.ground_slope_direction)...")),
+      key(real("scenarios.slope.direction_max", kTurn, at_least(-7.0), at_most(7.0), "rad",
+               "...to this.")),
+      key(nullable_real("scenarios.friction_min", at_least(0), {}, "",
+                        "Least ground friction; null (with friction_max): sim.friction.")),
+      key(nullable_real("scenarios.friction_max", at_least(0), {}, "", "Largest ground friction.")),
+      key(real("scenarios.model.mass_scale_min", 1.0, above(0), at_most(10), "",
+               "Least factor of a link's mass and inertia (each link drawn apart).")),
+      key(real("scenarios.model.mass_scale_max", 1.0, above(0), at_most(10), "",
+               "Largest factor of a link's mass and inertia.")),
+      key(real("scenarios.model.servo_gain_scale_min", 1.0, above(0), at_most(10), "",
+               "Least factor of every servo's bandwidth.")),
+      key(real("scenarios.model.servo_gain_scale_max", 1.0, above(0), at_most(10), "",
+               "Largest factor of every servo's bandwidth.")),
+      key(real("scenarios.model.effort_scale_min", 1.0, above(0), at_most(10), "",
+               "Least factor of every joint's effort limit.")),
+      key(real("scenarios.model.effort_scale_max", 1.0, above(0), at_most(10), "",
+               "Largest factor of every joint's effort limit.")),
+      key(integer("scenarios.model.control_delay_min", 0, at_least(0), at_most(1000),
+                  "Least delay of the joint targets, in control periods (cpg.dt).")),
+      key(integer("scenarios.model.control_delay_max", 0, at_least(0), at_most(1000),
+                  "Largest delay of the joint targets, in control periods.")),
+      key(real("scenarios.fsr.noise_min", 0.0, at_least(0), {}, "N",
+               "Least standard deviation of the white noise on each FSR pad the feedback "
+               "reads.")),
+      key(real("scenarios.fsr.noise_max", 0.0, at_least(0), {}, "N",
+               "Largest standard deviation of the FSR noise.")),
+      key(real("scenarios.fsr.bias", 0.0, at_least(0), {}, "N",
+               "Each FSR pad's bias is uniform in [-bias, bias].")),
+  };
+}
+
+ScenarioDistribution compile_scenarios(const config::Config& config) {
+  ScenarioDistribution d;
+  d.count = static_cast<int>(config.integer("scenarios.count"));
+  d.seed = static_cast<std::uint64_t>(config.integer("scenarios.seed"));
+  d.redraw_every = static_cast<int>(config.integer("scenarios.redraw_every"));
+  const std::string& engine = config.text("scenarios.engine");
+  if (engine == "bullet" || engine == "both") d.engines.push_back(sim::Engine::bullet);
+  if (engine == "mujoco" || engine == "both") d.engines.push_back(sim::Engine::mujoco);
+  d.pushes = static_cast<int>(config.integer("scenarios.push.count"));
+  d.push_impulse = range_of(config, "scenarios.push.impulse_min", "scenarios.push.impulse_max");
+  d.push_direction =
+      range_of(config, "scenarios.push.direction_min", "scenarios.push.direction_max");
+  d.push_time = range_of(config, "scenarios.push.time_min", "scenarios.push.time_max");
+  d.push_duration = config.real("scenarios.push.duration");
+  d.slope = range_of(config, "scenarios.slope.angle_min", "scenarios.slope.angle_max");
+  d.slope_direction =
+      range_of(config, "scenarios.slope.direction_min", "scenarios.slope.direction_max");
+  const std::optional<double> friction_min = config.optional_real("scenarios.friction_min");
+  const std::optional<double> friction_max = config.optional_real("scenarios.friction_max");
+  if (friction_min.has_value() != friction_max.has_value()) {
+    const std::string unset = friction_min ? "scenarios.friction_max" : "scenarios.friction_min";
+    const std::string set = friction_min ? "scenarios.friction_min" : "scenarios.friction_max";
+    throw config::ConfigError(config.where(set), set, "needs " + unset + " too");
+  }
+  if (friction_min)
+    d.friction = range_of(config, "scenarios.friction_min", "scenarios.friction_max");
+  d.mass_scale =
+      range_of(config, "scenarios.model.mass_scale_min", "scenarios.model.mass_scale_max");
+  d.servo_gain_scale = range_of(config, "scenarios.model.servo_gain_scale_min",
+                                "scenarios.model.servo_gain_scale_max");
+  d.effort_scale =
+      range_of(config, "scenarios.model.effort_scale_min", "scenarios.model.effort_scale_max");
+  d.control_delay_min = static_cast<int>(config.integer("scenarios.model.control_delay_min"));
+  d.control_delay_max = static_cast<int>(config.integer("scenarios.model.control_delay_max"));
+  if (d.control_delay_min > d.control_delay_max) {
+    throw config::ConfigError(
+        config.where("scenarios.model.control_delay_min"), "scenarios.model.control_delay_min",
+        "above scenarios.model.control_delay_max (" + std::to_string(d.control_delay_max) +
+            "): a range's min may not exceed its max");
+  }
+  d.fsr_noise = range_of(config, "scenarios.fsr.noise_min", "scenarios.fsr.noise_max");
+  d.fsr_bias = config.real("scenarios.fsr.bias");
+  return d;
+}
+
+std::uint64_t scenario_set(const ScenarioDistribution& distribution, int generation) {
+  if (distribution.redraw_every <= 0) return 0;
+  return static_cast<std::uint64_t>(generation / distribution.redraw_every);
+}
+
+Scenario draw_scenario(const ScenarioDistribution& d, std::uint64_t set, int index, int links) {
+  const std::uint64_t key = derive_seed(d.seed, set, static_cast<std::uint64_t>(index));
+  Scenario scenario;
+  if (!d.engines.empty()) {
+    scenario.engine = d.engines[static_cast<std::size_t>(index) % d.engines.size()];
+  }
+  if (d.push_impulse.max > 0.0) {
+    Rng rng = stream(key, Stream::pushes);
+    for (int i = 0; i < d.pushes; ++i) {
+      sim::Push push;
+      push.impulse = draw(rng, d.push_impulse);
+      const double direction = draw(rng, d.push_direction);
+      push.direction = Eigen::Vector2d(std::cos(direction), std::sin(direction));
+      push.time = draw(rng, d.push_time);
+      push.duration = d.push_duration;
+      scenario.pushes.push_back(push);
+    }
+  }
+  {
+    Rng rng = stream(key, Stream::slope);
+    scenario.slope = draw(rng, d.slope);
+    scenario.slope_direction = draw(rng, d.slope_direction);
+  }
+  if (d.friction) {
+    Rng rng = stream(key, Stream::friction);
+    scenario.friction = draw(rng, *d.friction);
+  }
+  if (d.mass_scale.min != 1.0 || d.mass_scale.max != 1.0) {
+    Rng rng = stream(key, Stream::mass);
+    for (int link = 0; link < links; ++link) {
+      scenario.model.link_mass_scale.push_back(draw(rng, d.mass_scale));
+    }
+  }
+  {
+    Rng rng = stream(key, Stream::servo);
+    scenario.servo_gain_scale = draw(rng, d.servo_gain_scale);
+  }
+  {
+    Rng rng = stream(key, Stream::effort);
+    scenario.model.effort_scale = draw(rng, d.effort_scale);
+  }
+  if (d.control_delay_max > d.control_delay_min) {
+    Rng rng = stream(key, Stream::delay);
+    scenario.control_delay =
+        d.control_delay_min + static_cast<int>(rng.below(static_cast<std::uint64_t>(
+                                  d.control_delay_max - d.control_delay_min + 1)));
+  } else {
+    scenario.control_delay = d.control_delay_min;
+  }
+  {
+    Rng rng = stream(key, Stream::fsr);
+    scenario.fsr.noise = draw(rng, d.fsr_noise);
+    if (d.fsr_bias > 0.0) {
+      for (auto& side : scenario.fsr.bias) {
+        for (double& bias : side) bias = rng.uniform(-d.fsr_bias, d.fsr_bias);
+      }
+    }
+    scenario.fsr.seed = rng.next_u64();
+  }
+  return scenario;
+}
+
+void Scenario::apply(sim::WalkSettings& settings) const {
+  if (engine) settings.world.engine = *engine;
+  settings.pushes.insert(settings.pushes.end(), pushes.begin(), pushes.end());
+  if (slope != 0.0) {
+    settings.world.ground_slope = slope;
+    settings.world.ground_slope_direction = slope_direction;
+  }
+  if (friction) settings.world.ground_friction = *friction;
+  if (servo_gain_scale != 1.0) {
+    settings.world.leg_servo.bandwidth *= servo_gain_scale;
+    settings.world.upper_body_servo.bandwidth *= servo_gain_scale;
+  }
+  settings.control_delay += control_delay;
+  settings.fsr_error = fsr;
+}
+
+bool Scenario::changes_model() const {
+  return !model.link_mass_scale.empty() || model.effort_scale != 1.0;
+}
+
+}  // namespace evocpg
