@@ -136,6 +136,26 @@ TEST_F(ConfigCommand, CheckRefusesPagmoSettingsThatCannotWorkNamingFileLineAndKe
   EXPECT_EQ(evocpg({"config", "check", fourteen.string()}).first, 0);
 }
 
+TEST_F(ConfigCommand, CheckRefusesBadScenarioSettingsNamingFileLineAndKey) {
+  const std::string f2 = "objective: f2\nscenarios:\n";
+  const std::vector<std::pair<std::string, std::string>> refused = {
+      {f2 + "  push:\n    impulse_min: 2\n    impulse_max: 1\n",
+       "bad.yaml:4:5: scenarios.push.impulse_min: above scenarios.push.impulse_max"},
+      {f2 + "  push:\n    impulse_max: -1\n",
+       "bad.yaml:4:5: scenarios.push.impulse_max: out of range"},
+      {f2 + "  count: -2\n", "bad.yaml:3:3: scenarios.count: out of range"},
+      {f2 + "  engine: physx\n", "bad.yaml:3:3: scenarios.engine: \"physx\" is not one of"},
+      {f2 + "  slope:\n    angle_min: 0.1\n    angle_max: 0.05\n",
+       "bad.yaml:4:5: scenarios.slope.angle_min: above scenarios.slope.angle_max"},
+  };
+  for (const auto& [text, message] : refused) {
+    const fs::path file = write("bad.yaml", text);
+    const auto [status, output] = evocpg({"config", "check", file.string()});
+    EXPECT_EQ(status, 2) << text;
+    EXPECT_THAT(output, HasSubstr(message)) << text;
+  }
+}
+
 TEST_F(ConfigCommand, CheckCountsTheSweepPoints) {
   const auto [status, output] = evocpg(
       {"config", "check", (fs::path(EVOCPG_SOURCE_DIR) / "configs/sweeps/uz.yaml").string()});

@@ -50,6 +50,34 @@ TEST(DdsRun, GivesTheLocalRunsResultBitForBit) {
 
 // `evocpg sweep --concurrent` over DDS: the points run at once on one pool of workers, and
 // each point's run is the local sweep's, bit for bit.
+// Scenario walks handed out one a task to DDS workers and combined in the master give the
+// run whose candidates walked their scenarios one after another in one place.
+TEST(DdsRun, ScenarioWalksAsTasksGiveTheRunOfWholeCandidates) {
+  const int domain = use_loopback_domain();
+  const fs::path dir = fs::temp_directory_path() / "evocpg-dist-scenarios";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string config = std::string(EVOCPG_SOURCE_DIR) + "/configs/robust/smoke.yaml";
+  const std::string loopback = std::string(EVOCPG_SOURCE_DIR) + "/configs/dds/loopback.xml";
+  auto run = [&](const std::string& name, const std::vector<std::string>& overrides) {
+    std::vector<std::string> arguments{"run", config};
+    arguments.insert(arguments.end(), overrides.begin(), overrides.end());
+    arguments.insert(arguments.end(), {"--out", (dir / name).string()});
+    ChildProcess process(evocpg_executable(), arguments, dir / (name + ".log"));
+    const int status = process.wait();
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << name << ":\n"
+                                                               << read_text(dir / (name + ".log"));
+  };
+  run("whole", {"evaluator.split_parts=false", "--jobs", "1"});
+  run("dds", {"evaluator.kind=dds", "evaluator.spawn=2", "evaluator.min_workers=2",
+              "evaluator.domain=" + std::to_string(domain), "evaluator.dds_config=" + loopback});
+  const nlohmann::json whole = run_history(dir / "whole");
+  ASSERT_EQ(whole.size(), 3u);
+  EXPECT_EQ(run_history(dir / "dds"), whole);
+  EXPECT_NE(read_text(dir / "dds.log").find("3 tasks a candidate"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(DdsSweep, ConcurrentPointsEqualTheLocalSweepBitForBit) {
   const int domain = use_loopback_domain();
   const fs::path dir = fs::temp_directory_path() / "evocpg-dist-sweep";

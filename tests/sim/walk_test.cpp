@@ -109,6 +109,101 @@ TEST_P(EveryEngine, AHardLateralPushFellsTheRobotAndASoftOneDoesNot) {
   EXPECT_GT(hard.metrics.at("time_walked"), 2.0);  // it fell after the push, not before
 }
 
+// A push's direction is in the robot's start frame: as it ends, the pelvis has moved along
+// it from where it is without the push; pushes under way at once add up.
+TEST_P(EveryEngine, PushesComeFromTheirDirectionAndAddUp) {
+  const cpg::CpgModel cpg = fig7_cpg(0.4);
+  WalkSettings settings = short_walk(3.0);
+  settings.record_trace = true;
+  const auto pelvis_at = [](const WalkResult& result, double t) {
+    for (const WalkSample& sample : result.trace) {
+      if (sample.t >= t) return sample.pelvis;
+    }
+    return result.trace.back().pelvis;
+  };
+  const auto walked = [&](std::vector<Push> pushes) {
+    settings.pushes = std::move(pushes);
+    return walk(hsr_ix(), cpg, settings);
+  };
+  const WalkResult none = walked({});
+  // The start heading is +x, so the start frame is the world's horizontal plane.
+  for (const Eigen::Vector2d& direction :
+       {Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(-1.0, 0.0), Eigen::Vector2d(0.0, 1.0),
+        Eigen::Vector2d(0.0, -1.0), Eigen::Vector2d(0.6, 0.8)}) {
+    const WalkResult pushed = walked({Push{2.0, 1.5, 0.1, direction}});
+    const Eigen::Vector3d moved = pelvis_at(pushed, 2.1) - pelvis_at(none, 2.1);
+    const Eigen::Vector2d horizontal(moved.x(), moved.y());
+    EXPECT_GT(horizontal.dot(direction), 0.002) << direction.transpose();
+    EXPECT_GT(horizontal.dot(direction), 0.8 * horizontal.norm()) << direction.transpose();
+  }
+  // Two pushes of half the impulse at once are the one push.
+  const Evaluation whole = without_wall_times(walked({Push{2.0, 0.6, 0.1, {0.0, 1.0}}}).evaluation);
+  const Evaluation halves = without_wall_times(
+      walked({Push{2.0, 0.3, 0.1, {0.0, 1.0}}, Push{2.0, 0.3, 0.1, {0.0, 1.0}}}).evaluation);
+  EXPECT_EQ(halves.metrics, whole.metrics);
+  // Pushes at two moments both act.
+  const Evaluation twice = without_wall_times(
+      walked({Push{1.0, 0.6, 0.1, {0.0, 1.0}}, Push{2.0, 0.6, 0.1, {0.0, 1.0}}}).evaluation);
+  EXPECT_NE(twice.metrics, whole.metrics);
+}
+
+// A late controller and a wrong sensor are disturbances: nothing at zero, a different walk
+// otherwise, the same walk for the same error.
+TEST_P(EveryEngine, ControlDelayAndFsrErrorsChangeTheWalkOnlyWhenThere) {
+  const cpg::CpgModel cpg = fig7_cpg(0.4);
+  WalkSettings settings = short_walk(2.0);
+  settings.feedback_enabled = true;
+  settings.gains = {0.002, -0.002, -0.002, 0.001, -0.002};
+  const auto walked = [&] { return without_wall_times(walk(hsr_ix(), cpg, settings).evaluation); };
+  const Evaluation exact = walked();
+  settings.fsr_error = FsrError{0.0, {}, 7};
+  EXPECT_EQ(walked().metrics, exact.metrics);
+  settings.control_delay = 0;
+  EXPECT_EQ(walked().metrics, exact.metrics);
+
+  settings.control_delay = 5;
+  const Evaluation late = walked();
+  EXPECT_NE(late.metrics, exact.metrics);
+  EXPECT_EQ(walked().metrics, late.metrics);
+  settings.control_delay = 0;
+
+  settings.fsr_error.noise = 2.0;
+  const Evaluation noisy = walked();
+  EXPECT_NE(noisy.metrics, exact.metrics);
+  EXPECT_EQ(walked().metrics, noisy.metrics);
+  settings.fsr_error.seed = 8;
+  EXPECT_NE(walked().metrics, noisy.metrics);
+  settings.fsr_error = FsrError{};
+  settings.fsr_error.bias[0][0] = 3.0;
+  EXPECT_NE(walked().metrics, exact.metrics);
+  // Without feedback the controller reads no FSR: its error cannot matter.
+  settings.feedback_enabled = false;
+  const Evaluation open_loop = walked();
+  settings.fsr_error = FsrError{};
+  EXPECT_EQ(walked().metrics, open_loop.metrics);
+}
+
+// A model heavier or weaker than the controller believes walks differently; an error of
+// nothing is the model itself.
+TEST_P(EveryEngine, AModelErrorChangesTheWalk) {
+  const cpg::CpgModel cpg = fig7_cpg(0.4);
+  const WalkSettings settings = short_walk(2.0);
+  const auto robot = hsr_ix();
+  const Evaluation exact = without_wall_times(walk(robot, cpg, settings).evaluation);
+  const auto same = std::make_shared<const RobotModel>(robot->with_error(ModelError{}));
+  EXPECT_EQ(without_wall_times(walk(same, cpg, settings).evaluation).metrics, exact.metrics);
+  ModelError heavier;
+  heavier.link_mass_scale.assign(static_cast<std::size_t>(robot->link_count()), 1.15);
+  const auto heavy = std::make_shared<const RobotModel>(robot->with_error(heavier));
+  EXPECT_NEAR(heavy->total_mass(), 1.15 * robot->total_mass(), 1e-9);
+  EXPECT_NE(without_wall_times(walk(heavy, cpg, settings).evaluation).metrics, exact.metrics);
+  const auto weak = std::make_shared<const RobotModel>(robot->with_error(ModelError{{}, 0.5}));
+  EXPECT_EQ(weak->joint(0).effort, 0.5 * robot->joint(0).effort);
+  EXPECT_NE(without_wall_times(walk(weak, cpg, settings).evaluation).metrics, exact.metrics);
+  EXPECT_THROW((void)robot->with_error(ModelError{{1.0}, 1.0}), std::invalid_argument);
+  EXPECT_THROW((void)robot->with_error(ModelError{{}, 0.0}), std::invalid_argument);
+}
+
 TEST_P(EveryEngine, WalksUpAndDownATwoDegreeSlope) {
   for (const double slope : {0.0349, -0.0349}) {
     WalkSettings settings = short_walk(5.0);

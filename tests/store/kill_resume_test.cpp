@@ -99,6 +99,13 @@ TEST_F(KillAndResume, DdsEvaluatorWithSpawnedWorkersGivesTheUninterruptedRunBitF
       4, std::chrono::milliseconds(2500));
 }
 
+// Scenario walks, each a task, redrawn every generation: the same scenarios after a resume.
+TEST_F(KillAndResume, ScenarioWalksGiveTheUninterruptedRunBitForBit) {
+  compare_with_killed_run(std::string(EVOCPG_SOURCE_DIR) + "/configs/robust/smoke.yaml",
+                          {"qea.generations=12", "walk.duration=1", "evaluator.jobs=2"}, 4,
+                          std::chrono::milliseconds(1500));
+}
+
 // Every pagmo algorithm offered: one history on one thread, on two, over two DDS workers,
 // and killed and resumed several times.
 class PagmoKillAndResume : public KillAndResume,
