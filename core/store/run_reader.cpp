@@ -30,14 +30,10 @@ class ReadTransaction {
   const sqlite::Database& database_;
 };
 
-StoreContents read_snapshot(const ReadOnlyStore& store, FileCheck check) {
-  const ReadTransaction transaction(store.database());
-  return load_store_contents(store.database(), check);
-}
-
 }  // namespace
 
-RunReader::RunReader(const std::filesystem::path& directory, FileCheck check) {
+void read_run_snapshot(const std::filesystem::path& directory,
+                       const std::function<void(const sqlite::Database&)>& read) {
   const std::filesystem::path file = store_file(directory);
   std::error_code error;
   const std::filesystem::file_status status = std::filesystem::status(file, error);
@@ -54,7 +50,10 @@ RunReader::RunReader(const std::filesystem::path& directory, FileCheck check) {
   for (int attempt = 1;; ++attempt) {
     const ReadOnlyStore store(file);
     try {
-      contents_ = read_snapshot(store, check);
+      {
+        const ReadTransaction transaction(store.database());
+        read(store.database());
+      }
       if (store.unchanged_since_open()) return;
     } catch (const BadStoreError&) {
       if (store.unchanged_since_open()) throw;
@@ -64,6 +63,20 @@ RunReader::RunReader(const std::filesystem::path& directory, FileCheck check) {
                                std::to_string(attempts) + " reads");
     }
   }
+}
+
+RecentContents read_recent_generations(const std::filesystem::path& directory, int generations) {
+  RecentContents contents;
+  read_run_snapshot(directory, [&](const sqlite::Database& database) {
+    contents = read_recent_contents(database, generations);
+  });
+  return contents;
+}
+
+RunReader::RunReader(const std::filesystem::path& directory, FileCheck check) {
+  read_run_snapshot(directory, [&](const sqlite::Database& database) {
+    contents_ = load_store_contents(database, check);
+  });
 }
 
 }  // namespace evocpg::store

@@ -34,7 +34,9 @@ struct GenerationRecord {
   std::vector<double> best_values;
   double mean_fitness = 0.0;  // of this generation's evaluations
   double wall_time_s = 0.0;
-  nlohmann::json optimizer_state;  // everything needed to continue after this generation
+  // Everything needed to continue after this generation. A store keeps only the last
+  // committed generation's (of schema 4 on): read back, the others' is null.
+  nlohmann::json optimizer_state;
   // None for generations committed before stores recorded it (schema 3), and for a commit
   // that has nothing to record.
   std::optional<GenerationTiming> timing;
@@ -55,6 +57,7 @@ struct ResumePoint {
   int generations = 0;  // committed generations
   std::size_t evaluations = 0;
   nlohmann::json optimizer_state;  // as saved after the last committed generation
+  std::string optimizer_state_place;  // where the store holds it, for a message refusing it
 };
 
 // Where a run's history goes, one committed generation at a time. The run loop only sees

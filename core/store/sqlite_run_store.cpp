@@ -53,24 +53,35 @@ std::unique_ptr<SqliteRunStore> SqliteRunStore::create(const std::filesystem::pa
 
 std::unique_ptr<SqliteRunStore> SqliteRunStore::open(const std::filesystem::path& directory) {
   // A directory without a run gets no lock file: the reader's refusal leaves it as it was.
-  if (!holds_run(directory)) RunReader{directory};
+  if (!holds_run(directory)) read_recent_generations(directory, 0);
   RunLock lock(directory);
-  // Verified whole through a read-only connection first (under the lock, so no other writer
+  // Verified through a read-only connection first (under the lock, so no other writer
   // commits meanwhile), so a store refused here, or by begin() for another config, is left
-  // exactly as it was.
-  const RunReader reader(directory);
+  // exactly as it was. A store of an older layout is verified whole: its first commit
+  // rewrites every checksum from the rows as they are.
+  const RecentContents contents =
+      read_recent_generations(directory, generations_verified_on_resume);
   StoredState stored;
-  stored.config_hash = reader.run().config_hash;
-  stored.schema_version = reader.schema_version();
-  if (!reader.history().empty()) {
-    const GenerationRecord& last = reader.history().back();
+  stored.config_hash = contents.head.run.config_hash;
+  stored.schema_version = contents.head.schema_version;
+  if (!contents.recent.empty()) {
+    const GenerationRecord& last = contents.recent.back();
     stored.resume.emplace();
     stored.resume->generations = last.generation + 1;
-    stored.resume->evaluations = reader.summary().evaluations;
+    stored.resume->evaluations = contents.head.summary.evaluations;
     stored.resume->optimizer_state = last.optimizer_state;
+    const std::string generation = std::to_string(last.generation);
+    stored.resume->optimizer_state_place =
+        stored.schema_version >= first_schema_with_state_once
+            ? "table optimizer_states, generation " + generation + ": column state"
+            : "table generations, generation " + generation + ": column optimizer_state";
   }
-  return std::unique_ptr<SqliteRunStore>(
+  auto store = std::unique_ptr<SqliteRunStore>(
       new SqliteRunStore(directory, std::move(lock), std::move(stored)));
+  store->totals_ = {contents.head.summary.generations,
+                    static_cast<std::int64_t>(contents.head.summary.evaluations),
+                    contents.head.wall_time_s};
+  return store;
 }
 
 SqliteRunStore::SqliteRunStore(std::filesystem::path directory, RunLock lock,
@@ -143,20 +154,23 @@ void SqliteRunStore::prepare_statements() {
   insert_generation_ = std::make_unique<sqlite::Statement>(
       *database_,
       "INSERT INTO generations (generation, best_fitness, best_values, mean_fitness, "
-      "evaluations, wall_time_s, optimizer_state, committed_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+      "evaluations, wall_time_s, committed_at) VALUES (?, ?, ?, ?, ?, ?, ?)");
   insert_evaluation_ = std::make_unique<sqlite::Statement>(
       *database_,
       "INSERT INTO evaluations (generation, candidate, parameter_values, bits, fitness, status, "
       "reason, metrics, worker, wall_time_s) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-  // A store of an older layout has no timing columns until its first commit upgrades it.
-  if (!stored_ || stored_->schema_version >= store_schema_version) prepare_timing_statement();
+  // A store of an older layout has neither the timing columns nor the state's table nor the
+  // run's counts until its first commit upgrades it.
+  if (!stored_ || stored_->schema_version >= store_schema_version) prepare_current_statements();
+}
+
+void SqliteRunStore::prepare_current_statements() {
+  replace_state_ = std::make_unique<sqlite::Statement>(
+      *database_, "INSERT INTO optimizer_states (generation, state) VALUES (?, ?)");
   update_run_ = std::make_unique<sqlite::Statement>(
       *database_,
       "UPDATE run SET status = ?, termination = ?, best_fitness = ?, best_parameters = ?, "
-      "updated_at = ? WHERE id = 1");
-}
-
-void SqliteRunStore::prepare_timing_statement() {
+      "updated_at = ?, generations = ?, evaluations = ?, wall_time_s = ? WHERE id = 1");
   update_timing_ = std::make_unique<sqlite::Statement>(
       *database_,
       "UPDATE generations SET dispatch_s = ?, queueing_s = ?, evaluation_s = ?, collection_s = ?, "
@@ -164,8 +178,13 @@ void SqliteRunStore::prepare_timing_statement() {
       "WHERE generation = ?");
 }
 
-void SqliteRunStore::update_run(const RunSummary& summary) {
-  update_run_->bind(1, summary.status).bind(2, summary.termination).bind(5, utc_now());
+void SqliteRunStore::update_run(const RunSummary& summary, const StoreTotals& totals) {
+  update_run_->bind(1, summary.status)
+      .bind(2, summary.termination)
+      .bind(5, utc_now())
+      .bind(6, totals.generations)
+      .bind(7, totals.evaluations)
+      .bind(8, totals.wall_time_s);
   if (summary.has_best) {
     nlohmann::json parameters = nlohmann::json::object();
     for (const auto& [name, value] : summary.best_parameters) {
@@ -182,9 +201,9 @@ void SqliteRunStore::update_run(const RunSummary& summary) {
 void SqliteRunStore::upgrade_if_older() {
   // Deferred to the first write, so a resume refused before it leaves the store as it was.
   if (!stored_ || stored_->schema_version >= store_schema_version) return;
-  upgrade_store_schema(*database_, stored_->schema_version);
+  upgrade_store_schema(*database_, stored_->schema_version, totals_);
   stored_->schema_version = store_schema_version;
-  prepare_timing_statement();
+  prepare_current_statements();
 }
 
 void SqliteRunStore::commit(const GenerationRecord& generation, const RunSummary& summary) {
@@ -197,8 +216,7 @@ void SqliteRunStore::commit(const GenerationRecord& generation, const RunSummary
       .bind(4, generation.mean_fitness)
       .bind(5, static_cast<std::int64_t>(generation.evaluations.size()))
       .bind(6, generation.wall_time_s)
-      .bind(7, generation.optimizer_state.dump())
-      .bind(8, utc_now());
+      .bind(7, utc_now());
   insert_generation_->run();
   for (const auto& e : generation.evaluations) {
     nlohmann::json metrics = nlohmann::json::object();
@@ -237,14 +255,25 @@ void SqliteRunStore::commit(const GenerationRecord& generation, const RunSummary
     update_timing_->run();
   }
   store_generation_checksum(*database_, generation.generation);
-  update_run(summary);
+  // The state once: only what a resume continues from, the last committed generation's.
+  database_->execute("DELETE FROM optimizer_states");
+  replace_state_->bind(1, std::int64_t{generation.generation})
+      .bind(2, generation.optimizer_state.dump());
+  replace_state_->run();
+  store_state_checksum(*database_, generation.generation);
+  StoreTotals totals = totals_;
+  ++totals.generations;
+  totals.evaluations += static_cast<std::int64_t>(generation.evaluations.size());
+  totals.wall_time_s += generation.wall_time_s;
+  update_run(summary, totals);
   transaction.commit();
+  totals_ = totals;
 }
 
 void SqliteRunStore::finish(const RunSummary& summary) {
   sqlite::Transaction transaction(*database_);
   upgrade_if_older();
-  update_run(summary);
+  update_run(summary, totals_);
   transaction.commit();
 }
 

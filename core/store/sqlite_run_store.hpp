@@ -9,13 +9,19 @@
 #include "core/store/run_store.hpp"
 #include "core/store/sqlite_database.hpp"
 #include "core/store/sqlite_statement.hpp"
+#include "core/store/store_schema.hpp"
 
 namespace evocpg::store {
 
+// What a resume verifies of a store of the current layout, besides the run record and the
+// optimiser's state: the last generations with their evaluations, where a writer killed
+// mid-commit would have left its marks. `evocpg check` verifies the rest.
+inline constexpr int generations_verified_on_resume = 10;
+
 // A run directory holding run.sqlite (WAL journal): the effective config and its hash, one
-// row per committed generation with the optimiser state after it, one row per evaluation.
-// Each commit() is one transaction, so a run killed at any instant loses at most the
-// generation it was computing.
+// row per committed generation, one row per evaluation, and the optimiser's state after the
+// last committed generation. Each commit() is one transaction, so a run killed at any instant
+// loses at most the generation it was computing.
 class SqliteRunStore final : public RunStore {
  public:
   // A new run in `directory`, created by begin(); throws BadStoreError when the directory
@@ -44,17 +50,19 @@ class SqliteRunStore final : public RunStore {
   std::optional<ResumePoint> create_run(const config::Config& config);
   std::optional<ResumePoint> continue_run(const config::Config& config);
   void prepare_statements();
-  void prepare_timing_statement();
-  void update_run(const RunSummary& summary);
+  void prepare_current_statements();
+  void update_run(const RunSummary& summary, const StoreTotals& totals);
   void upgrade_if_older();
 
   std::filesystem::path directory_;
   RunLock lock_;                              // released after the database is closed
   std::optional<StoredState> stored_;         // none for a new run
+  StoreTotals totals_;                        // what the committed generations add up to
   std::optional<sqlite::Database> database_;  // none until begin() opens or creates the store
   std::unique_ptr<sqlite::Statement> insert_generation_;
   std::unique_ptr<sqlite::Statement> insert_evaluation_;
   std::unique_ptr<sqlite::Statement> update_timing_;
+  std::unique_ptr<sqlite::Statement> replace_state_;
   std::unique_ptr<sqlite::Statement> update_run_;
 };
 

@@ -69,14 +69,11 @@ std::string RowChecksum::hex() const {
 std::string generation_checksum(const sqlite::Database& database, std::int64_t generation,
                                 int schema_version) {
   RowChecksum checksum;
-  const bool timing = schema_version >= first_schema_with_timing;
-  sqlite::Statement row(
-      database, std::string("SELECT ") + generation_columns +
-                    (timing ? std::string(", ") + generation_timing_columns : std::string()) +
-                    " FROM generations WHERE generation = ?");
+  const Columns columns = generation_columns(schema_version);
+  sqlite::Statement row(database,
+                        "SELECT " + columns.names + " FROM generations WHERE generation = ?");
   row.bind(1, generation);
-  const int columns = generation_column_count + (timing ? generation_timing_column_count : 0);
-  while (row.step()) checksum.add_row(row, columns);
+  while (row.step()) checksum.add_row(row, columns.count);
   sqlite::Statement evaluations(database, std::string("SELECT ") + evaluation_columns +
                                               " FROM evaluations WHERE generation = ? "
                                               "ORDER BY candidate");
@@ -85,10 +82,20 @@ std::string generation_checksum(const sqlite::Database& database, std::int64_t g
   return checksum.hex();
 }
 
-std::string run_checksum(const sqlite::Database& database) {
+std::string run_checksum(const sqlite::Database& database, int schema_version) {
   RowChecksum checksum;
-  sqlite::Statement row(database, std::string("SELECT ") + run_columns + " FROM run");
-  while (row.step()) checksum.add_row(row, run_column_count);
+  const Columns columns = run_columns(schema_version);
+  sqlite::Statement row(database, "SELECT " + columns.names + " FROM run");
+  while (row.step()) checksum.add_row(row, columns.count);
+  return checksum.hex();
+}
+
+std::string state_checksum(const sqlite::Database& database, std::int64_t generation) {
+  RowChecksum checksum;
+  sqlite::Statement row(database, std::string("SELECT ") + state_columns +
+                                      " FROM optimizer_states WHERE generation = ?");
+  row.bind(1, generation);
+  while (row.step()) checksum.add_row(row, state_column_count);
   return checksum.hex();
 }
 

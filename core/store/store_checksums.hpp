@@ -33,6 +33,8 @@ class RowChecksum {
 std::string generation_checksum(const sqlite::Database& database, std::int64_t generation,
                                 int schema_version);
 // The checksum of the run record (all its columns but the checksum).
-std::string run_checksum(const sqlite::Database& database);
+std::string run_checksum(const sqlite::Database& database, int schema_version);
+// The checksum of a stored optimiser state (schema 4 on): its generation and state.
+std::string state_checksum(const sqlite::Database& database, std::int64_t generation);
 
 }  // namespace evocpg::store

@@ -2,10 +2,12 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <deque>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -136,6 +138,7 @@ std::string file_of(const sqlite::Database& database) {
 }
 
 void check_file(const sqlite::Database& database, FileCheck check) {
+  if (check == FileCheck::none) return;
   sqlite::Statement statement(
       database, check == FileCheck::full ? "PRAGMA integrity_check" : "PRAGMA quick_check");
   std::string problems;
@@ -168,7 +171,7 @@ std::vector<std::string> split_columns(const std::string& list) {
   return names;
 }
 
-void check_table(const sqlite::Database& database, const char* table, std::string columns,
+void check_table(const sqlite::Database& database, const char* table, const std::string& columns,
                  bool with_checksum) {
   const Where where(file_of(database), std::string("table ") + table);
   std::set<std::string> present;
@@ -183,16 +186,16 @@ void check_table(const sqlite::Database& database, const char* table, std::strin
   }
 }
 
-StoredRun read_run(const sqlite::Database& database, const StoreContents& contents,
-                   RunSummary& summary) {
+StoredRun read_run(const sqlite::Database& database, StoreHead& head) {
   const Where where(file_of(database), "table run");
   sqlite::Statement count(database, "SELECT count(*) FROM run");
   count.step();
   if (count.integer(0) != 1) {
     where.damaged(std::to_string(count.integer(0)) + " run records, not 1");
   }
-  sqlite::Statement row(database, std::string("SELECT ") + run_columns +
-                                      (contents.checksums ? ", checksum" : "") + " FROM run");
+  const Columns columns = run_columns(head.schema_version);
+  sqlite::Statement row(database, "SELECT " + columns.names +
+                                      (head.checksums ? ", checksum" : "") + " FROM run");
   row.step();
   if (integer_at(row, 0, "id", where) != 1) where.damaged("id", "not 1");
   StoredRun run;
@@ -206,6 +209,7 @@ StoredRun read_run(const sqlite::Database& database, const StoreContents& conten
     if (!name.is_string()) where.damaged("parameter_names", name.dump() + " is not a name");
     run.parameter_names.push_back(name.get<std::string>());
   }
+  RunSummary& summary = head.summary;
   summary.status = text_at(row, 6, "status", where);
   if (summary.status != "running" && summary.status != "interrupted" &&
       summary.status != "finished") {
@@ -223,23 +227,33 @@ StoredRun read_run(const sqlite::Database& database, const StoreContents& conten
   }
   text_at(row, 10, "created_at", where);
   text_at(row, 11, "updated_at", where);
-  if (contents.checksums) {
-    const std::string stored = text_at(row, run_column_count, "checksum", where);
-    if (stored != run_checksum(database)) {
+  if (head.schema_version >= first_schema_with_state_once) {
+    const std::int64_t generations = integer_at(row, 12, "generations", where);
+    const std::int64_t evaluations = integer_at(row, 13, "evaluations", where);
+    if (generations < 0 || generations > std::numeric_limits<int>::max()) {
+      where.damaged("generations", "not a count");
+    }
+    if (evaluations < 0) where.damaged("evaluations", "not a count");
+    summary.generations = static_cast<int>(generations);
+    summary.evaluations = static_cast<std::size_t>(evaluations);
+    if (row.type(14) != Type::real) where.damaged("wall_time_s", "not a number");
+    head.wall_time_s = row.real(14);
+  }
+  if (head.checksums) {
+    const std::string stored = text_at(row, columns.count, "checksum", where);
+    if (stored != run_checksum(database, head.schema_version)) {
       where.damaged("checksum mismatch: a value of the run record changed after it was written");
     }
   }
   return run;
 }
 
-bool has_timing(const StoreContents& contents) {
-  return contents.schema_version >= first_schema_with_timing;
+bool has_timing(const StoreHead& head) {
+  return head.schema_version >= first_schema_with_timing;
 }
 
-std::string generation_columns_of(const StoreContents& contents) {
-  std::string columns = generation_columns;
-  if (has_timing(contents)) columns += std::string(", ") + generation_timing_columns;
-  return columns;
+bool state_once(const StoreHead& head) {
+  return head.schema_version >= first_schema_with_state_once;
 }
 
 // The timing columns from `first` on: all NULL (a generation committed before they were
@@ -280,97 +294,179 @@ std::optional<GenerationTiming> timing_at(const sqlite::Statement& row, int firs
   return timing;
 }
 
-void read_generations(const sqlite::Database& database, StoreContents& contents,
-                      std::vector<std::int64_t>& expected_evaluations,
-                      std::vector<std::string>& checksums) {
+nlohmann::json state_at(const sqlite::Statement& row, int column, const char* name,
+                        const Where& where) {
+  nlohmann::json state = json_at(row, column, name, where);
+  if (!state.is_object()) where.damaged(name, "not a JSON map");
+  return state;
+}
+
+// Schema 4 on: the one optimiser state, the last committed generation's (none before the
+// first), verified against its checksum.
+struct LastState {
+  std::int64_t generation = -1;
+  nlohmann::json state;
+};
+
+LastState read_last_state(const sqlite::Database& database, const StoreHead& head) {
   const std::string file = file_of(database);
-  sqlite::Statement row(database, "SELECT " + generation_columns_of(contents) +
-                                      (contents.checksums ? ", checksum" : "") +
-                                      " FROM generations ORDER BY generation");
-  const int checksum_column =
-      generation_column_count + (has_timing(contents) ? generation_timing_column_count : 0);
+  const Where table(file, "table optimizer_states");
+  const std::int64_t last = head.summary.generations - 1;
+  sqlite::Statement row(database, std::string("SELECT ") + state_columns +
+                                      ", checksum FROM optimizer_states ORDER BY generation");
+  LastState found;
+  int rows = 0;
   while (row.step()) {
-    const std::int64_t expected = static_cast<std::int64_t>(contents.generations.size());
-    const Where table(file, "table generations");
+    ++rows;
+    const std::int64_t generation = integer_at(row, 0, "generation", table);
+    if (generation != last) {
+      table.damaged("holds the state after generation " + std::to_string(generation) +
+                    ", not only after the last committed one (" + std::to_string(last) + ")");
+    }
+    const Where where(file, "table optimizer_states, generation " + std::to_string(generation));
+    found.generation = generation;
+    found.state = state_at(row, 1, "state", where);
+    if (text_at(row, state_column_count, "checksum", where) !=
+        state_checksum(database, generation)) {
+      where.damaged("checksum mismatch: the state changed after it was committed");
+    }
+  }
+  if (last >= 0 && rows == 0) {
+    Where(file, "table optimizer_states, generation " + std::to_string(last))
+        .damaged("the optimiser's state after the last committed generation is missing");
+  }
+  return found;
+}
+
+// Committed generations from one on, in order, each with its evaluations, parsed, numbered
+// without gap and checked against its checksum (computed from the very rows read) before it
+// is handed on. Two cursors, over generations and over evaluations, advance together.
+class GenerationStream {
+ public:
+  GenerationStream(const sqlite::Database& database, const StoreHead& head, std::int64_t first)
+      : database_(database),
+        head_(head),
+        file_(file_of(database)),
+        columns_(generation_columns(head.schema_version)),
+        generations_(database, "SELECT " + columns_.names + (head.checksums ? ", checksum" : "") +
+                                   " FROM generations WHERE generation >= ? ORDER BY generation"),
+        evaluations_(database, std::string("SELECT ") + evaluation_columns +
+                                   " FROM evaluations WHERE generation >= ? "
+                                   "ORDER BY generation, candidate"),
+        expected_(first) {
+    generations_.bind(1, first);
+    evaluations_.bind(1, first);
+    evaluation_pending_ = evaluations_.step();
+  }
+
+  // The next generation into `record`; false after the last, once no evaluation is left over.
+  bool next(GenerationRecord& record) {
+    if (!generations_.step()) {
+      if (evaluation_pending_) orphans(evaluation_generation());
+      return false;
+    }
+    RowChecksum checksum;
+    checksum.add_row(generations_, columns_.count);
+    const std::int64_t evaluations = read_generation(record);
+    while (evaluation_pending_ && evaluation_generation() < record.generation) {
+      orphans(evaluation_generation());
+    }
+    while (evaluation_pending_ && evaluation_generation() == record.generation) {
+      checksum.add_row(evaluations_, evaluation_column_count);
+      read_evaluation(record, evaluations);
+      evaluation_pending_ = evaluations_.step();
+    }
+    if (static_cast<std::int64_t>(record.evaluations.size()) != evaluations) {
+      Where(file_, "table evaluations, generation " + std::to_string(record.generation))
+          .damaged("candidate " + std::to_string(record.evaluations.size()) +
+                   " is missing: the generation has " + std::to_string(record.evaluations.size()) +
+                   " of its " + std::to_string(evaluations) + " evaluations");
+    }
+    if (head_.checksums && checksum.hex() != stored_checksum_) {
+      Where(file_, "table generations, generation " + std::to_string(record.generation))
+          .damaged(
+              "checksum mismatch: a value of the generation or of one of its evaluations "
+              "changed after it was committed");
+    }
+    ++expected_;
+    return true;
+  }
+
+ private:
+  std::int64_t evaluation_generation() const {
+    return integer_at(evaluations_, 0, "generation", Where(file_, "table evaluations"));
+  }
+
+  [[noreturn]] void orphans(std::int64_t generation) const {
+    Where(file_, "table generations, generation " + std::to_string(generation))
+        .damaged("the row is missing, yet table evaluations holds evaluations of it");
+  }
+
+  // The generation's row; returns how many evaluations it says it has.
+  std::int64_t read_generation(GenerationRecord& record) {
+    const sqlite::Statement& row = generations_;
+    const Where table(file_, "table generations");
     const std::int64_t number = integer_at(row, 0, "generation", table);
-    if (number < expected) {
+    if (number < expected_) {
       table.damaged("generation " + std::to_string(number) + " appears more than once");
     }
-    if (number > expected) {
-      table.damaged("generation " + std::to_string(expected) + " is missing (the next is " +
+    if (number > expected_) {
+      table.damaged("generation " + std::to_string(expected_) + " is missing (the next is " +
                     std::to_string(number) + ")");
     }
-    const Where where(file, "table generations, generation " + std::to_string(number));
-    GenerationRecord record;
+    const Where where(file_, "table generations, generation " + std::to_string(number));
+    record = GenerationRecord{};
     record.generation = static_cast<int>(number);
     record.best_fitness = real_at(row, 1, "best_fitness", where);
     record.best_values = numbers_at(row, 2, "best_values", where);
     record.mean_fitness = real_at(row, 3, "mean_fitness", where);
     const std::int64_t evaluations = integer_at(row, 4, "evaluations", where);
     if (evaluations < 0) where.damaged("evaluations", "negative");
-    const Type wall_time = row.type(5);
-    if (wall_time != Type::real) where.damaged("wall_time_s", "not a number");
+    if (row.type(5) != Type::real) where.damaged("wall_time_s", "not a number");
     record.wall_time_s = row.real(5);
-    record.optimizer_state = json_at(row, 6, "optimizer_state", where);
-    if (!record.optimizer_state.is_object()) where.damaged("optimizer_state", "not a JSON map");
-    text_at(row, 7, "committed_at", where);
-    if (has_timing(contents)) record.timing = timing_at(row, generation_column_count, where);
-    if (contents.checksums) {
-      checksums.push_back(text_at(row, checksum_column, "checksum", where));
-    }
-    expected_evaluations.push_back(evaluations);
-    contents.generations.push_back(std::move(record));
+    int column = 6;
+    if (!state_once(head_)) record.optimizer_state = state_at(row, column++, "optimizer_state", where);
+    text_at(row, column++, "committed_at", where);
+    if (has_timing(head_)) record.timing = timing_at(row, column, where);
+    if (head_.checksums) stored_checksum_ = text_at(row, columns_.count, "checksum", where);
+    return evaluations;
   }
-}
 
-void read_evaluations(const sqlite::Database& database, StoreContents& contents,
-                      const std::vector<std::int64_t>& expected_evaluations) {
-  const std::string file = file_of(database);
-  sqlite::Statement row(database, std::string("SELECT ") + evaluation_columns +
-                                      " FROM evaluations ORDER BY generation, candidate");
-  std::optional<std::size_t> value_count;
-  std::optional<std::size_t> bit_count;
-  while (row.step()) {
-    const Where table(file, "table evaluations");
-    const std::int64_t generation = integer_at(row, 0, "generation", table);
-    if (generation < 0 || generation >= static_cast<std::int64_t>(contents.generations.size())) {
-      Where(file, "table generations, generation " + std::to_string(generation))
-          .damaged("the row is missing, yet table evaluations holds evaluations of it");
-    }
-    GenerationRecord& owner = contents.generations[static_cast<std::size_t>(generation)];
-    const Where in_generation(file, "table evaluations, generation " + std::to_string(generation));
+  void read_evaluation(GenerationRecord& owner, std::int64_t evaluations) {
+    const sqlite::Statement& row = evaluations_;
+    const std::string generation = std::to_string(owner.generation);
+    const Where in_generation(file_, "table evaluations, generation " + generation);
     const std::int64_t candidate = integer_at(row, 1, "candidate", in_generation);
     const auto expected = static_cast<std::int64_t>(owner.evaluations.size());
     if (candidate != expected) {
       in_generation.damaged("candidate " + std::to_string(expected) + " is missing (the next is " +
                             std::to_string(candidate) + ")");
     }
-    if (candidate >= expected_evaluations[static_cast<std::size_t>(generation)]) {
-      in_generation.damaged(
-          "candidate " + std::to_string(candidate) + " is more than the generation's " +
-          std::to_string(expected_evaluations[static_cast<std::size_t>(generation)]) +
-          " evaluations");
+    if (candidate >= evaluations) {
+      in_generation.damaged("candidate " + std::to_string(candidate) +
+                            " is more than the generation's " + std::to_string(evaluations) +
+                            " evaluations");
     }
-    const Where where(file, "table evaluations, generation " + std::to_string(generation) +
-                                ", candidate " + std::to_string(candidate));
+    const Where where(file_, "table evaluations, generation " + generation + ", candidate " +
+                                 std::to_string(candidate));
     EvaluationRecord record;
-    record.generation = static_cast<int>(generation);
+    record.generation = owner.generation;
     record.index = static_cast<std::size_t>(candidate);
     record.values = numbers_at(row, 2, "parameter_values", where);
-    if (value_count && *value_count != record.values.size()) {
+    if (value_count_ && *value_count_ != record.values.size()) {
       where.damaged("parameter_values", std::to_string(record.values.size()) + " values, not " +
-                                            std::to_string(*value_count));
+                                            std::to_string(*value_count_));
     }
-    value_count = record.values.size();
+    value_count_ = record.values.size();
     record.bits = text_at(row, 3, "bits", where);
     if (record.bits.find_first_not_of("01") != std::string::npos) {
       where.damaged("bits", "'" + record.bits + "' is not a bit string");
     }
-    if (bit_count && *bit_count != record.bits.size()) {
-      where.damaged(
-          "bits", std::to_string(record.bits.size()) + " bits, not " + std::to_string(*bit_count));
+    if (bit_count_ && *bit_count_ != record.bits.size()) {
+      where.damaged("bits", std::to_string(record.bits.size()) + " bits, not " +
+                                std::to_string(*bit_count_));
     }
-    bit_count = record.bits.size();
+    bit_count_ = record.bits.size();
     Evaluation& evaluation = record.result.evaluation;
     evaluation.fitness = real_at(row, 4, "fitness", where);
     const std::string status = text_at(row, 5, "status", where);
@@ -390,93 +486,56 @@ void read_evaluations(const sqlite::Database& database, StoreContents& contents,
     record.result.wall_time_s = row.real(9);
     owner.evaluations.push_back(std::move(record));
   }
-  for (const auto& g : contents.generations) {
-    const auto expected = expected_evaluations[static_cast<std::size_t>(g.generation)];
-    if (static_cast<std::int64_t>(g.evaluations.size()) != expected) {
-      Where(file, "table evaluations, generation " + std::to_string(g.generation))
-          .damaged("candidate " + std::to_string(g.evaluations.size()) +
-                   " is missing: the generation has " + std::to_string(g.evaluations.size()) +
-                   " of its " + std::to_string(expected) + " evaluations");
-    }
-  }
-}
 
-void check_checksums(const sqlite::Database& database, const std::vector<std::string>& checksums,
-                     int schema_version) {
-  for (std::size_t g = 0; g < checksums.size(); ++g) {
-    if (checksums[g] !=
-        generation_checksum(database, static_cast<std::int64_t>(g), schema_version)) {
-      Where(file_of(database), "table generations, generation " + std::to_string(g))
-          .damaged(
-              "checksum mismatch: a value of the generation or of one of its evaluations "
-              "changed after it was committed");
-    }
-  }
-}
+  const sqlite::Database& database_;
+  const StoreHead& head_;
+  std::string file_;
+  Columns columns_;
+  sqlite::Statement generations_;
+  sqlite::Statement evaluations_;
+  bool evaluation_pending_ = false;
+  std::int64_t expected_;
+  std::string stored_checksum_;
+  std::optional<std::size_t> value_count_;
+  std::optional<std::size_t> bit_count_;
+};
 
 // The run record is rewritten with every commit, from the same best solution as the
 // generation's row.
-void check_run_against_history(const sqlite::Database& database, const StoreContents& contents) {
+void check_run_against_last(const sqlite::Database& database, const StoreHead& head,
+                            const GenerationRecord* last) {
   const Where where(file_of(database), "table run");
-  const RunSummary& summary = contents.summary;
-  if (contents.generations.empty()) {
+  const RunSummary& summary = head.summary;
+  if (last == nullptr) {
     if (summary.has_best) where.damaged("best_parameters", "set, but no generation is committed");
     return;
   }
-  const GenerationRecord& last = contents.generations.back();
-  const std::string of_last = "generation " + std::to_string(last.generation) + "'s best";
+  const std::string of_last = "generation " + std::to_string(last->generation) + "'s best";
   if (!summary.has_best) where.damaged("best_parameters", "missing, unlike " + of_last);
-  if (!same_number(summary.best_fitness, last.best_fitness)) {
+  if (!same_number(summary.best_fitness, last->best_fitness)) {
     where.damaged("best_fitness", "differs from " + of_last);
   }
-  if (summary.best_parameters.size() != last.best_values.size()) {
+  if (summary.best_parameters.size() != last->best_values.size()) {
     where.damaged("best_parameters", "another number of values than " + of_last);
   }
-  const auto& names = contents.run.parameter_names;
-  if (names.size() != last.best_values.size()) return;  // spaces without config keys
+  const auto& names = head.run.parameter_names;
+  if (names.size() != last->best_values.size()) return;  // spaces without config keys
   for (std::size_t i = 0; i < names.size(); ++i) {
     bool found = false;
     for (const auto& [name, value] : summary.best_parameters) {
-      if (name == names[i]) found = same_number(value, last.best_values[i]);
+      if (name == names[i]) found = same_number(value, last->best_values[i]);
     }
     if (!found) where.damaged("best_parameters", names[i] + " differs from " + of_last);
   }
 }
 
-}  // namespace
-
-StoreContents load_store_contents(const sqlite::Database& database, FileCheck check) {
-  const std::string file = file_of(database);
-  StoreContents contents;
+// A failure to prepare or run this build's own statements on an intact file means the file
+// no longer holds the layout it declares.
+template <class Read>
+auto refusing_damage(const Read& read) {
   try {
-    check_file(database, check);
-    if (pragma_integer(database, "application_id") != store_application_id) {
-      throw BadStoreError(file + ": not an evocpg run store (PRAGMA application_id)");
-    }
-    contents.schema_version = pragma_integer(database, "user_version");
-    if (contents.schema_version > store_schema_version) {
-      throw BadStoreError(file + ": written by a newer evocpg (store schema " +
-                          std::to_string(contents.schema_version) + "; this build reads up to " +
-                          std::to_string(store_schema_version) + ")");
-    }
-    if (contents.schema_version < oldest_store_schema_version) {
-      throw BadStoreError(file + ": damaged run store: unknown store schema " +
-                          std::to_string(contents.schema_version));
-    }
-    contents.checksums = contents.schema_version >= 2;
-    check_table(database, "run", run_columns, contents.checksums);
-    check_table(database, "generations", generation_columns_of(contents), contents.checksums);
-    check_table(database, "evaluations", evaluation_columns, false);
-    contents.run = read_run(database, contents, contents.summary);
-    std::vector<std::int64_t> expected_evaluations;
-    std::vector<std::string> checksums;
-    read_generations(database, contents, expected_evaluations, checksums);
-    read_evaluations(database, contents, expected_evaluations);
-    check_checksums(database, checksums, contents.schema_version);
-    check_run_against_history(database, contents);
+    return read();
   } catch (const sqlite::Error& e) {
-    // The statements are this build's own, so a failure to prepare or run them on an intact
-    // file means the file no longer holds the layout it declares.
     const int primary = e.code() & 0xff;
     if (e.is_damage() || primary == SQLITE_ERROR || primary == SQLITE_TOOBIG ||
         primary == SQLITE_MISMATCH || primary == SQLITE_RANGE) {
@@ -484,9 +543,152 @@ StoreContents load_store_contents(const sqlite::Database& database, FileCheck ch
     }
     throw;
   }
-  contents.summary.generations = static_cast<int>(contents.generations.size());
-  for (const auto& g : contents.generations) contents.summary.evaluations += g.evaluations.size();
+}
+
+StoreHead read_head(const sqlite::Database& database, FileCheck check) {
+  const std::string file = file_of(database);
+  check_file(database, check);
+  if (pragma_integer(database, "application_id") != store_application_id) {
+    throw BadStoreError(file + ": not an evocpg run store (PRAGMA application_id)");
+  }
+  StoreHead head;
+  head.schema_version = pragma_integer(database, "user_version");
+  if (head.schema_version > store_schema_version) {
+    throw BadStoreError(file + ": written by a newer evocpg (store schema " +
+                        std::to_string(head.schema_version) + "; this build reads up to " +
+                        std::to_string(store_schema_version) + ")");
+  }
+  if (head.schema_version < oldest_store_schema_version) {
+    throw BadStoreError(file + ": damaged run store: unknown store schema " +
+                        std::to_string(head.schema_version));
+  }
+  head.checksums = head.schema_version >= 2;
+  check_table(database, "run", run_columns(head.schema_version).names, head.checksums);
+  check_table(database, "generations", generation_columns(head.schema_version).names,
+              head.checksums);
+  check_table(database, "evaluations", evaluation_columns, false);
+  if (state_once(head)) check_table(database, "optimizer_states", state_columns, true);
+  head.run = read_run(database, head);
+  return head;
+}
+
+// What a whole read counted, against what the run record of schema 4 on says.
+void check_totals(const sqlite::Database& database, const StoreHead& head,
+                  const StoreTotals& counted) {
+  const Where where(file_of(database), "table run");
+  if (counted.generations != head.summary.generations) {
+    where.damaged("generations", std::to_string(head.summary.generations) +
+                                     ", yet the store holds " +
+                                     std::to_string(counted.generations) + " generations");
+  }
+  if (counted.evaluations != static_cast<std::int64_t>(head.summary.evaluations)) {
+    where.damaged("evaluations", std::to_string(head.summary.evaluations) +
+                                     ", yet the generations hold " +
+                                     std::to_string(counted.evaluations));
+  }
+  if (!same_number(counted.wall_time_s, head.wall_time_s)) {
+    where.damaged("wall_time_s", "not the sum of the generations' wall times");
+  }
+}
+
+StoreHead verify_whole(const sqlite::Database& database, FileCheck check,
+                       const GenerationVisitor& visit) {
+  StoreHead head = read_head(database, check);
+  LastState last_state;
+  if (state_once(head)) last_state = read_last_state(database, head);
+  GenerationStream stream(database, head, 0);
+  GenerationRecord record;
+  GenerationRecord last;
+  StoreTotals counted;
+  while (stream.next(record)) {
+    ++counted.generations;
+    counted.evaluations += static_cast<std::int64_t>(record.evaluations.size());
+    counted.wall_time_s += record.wall_time_s;
+    if (record.generation == last_state.generation) record.optimizer_state = last_state.state;
+    visit(record);
+    last = std::move(record);
+  }
+  if (state_once(head)) {
+    check_totals(database, head, counted);
+  } else {
+    head.summary.generations = static_cast<int>(counted.generations);
+    head.summary.evaluations = static_cast<std::size_t>(counted.evaluations);
+    head.wall_time_s = counted.wall_time_s;
+  }
+  check_run_against_last(database, head, counted.generations > 0 ? &last : nullptr);
+  return head;
+}
+
+RecentContents read_recent_whole(const sqlite::Database& database, int generations) {
+  RecentContents contents;
+  std::deque<GenerationRecord> recent;
+  contents.head = verify_whole(database, FileCheck::quick, [&](const GenerationRecord& g) {
+    recent.push_back(g);
+    if (static_cast<int>(recent.size()) > std::max(0, generations)) recent.pop_front();
+  });
+  contents.recent.assign(std::make_move_iterator(recent.begin()),
+                         std::make_move_iterator(recent.end()));
   return contents;
+}
+
+// Schema 4 on: the run record says where the history ends, so only its end is read.
+RecentContents read_recent_end(const sqlite::Database& database, int generations) {
+  RecentContents contents;
+  contents.head = read_head(database, FileCheck::none);
+  const StoreHead& head = contents.head;
+  const LastState last_state = read_last_state(database, head);
+  const std::int64_t committed = head.summary.generations;
+  sqlite::Statement max(database, "SELECT max(generation) FROM generations");
+  max.step();
+  const std::int64_t last = max.is_null(0) ? -1 : max.integer(0);
+  if (last + 1 < committed) {
+    Where(file_of(database), "table generations, generation " + std::to_string(committed - 1))
+        .damaged("the row is missing, yet the run record counts " + std::to_string(committed) +
+                 " generations");
+  }
+  if (last + 1 > committed) {
+    Where(file_of(database), "table generations, generation " + std::to_string(last))
+        .damaged("committed, yet the run record counts " + std::to_string(committed) +
+                 " generations");
+  }
+  // The last generation at least, which the run record must agree with.
+  const std::int64_t read = std::max(1, generations);
+  GenerationStream stream(database, head, std::max<std::int64_t>(0, committed - read));
+  GenerationRecord record;
+  while (stream.next(record)) {
+    if (record.generation == last_state.generation) record.optimizer_state = last_state.state;
+    contents.recent.push_back(std::move(record));
+  }
+  check_run_against_last(database, head,
+                         contents.recent.empty() ? nullptr : &contents.recent.back());
+  if (static_cast<int>(contents.recent.size()) > generations) {
+    contents.recent.erase(contents.recent.begin(),
+                          contents.recent.end() - std::max(0, generations));
+  }
+  return contents;
+}
+
+}  // namespace
+
+StoreHead verify_store(const sqlite::Database& database, FileCheck check,
+                       const GenerationVisitor& visit) {
+  return refusing_damage([&] { return verify_whole(database, check, visit); });
+}
+
+StoreContents load_store_contents(const sqlite::Database& database, FileCheck check) {
+  StoreContents contents;
+  contents.head = verify_store(database, check, [&](const GenerationRecord& g) {
+    contents.generations.push_back(g);
+  });
+  return contents;
+}
+
+RecentContents read_recent_contents(const sqlite::Database& database, int generations) {
+  return refusing_damage([&] {
+    return pragma_integer(database, "user_version") >= first_schema_with_state_once
+               ? read_recent_end(database, generations)
+               : read_recent_whole(database, generations);
+  });
 }
 
 }  // namespace evocpg::store

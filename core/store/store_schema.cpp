@@ -26,6 +26,9 @@ CREATE TABLE run (
   best_parameters TEXT,
   created_at      TEXT NOT NULL,
   updated_at      TEXT NOT NULL,
+  generations     INTEGER NOT NULL DEFAULT 0,
+  evaluations     INTEGER NOT NULL DEFAULT 0,
+  wall_time_s     REAL NOT NULL DEFAULT 0,
   checksum        TEXT NOT NULL DEFAULT ''
 );
 CREATE TABLE generations (
@@ -35,7 +38,6 @@ CREATE TABLE generations (
   mean_fitness    REAL,
   evaluations     INTEGER NOT NULL,
   wall_time_s     REAL NOT NULL,
-  optimizer_state TEXT NOT NULL,
   committed_at    TEXT NOT NULL,
   dispatch_s      REAL,
   queueing_s      REAL,
@@ -63,6 +65,32 @@ CREATE TABLE evaluations (
 ) WITHOUT ROWID;
 )sql";
 
+constexpr const char* state_table_sql = R"sql(
+CREATE TABLE optimizer_states (
+  generation INTEGER PRIMARY KEY REFERENCES generations (generation),
+  state      TEXT NOT NULL,
+  checksum   TEXT NOT NULL DEFAULT ''
+);
+)sql";
+
+void bring_to_one_state(sqlite::Database& database, const StoreTotals& totals) {
+  database.execute(state_table_sql);
+  database.execute(
+      "INSERT INTO optimizer_states (generation, state) SELECT generation, optimizer_state "
+      "FROM generations ORDER BY generation DESC LIMIT 1");
+  // Rewrites the table without the states: once, in the first commit under this layout.
+  database.execute("ALTER TABLE generations DROP COLUMN optimizer_state");
+  database.execute(
+      "ALTER TABLE run ADD COLUMN generations INTEGER NOT NULL DEFAULT 0;"
+      "ALTER TABLE run ADD COLUMN evaluations INTEGER NOT NULL DEFAULT 0;"
+      "ALTER TABLE run ADD COLUMN wall_time_s REAL NOT NULL DEFAULT 0");
+  sqlite::Statement update(database,
+                           "UPDATE run SET generations = ?, evaluations = ?, wall_time_s = ?");
+  update.bind(1, totals.generations).bind(2, totals.evaluations).bind(3, totals.wall_time_s);
+  update.run();
+  if (totals.generations > 0) store_state_checksum(database, totals.generations - 1);
+}
+
 }  // namespace
 
 std::filesystem::path store_file(const std::filesystem::path& run_directory) {
@@ -77,13 +105,43 @@ bool holds_run(const std::filesystem::path& run_directory) {
   return exists;
 }
 
+Columns run_columns(int schema_version) {
+  Columns columns{
+      "id, config_hash, config_yaml, config_source, objective, parameter_names, status, "
+      "termination, best_fitness, best_parameters, created_at, updated_at",
+      12};
+  if (schema_version >= first_schema_with_state_once) {
+    columns.names += ", generations, evaluations, wall_time_s";
+    columns.count += 3;
+  }
+  return columns;
+}
+
+Columns generation_columns(int schema_version) {
+  Columns columns{"generation, best_fitness, best_values, mean_fitness, evaluations, wall_time_s",
+                  6};
+  if (schema_version < first_schema_with_state_once) {
+    columns.names += ", optimizer_state";
+    ++columns.count;
+  }
+  columns.names += ", committed_at";
+  ++columns.count;
+  if (schema_version >= first_schema_with_timing) {
+    columns.names += std::string(", ") + generation_timing_columns;
+    columns.count += generation_timing_column_count;
+  }
+  return columns;
+}
+
 void create_store_schema(sqlite::Database& database) {
   database.execute(schema_sql);
+  database.execute(state_table_sql);
   database.execute("PRAGMA application_id = " + std::to_string(store_application_id));
   database.execute("PRAGMA user_version = " + std::to_string(store_schema_version));
 }
 
-void upgrade_store_schema(sqlite::Database& database, int from_version) {
+void upgrade_store_schema(sqlite::Database& database, int from_version,
+                          const StoreTotals& totals) {
   if (from_version < 2) {
     database.execute(
         "ALTER TABLE run ADD COLUMN checksum TEXT NOT NULL DEFAULT '';"
@@ -102,6 +160,7 @@ void upgrade_store_schema(sqlite::Database& database, int from_version) {
         "ALTER TABLE generations ADD COLUMN backups_sent INTEGER;"
         "ALTER TABLE generations ADD COLUMN backups_won INTEGER");
   }
+  if (from_version < first_schema_with_state_once) bring_to_one_state(database, totals);
   std::vector<std::int64_t> generations;
   {
     sqlite::Statement select(database, "SELECT generation FROM generations");
@@ -121,7 +180,14 @@ void store_generation_checksum(sqlite::Database& database, std::int64_t generati
 
 void store_run_checksum(sqlite::Database& database) {
   sqlite::Statement update(database, "UPDATE run SET checksum = ?");
-  update.bind(1, run_checksum(database));
+  update.bind(1, run_checksum(database, store_schema_version));
+  update.run();
+}
+
+void store_state_checksum(sqlite::Database& database, std::int64_t generation) {
+  sqlite::Statement update(database,
+                           "UPDATE optimizer_states SET checksum = ? WHERE generation = ?");
+  update.bind(1, state_checksum(database, generation)).bind(2, generation);
   update.run();
 }
 

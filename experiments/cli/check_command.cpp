@@ -15,27 +15,33 @@ void add_check(CLI::App& app, CheckArgs& args) {
 int check_command(const CheckArgs& args) {
   // Every check throws BadStoreError (exit 2) naming the first problem; reaching the report
   // means all of them passed.
-  const store::RunReader reader(args.directory, store::FileCheck::full);
-  const store::RunSummary& summary = reader.summary();
-  const auto& history = reader.history();
+  // A generation at a time: the memory it takes does not grow with the run.
+  store::StoreHead head;
+  store::read_run_snapshot(args.directory, [&](const store::sqlite::Database& database) {
+    head = store::verify_store(database, store::FileCheck::full, [](const auto&) {});
+  });
+  const store::RunSummary& summary = head.summary;
   fmt::print("{}: PRAGMA integrity_check ok\n", store::store_file(args.directory).string());
   fmt::print("schema {}, an evocpg run store; every row parsed as what was written\n",
-             reader.schema_version());
+             head.schema_version);
   fmt::print("run record: status {}, config {}, objective {}, agrees with the last generation\n",
-             summary.status, reader.run().config_hash, reader.run().objective);
-  if (history.empty()) {
+             summary.status, head.run.config_hash, head.run.objective);
+  if (summary.generations == 0) {
     fmt::print("0 generations, 0 evaluations\n");
   } else {
     fmt::print("{} generations (0..{}), each once; {} evaluations, candidates 0..n-1 of each\n",
-               history.size(), history.back().generation, summary.evaluations);
+               summary.generations, summary.generations - 1, summary.evaluations);
   }
-  if (reader.checksums_verified()) {
-    fmt::print("checksums of the run record and of every generation ok\n");
+  if (head.schema_version >= store::first_schema_with_state_once) {
+    fmt::print("the optimiser's state: the last generation's, once\n");
+  }
+  if (head.checksums) {
+    fmt::print("checksums of the run record, of every generation and of the state ok\n");
   } else {
     fmt::print(
         "no checksums: schema {} stores have none (a resume adds them); values verified as "
         "above only\n",
-        reader.schema_version());
+        head.schema_version);
   }
   fmt::print("sound\n");
   return 0;

@@ -36,6 +36,8 @@ struct WorkerArgs {
 struct ShowArgs {
   std::string directory;
   bool json = false;
+  int last = 10;     // generations whose time the text lists, the last ones
+  bool all = false;  // every generation's instead
 };
 struct StatusArgs {
   std::string directory;

@@ -31,64 +31,94 @@ void add_export(CLI::App& app, ExportArgs& args) {
       ->required();
 }
 
-int export_command(const ExportArgs& args) {
-  const store::RunReader reader(args.directory);
-  const std::vector<store::GenerationRecord> history = reader.history();
-  std::size_t dimensions = 0;
-  std::set<std::string> metric_names;
-  for (const auto& generation : history) {
-    dimensions = std::max(dimensions, generation.best_values.size());
-    for (const auto& e : generation.evaluations) {
-      dimensions = std::max(dimensions, e.values.size());
-      for (const auto& [name, value] : e.result.evaluation.metrics) metric_names.insert(name);
-    }
-  }
-  const std::vector<std::string> names = value_names(reader.run(), dimensions);
-  std::filesystem::create_directories(args.csv);
+namespace {
 
-  CsvWriter generations(std::filesystem::path(args.csv) / "generations.csv");
-  std::vector<std::string> header{"generation", "best_fitness", "mean_fitness", "evaluations",
-                                  "wall_time_s"};
-  for (const auto& name : names) header.push_back("best." + name);
-  generations.row(header);
-  for (const auto& g : history) {
+// A run's history as two CSV files, written one generation at a time.
+class CsvExport {
+ public:
+  CsvExport(const std::filesystem::path& directory, const std::vector<std::string>& names,
+            const std::set<std::string>& metric_names)
+      : names_(names),
+        metric_names_(metric_names),
+        generations_(directory / "generations.csv"),
+        evaluations_(directory / "evaluations.csv") {
+    std::vector<std::string> header{"generation", "best_fitness", "mean_fitness", "evaluations",
+                                    "wall_time_s"};
+    for (const auto& name : names_) header.push_back("best." + name);
+    generations_.row(header);
+    header = {"generation", "candidate"};
+    header.insert(header.end(), names_.begin(), names_.end());
+    header.insert(header.end(), {"bits", "fitness", "status", "reason", "worker", "wall_time_s"});
+    header.insert(header.end(), metric_names_.begin(), metric_names_.end());
+    evaluations_.row(header);
+  }
+
+  void add(const store::GenerationRecord& g) {
     std::vector<std::string> row{std::to_string(g.generation), CsvWriter::number(g.best_fitness),
                                  CsvWriter::number(g.mean_fitness),
                                  std::to_string(g.evaluations.size()),
                                  CsvWriter::number(g.wall_time_s)};
-    for (std::size_t i = 0; i < names.size(); ++i) {
+    for (std::size_t i = 0; i < names_.size(); ++i) {
       row.push_back(i < g.best_values.size() ? CsvWriter::number(g.best_values[i]) : "");
     }
-    generations.row(row);
-  }
-  generations.close();
-
-  CsvWriter evaluations(std::filesystem::path(args.csv) / "evaluations.csv");
-  header = {"generation", "candidate"};
-  header.insert(header.end(), names.begin(), names.end());
-  header.insert(header.end(), {"bits", "fitness", "status", "reason", "worker", "wall_time_s"});
-  header.insert(header.end(), metric_names.begin(), metric_names.end());
-  evaluations.row(header);
-  for (const auto& g : history) {
+    generations_.row(row);
     for (const auto& e : g.evaluations) {
       const Evaluation& result = e.result.evaluation;
-      std::vector<std::string> row{std::to_string(e.generation), std::to_string(e.index)};
-      for (std::size_t i = 0; i < names.size(); ++i) {
+      row = {std::to_string(e.generation), std::to_string(e.index)};
+      for (std::size_t i = 0; i < names_.size(); ++i) {
         row.push_back(i < e.values.size() ? CsvWriter::number(e.values[i]) : "");
       }
       row.insert(row.end(),
                  {e.bits, CsvWriter::number(result.fitness), std::string(to_string(result.status)),
                   result.reason, e.result.worker, CsvWriter::number(e.result.wall_time_s)});
-      for (const auto& metric : metric_names) {
+      for (const auto& metric : metric_names_) {
         const auto it = result.metrics.find(metric);
         row.push_back(it == result.metrics.end() ? "" : CsvWriter::number(it->second));
       }
-      evaluations.row(row);
+      evaluations_.row(row);
     }
   }
-  evaluations.close();
+
+  void close() {
+    generations_.close();
+    evaluations_.close();
+  }
+
+ private:
+  const std::vector<std::string>& names_;
+  const std::set<std::string>& metric_names_;
+  CsvWriter generations_;
+  CsvWriter evaluations_;
+};
+
+}  // namespace
+
+int export_command(const ExportArgs& args) {
+  store::StoreHead head;
+  // Twice through one snapshot, a generation at a time: the columns (the values' count, every
+  // metric's name) are known only once the whole history, verified, has been read.
+  store::read_run_snapshot(args.directory, [&](const store::sqlite::Database& database) {
+    std::size_t dimensions = 0;
+    std::set<std::string> metric_names;
+    head = store::verify_store(database, store::FileCheck::quick,
+                               [&](const store::GenerationRecord& generation) {
+                                 dimensions = std::max(dimensions, generation.best_values.size());
+                                 for (const auto& e : generation.evaluations) {
+                                   dimensions = std::max(dimensions, e.values.size());
+                                   for (const auto& [name, value] : e.result.evaluation.metrics) {
+                                     metric_names.insert(name);
+                                   }
+                                 }
+                               });
+    const std::vector<std::string> names = value_names(head.run, dimensions);
+    std::filesystem::create_directories(args.csv);
+    CsvExport csv(args.csv, names, metric_names);
+    store::verify_store(database, store::FileCheck::none,
+                        [&](const store::GenerationRecord& generation) { csv.add(generation); });
+    csv.close();
+  });
   fmt::print("{}: {} generations, {} evaluations -> {}/generations.csv, evaluations.csv\n",
-             args.directory, history.size(), reader.summary().evaluations, args.csv);
+             args.directory, head.summary.generations, head.summary.evaluations, args.csv);
   return 0;
 }
 

@@ -24,10 +24,12 @@ void add_resume(CLI::App& app, ResumeArgs& args) {
 int resume_command(const ResumeArgs& args) {
   config::Config config = config::Config::defaults(evocpg::evocpg_schema());
   {
-    const store::RunReader reader(args.directory);
-    const store::RunSummary summary = reader.summary();
+    // What a resume continues from, read as SqliteRunStore::open reads it.
+    const store::RecentContents contents =
+        store::read_recent_generations(args.directory, store::generations_verified_on_resume);
+    const store::RunSummary& summary = contents.head.summary;
     // Read as if from the original file, so relative paths in it resolve as they did.
-    config = config::Config::parse(reader.run().config_yaml, reader.run().config_source,
+    config = config::Config::parse(contents.head.run.config_yaml, contents.head.run.config_source,
                                    args.overrides, evocpg::evocpg_schema());
     if (summary.status == "finished") {
       fmt::print("run {}: finished after {} generations, {} evaluations; nothing to resume\n",

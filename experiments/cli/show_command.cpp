@@ -1,6 +1,8 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <optional>
+#include <vector>
 
 #include "core/store/run_reader.hpp"
 #include "experiments/cli/commands.hpp"
@@ -11,19 +13,40 @@ void add_show(CLI::App& app, ShowArgs& args) {
   CLI::App* command = app.add_subcommand("show", "Summarise a run directory");
   command->add_option("directory", args.directory, "Run directory")->required();
   command->add_flag("--json", args.json, "Print the summary as JSON");
+  CLI::Option* last =
+      command
+          ->add_option("--last", args.last,
+                       "List the time of the last N generations (10); only those are read")
+          ->check(CLI::NonNegativeNumber);
+  command->add_flag("--all", args.all, "List every generation's time")->excludes(last);
 }
 
 namespace {
 
+// A line of the table: what a generation's row says of its time.
+struct GenerationTimeRow {
+  int generation = 0;
+  double wall_time_s = 0.0;
+  std::optional<store::GenerationTiming> timing;
+};
+
+GenerationTimeRow time_row_of(const store::GenerationRecord& g) {
+  return {g.generation, g.wall_time_s, g.timing};
+}
+
 // Where each generation's time went, one row per generation; generations committed before
 // stores recorded it show only their wall time.
-void print_timing(const std::vector<store::GenerationRecord>& history) {
-  if (history.empty()) return;
+void print_timing(const std::vector<GenerationTimeRow>& rows, int generations) {
+  if (rows.empty()) return;
+  if (static_cast<int>(rows.size()) < generations) {
+    fmt::print("the last {} of {} generations (--last N or --all for more)\n", rows.size(),
+               generations);
+  }
   fmt::print("time per generation (s; queueing and evaluation summed over tasks)\n");
   fmt::print("  {:>5} {:>9} {:>9} {:>9} {:>10} {:>10} {:>9} {:>7} {:>6} {:>7}\n", "gen", "wall",
              "dispatch", "queueing", "evaluation", "collection", "commit", "workers", "resent",
              "backups");
-  for (const store::GenerationRecord& g : history) {
+  for (const GenerationTimeRow& g : rows) {
     if (!g.timing) {
       fmt::print("  {:>5} {:>9.3f} {:>9} {:>9} {:>10} {:>10} {:>9} {:>7} {:>6} {:>7}\n",
                  g.generation, g.wall_time_s, "-", "-", "-", "-", "-", "-", "-", "-");
@@ -41,8 +64,23 @@ void print_timing(const std::vector<store::GenerationRecord>& history) {
 }  // namespace
 
 int show_command(const ShowArgs& args) {
-  const store::RunReader reader(args.directory);
-  const store::RunSummary& summary = reader.summary();
+  store::RunSummary summary;
+  std::vector<GenerationTimeRow> rows;
+  if (args.all) {
+    // Every generation, each verified as it is read; only its line is kept.
+    store::read_run_snapshot(args.directory, [&](const store::sqlite::Database& database) {
+      rows.clear();
+      summary = store::verify_store(database, store::FileCheck::none,
+                                    [&](const store::GenerationRecord& g) {
+                                      rows.push_back(time_row_of(g));
+                                    })
+                    .summary;
+    });
+  } else {
+    const store::RecentContents contents = store::read_recent_generations(args.directory, args.last);
+    summary = contents.head.summary;
+    for (const auto& g : contents.recent) rows.push_back(time_row_of(g));
+  }
   if (args.json) {
     std::cout << store::to_json(summary).dump(2) << '\n';
     return 0;
@@ -56,7 +94,7 @@ int show_command(const ShowArgs& args) {
       fmt::print("  {:<20} {:.10g}\n", name, value);
     }
   }
-  print_timing(reader.history());
+  print_timing(rows, summary.generations);
   return 0;
 }
 

@@ -81,9 +81,8 @@ store::RunSummary run_optimization(const config::Config& config, const Problem& 
       optimizer.load(resume->optimizer_state);
     } catch (const std::exception& e) {
       // The store verified as intact, yet holds a state this optimiser cannot continue from.
-      throw store::BadStoreError("damaged run store: table generations, generation " +
-                                 std::to_string(resume->generations - 1) +
-                                 ": column optimizer_state: " + e.what());
+      throw store::BadStoreError("damaged run store: " + resume->optimizer_state_place + ": " +
+                                 e.what());
     }
     generations = resume->generations;
     evaluations = resume->evaluations;

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <numeric>
 
 #include "core/config/config.hpp"
 #include "core/store/run_lock.hpp"
@@ -22,10 +21,10 @@ constexpr double unknown = std::numeric_limits<double>::quiet_NaN();
 
 // From the stored config, as the run planned it; a config this build no longer reads tells
 // nothing.
-int planned_generations_of(const store::RunReader& reader) {
+int planned_generations_of(const store::StoredRun& run) {
   try {
-    return planned_generations(config::Config::parse(
-        reader.run().config_yaml, reader.run().config_source, {}, evocpg_schema()));
+    return planned_generations(
+        config::Config::parse(run.config_yaml, run.config_source, {}, evocpg_schema()));
   } catch (const std::exception&) {
     return 0;
   }
@@ -70,18 +69,19 @@ RunStatus read_run_status(const std::filesystem::path& directory) {
     status.eta_s = unknown;
     return status;
   }
-  const store::RunReader reader(directory);
-  const store::RunSummary& summary = reader.summary();
+  // The pace is the last generations' (eta_seconds): nothing before them is read.
+  const store::RecentContents contents =
+      store::read_recent_generations(directory, static_cast<int>(eta_recent_generations));
+  const store::RunSummary& summary = contents.head.summary;
   status.state = state_of(locked, summary.status);
   status.generations = summary.generations;
-  status.planned_generations = planned_generations_of(reader);
+  status.planned_generations = planned_generations_of(contents.head.run);
   if (summary.has_best) status.best_fitness = summary.best_fitness;
   status.evaluations = summary.evaluations;
-  for (const auto& generation : reader.history()) {
+  for (const auto& generation : contents.recent) {
     status.generation_times.push_back(generation.wall_time_s);
   }
-  const double elapsed =
-      std::accumulate(status.generation_times.begin(), status.generation_times.end(), 0.0);
+  const double elapsed = contents.head.wall_time_s;
   status.evaluations_per_s =
       elapsed > 0 ? static_cast<double>(status.evaluations) / elapsed : unknown;
   if (status.state == "finished") {
@@ -92,8 +92,8 @@ RunStatus read_run_status(const std::filesystem::path& directory) {
   } else {
     status.eta_s = unknown;
   }
-  if (!reader.history().empty() && reader.history().back().timing) {
-    status.workers_seen = reader.history().back().timing->batch.workers_seen;
+  if (!contents.recent.empty() && contents.recent.back().timing) {
+    status.workers_seen = contents.recent.back().timing->batch.workers_seen;
   }
   return status;
 }

@@ -23,7 +23,8 @@ struct RunStatus {
   double evaluations_per_s = 0.0;   // over the committed generations' wall times; NaN: none yet
   double eta_s = 0.0;               // eta_seconds() of the committed generations; NaN: unknown
   std::optional<int> workers_seen;  // in the last generation, when the store recorded it
-  std::vector<double> generation_times;  // wall time of each committed generation
+  // Wall times of the last committed generations (eta_recent_generations), oldest first.
+  std::vector<double> generation_times;
 };
 
 // A sweep directory (summary.csv and one run directory per point, experiments/run/sweep.hpp).

@@ -1,15 +1,64 @@
 #include "tests/store/run_history.hpp"
 
+#include <stdexcept>
 #include <thread>
 
+#include "core/config/config.hpp"
 #include "core/json/json_number.hpp"
 #include "core/store/run_reader.hpp"
 #include "core/store/store_schema.hpp"
+#include "experiments/evocpg_schema.hpp"
+#include "objectives/problem.hpp"
+#include "optimizers/optimizer_factory.hpp"
 
 namespace evocpg::testing {
 
+namespace {
+
+std::vector<nlohmann::json> replayed_states(const store::RunReader& reader) {
+  const config::Config config = config::Config::parse(
+      reader.run().config_yaml, reader.run().config_source, {}, evocpg::evocpg_schema());
+  const Problem problem = make_problem(config);
+  const auto optimizer = make_optimizer(config, problem);
+  std::vector<nlohmann::json> states;
+  for (const auto& g : reader.history()) {
+    const std::string where = "generation " + std::to_string(g.generation) + ": ";
+    const std::vector<Candidate>& batch = optimizer->ask();
+    if (batch.size() != g.evaluations.size()) {
+      throw std::runtime_error(where + "the optimiser asks for " + std::to_string(batch.size()) +
+                               " candidates, the store holds " +
+                               std::to_string(g.evaluations.size()));
+    }
+    std::vector<double> fitness;
+    for (const Candidate& candidate : batch) {
+      if (candidate.index >= g.evaluations.size() ||
+          g.evaluations[candidate.index].values != candidate.values) {
+        throw std::runtime_error(where + "candidate " + std::to_string(candidate.index) +
+                                 " is not the one the optimiser asks for");
+      }
+      fitness.push_back(g.evaluations[candidate.index].result.evaluation.fitness);
+    }
+    optimizer->tell(fitness);
+    // As a store writes and reads it back.
+    states.push_back(nlohmann::json::parse(optimizer->save().dump()));
+    if (!g.optimizer_state.is_null() && g.optimizer_state != states.back()) {
+      throw std::runtime_error(where +
+                               "the stored optimiser state is not the one the optimiser computes "
+                               "from the stored evaluations");
+    }
+  }
+  return states;
+}
+
+}  // namespace
+
+std::vector<nlohmann::json> optimizer_states(const std::filesystem::path& directory) {
+  return replayed_states(store::RunReader(directory));
+}
+
 nlohmann::json run_history(const std::filesystem::path& directory) {
   const store::RunReader reader(directory);
+  const std::vector<nlohmann::json> states = replayed_states(reader);
   nlohmann::json generations = nlohmann::json::array();
   for (const auto& g : reader.history()) {
     nlohmann::json evaluations = nlohmann::json::array();
@@ -34,7 +83,7 @@ nlohmann::json run_history(const std::filesystem::path& directory) {
                            {"best_fitness", json_number(g.best_fitness)},
                            {"best_values", best_values},
                            {"mean_fitness", json_number(g.mean_fitness)},
-                           {"optimizer_state", g.optimizer_state},
+                           {"optimizer_state", states[static_cast<std::size_t>(g.generation)]},
                            {"evaluations", evaluations}});
   }
   return generations;

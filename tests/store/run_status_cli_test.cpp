@@ -171,7 +171,7 @@ TEST_F(RunStatusCli, DdsRunsRecordTheirWorkersAndTheMastersTime) {
 TEST_F(RunStatusCli, AStoreOfTheLayoutBeforeTimingIsShownWithoutIt) {
   const fs::path run = dir_ / "run";
   ASSERT_EQ(evocpg({"run", f1(), "qea.generations=1", "--out", run.string()}), 0);
-  downgrade_to_schema_2(store::store_file(run));
+  downgrade_to_schema_2(store::store_file(run), optimizer_states(run));
   const auto before = directory_contents(run);
   ASSERT_EQ(evocpg({"show", run.string()}), 0) << read_text(log());
   const std::vector<std::string> shown = lines_of(read_text(log()));

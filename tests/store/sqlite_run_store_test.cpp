@@ -70,6 +70,13 @@ store::GenerationRecord generation(int number) {
   return g;
 }
 
+// The states generation() commits, of the first `generations`.
+std::vector<nlohmann::json> states_of(int generations) {
+  std::vector<nlohmann::json> states;
+  for (int g = 0; g < generations; ++g) states.push_back(generation(g).optimizer_state);
+  return states;
+}
+
 store::RunSummary summary(int generations, const std::string& status) {
   store::RunSummary s;
   s.status = status;
@@ -147,7 +154,9 @@ TEST_F(Store, ReadsBackEveryCommittedValueBitForBit) {
   const store::GenerationRecord& actual = history[1];
   EXPECT_EQ(actual.best_values, expected.best_values);
   EXPECT_EQ(actual.best_fitness, expected.best_fitness);
+  // The state once: the last generation's, which a resume continues from.
   EXPECT_EQ(actual.optimizer_state, expected.optimizer_state);
+  EXPECT_TRUE(history[0].optimizer_state.is_null()) << history[0].optimizer_state;
   ASSERT_EQ(actual.evaluations.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
     const auto& a = actual.evaluations[i];
@@ -292,7 +301,7 @@ TEST_F(Store, ReadsASchema2StoreWithoutTimingAndAddsItWhenResumed) {
     store->commit(generation(1), summary(2, "running"));
   }
   const fs::path file = store::store_file(dir_);
-  downgrade_to_schema_2(file);
+  downgrade_to_schema_2(file, states_of(2));
   const std::string before = read_text(file);
   {
     const store::RunReader reader(dir_, store::FileCheck::full);
@@ -338,7 +347,7 @@ TEST_F(Store, ReadsASchema1StoreAndGivesItChecksumsWhenResumed) {
     store->commit(generation(1), summary(2, "running"));
   }
   const fs::path file = store::store_file(dir_);
-  downgrade_to_schema_1(file);
+  downgrade_to_schema_1(file, states_of(2));
   const std::string before = read_text(file);
   {
     const store::RunReader reader(dir_, store::FileCheck::full);
@@ -362,7 +371,7 @@ TEST_F(Store, ReadsASchema1StoreAndGivesItChecksumsWhenResumed) {
 TEST_F(Store, ASchema1StoreIsStillVerifiedRowByRow) {
   write_run();
   const fs::path file = store::store_file(dir_);
-  downgrade_to_schema_1(file);
+  downgrade_to_schema_1(file, states_of(2));
   run_sql(file, "DELETE FROM evaluations WHERE generation = 1 AND candidate = 1");
   EXPECT_THAT(refusal_of_resume(f1_config()),
               HasSubstr("table evaluations, generation 1: candidate 1 is missing"));
@@ -378,6 +387,8 @@ TEST_F(Store, EveryCommittedValueIsUnderAChecksum) {
         "UPDATE generations SET mean_fitness = 0.75 WHERE generation = 1",
         "UPDATE generations SET queueing_s = 0.5 WHERE generation = 1",
         "UPDATE generations SET workers_seen = 1 WHERE generation = 0",
+        "UPDATE optimizer_states SET state = '{\"generation\": 3}'",
+        "UPDATE run SET evaluations = 7",
         "UPDATE run SET termination = 'converged'"}) {
     write_run_fresh();
     run_sql(file, edit);
@@ -416,10 +427,11 @@ TEST_F(Store, RefusesACorruptedStoreUntouched) {
 // The JSON parser quotes what it read last, which can be most of a long column.
 TEST_F(Store, AColumnThatIsNotJsonIsNamedInAShortMessage) {
   write_run();
-  sql("UPDATE generations SET optimizer_state = '{\"theta\": \"' || hex(zeroblob(4000)) || "
+  sql("UPDATE optimizer_states SET state = '{\"theta\": \"' || hex(zeroblob(4000)) || "
       "char(14) || '\"}' WHERE generation = 1");
   const std::string refusal = refusal_of_resume(f1_config());
-  EXPECT_THAT(refusal, HasSubstr("generation 1: column optimizer_state: not JSON"));
+  EXPECT_THAT(refusal,
+              HasSubstr("table optimizer_states, generation 1: column state: not JSON"));
   EXPECT_LT(refusal.size(), 600u) << refusal;
 }
 

@@ -52,16 +52,7 @@ constexpr const char* drop_timing =
     "ALTER TABLE generations DROP COLUMN backups_sent; "
     "ALTER TABLE generations DROP COLUMN backups_won; ";
 
-}  // namespace
-
-void downgrade_to_schema_1(const std::filesystem::path& file) {
-  run_sql(file, std::string(drop_timing) +
-                    "ALTER TABLE run DROP COLUMN checksum; ALTER TABLE generations DROP COLUMN "
-                    "checksum; PRAGMA user_version = 1");
-}
-
-void downgrade_to_schema_2(const std::filesystem::path& file) {
-  run_sql(file, std::string(drop_timing) + "PRAGMA user_version = 2");
+void rewrite_checksums(const std::filesystem::path& file, int schema_version) {
   store::sqlite::Database database(file, store::sqlite::Database::Mode::read_write);
   std::vector<std::int64_t> generations;
   {
@@ -71,9 +62,48 @@ void downgrade_to_schema_2(const std::filesystem::path& file) {
   for (const std::int64_t g : generations) {
     store::sqlite::Statement update(database,
                                     "UPDATE generations SET checksum = ? WHERE generation = ?");
-    update.bind(1, store::generation_checksum(database, g, 2)).bind(2, g);
+    update.bind(1, store::generation_checksum(database, g, schema_version)).bind(2, g);
     update.run();
   }
+  store::sqlite::Statement update(database, "UPDATE run SET checksum = ?");
+  update.bind(1, store::run_checksum(database, schema_version));
+  update.run();
+}
+
+}  // namespace
+
+void downgrade_to_schema_3(const std::filesystem::path& file,
+                           const std::vector<nlohmann::json>& states) {
+  run_sql(file,
+          "ALTER TABLE generations ADD COLUMN optimizer_state TEXT NOT NULL DEFAULT '';"
+          "DROP TABLE optimizer_states;"
+          "ALTER TABLE run DROP COLUMN generations; ALTER TABLE run DROP COLUMN evaluations;"
+          "ALTER TABLE run DROP COLUMN wall_time_s; PRAGMA user_version = 3");
+  {
+    store::sqlite::Database database(file, store::sqlite::Database::Mode::read_write);
+    for (std::size_t g = 0; g < states.size(); ++g) {
+      store::sqlite::Statement update(
+          database, "UPDATE generations SET optimizer_state = ? WHERE generation = ?");
+      update.bind(1, states[g].dump()).bind(2, static_cast<std::int64_t>(g));
+      update.run();
+    }
+  }
+  rewrite_checksums(file, 3);
+}
+
+void downgrade_to_schema_2(const std::filesystem::path& file,
+                           const std::vector<nlohmann::json>& states) {
+  downgrade_to_schema_3(file, states);
+  run_sql(file, std::string(drop_timing) + "PRAGMA user_version = 2");
+  rewrite_checksums(file, 2);
+}
+
+void downgrade_to_schema_1(const std::filesystem::path& file,
+                           const std::vector<nlohmann::json>& states) {
+  downgrade_to_schema_3(file, states);
+  run_sql(file, std::string(drop_timing) +
+                    "ALTER TABLE run DROP COLUMN checksum; ALTER TABLE generations DROP COLUMN "
+                    "checksum; PRAGMA user_version = 1");
 }
 
 int run_as_nobody(const std::vector<std::string>& arguments, const std::filesystem::path& log) {

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -15,12 +16,19 @@ std::map<std::string, std::string> directory_contents(const std::filesystem::pat
 // throws std::runtime_error with SQLite's message when they fail.
 void run_sql(const std::filesystem::path& database, const std::string& statements);
 
-// A store of schema 1, as evocpg wrote it before checksums: the same tables without them
-// (nor the timing columns of schema 3).
-void downgrade_to_schema_1(const std::filesystem::path& file);
+// A store of schema 3, as evocpg wrote it before it kept the optimiser's state once: every
+// generation's row holds its state (`states`, one per generation, oldest first), the run record
+// no counts, and the checksums cover those layouts.
+void downgrade_to_schema_3(const std::filesystem::path& file,
+                           const std::vector<nlohmann::json>& states);
 // A store of schema 2, as evocpg wrote it before it recorded where a generation's time went:
 // no timing columns, and generation checksums over the other columns.
-void downgrade_to_schema_2(const std::filesystem::path& file);
+void downgrade_to_schema_2(const std::filesystem::path& file,
+                           const std::vector<nlohmann::json>& states);
+// A store of schema 1, as evocpg wrote it before checksums: the same tables without them
+// (nor the timing columns of schema 3).
+void downgrade_to_schema_1(const std::filesystem::path& file,
+                           const std::vector<nlohmann::json>& states);
 
 // Runs `program ARGS` to completion as the unprivileged user `nobody` (setpriv), output
 // appended to `log`; its exit status, or -1 when it did not exit normally.

@@ -171,13 +171,22 @@ TEST_F(StoreIntegrity, EveryByteFlipIsRefusedOrChangesNothingExported) {
       EXPECT_THAT(read_text(log()), HasSubstr("run.sqlite")) << label;
       ++refused;
     }
+    // show and resume read the run record, the state and the last generations, without
+    // SQLite's check of every page: they refuse damage in what they read, and what they do
+    // not refuse reads as it was written. What export accepts, they accept.
     const int show = evocpg({"show", "--json", run.string()});
-    EXPECT_EQ(show, exported.status) << label << ": " << read_text(log());
+    EXPECT_TRUE(show == 0 || show == 2) << label << ": show exited " << show;
     if (show == 0) {
       EXPECT_EQ(read_text(log()), shown) << label;
     }
+    if (exported.status == 0) {
+      EXPECT_EQ(show, 0) << label << ": " << read_text(log());
+    }
     const int resume = evocpg({"resume", run.string()});
-    EXPECT_EQ(resume, exported.status) << label << ": " << read_text(log());
+    EXPECT_TRUE(resume == 0 || resume == 2) << label << ": resume exited " << resume;
+    if (exported.status == 0) {
+      EXPECT_EQ(resume, 0) << label << ": " << read_text(log());
+    }
     EXPECT_EQ(directory_contents(run),
               (std::map<std::string, std::string>{{"run.sqlite", damaged}}))
         << label << ": the store was changed";
@@ -201,13 +210,20 @@ TEST_F(StoreIntegrity, DamagedRowsAndTablesAreRefusedNamingWhere) {
       {"best_parameters {",
        "UPDATE run SET best_parameters = '{'",
        {"table run", "best_parameters"}},
-      {"optimizer_state {}",
-       "UPDATE generations SET optimizer_state = '{}' WHERE generation = 3",
-       {"table generations", "generation 3"}},
-      {"optimizer_state edited",
-       "UPDATE generations SET optimizer_state = replace(optimizer_state, '1', '2') "
-       "WHERE generation = 3",
-       {"table generations", "generation 3"}},
+      {"optimizer state {}",
+       "UPDATE optimizer_states SET state = '{}' WHERE generation = 3",
+       {"table optimizer_states", "generation 3"}},
+      {"optimizer state edited",
+       "UPDATE optimizer_states SET state = replace(state, '1', '2') WHERE generation = 3",
+       {"table optimizer_states", "generation 3"}},
+      {"optimizer state missing",
+       "DELETE FROM optimizer_states",
+       {"table optimizer_states", "generation 3", "missing"}},
+      {"optimizer state of another generation",
+       "UPDATE optimizer_states SET generation = 2",
+       {"table optimizer_states", "generation 2"}},
+      {"dropped optimizer_states", "DROP TABLE optimizer_states", {"table optimizer_states"}},
+      {"run record's count", "UPDATE run SET generations = 3", {"table run", "checksum"}},
       {"duplicate last generation",
        "ALTER TABLE generations RENAME TO old; CREATE TABLE generations AS SELECT * FROM old; "
        "INSERT INTO generations SELECT * FROM old WHERE generation = 3; DROP TABLE old",
@@ -251,9 +267,9 @@ TEST_F(StoreIntegrity, DamagedRowsAndTablesAreRefusedNamingWhere) {
 // of the state must be the bad store it is.
 TEST_F(StoreIntegrity, AStateTheOptimizerCannotLoadIsRefused) {
   const fs::path run = finished_run();
+  downgrade_to_schema_1(run / "run.sqlite", optimizer_states(run));
   run_sql(run / "run.sqlite",
-          "ALTER TABLE run DROP COLUMN checksum; ALTER TABLE generations DROP COLUMN checksum; "
-          "PRAGMA user_version = 1; UPDATE run SET status = 'interrupted'; "
+          "UPDATE run SET status = 'interrupted'; "
           "UPDATE generations SET optimizer_state = '{}' WHERE generation = 3");
   const auto before = directory_contents(run);
   EXPECT_EQ(evocpg({"resume", run.string()}), 2) << read_text(log());
