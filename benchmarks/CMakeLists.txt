@@ -35,3 +35,13 @@ if(TARGET evocpg_dist_test_support)
     EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")
   add_dependencies(dist_efficiency_bench evocpg)
 endif()
+
+# The run store at scale: De Jong F1 runs of any length and sweeps of many points, built as
+# the tests build an interrupted run, and what `evocpg` costs on them (see its header).
+if(TARGET evocpg_store_test_support)
+  add_executable(store_scale_bench bench_store_scale.cpp)
+  target_link_libraries(store_scale_bench PRIVATE evocpg_store_test_support fmt::fmt
+                                                  evocpg_warnings evocpg_fp)
+  target_compile_definitions(store_scale_bench PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(store_scale_bench evocpg)
+endif()

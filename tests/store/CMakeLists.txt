@@ -1,5 +1,6 @@
 # Helpers for tests that run evocpg and compare what its run stores hold.
-add_library(evocpg_store_test_support STATIC command.cpp run_history.cpp store_files.cpp)
+add_library(evocpg_store_test_support STATIC command.cpp interrupted_run.cpp run_history.cpp
+                                             store_files.cpp)
 target_link_libraries(evocpg_store_test_support PUBLIC evocpg_experiments SQLite::SQLite3 GTest::gtest
                       PRIVATE evocpg_warnings evocpg_fp)
 target_compile_definitions(evocpg_store_test_support PRIVATE
@@ -26,6 +27,11 @@ add_dependencies(store_integrity_tests evocpg)
 evocpg_add_test(run_status_cli_tests SOURCES run_status_cli_test.cpp
                 LIBS evocpg_store_test_support LABEL integration)
 add_dependencies(run_status_cli_tests evocpg)
+
+# Long runs: what status, show and resume read, a long run resumed, a store of schema 3.
+evocpg_add_test(store_scale_tests SOURCES bounded_reads_test.cpp recorded_store_test.cpp
+                LIBS evocpg_store_test_support SQLite::SQLite3 LABEL integration)
+add_dependencies(store_scale_tests evocpg)
 
 # The CI smoke optimisation: f2 over DDS with spawned workers, kill-and-resume included.
 evocpg_add_test(smoke_tests SOURCES smoke_test.cpp LIBS evocpg_store_test_support LABEL smoke)
