@@ -176,8 +176,8 @@ void measure(int repeat, const std::vector<Subject>& subjects,
         rss.push_back(u.peak_rss_mb);
         worst = std::max(worst, u.status);
       }
-      fmt::print("{:<10} {:<12} {:>10.4f} {:>10.4f} {:>10.1f} {:>6}\n", s.label, name,
-                 median(wall), median(cpu), median(rss), worst);
+      fmt::print("{:<10} {:<12} {:>10.4f} {:>10.4f} {:>10.1f} {:>6}\n", s.label, name, median(wall),
+                 median(cpu), median(rss), worst);
     }
   }
 }
@@ -203,10 +203,11 @@ int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     build_run(args[1], generations, planned, 1, args.size() == 5 ? args[3] : dejong_f1_file);
     const double bytes = static_cast<double>(fs::file_size(evocpg::store::store_file(args[1])));
-    fmt::print("{}: {} generations, {} evaluations, {:.0f} bytes, {:.1f} bytes/evaluation, "
-               "built in {:.1f} s\n",
-               args[1], generations, generations * 30, bytes, bytes / (generations * 30.0),
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    fmt::print(
+        "{}: {} generations, {} evaluations, {:.0f} bytes, {:.1f} bytes/evaluation, "
+        "built in {:.1f} s\n",
+        args[1], generations, generations * 30, bytes, bytes / (generations * 30.0),
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     return 0;
   }
   if (mode == "sweep" && args.size() == 4) {
@@ -219,8 +220,7 @@ int main(int argc, char** argv) {
     for (int point = 1; point <= points; ++point) {
       const std::string name = fmt::format("point-{:04}", point);
       build_run(directory / name, generations, generations, point);
-      summary << fmt::format("{},{},finished,{},{},\n", name, point, generations,
-                             generations * 30);
+      summary << fmt::format("{},{},finished,{},{},\n", name, point, generations, generations * 30);
     }
     fmt::print("{}: {} points of {} generations\n", directory.string(), points, generations);
     return 0;

@@ -56,7 +56,7 @@ struct RunSummary {
 struct ResumePoint {
   int generations = 0;  // committed generations
   std::size_t evaluations = 0;
-  nlohmann::json optimizer_state;  // as saved after the last committed generation
+  nlohmann::json optimizer_state;     // as saved after the last committed generation
   std::string optimizer_state_place;  // where the store holds it, for a message refusing it
 };
 

@@ -6,8 +6,8 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <deque>
+#include <limits>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -194,8 +194,8 @@ StoredRun read_run(const sqlite::Database& database, StoreHead& head) {
     where.damaged(std::to_string(count.integer(0)) + " run records, not 1");
   }
   const Columns columns = run_columns(head.schema_version);
-  sqlite::Statement row(database, "SELECT " + columns.names +
-                                      (head.checksums ? ", checksum" : "") + " FROM run");
+  sqlite::Statement row(
+      database, "SELECT " + columns.names + (head.checksums ? ", checksum" : "") + " FROM run");
   row.step();
   if (integer_at(row, 0, "id", where) != 1) where.damaged("id", "not 1");
   StoredRun run;
@@ -425,7 +425,8 @@ class GenerationStream {
     if (row.type(5) != Type::real) where.damaged("wall_time_s", "not a number");
     record.wall_time_s = row.real(5);
     int column = 6;
-    if (!state_once(head_)) record.optimizer_state = state_at(row, column++, "optimizer_state", where);
+    if (!state_once(head_))
+      record.optimizer_state = state_at(row, column++, "optimizer_state", where);
     text_at(row, column++, "committed_at", where);
     if (has_timing(head_)) record.timing = timing_at(row, column, where);
     if (head_.checksums) stored_checksum_ = text_at(row, columns_.count, "checksum", where);
@@ -463,8 +464,8 @@ class GenerationStream {
       where.damaged("bits", "'" + record.bits + "' is not a bit string");
     }
     if (bit_count_ && *bit_count_ != record.bits.size()) {
-      where.damaged("bits", std::to_string(record.bits.size()) + " bits, not " +
-                                std::to_string(*bit_count_));
+      where.damaged(
+          "bits", std::to_string(record.bits.size()) + " bits, not " + std::to_string(*bit_count_));
     }
     bit_count_ = record.bits.size();
     Evaluation& evaluation = record.result.evaluation;
@@ -677,9 +678,8 @@ StoreHead verify_store(const sqlite::Database& database, FileCheck check,
 
 StoreContents load_store_contents(const sqlite::Database& database, FileCheck check) {
   StoreContents contents;
-  contents.head = verify_store(database, check, [&](const GenerationRecord& g) {
-    contents.generations.push_back(g);
-  });
+  contents.head = verify_store(
+      database, check, [&](const GenerationRecord& g) { contents.generations.push_back(g); });
   return contents;
 }
 

@@ -140,8 +140,7 @@ void create_store_schema(sqlite::Database& database) {
   database.execute("PRAGMA user_version = " + std::to_string(store_schema_version));
 }
 
-void upgrade_store_schema(sqlite::Database& database, int from_version,
-                          const StoreTotals& totals) {
+void upgrade_store_schema(sqlite::Database& database, int from_version, const StoreTotals& totals) {
   if (from_version < 2) {
     database.execute(
         "ALTER TABLE run ADD COLUMN checksum TEXT NOT NULL DEFAULT '';"

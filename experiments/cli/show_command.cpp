@@ -70,14 +70,14 @@ int show_command(const ShowArgs& args) {
     // Every generation, each verified as it is read; only its line is kept.
     store::read_run_snapshot(args.directory, [&](const store::sqlite::Database& database) {
       rows.clear();
-      summary = store::verify_store(database, store::FileCheck::none,
-                                    [&](const store::GenerationRecord& g) {
-                                      rows.push_back(time_row_of(g));
-                                    })
+      summary = store::verify_store(
+                    database, store::FileCheck::none,
+                    [&](const store::GenerationRecord& g) { rows.push_back(time_row_of(g)); })
                     .summary;
     });
   } else {
-    const store::RecentContents contents = store::read_recent_generations(args.directory, args.last);
+    const store::RecentContents contents =
+        store::read_recent_generations(args.directory, args.last);
     summary = contents.head.summary;
     for (const auto& g : contents.recent) rows.push_back(time_row_of(g));
   }

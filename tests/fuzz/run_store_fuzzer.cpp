@@ -72,9 +72,8 @@ void read_like_status_show_export_resume(const std::filesystem::path& directory)
   evocpg::store::read_run_snapshot(directory, [](const evocpg::store::sqlite::Database& database) {
     evocpg::store::verify_store(database, evocpg::store::FileCheck::full, [](const auto&) {});
   });
-  const evocpg::config::Config config =
-      evocpg::config::Config::parse(recent.head.run.config_yaml, recent.head.run.config_source,
-                                    {}, evocpg::evocpg_schema());
+  const evocpg::config::Config config = evocpg::config::Config::parse(
+      recent.head.run.config_yaml, recent.head.run.config_source, {}, evocpg::evocpg_schema());
   const auto store = evocpg::store::SqliteRunStore::open(directory);
   if (const auto resume = store->begin(config)) {
     const evocpg::Problem problem = evocpg::make_problem(config);

@@ -16,6 +16,7 @@
 #include "core/store/sqlite_statement.hpp"
 #include "core/store/store_schema.hpp"
 #include "experiments/evocpg_schema.hpp"
+#include "tests/store/cli_fixture.hpp"
 #include "tests/store/command.hpp"
 #include "tests/store/interrupted_run.hpp"
 #include "tests/store/run_history.hpp"
@@ -32,24 +33,13 @@ std::string dejong_f1() {
 }
 
 config::Config dejong_f1_config(int planned_generations) {
-  return config::Config::load(dejong_f1(), {"qea.generations=" + std::to_string(planned_generations)},
-                              evocpg_schema());
+  return config::Config::load(
+      dejong_f1(), {"qea.generations=" + std::to_string(planned_generations)}, evocpg_schema());
 }
 
-class BoundedReads : public ::testing::Test {
+class BoundedReads : public CliFixture {
  protected:
-  void SetUp() override { dir_ = fresh_test_directory("evocpg-bounded-reads"); }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-
-  int evocpg(const std::vector<std::string>& arguments) {
-    fs::remove(log());
-    return run_evocpg(arguments, log());
-  }
-  fs::path log() const { return dir_ / "evocpg.log"; }
-
-  fs::path dir_;
+  BoundedReads() : CliFixture("evocpg-bounded-reads") {}
 };
 
 // The pages of `table`'s b-tree leaves, in key order (dbstat walks the tree in order).

@@ -14,6 +14,7 @@
 #include "core/store/sqlite_database.hpp"
 #include "core/store/sqlite_statement.hpp"
 #include "core/store/store_schema.hpp"
+#include "tests/store/cli_fixture.hpp"
 #include "tests/store/command.hpp"
 #include "tests/store/run_history.hpp"
 #include "tests/store/store_files.hpp"
@@ -24,18 +25,9 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-class RecordedStore : public ::testing::Test {
+class RecordedStore : public CliFixture {
  protected:
-  void SetUp() override { dir_ = fresh_test_directory("evocpg-recorded-store"); }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-
-  int evocpg(const std::vector<std::string>& arguments) {
-    fs::remove(log());
-    return run_evocpg(arguments, log());
-  }
-  fs::path log() const { return dir_ / "evocpg.log"; }
+  RecordedStore() : CliFixture("evocpg-recorded-store") {}
 
   // The recorded store in a run directory of its own.
   fs::path recorded_run(const std::string& name) const {
@@ -57,7 +49,8 @@ class RecordedStore : public ::testing::Test {
     std::vector<bool> keep;
     for (const auto& row : read_csv(csv / file)) {
       if (keep.empty()) {
-        for (const std::string& name : row) keep.push_back(name != "wall_time_s" && name != "worker");
+        for (const std::string& name : row)
+          keep.push_back(name != "wall_time_s" && name != "worker");
       } else if (std::stoi(row.at(0)) >= generations) {
         continue;
       }
@@ -69,8 +62,6 @@ class RecordedStore : public ::testing::Test {
     }
     return rows;
   }
-
-  fs::path dir_;
 };
 
 std::set<std::string> columns_of(const fs::path& file, const std::string& table) {
@@ -125,8 +116,7 @@ TEST_F(RecordedStore, OfSchema3IsReadExportedAndResumedToTheUninterruptedRun) {
   // Its first commit brought it to the current layout: the state once, the counts in the run
   // record, every checksum over the new columns.
   ASSERT_EQ(evocpg({"check", run.string()}), 0) << read_text(log());
-  EXPECT_THAT(read_text(log()),
-              HasSubstr("schema " + std::to_string(store::store_schema_version)));
+  EXPECT_THAT(read_text(log()), HasSubstr("schema " + std::to_string(store::store_schema_version)));
   EXPECT_FALSE(columns_of(file, "generations").count("optimizer_state"));
   EXPECT_EQ(count_of(file, "optimizer_states"), 1);
   EXPECT_TRUE(columns_of(file, "run").count("evaluations"));

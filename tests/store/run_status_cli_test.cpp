@@ -14,6 +14,7 @@
 
 #include "core/store/run_reader.hpp"
 #include "core/store/store_schema.hpp"
+#include "tests/store/cli_fixture.hpp"
 #include "tests/store/command.hpp"
 #include "tests/store/run_history.hpp"
 #include "tests/store/store_files.hpp"
@@ -51,18 +52,10 @@ void expect_evaluations_account_for(const store::GenerationRecord& g) {
   EXPECT_EQ(g.timing->batch.workers_seen, static_cast<int>(workers.size())) << g.generation;
 }
 
-class RunStatusCli : public ::testing::Test {
+class RunStatusCli : public CliFixture {
  protected:
-  void SetUp() override { dir_ = fresh_test_directory("evocpg-status"); }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
+  RunStatusCli() : CliFixture("evocpg-status") {}
 
-  int evocpg(const std::vector<std::string>& arguments) {
-    fs::remove(log());
-    return run_evocpg(arguments, log());
-  }
-  fs::path log() const { return dir_ / "evocpg.log"; }
   static std::string f1() { return std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/f1.yaml"; }
 
   nlohmann::json status_json(const fs::path& directory) {
@@ -83,8 +76,6 @@ class RunStatusCli : public ::testing::Test {
     points.erase(points.begin());
     return points;
   }
-
-  fs::path dir_;
 };
 
 std::vector<std::string> lines_of(const std::string& text) {

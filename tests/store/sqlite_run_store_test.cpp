@@ -388,8 +388,7 @@ TEST_F(Store, EveryCommittedValueIsUnderAChecksum) {
         "UPDATE generations SET queueing_s = 0.5 WHERE generation = 1",
         "UPDATE generations SET workers_seen = 1 WHERE generation = 0",
         "UPDATE optimizer_states SET state = '{\"generation\": 3}'",
-        "UPDATE run SET evaluations = 7",
-        "UPDATE run SET termination = 'converged'"}) {
+        "UPDATE run SET evaluations = 7", "UPDATE run SET termination = 'converged'"}) {
     write_run_fresh();
     run_sql(file, edit);
     EXPECT_THAT(refusal_of_resume(f1_config()), HasSubstr("checksum mismatch")) << edit;
@@ -430,8 +429,7 @@ TEST_F(Store, AColumnThatIsNotJsonIsNamedInAShortMessage) {
   sql("UPDATE optimizer_states SET state = '{\"theta\": \"' || hex(zeroblob(4000)) || "
       "char(14) || '\"}' WHERE generation = 1");
   const std::string refusal = refusal_of_resume(f1_config());
-  EXPECT_THAT(refusal,
-              HasSubstr("table optimizer_states, generation 1: column state: not JSON"));
+  EXPECT_THAT(refusal, HasSubstr("table optimizer_states, generation 1: column state: not JSON"));
   EXPECT_LT(refusal.size(), 600u) << refusal;
 }
 
