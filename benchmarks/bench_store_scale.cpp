@@ -15,6 +15,7 @@
 // it is the store `evocpg run` would leave when interrupted there and `check` and `resume`
 // accept it. `measure` interleaves the labels (A B A B ...) on each command and prints each
 // one's medians; a resume works on a copy of the run, so the run stays as built.
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -92,6 +93,12 @@ Usage measure_command(const std::vector<std::string>& arguments) {
   return usage;
 }
 
+void sync_file(const fs::path& file) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0 || ::fsync(fd) != 0) throw std::runtime_error("cannot sync " + file.string());
+  ::close(fd);
+}
+
 double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   const std::size_t n = values.size();
@@ -161,6 +168,8 @@ void measure(int repeat, const std::vector<Subject>& subjects,
           const fs::path copy = scratch(s, "resumed");
           fs::remove_all(copy);
           fs::copy(s.directory, copy);
+          // On disk before the resume starts, whose first commit would wait for the copy.
+          sync_file(evocpg::store::store_file(copy));
         }
         runs[s.label].push_back(measure_command(command(s)));
         fs::remove_all(scratch(s, "csv"));

@@ -65,10 +65,11 @@ void read_run_snapshot(const std::filesystem::path& directory,
   }
 }
 
-RecentContents read_recent_generations(const std::filesystem::path& directory, int generations) {
+RecentContents read_recent_generations(const std::filesystem::path& directory, int generations,
+                                       StoredValues values) {
   RecentContents contents;
   read_run_snapshot(directory, [&](const sqlite::Database& database) {
-    contents = read_recent_contents(database, generations);
+    contents = read_recent_contents(database, generations, values);
   });
   return contents;
 }

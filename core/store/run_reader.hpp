@@ -21,7 +21,8 @@ void read_run_snapshot(const std::filesystem::path& directory,
 
 // The last `generations` of a run directory's store, read as read_recent_contents reads them:
 // what `status`, `show` and a resume read, in time and memory that do not grow with the run.
-RecentContents read_recent_generations(const std::filesystem::path& directory, int generations);
+RecentContents read_recent_generations(const std::filesystem::path& directory, int generations,
+                                       StoredValues values = StoredValues::parsed);
 
 // Reads a run directory's whole store (for the experiments, the sweeps' summaries and tests)
 // in one snapshot, verified whole (see verify_store), and keeps it. The constructor throws

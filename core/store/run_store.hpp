@@ -50,6 +50,9 @@ struct RunSummary {
   double best_fitness = 0.0;
   std::vector<std::pair<std::string, double>> best_parameters;
   std::string termination;
+  // The generations the optimiser plans, as the run's writer counts them (0: not told), so
+  // that a look at the run need not read its config.
+  int planned_generations = 0;
 };
 
 // Where a previous attempt of a run stopped: everything after its last committed generation.

@@ -170,7 +170,8 @@ void SqliteRunStore::prepare_current_statements() {
   update_run_ = std::make_unique<sqlite::Statement>(
       *database_,
       "UPDATE run SET status = ?, termination = ?, best_fitness = ?, best_parameters = ?, "
-      "updated_at = ?, generations = ?, evaluations = ?, wall_time_s = ? WHERE id = 1");
+      "updated_at = ?, generations = ?, evaluations = ?, wall_time_s = ?, "
+      "planned_generations = ? WHERE id = 1");
   update_timing_ = std::make_unique<sqlite::Statement>(
       *database_,
       "UPDATE generations SET dispatch_s = ?, queueing_s = ?, evaluation_s = ?, collection_s = ?, "
@@ -184,7 +185,8 @@ void SqliteRunStore::update_run(const RunSummary& summary, const StoreTotals& to
       .bind(5, utc_now())
       .bind(6, totals.generations)
       .bind(7, totals.evaluations)
-      .bind(8, totals.wall_time_s);
+      .bind(8, totals.wall_time_s)
+      .bind(9, std::int64_t{summary.planned_generations});
   if (summary.has_best) {
     nlohmann::json parameters = nlohmann::json::object();
     for (const auto& [name, value] : summary.best_parameters) {

@@ -76,12 +76,17 @@ double real_at(const sqlite::Statement& row, int column, const char* name, const
   return row.real(column);
 }
 
-std::string text_at(const sqlite::Statement& row, int column, const char* name,
-                    const Where& where) {
+std::string unchecked_text_at(const sqlite::Statement& row, int column, const char* name,
+                              const Where& where) {
   if (row.type(column) != Type::text) {
     where.damaged(name, std::string(type_name(row.type(column))) + ", not a text");
   }
-  std::string text = row.text(column);
+  return row.text(column);
+}
+
+std::string text_at(const sqlite::Statement& row, int column, const char* name,
+                    const Where& where) {
+  std::string text = unchecked_text_at(row, column, name, where);
   try {
     (void)nlohmann::json(text).dump();  // throws for what is not UTF-8
   } catch (const nlohmann::json::exception&) {
@@ -103,7 +108,8 @@ std::string json_problem(const nlohmann::json::exception& e) {
 
 nlohmann::json json_at(const sqlite::Statement& row, int column, const char* name,
                        const Where& where) {
-  const std::string text = text_at(row, column, name, where);
+  // The parser refuses what is not UTF-8 itself.
+  const std::string text = unchecked_text_at(row, column, name, where);
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
@@ -197,6 +203,8 @@ StoredRun read_run(const sqlite::Database& database, StoreHead& head) {
   sqlite::Statement row(
       database, "SELECT " + columns.names + (head.checksums ? ", checksum" : "") + " FROM run");
   row.step();
+  RowChecksum checksum;
+  checksum.add_row(row, columns.count);  // before any value is read, which may convert it
   if (integer_at(row, 0, "id", where) != 1) where.damaged("id", "not 1");
   StoredRun run;
   run.config_hash = text_at(row, 1, "config_hash", where);
@@ -238,10 +246,15 @@ StoredRun read_run(const sqlite::Database& database, StoreHead& head) {
     summary.evaluations = static_cast<std::size_t>(evaluations);
     if (row.type(14) != Type::real) where.damaged("wall_time_s", "not a number");
     head.wall_time_s = row.real(14);
+    const std::int64_t planned = integer_at(row, 15, "planned_generations", where);
+    if (planned < 0 || planned > std::numeric_limits<int>::max()) {
+      where.damaged("planned_generations", "not a count");
+    }
+    summary.planned_generations = static_cast<int>(planned);
   }
   if (head.checksums) {
     const std::string stored = text_at(row, columns.count, "checksum", where);
-    if (stored != run_checksum(database, head.schema_version)) {
+    if (stored != checksum.hex()) {
       where.damaged("checksum mismatch: a value of the run record changed after it was written");
     }
   }
@@ -301,6 +314,10 @@ nlohmann::json state_at(const sqlite::Statement& row, int column, const char* na
   return state;
 }
 
+// Thrown where values read by their checksum alone do not match it: the caller reads them
+// again, parsed, for the message that names the value.
+struct ChecksumMismatch {};
+
 // Schema 4 on: the one optimiser state, the last committed generation's (none before the
 // first), verified against its checksum.
 struct LastState {
@@ -308,7 +325,8 @@ struct LastState {
   nlohmann::json state;
 };
 
-LastState read_last_state(const sqlite::Database& database, const StoreHead& head) {
+LastState read_last_state(const sqlite::Database& database, const StoreHead& head,
+                          StoredValues values = StoredValues::parsed) {
   const std::string file = file_of(database);
   const Where table(file, "table optimizer_states");
   const std::int64_t last = head.summary.generations - 1;
@@ -318,6 +336,8 @@ LastState read_last_state(const sqlite::Database& database, const StoreHead& hea
   int rows = 0;
   while (row.step()) {
     ++rows;
+    RowChecksum checksum;
+    checksum.add_row(row, state_column_count);
     const std::int64_t generation = integer_at(row, 0, "generation", table);
     if (generation != last) {
       table.damaged("holds the state after generation " + std::to_string(generation) +
@@ -325,9 +345,9 @@ LastState read_last_state(const sqlite::Database& database, const StoreHead& hea
     }
     const Where where(file, "table optimizer_states, generation " + std::to_string(generation));
     found.generation = generation;
-    found.state = state_at(row, 1, "state", where);
-    if (text_at(row, state_column_count, "checksum", where) !=
-        state_checksum(database, generation)) {
+    if (values == StoredValues::parsed) found.state = state_at(row, 1, "state", where);
+    if (text_at(row, state_column_count, "checksum", where) != checksum.hex()) {
+      if (values == StoredValues::checksummed) throw ChecksumMismatch{};
       where.damaged("checksum mismatch: the state changed after it was committed");
     }
   }
@@ -343,9 +363,11 @@ LastState read_last_state(const sqlite::Database& database, const StoreHead& hea
 // is handed on. Two cursors, over generations and over evaluations, advance together.
 class GenerationStream {
  public:
-  GenerationStream(const sqlite::Database& database, const StoreHead& head, std::int64_t first)
+  GenerationStream(const sqlite::Database& database, const StoreHead& head, std::int64_t first,
+                   StoredValues values = StoredValues::parsed)
       : database_(database),
         head_(head),
+        values_(head.checksums ? values : StoredValues::parsed),
         file_(file_of(database)),
         columns_(generation_columns(head.schema_version)),
         generations_(database, "SELECT " + columns_.names + (head.checksums ? ", checksum" : "") +
@@ -371,18 +393,22 @@ class GenerationStream {
     while (evaluation_pending_ && evaluation_generation() < record.generation) {
       orphans(evaluation_generation());
     }
+    std::int64_t read = 0;
     while (evaluation_pending_ && evaluation_generation() == record.generation) {
       checksum.add_row(evaluations_, evaluation_column_count);
-      read_evaluation(record, evaluations);
+      check_candidate(record.generation, read, evaluations);
+      if (values_ == StoredValues::parsed) read_evaluation(record, read);
+      ++read;
       evaluation_pending_ = evaluations_.step();
     }
-    if (static_cast<std::int64_t>(record.evaluations.size()) != evaluations) {
+    if (read != evaluations) {
       Where(file_, "table evaluations, generation " + std::to_string(record.generation))
-          .damaged("candidate " + std::to_string(record.evaluations.size()) +
-                   " is missing: the generation has " + std::to_string(record.evaluations.size()) +
-                   " of its " + std::to_string(evaluations) + " evaluations");
+          .damaged("candidate " + std::to_string(read) + " is missing: the generation has " +
+                   std::to_string(read) + " of its " + std::to_string(evaluations) +
+                   " evaluations");
     }
     if (head_.checksums && checksum.hex() != stored_checksum_) {
+      if (values_ == StoredValues::checksummed) throw ChecksumMismatch{};
       Where(file_, "table generations, generation " + std::to_string(record.generation))
           .damaged(
               "checksum mismatch: a value of the generation or of one of its evaluations "
@@ -433,12 +459,10 @@ class GenerationStream {
     return evaluations;
   }
 
-  void read_evaluation(GenerationRecord& owner, std::int64_t evaluations) {
-    const sqlite::Statement& row = evaluations_;
-    const std::string generation = std::to_string(owner.generation);
-    const Where in_generation(file_, "table evaluations, generation " + generation);
-    const std::int64_t candidate = integer_at(row, 1, "candidate", in_generation);
-    const auto expected = static_cast<std::int64_t>(owner.evaluations.size());
+  // The current evaluation row is candidate `expected` of `generation`'s `evaluations`.
+  void check_candidate(int generation, std::int64_t expected, std::int64_t evaluations) const {
+    const Where in_generation(file_, "table evaluations, generation " + std::to_string(generation));
+    const std::int64_t candidate = integer_at(evaluations_, 1, "candidate", in_generation);
     if (candidate != expected) {
       in_generation.damaged("candidate " + std::to_string(expected) + " is missing (the next is " +
                             std::to_string(candidate) + ")");
@@ -448,6 +472,11 @@ class GenerationStream {
                             " is more than the generation's " + std::to_string(evaluations) +
                             " evaluations");
     }
+  }
+
+  void read_evaluation(GenerationRecord& owner, std::int64_t candidate) {
+    const sqlite::Statement& row = evaluations_;
+    const std::string generation = std::to_string(owner.generation);
     const Where where(file_, "table evaluations, generation " + generation + ", candidate " +
                                  std::to_string(candidate));
     EvaluationRecord record;
@@ -490,6 +519,7 @@ class GenerationStream {
 
   const sqlite::Database& database_;
   const StoreHead& head_;
+  StoredValues values_;
   std::string file_;
   Columns columns_;
   sqlite::Statement generations_;
@@ -633,11 +663,12 @@ RecentContents read_recent_whole(const sqlite::Database& database, int generatio
 }
 
 // Schema 4 on: the run record says where the history ends, so only its end is read.
-RecentContents read_recent_end(const sqlite::Database& database, int generations) {
+RecentContents read_recent_end(const sqlite::Database& database, int generations,
+                               StoredValues values) {
   RecentContents contents;
   contents.head = read_head(database, FileCheck::none);
   const StoreHead& head = contents.head;
-  const LastState last_state = read_last_state(database, head);
+  const LastState last_state = read_last_state(database, head, values);
   const std::int64_t committed = head.summary.generations;
   sqlite::Statement max(database, "SELECT max(generation) FROM generations");
   max.step();
@@ -654,7 +685,7 @@ RecentContents read_recent_end(const sqlite::Database& database, int generations
   }
   // The last generation at least, which the run record must agree with.
   const std::int64_t read = std::max(1, generations);
-  GenerationStream stream(database, head, std::max<std::int64_t>(0, committed - read));
+  GenerationStream stream(database, head, std::max<std::int64_t>(0, committed - read), values);
   GenerationRecord record;
   while (stream.next(record)) {
     if (record.generation == last_state.generation) record.optimizer_state = last_state.state;
@@ -683,11 +714,18 @@ StoreContents load_store_contents(const sqlite::Database& database, FileCheck ch
   return contents;
 }
 
-RecentContents read_recent_contents(const sqlite::Database& database, int generations) {
+RecentContents read_recent_contents(const sqlite::Database& database, int generations,
+                                    StoredValues values) {
   return refusing_damage([&] {
-    return pragma_integer(database, "user_version") >= first_schema_with_state_once
-               ? read_recent_end(database, generations)
-               : read_recent_whole(database, generations);
+    if (pragma_integer(database, "user_version") < first_schema_with_state_once) {
+      return read_recent_whole(database, generations);
+    }
+    try {
+      return read_recent_end(database, generations, values);
+    } catch (const ChecksumMismatch&) {
+      // Parsed, the first value that differs from what was written is named.
+      return read_recent_end(database, generations, StoredValues::parsed);
+    }
   });
 }
 

@@ -39,7 +39,7 @@ struct StoreContents {
 struct RecentContents {
   StoreHead head;
   // The last committed generations, oldest first, with their evaluations; the last one with
-  // the optimiser's state after it.
+  // the optimiser's state after it (neither when read StoredValues::checksummed).
   std::vector<GenerationRecord> recent;
 };
 
@@ -62,12 +62,20 @@ StoreHead verify_store(const sqlite::Database& database, FileCheck check,
 // verify_store's generations, kept.
 StoreContents load_store_contents(const sqlite::Database& database, FileCheck check);
 
+// What a bounded read does with the evaluations' values and the optimiser's state:
+// - parsed: each parsed and checked as verify_store does, and kept;
+// - checksummed: verified by their checksums alone and not kept, for a reader that shows
+//   neither (status, show). What does not match is then read again, parsed, so the refusal
+//   names the value as a parsed read would. A store without checksums (schema 1) is parsed.
+enum class StoredValues { parsed, checksummed };
+
 // Reads the last `generations` committed generations (fewer when the run has fewer) in the
 // caller's read transaction and verifies what it reads as verify_store does: the layout, the
 // run record, those generations with their evaluations and checksums, that they end where
 // the run record says, and the optimiser's state. A store of schema 4 on is read no further,
 // whatever its history; an older one, whose run record counts nothing, is verified whole as
 // verify_store does (a resume brings it to the current layout).
-RecentContents read_recent_contents(const sqlite::Database& database, int generations);
+RecentContents read_recent_contents(const sqlite::Database& database, int generations,
+                                    StoredValues values = StoredValues::parsed);
 
 }  // namespace evocpg::store

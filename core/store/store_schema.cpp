@@ -29,6 +29,7 @@ CREATE TABLE run (
   generations     INTEGER NOT NULL DEFAULT 0,
   evaluations     INTEGER NOT NULL DEFAULT 0,
   wall_time_s     REAL NOT NULL DEFAULT 0,
+  planned_generations INTEGER NOT NULL DEFAULT 0,
   checksum        TEXT NOT NULL DEFAULT ''
 );
 CREATE TABLE generations (
@@ -83,7 +84,8 @@ void bring_to_one_state(sqlite::Database& database, const StoreTotals& totals) {
   database.execute(
       "ALTER TABLE run ADD COLUMN generations INTEGER NOT NULL DEFAULT 0;"
       "ALTER TABLE run ADD COLUMN evaluations INTEGER NOT NULL DEFAULT 0;"
-      "ALTER TABLE run ADD COLUMN wall_time_s REAL NOT NULL DEFAULT 0");
+      "ALTER TABLE run ADD COLUMN wall_time_s REAL NOT NULL DEFAULT 0;"
+      "ALTER TABLE run ADD COLUMN planned_generations INTEGER NOT NULL DEFAULT 0");
   sqlite::Statement update(database,
                            "UPDATE run SET generations = ?, evaluations = ?, wall_time_s = ?");
   update.bind(1, totals.generations).bind(2, totals.evaluations).bind(3, totals.wall_time_s);
@@ -111,8 +113,8 @@ Columns run_columns(int schema_version) {
       "termination, best_fitness, best_parameters, created_at, updated_at",
       12};
   if (schema_version >= first_schema_with_state_once) {
-    columns.names += ", generations, evaluations, wall_time_s";
-    columns.count += 3;
+    columns.names += ", generations, evaluations, wall_time_s, planned_generations";
+    columns.count += 4;
   }
   return columns;
 }

@@ -33,7 +33,8 @@ struct Columns {
 };
 
 // The run record: its identity and state, then (schema 4 on) the committed generations'
-// count, evaluations and wall time summed in generation order.
+// count, evaluations and wall time summed in generation order, and the generations the
+// writer's optimiser plans.
 Columns run_columns(int schema_version);
 // A generation's row: generation, best_fitness, best_values, mean_fitness, evaluations,
 // wall_time_s, optimizer_state (before schema 4), committed_at, then (schema 3 on) the

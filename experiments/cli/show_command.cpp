@@ -77,7 +77,7 @@ int show_command(const ShowArgs& args) {
     });
   } else {
     const store::RecentContents contents =
-        store::read_recent_generations(args.directory, args.last);
+        store::read_recent_generations(args.directory, args.last, store::StoredValues::checksummed);
     summary = contents.head.summary;
     for (const auto& g : contents.recent) rows.push_back(time_row_of(g));
   }

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/store/bad_store_error.hpp"
+#include "optimizers/optimizer_factory.hpp"
 
 namespace evocpg {
 
@@ -30,9 +31,13 @@ store::RunSummary summary_of(const Optimizer& optimizer, const Problem& problem,
 // Commits each generation with the optimiser's state after it, so a resume continues there.
 class StoreRecorder final : public GenerationObserver {
  public:
-  StoreRecorder(store::RunStore& store, const Problem& problem, int generations,
-                std::size_t evaluations)
-      : store_(store), problem_(problem), generations_(generations), evaluations_(evaluations) {}
+  StoreRecorder(store::RunStore& store, const Problem& problem, int planned_generations,
+                int generations, std::size_t evaluations)
+      : store_(store),
+        problem_(problem),
+        planned_generations_(planned_generations),
+        generations_(generations),
+        evaluations_(evaluations) {}
 
   void generation_done(const GenerationOutcome& outcome) override {
     store::GenerationRecord record;
@@ -55,12 +60,16 @@ class StoreRecorder final : public GenerationObserver {
   }
 
   store::RunSummary summary(const Optimizer& optimizer, std::string status) const {
-    return summary_of(optimizer, problem_, generations_, evaluations_, std::move(status));
+    store::RunSummary summary =
+        summary_of(optimizer, problem_, generations_, evaluations_, std::move(status));
+    summary.planned_generations = planned_generations_;
+    return summary;
   }
 
  private:
   store::RunStore& store_;
   const Problem& problem_;
+  int planned_generations_;
   int generations_;
   std::size_t evaluations_;
 };
@@ -87,7 +96,7 @@ store::RunSummary run_optimization(const config::Config& config, const Problem& 
     generations = resume->generations;
     evaluations = resume->evaluations;
   }
-  StoreRecorder recorder(store, problem, generations, evaluations);
+  StoreRecorder recorder(store, problem, planned_generations(config), generations, evaluations);
   // The store first: an observer never shows a generation a crash could still lose.
   std::vector<GenerationObserver*> all{&recorder};
   all.insert(all.end(), observers.begin(), observers.end());

@@ -70,12 +70,16 @@ RunStatus read_run_status(const std::filesystem::path& directory) {
     return status;
   }
   // The pace is the last generations' (eta_seconds): nothing before them is read.
-  const store::RecentContents contents =
-      store::read_recent_generations(directory, static_cast<int>(eta_recent_generations));
+  const store::RecentContents contents = store::read_recent_generations(
+      directory, static_cast<int>(eta_recent_generations), store::StoredValues::checksummed);
   const store::RunSummary& summary = contents.head.summary;
   status.state = state_of(locked, summary.status);
   status.generations = summary.generations;
-  status.planned_generations = planned_generations_of(contents.head.run);
+  // As the writer counted them, or (before the first commit, in an older store) from the
+  // stored config.
+  status.planned_generations = summary.planned_generations > 0
+                                   ? summary.planned_generations
+                                   : planned_generations_of(contents.head.run);
   if (summary.has_best) status.best_fitness = summary.best_fitness;
   status.evaluations = summary.evaluations;
   for (const auto& generation : contents.recent) {

@@ -74,11 +74,13 @@ void rewrite_checksums(const std::filesystem::path& file, int schema_version) {
 
 void downgrade_to_schema_3(const std::filesystem::path& file,
                            const std::vector<nlohmann::json>& states) {
-  run_sql(file,
-          "ALTER TABLE generations ADD COLUMN optimizer_state TEXT NOT NULL DEFAULT '';"
-          "DROP TABLE optimizer_states;"
-          "ALTER TABLE run DROP COLUMN generations; ALTER TABLE run DROP COLUMN evaluations;"
-          "ALTER TABLE run DROP COLUMN wall_time_s; PRAGMA user_version = 3");
+  run_sql(
+      file,
+      "ALTER TABLE generations ADD COLUMN optimizer_state TEXT NOT NULL DEFAULT '';"
+      "DROP TABLE optimizer_states;"
+      "ALTER TABLE run DROP COLUMN generations; ALTER TABLE run DROP COLUMN evaluations;"
+      "ALTER TABLE run DROP COLUMN wall_time_s; ALTER TABLE run DROP COLUMN planned_generations;"
+      "PRAGMA user_version = 3");
   {
     store::sqlite::Database database(file, store::sqlite::Database::Mode::read_write);
     for (std::size_t g = 0; g < states.size(); ++g) {
