@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <deque>
 #include <limits>
+#include <map>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -177,14 +178,24 @@ std::vector<std::string> split_columns(const std::string& list) {
   return names;
 }
 
-void check_table(const sqlite::Database& database, const char* table, const std::string& columns,
-                 bool with_checksum) {
+// The columns of every table, by table: one query, whatever the tables.
+using Layout = std::map<std::string, std::set<std::string>>;
+
+Layout layout_of(const sqlite::Database& database) {
+  sqlite::Statement info(database,
+                         "SELECT t.name, c.name FROM sqlite_schema AS t, pragma_table_info(t.name) "
+                         "AS c WHERE t.type = 'table'");
+  Layout layout;
+  while (info.step()) layout[info.text(0)].insert(info.text(1));
+  return layout;
+}
+
+void check_table(const sqlite::Database& database, const Layout& layout, const char* table,
+                 const std::string& columns, bool with_checksum) {
   const Where where(file_of(database), std::string("table ") + table);
-  std::set<std::string> present;
-  sqlite::Statement info(database, "SELECT name FROM pragma_table_info(?)");
-  info.bind(1, std::string_view(table));
-  while (info.step()) present.insert(info.text(0));
-  if (present.empty()) where.damaged("the table is missing");
+  const auto found = layout.find(table);
+  if (found == layout.end()) where.damaged("the table is missing");
+  const std::set<std::string>& present = found->second;
   std::vector<std::string> expected = split_columns(columns);
   if (with_checksum) expected.push_back("checksum");
   for (const auto& column : expected) {
@@ -594,11 +605,12 @@ StoreHead read_head(const sqlite::Database& database, FileCheck check) {
                         std::to_string(head.schema_version));
   }
   head.checksums = head.schema_version >= 2;
-  check_table(database, "run", run_columns(head.schema_version).names, head.checksums);
-  check_table(database, "generations", generation_columns(head.schema_version).names,
+  const Layout layout = layout_of(database);
+  check_table(database, layout, "run", run_columns(head.schema_version).names, head.checksums);
+  check_table(database, layout, "generations", generation_columns(head.schema_version).names,
               head.checksums);
-  check_table(database, "evaluations", evaluation_columns, false);
-  if (state_once(head)) check_table(database, "optimizer_states", state_columns, true);
+  check_table(database, layout, "evaluations", evaluation_columns, false);
+  if (state_once(head)) check_table(database, layout, "optimizer_states", state_columns, true);
   head.run = read_run(database, head);
   return head;
 }
