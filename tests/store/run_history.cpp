@@ -1,9 +1,12 @@
 #include "tests/store/run_history.hpp"
 
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
 #include "core/config/config.hpp"
+#include "core/config/config_error.hpp"
 #include "core/json/json_number.hpp"
 #include "core/store/run_reader.hpp"
 #include "core/store/store_schema.hpp"
@@ -15,12 +18,35 @@ namespace evocpg::testing {
 
 namespace {
 
+// The optimiser of the run `reader` holds, as its program made it; none when this program
+// cannot make it: the objective (with its config keys) of a program of one's own is
+// registered in that program only.
+struct Remade {
+  std::optional<Problem> problem;
+  std::unique_ptr<Optimizer> optimizer;
+};
+
+Remade remade_optimizer(const store::RunReader& reader) {
+  Remade remade;
+  try {
+    const config::Config config = config::Config::parse(
+        reader.run().config_yaml, reader.run().config_source, {}, evocpg::evocpg_schema());
+    remade.problem.emplace(make_problem(config));
+    remade.optimizer = make_optimizer(config, *remade.problem);
+  } catch (const config::ConfigError&) {
+    remade = {};
+  }
+  return remade;
+}
+
 std::vector<nlohmann::json> replayed_states(const store::RunReader& reader) {
-  const config::Config config = config::Config::parse(
-      reader.run().config_yaml, reader.run().config_source, {}, evocpg::evocpg_schema());
-  const Problem problem = make_problem(config);
-  const auto optimizer = make_optimizer(config, problem);
   std::vector<nlohmann::json> states;
+  const Remade remade = remade_optimizer(reader);
+  if (!remade.optimizer) {
+    for (const auto& g : reader.history()) states.push_back(g.optimizer_state);
+    return states;
+  }
+  Optimizer* const optimizer = remade.optimizer.get();
   for (const auto& g : reader.history()) {
     const std::string where = "generation " + std::to_string(g.generation) + ": ";
     const std::vector<Candidate>& batch = optimizer->ask();

@@ -20,7 +20,9 @@ nlohmann::json run_history(const std::filesystem::path& directory);
 // generation's batch and told the stored fitnesses, its state saved and read back as a store
 // reads it. Evaluations are never repeated. Throws std::runtime_error when a batch differs
 // from the stored candidates or a state from the one the store holds (the last generation's,
-// or every generation's in a store of schema 3 or older).
+// or every generation's in a store of schema 3 or older). The states the store holds (null for
+// the others) when this program cannot make the run's objective (a program of one's own
+// registers its objective, and its config keys, in itself only).
 std::vector<nlohmann::json> optimizer_states(const std::filesystem::path& directory);
 
 // Committed generations of the run in `directory`; 0 while it has no readable store (not
