@@ -376,8 +376,7 @@ class GenerationStream {
  public:
   GenerationStream(const sqlite::Database& database, const StoreHead& head, std::int64_t first,
                    StoredValues values = StoredValues::parsed)
-      : database_(database),
-        head_(head),
+      : head_(head),
         values_(head.checksums ? values : StoredValues::parsed),
         file_(file_of(database)),
         columns_(generation_columns(head.schema_version)),
@@ -528,7 +527,6 @@ class GenerationStream {
     owner.evaluations.push_back(std::move(record));
   }
 
-  const sqlite::Database& database_;
   const StoreHead& head_;
   StoredValues values_;
   std::string file_;
