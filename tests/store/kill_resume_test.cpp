@@ -50,7 +50,10 @@ class KillAndResume : public ::testing::Test {
     run.insert(run.end(), {"--out", killed.string(), "--resume"});
     int killed_midway = 0;  // kills that left some but not all generations committed
     const int total = static_cast<int>(run_history(reference).size());
-    for (int attempt = 0; attempt < kills; ++attempt) {
+    // On a loaded machine a kill may land before the first commit or after the last; a few
+    // more then, so that at least one lands amid the run.
+    for (int attempt = 0; attempt < kills || (killed_midway == 0 && attempt < 3 * kills);
+         ++attempt) {
       // The first start (and any before the store exists) is `run --resume`; later ones
       // are `resume DIR`, as a user would continue.
       const std::vector<std::string> arguments =
