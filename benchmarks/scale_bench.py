@@ -4,7 +4,7 @@ the sleep benchmark objective (configs/benchmarks/sleep.yaml), whose evaluations
 duration drawn from the task's seed and compute nothing, so a 2-core machine can host 64
 workers' worth of evaluation time. Reports numbers; asserts nothing.
 
-For each generation size it prints the efficiency T_ideal / T_actual of the generations after
+For each generation size (candidates; each of --parts tasks) it prints the efficiency T_ideal / T_actual of the generations after
 the first (the first one waits for the workers to join), where T_ideal is the sum of the
 generation's sleeps over the evaluation slots (workers x threads) and T_actual its wall time
 in the run store; beside it (`packed`) T_pack / T_actual, T_pack being the makespan of the
@@ -21,6 +21,8 @@ core, the tasks/s it sustained, and the workers' memory (VmRSS, median and large
                                                      # what the master sustains
   benchmarks/scale_bench.py --set evaluator.backups=true      # any config override
   benchmarks/scale_bench.py --sweep-points 8 --concurrent 4   # an `evocpg sweep` of 8 seeds
+  benchmarks/scale_bench.py --tasks 64 --parts 8     # 64 candidates of 8 sleeps each, every
+                                                     # sleep a task (as scenario walks are)
 
 A sweep's points overlap, so its efficiency is taken over the window between the first and
 the last generation the master reports, counting the work of every generation but the first
@@ -264,7 +266,8 @@ def write_config(args, scratch, tasks):
     population = tasks // 2
     lines = [f"# the generated config of scale_bench.py: generations of {tasks} tasks",
              "objective: sleep", "seed: 1", "sleep:", f"  min_ms: {args.min_ms}",
-             f"  max_ms: {args.max_ms}", f"  spread: {args.spread}", "qea:",
+             f"  max_ms: {args.max_ms}", f"  spread: {args.spread}", f"  parts: {args.parts}",
+             "qea:",
              f"  population: {population}", "  observations: 2",
              f"  generations: {args.generations - 1}"]
     if args.sweep_points:
@@ -316,9 +319,9 @@ def measure(args, cleanup, env, scratch, dds_config, master_ns, tasks, workers, 
     result = {
         "tasks": tasks,
         "generations": counted,
-        "master_cpu_us_per_task": 1e6 * cpu / (counted * tasks),
+        "master_cpu_us_per_task": 1e6 * cpu / (counted * tasks * args.parts),
         "master_cpu_share": cpu / elapsed,
-        "tasks_per_s": counted * tasks / elapsed,
+        "tasks_per_s": counted * tasks * args.parts / elapsed,
         "rss_median_mib": statistics.median(rss) / 1024 if rss else float("nan"),
         "rss_max_mib": max(rss) / 1024 if rss else float("nan"),
     }
@@ -350,6 +353,8 @@ def main():
     parser.add_argument("--min-ms", type=float, default=20)
     parser.add_argument("--max-ms", type=float, default=200)
     parser.add_argument("--spread", default="uniform", choices=["uniform", "log_uniform"])
+    parser.add_argument("--parts", type=int, default=1,
+                        help="sleeps a candidate is made of, each a task (as scenario walks are)")
     parser.add_argument("--sweep-points", type=int, default=0,
                         help="run an `evocpg sweep` of this many seeds instead of one run")
     parser.add_argument("--concurrent", type=int, default=0,

@@ -10,6 +10,7 @@
 #include "core/config/config_error.hpp"
 #include "core/config/key_declarations.hpp"
 #include "core/eval/random.hpp"
+#include "core/eval/seeding.hpp"
 #include "objectives/dejong.hpp"
 
 namespace evocpg {
@@ -31,6 +32,10 @@ std::vector<config::FieldSpec> sleep_keys() {
       integer("sleep.dimensions", 3, at_least(1), at_most(1000),
               "Variables of the sphere function the sleep objective returns, each in "
               "[-5.12, 5.12] with 18 bits."),
+      added_later(integer("sleep.parts", 1, at_least(1), at_most(1000),
+                          "Parts of an evaluation, each a sleep of its own (as an f2 "
+                          "evaluation's scenario walks are): the master hands each out as a "
+                          "task.")),
   };
 }
 
@@ -41,6 +46,7 @@ SleepSettings sleep_settings(const config::Config& config) {
   settings.spread = config.text("sleep.spread") == "log_uniform" ? SleepSpread::kLogUniform
                                                                  : SleepSpread::kUniform;
   settings.dimensions = static_cast<int>(config.integer("sleep.dimensions"));
+  settings.parts = static_cast<int>(config.integer("sleep.parts"));
   if (settings.max_ms < settings.min_ms) {
     throw config::ConfigError(config.where("sleep.max_ms"), "sleep.max_ms",
                               "less than sleep.min_ms");
@@ -77,6 +83,32 @@ std::chrono::nanoseconds sleep_duration(const SleepSettings& settings, std::uint
 
 Evaluation SleepObjective::evaluate(std::span<const double> values, std::uint64_t seed,
                                     const Cancellation& cancellation) const {
+  if (settings_.parts > 1) return evaluate_whole(*this, values, seed, 0, cancellation);
+  return sleep(values, seed, cancellation);
+}
+
+Evaluation SleepObjective::evaluate_part(std::span<const double> values, std::uint64_t seed,
+                                         int generation, int part,
+                                         const Cancellation& cancellation) const {
+  if (settings_.parts == 1) {
+    return Objective::evaluate_part(values, seed, generation, part, cancellation);
+  }
+  return sleep(values, derive_seed(seed, static_cast<std::uint64_t>(part), 0), cancellation);
+}
+
+Evaluation SleepObjective::combine(std::span<const Evaluation> parts, int generation) const {
+  if (settings_.parts == 1) return Objective::combine(parts, generation);
+  Evaluation combined = parts.front();
+  combined.metrics["sleep_s"] = 0.0;
+  for (const Evaluation& part : parts) {
+    if (part.status != EvalStatus::ok) return part;
+    combined.metrics["sleep_s"] += part.metrics.at("sleep_s");
+  }
+  return combined;
+}
+
+Evaluation SleepObjective::sleep(std::span<const double> values, std::uint64_t seed,
+                                 const Cancellation& cancellation) const {
   const std::chrono::nanoseconds duration = sleep_duration(settings_, seed);
   const auto end = Clock::now() + duration;
   for (auto now = Clock::now(); now < end; now = Clock::now()) {

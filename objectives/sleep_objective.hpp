@@ -21,6 +21,7 @@ struct SleepSettings {
   double max_ms = 200.0;
   SleepSpread spread = SleepSpread::kUniform;
   int dimensions = 3;
+  int parts = 1;  // sleeps an evaluation is made of, each drawn from (seed, part)
 };
 
 // The duration the task of `seed` sleeps: in [min_ms, max_ms], uniform or log-uniform,
@@ -37,9 +38,18 @@ class SleepObjective final : public Objective {
                       const Cancellation& cancellation) const override;
   double failure_fitness() const override;
 
+  // With settings.parts > 1, each part sleeps its own duration; sleep_s of the whole is the sum.
+  int parts() const override { return settings_.parts; }
+  Evaluation evaluate_part(std::span<const double> values, std::uint64_t seed, int generation,
+                           int part, const Cancellation& cancellation) const override;
+  Evaluation combine(std::span<const Evaluation> parts, int generation) const override;
+
   static constexpr std::chrono::milliseconds cancellation_poll{10};
 
  private:
+  Evaluation sleep(std::span<const double> values, std::uint64_t seed,
+                   const Cancellation& cancellation) const;
+
   SleepSettings settings_;
 };
 
