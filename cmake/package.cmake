@@ -26,7 +26,7 @@ set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
     "evocpg (= ${EVOCPG_PACKAGE_VERSION}), cmake, pkg-config, libeigen3-dev, libyaml-cpp-dev, libcli11-dev, libfmt-dev, libspdlog-dev, nlohmann-json3-dev, libnlopt-cxx-dev, libsqlite3-dev, libbullet-dev, liburdfdom-dev, libtinyxml-dev, libmujoco-dev")
 if(TARGET evocpg_dist)
-  string(APPEND CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS ", cyclonedds-dev")
+  string(APPEND CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS ", cyclonedds-dev, libssl-dev")
 endif()
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "evocpg program, robot model and configs")
 set(CPACK_COMPONENT_DEVELOPMENT_DESCRIPTION "evocpg libraries, headers and CMake package")

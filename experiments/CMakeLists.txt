@@ -57,7 +57,7 @@ add_library(evocpg_cli STATIC
 target_link_libraries(evocpg_cli PUBLIC evocpg_experiments PRIVATE evocpg_data CLI11::CLI11 evocpg_warnings
                                                                    evocpg_fp)
 if(TARGET evocpg_dist)
-  target_sources(evocpg_cli PRIVATE cli/worker_command.cpp)
+  target_sources(evocpg_cli PRIVATE cli/worker_command.cpp cli/security_command.cpp)
   target_link_libraries(evocpg_cli PRIVATE evocpg_dist)
   target_compile_definitions(evocpg_cli PRIVATE EVOCPG_WITH_DDS)
 endif()

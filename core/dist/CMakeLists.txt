@@ -6,6 +6,10 @@ if(NOT CycloneDDS_FOUND)
   return()
 endif()
 
+# DDS Security: the certificates and signed documents of `evocpg security`, and the checks of
+# them before Cyclone's plugins (linked against the same OpenSSL 3) read them.
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
+
 # idlc generates C; the generated file is compiled as C, everything else stays C++.
 enable_language(C)
 
@@ -34,8 +38,14 @@ add_library(evocpg_dist
   dds_pool.cpp
   entity.cpp
   local_worker_processes.cpp
+  openssl_handles.cpp
   protocol.cpp
   samples.cpp
+  security_authority.cpp
+  security_check.cpp
+  security_config.cpp
+  security_documents.cpp
+  security_layout.cpp
   task_losses.cpp
   task_scheduler.cpp
   qos.cpp
@@ -46,5 +56,5 @@ target_include_directories(evocpg_dist PUBLIC ${EVOCPG_INCLUDE_ROOT})
 target_compile_definitions(evocpg_dist PRIVATE EVOCPG_BUILD_ID="${EVOCPG_BUILD_ID}")
 target_link_libraries(evocpg_dist
   PUBLIC evocpg_config evocpg_eval evocpg_dds_wire
-  PRIVATE fmt::fmt spdlog::spdlog
+  PRIVATE fmt::fmt spdlog::spdlog OpenSSL::Crypto ${CMAKE_DL_LIBS}
   PRIVATE evocpg_warnings evocpg_fp)

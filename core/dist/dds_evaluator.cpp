@@ -14,7 +14,8 @@ std::shared_ptr<DdsPool> pool_for(std::shared_ptr<DdsPool> pool,
   if (!pool) return std::make_shared<DdsPool>(options);
   if (!pool->serves(options)) {
     throw std::invalid_argument(
-        "a run's DDS domain, configuration and lease must be those of the pool it joins");
+        "a run's DDS domain, configuration, security and lease must be those of the pool it "
+        "joins");
   }
   return pool;
 }

@@ -1,8 +1,31 @@
 #include "core/dist/dds_evaluator_options.hpp"
 
 #include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "core/config/config_error.hpp"
 
 namespace evocpg::dist {
+
+namespace {
+
+// A directory held by `key`, relative to the config file that set it (as existing_file
+// resolves a file).
+std::filesystem::path existing_directory(const config::Config& config, std::string_view key) {
+  const std::filesystem::path given = config.text(key);
+  const config::Location& at = config.where(key);
+  const bool from_file = at.source != "command line" && at.source != "default";
+  const std::filesystem::path resolved =
+      given.is_relative() && from_file ? std::filesystem::path(at.source).parent_path() / given
+                                       : given;
+  if (!std::filesystem::is_directory(resolved)) {
+    throw config::ConfigError(at, std::string(key), "directory not found: " + resolved.string());
+  }
+  return std::filesystem::absolute(resolved);
+}
+
+}  // namespace
 
 DdsEvaluatorOptions DdsEvaluatorOptions::from_config(const config::Config& config) {
   DdsEvaluatorOptions options;
@@ -10,6 +33,9 @@ DdsEvaluatorOptions DdsEvaluatorOptions::from_config(const config::Config& confi
   if (!config.text("evaluator.dds_config").empty()) {
     const std::filesystem::path file = config.existing_file("evaluator.dds_config");
     options.dds_config = "file://" + std::filesystem::absolute(file).string();
+  }
+  if (!config.text("evaluator.security").empty()) {
+    options.security = existing_directory(config, "evaluator.security");
   }
   options.min_workers = static_cast<int>(config.integer("evaluator.min_workers"));
   options.lease_s = config.real("evaluator.lease");

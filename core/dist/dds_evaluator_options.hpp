@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <string>
 
@@ -11,9 +12,12 @@ namespace evocpg::dist {
 struct DdsEvaluatorOptions {
   int domain = 0;
   std::string dds_config;  // Cyclone XML or file:// URI; empty: CYCLONEDDS_URI
-  int min_workers = 1;     // the first batch waits until this many workers have joined
-  double lease_s = 1.0;    // liveliness lease workers offer: how soon a crash is noticed
-  int max_attempts = 3;    // distinct workers that started a task may lose it before it is FAILED
+  // A security directory (`evocpg security init`): only workers of its CA are heard, as its
+  // master/ identity. Empty: DDS Security off.
+  std::filesystem::path security;
+  int min_workers = 1;   // the first batch waits until this many workers have joined
+  double lease_s = 1.0;  // liveliness lease workers offer: how soon a crash is noticed
+  int max_attempts = 3;  // distinct workers that started a task may lose it before it is FAILED
   // A worker holding tasks that returns nothing for max(timeout_min_s, timeout_factor x the
   // longest evaluation seen so far) is taken as hung; before any evaluation has been seen the
   // limit is initial_timeout_s.

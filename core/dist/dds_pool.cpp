@@ -66,7 +66,9 @@ class DdsPool::Impl {
       : options_(options),
         id_(random_id()),
         build_(build_id()),
-        participant_(create_participant(options_.domain, options_.dds_config)),
+        participant_(
+            create_participant(options_.domain, options_.dds_config,
+                               security_identity(options_.security, SecurityRole::master))),
         topics_(create_topics(participant_.participant.get())),
         announcement_publisher_(
             create_publisher(participant_.participant.get(), discovery_partition())),
@@ -101,7 +103,9 @@ class DdsPool::Impl {
     announcement_.build_id = borrow(build_);
     announcement_.lease_s = options_.lease_s;
     check(dds_write(pool_writer_.get(), &announcement_), "dds_write PoolAnnouncement");
-    spdlog::info("pool {}: announced on DDS domain {}", id_, options_.domain);
+    spdlog::info(
+        "pool {}: announced on DDS domain {}{}", id_, options_.domain,
+        options_.security.empty() ? "" : ", DDS Security of " + options_.security.string());
   }
 
   ~Impl() {
@@ -120,7 +124,7 @@ class DdsPool::Impl {
 
   bool serves(const DdsEvaluatorOptions& options) const {
     return options.domain == options_.domain && options.dds_config == options_.dds_config &&
-           options.lease_s == options_.lease_s;
+           options.security == options_.security && options.lease_s == options_.lease_s;
   }
 
   OpenRun open_run(const config::Config& config, double failure_fitness,

@@ -26,15 +26,15 @@ namespace evocpg::dist {
 // next tasks sent, on Cyclone's receive thread, which saves a thread wake-up per task.
 class DdsPool {
  public:
-  // The pool's part of `options`: domain, dds_config and lease_s.
+  // The pool's part of `options`: domain, dds_config, security and lease_s.
   explicit DdsPool(const DdsEvaluatorOptions& options);
   ~DdsPool();
   DdsPool(const DdsPool&) = delete;
   DdsPool& operator=(const DdsPool&) = delete;
 
   const std::string& id() const;
-  // Whether a run with these options can use this pool (the same domain, configuration and
-  // lease).
+  // Whether a run with these options can use this pool (the same domain, configuration,
+  // security and lease).
   bool serves(const DdsEvaluatorOptions& options) const;
 
   // Announces a run of `config` to the workers. `options` gives the run's failure policy,

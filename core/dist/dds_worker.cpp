@@ -111,7 +111,9 @@ class DdsWorker::Impl {
         host_(host_name()),
         id_(new_worker_id(host_)),
         build_(build_id()),
-        participant_(create_participant(options_.domain, options_.dds_config)),
+        participant_(
+            create_participant(options_.domain, options_.dds_config,
+                               security_identity(options_.security, SecurityRole::worker))),
         topics_(create_topics(participant_.participant.get())),
         discovery_subscriber_(
             create_subscriber(participant_.participant.get(), discovery_partition())),
@@ -136,8 +138,10 @@ class DdsWorker::Impl {
   }
 
   void run() {
-    spdlog::info("worker {}: on DDS domain {}, {} slots, {} threads", id_, options_.domain,
-                 options_.slots, options_.threads);
+    spdlog::info(
+        "worker {}: on DDS domain {}, {} slots, {} threads{}", id_, options_.domain, options_.slots,
+        options_.threads,
+        options_.security.empty() ? "" : ", DDS Security of " + options_.security.string());
     start_threads();
     while (!stop_.triggered()) {
       handle_pools();

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
@@ -18,6 +19,9 @@ struct DdsWorkerOptions {
   std::string dds_config;  // Cyclone XML or file:// URI; empty: CYCLONEDDS_URI
   int slots = 2;           // tasks accepted at once per master, over its runs (2: one prefetched)
   int threads = 1;         // evaluations running at once
+  // A security directory (`evocpg security init`): the worker joins only masters of its CA,
+  // as its worker/ identity. Empty: DDS Security off.
+  std::filesystem::path security;
 };
 
 // The `evocpg worker` loop: discovers announced pools and runs, joins every pool of its

@@ -1,11 +1,15 @@
 #include "core/dist/protocol.hpp"
 
+#include <cstdlib>
 #include <map>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
 
 #include "core/dist/qos.hpp"
+#include "core/dist/security_check.hpp"
+#include "core/dist/security_config.hpp"
+#include "core/dist/security_error.hpp"
 #include "evocpg.h"
 
 namespace evocpg::dist {
@@ -60,34 +64,47 @@ SharedDomain::~SharedDomain() {
   if (--use.users == 0) domains.erase(id_);
 }
 
-DomainParticipant create_participant(int domain, const std::string& dds_config) {
+DomainParticipant create_participant(int domain, const std::string& dds_config,
+                                     const std::optional<SecurityFiles>& security) {
   DomainParticipant result;
   const auto id = static_cast<dds_domainid_t>(domain);
-  if (!dds_config.empty()) result.domain = std::make_unique<SharedDomain>(id, dds_config);
-  result.participant = Entity(dds_create_participant(id, nullptr, nullptr),
-                              "dds_create_participant (is CYCLONEDDS_URI valid?)");
+  std::string config = dds_config;
+  if (security) {
+    check_security_files(*security, domain);
+    // Cyclone reads a list of configuration sources, each overriding the ones before: the
+    // network's configuration, then the security section.
+    if (config.empty()) {
+      const char* environment = std::getenv("CYCLONEDDS_URI");
+      if (environment != nullptr) config = environment;
+    }
+    if (!config.empty()) config += ',';
+    config += cyclone_security_config(*security);
+  }
+  if (!config.empty()) result.domain = std::make_unique<SharedDomain>(id, config);
+  const dds_entity_t participant = dds_create_participant(id, nullptr, nullptr);
+  if (participant < 0 && security) {
+    throw SecurityError(security->certificate.parent_path(),
+                        "DDS Security refused a participant on domain " + std::to_string(domain) +
+                            " with these files (Cyclone's log above says why)");
+  }
+  result.participant = Entity(participant, "dds_create_participant (is CYCLONEDDS_URI valid?)");
   return result;
 }
 
 Topics create_topics(dds_entity_t participant) {
+  const auto topic = [participant](const dds_topic_descriptor_t& type, std::string_view name) {
+    const std::string text(name);
+    const std::string operation = "dds_create_topic " + text;
+    return Entity(dds_create_topic(participant, &type, text.c_str(), nullptr, nullptr),
+                  operation.c_str());
+  };
   return {
-      Entity(dds_create_topic(participant, &evocpg_dds_WorkerState_desc, "evocpg_WorkerState",
-                              nullptr, nullptr),
-             "dds_create_topic WorkerState"),
-      Entity(dds_create_topic(participant, &evocpg_dds_PoolAnnouncement_desc,
-                              "evocpg_PoolAnnouncement", nullptr, nullptr),
-             "dds_create_topic PoolAnnouncement"),
-      Entity(dds_create_topic(participant, &evocpg_dds_RunAnnouncement_desc,
-                              "evocpg_RunAnnouncement", nullptr, nullptr),
-             "dds_create_topic RunAnnouncement"),
-      Entity(dds_create_topic(participant, &evocpg_dds_Task_desc, "evocpg_Task", nullptr, nullptr),
-             "dds_create_topic Task"),
-      Entity(dds_create_topic(participant, &evocpg_dds_TaskStarted_desc, "evocpg_TaskStarted",
-                              nullptr, nullptr),
-             "dds_create_topic TaskStarted"),
-      Entity(
-          dds_create_topic(participant, &evocpg_dds_Result_desc, "evocpg_Result", nullptr, nullptr),
-          "dds_create_topic Result"),
+      topic(evocpg_dds_WorkerState_desc, topic_name::worker_state),
+      topic(evocpg_dds_PoolAnnouncement_desc, topic_name::pool),
+      topic(evocpg_dds_RunAnnouncement_desc, topic_name::announcement),
+      topic(evocpg_dds_Task_desc, topic_name::task),
+      topic(evocpg_dds_TaskStarted_desc, topic_name::task_started),
+      topic(evocpg_dds_Result_desc, topic_name::result),
   };
 }
 

@@ -3,11 +3,13 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include "core/dist/duration.hpp"
 #include "core/dist/entity.hpp"
+#include "core/dist/security_layout.hpp"
 
 namespace evocpg::dist {
 
@@ -21,6 +23,17 @@ inline constexpr std::uint32_t protocol_version = 3;
 // Identifies the build that computes an evaluation (source revision, compiler, CPU
 // architecture). A worker of another build could compute different bits, so it is refused.
 std::string_view build_id();
+
+// The topics' names; the permissions of DDS Security grant them by name
+// (security_documents.hpp).
+namespace topic_name {
+inline constexpr std::string_view worker_state = "evocpg_WorkerState";
+inline constexpr std::string_view pool = "evocpg_PoolAnnouncement";
+inline constexpr std::string_view announcement = "evocpg_RunAnnouncement";
+inline constexpr std::string_view task = "evocpg_Task";
+inline constexpr std::string_view task_started = "evocpg_TaskStarted";
+inline constexpr std::string_view result = "evocpg_Result";
+}  // namespace topic_name
 
 // Partitions carry the pool id, so masters sharing a domain stay apart: announcements are in
 // one well-known partition; a pool's worker states, start notices and results in the pool's
@@ -46,12 +59,16 @@ class SharedDomain {
 };
 
 // A participant of `domain`. `dds_config` is Cyclone configuration (XML or a file:// URI);
-// empty means CYCLONEDDS_URI.
+// empty means CYCLONEDDS_URI. With `security` (the files of the participant's identity, a
+// master's or a worker's) Cyclone's DDS Security is configured on top of it; the files are
+// checked first, and one that cannot be used throws SecurityError naming it, as does a
+// participant the security plugins refuse.
 struct DomainParticipant {
   std::unique_ptr<SharedDomain> domain;  // null without explicit configuration
   Entity participant;                    // deleted before the domain
 };
-DomainParticipant create_participant(int domain, const std::string& dds_config);
+DomainParticipant create_participant(int domain, const std::string& dds_config,
+                                     const std::optional<SecurityFiles>& security = std::nullopt);
 
 // The topics of evocpg.idl on one participant.
 struct Topics {

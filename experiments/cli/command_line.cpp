@@ -12,6 +12,7 @@
 #include "core/config/config_error.hpp"
 #ifdef EVOCPG_WITH_DDS
 #include "core/dist/protocol.hpp"
+#include "core/dist/security_error.hpp"
 #endif
 #include "core/store/bad_store_error.hpp"
 #include "experiments/cli/commands.hpp"
@@ -38,6 +39,7 @@ int run_command_line(int argc, char** argv) {
   CheckArgs check;
   StatusArgs status;
   WorkerArgs worker;
+  SecurityArgs security;
   ResumeArgs resume;
   ExportArgs export_args;
   SweepArgs sweep;
@@ -59,6 +61,7 @@ int run_command_line(int argc, char** argv) {
   add_complete(app, complete);
 #ifdef EVOCPG_WITH_DDS
   add_worker(app, worker);
+  add_security(app, security);
 #endif
 
   try {
@@ -88,6 +91,7 @@ int run_command_line(int argc, char** argv) {
     }
 #ifdef EVOCPG_WITH_DDS
     if (name == "worker") return worker_command(worker);
+    if (name == "security") return security_command(security);
 #endif
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
@@ -98,6 +102,11 @@ int run_command_line(int argc, char** argv) {
   } catch (const store::BadStoreError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
+#ifdef EVOCPG_WITH_DDS
+  } catch (const dist::SecurityError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+#endif
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

@@ -32,6 +32,18 @@ struct WorkerArgs {
   int domain = 0;
   int slots = 2;
   int threads = 1;
+  std::string security;  // a security directory; empty: no DDS Security
+};
+// `security init|issue|check`: the files of DDS Security (README, Security).
+struct SecurityArgs {
+  std::string name;  // the chosen subcommand
+  std::string directory;
+  int domain = 0;
+  int days = 365;
+  std::string role = "worker";
+  std::string identity;
+  std::string out;
+  bool domain_given = false;
 };
 struct ShowArgs {
   std::string directory;
@@ -98,6 +110,7 @@ void add_eval(CLI::App& app, EvalArgs& args);
 void add_trace(CLI::App& app, TraceArgs& args);
 void add_show(CLI::App& app, ShowArgs& args);
 void add_worker(CLI::App& app, WorkerArgs& args);
+void add_security(CLI::App& app, SecurityArgs& args);
 void add_check(CLI::App& app, CheckArgs& args);
 void add_status(CLI::App& app, StatusArgs& args);
 void add_resume(CLI::App& app, ResumeArgs& args);
@@ -112,6 +125,7 @@ int eval_command(const EvalArgs& args);
 int trace_command(const TraceArgs& args);
 int show_command(const ShowArgs& args);
 int worker_command(const WorkerArgs& args);
+int security_command(const SecurityArgs& args);
 int check_command(const CheckArgs& args);
 int status_command(const StatusArgs& args);
 int resume_command(const ResumeArgs& args);

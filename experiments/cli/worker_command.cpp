@@ -1,6 +1,7 @@
 #include <pthread.h>
 #include <signal.h>
 
+#include <filesystem>
 #include <thread>
 
 #include "core/dist/dds_worker.hpp"
@@ -24,6 +25,9 @@ void add_worker(CLI::App& app, WorkerArgs& args) {
   command->add_option("--threads", args.threads, "Evaluations running at once")
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();
+  command->add_option("--security", args.security,
+                      "Security directory (evocpg security init): DDS Security with its worker "
+                      "identity; only masters of its CA are served");
 }
 
 int worker_command(const WorkerArgs& args) {
@@ -39,6 +43,12 @@ int worker_command(const WorkerArgs& args) {
   options.domain = args.domain;
   options.slots = args.slots;
   options.threads = args.threads;
+  if (!args.security.empty()) {
+    if (!std::filesystem::is_directory(args.security)) {
+      throw UsageError("--security " + args.security + ": no such directory");
+    }
+    options.security = std::filesystem::absolute(args.security);
+  }
   dist::DdsWorker worker(options, evocpg_schema(), [](const config::Config& config) {
     return make_problem(config).objective;
   });

@@ -10,6 +10,7 @@
 #ifdef EVOCPG_WITH_DDS
 #include "core/dist/dds_evaluator.hpp"
 #include "core/dist/local_worker_processes.hpp"
+#include "core/dist/security_check.hpp"
 #else
 namespace evocpg::dist {
 // Never made in a build without DDS; complete so that the provider can own a null one.
@@ -31,6 +32,11 @@ std::vector<config::FieldSpec> evaluator_keys() {
                            "DDS domain id of the master and its workers.")),
       presentation(text("evaluator.dds_config", "",
                         "Cyclone DDS XML configuration file; empty uses CYCLONEDDS_URI.")),
+      presentation(text("evaluator.security", "",
+                        "Security directory made by `evocpg security init`: DDS Security with "
+                        "its master identity (only workers of its CA join; every topic "
+                        "encrypted) and, for evaluator.spawn, its worker identity. Empty: "
+                        "none.")),
       presentation(integer("evaluator.min_workers", 1, at_least(1), at_most(10000),
                            "DDS workers to wait for before the first generation.")),
       presentation(integer("evaluator.spawn", 0, at_least(0), at_most(256),
@@ -59,7 +65,30 @@ std::vector<config::FieldSpec> evaluator_keys() {
   };
 }
 
-#ifndef EVOCPG_WITH_DDS
+#ifdef EVOCPG_WITH_DDS
+namespace {
+
+// The master's identity, and the workers' it spawns: refused here, naming the file, rather
+// than as a pool or a worker that fails to start.
+void check_security(const dist::DdsEvaluatorOptions& options, int spawn) {
+  if (options.security.empty()) return;
+  dist::check_security_files(dist::security_files(options.security, dist::SecurityRole::master),
+                             options.domain);
+  if (spawn == 0) return;
+  dist::check_security_files(dist::security_files(options.security, dist::SecurityRole::worker),
+                             options.domain);
+}
+
+std::vector<std::string> worker_arguments(const dist::DdsEvaluatorOptions& options) {
+  std::vector<std::string> arguments{"worker", "--domain", std::to_string(options.domain)};
+  if (!options.security.empty()) {
+    arguments.insert(arguments.end(), {"--security", options.security.string()});
+  }
+  return arguments;
+}
+
+}  // namespace
+#else
 namespace {
 
 UsageError built_without_dds(const config::Config& config) {
@@ -81,13 +110,13 @@ EvaluatorProvider::EvaluatorProvider(const config::Config& config, int jobs)
   const dist::DdsEvaluatorOptions options = dist::DdsEvaluatorOptions::from_config(config);
   const int spawn = static_cast<int>(config.integer("evaluator.spawn"));
   capacity_ = std::max(spawn, options.min_workers);
+  check_security(options, spawn);
   pool_ = std::make_shared<dist::DdsPool>(options);
   if (spawn > 0) {
     // The children find the master through the same Cyclone configuration.
     if (!options.dds_config.empty()) setenv("CYCLONEDDS_URI", options.dds_config.c_str(), 1);
     spawned_ = std::make_unique<dist::LocalWorkerProcesses>(
-        std::filesystem::read_symlink("/proc/self/exe"),
-        std::vector<std::string>{"worker", "--domain", std::to_string(options.domain)}, spawn);
+        std::filesystem::read_symlink("/proc/self/exe"), worker_arguments(options), spawn);
   }
 #else
   throw built_without_dds(config);
@@ -99,7 +128,8 @@ EvaluatorProvider::~EvaluatorProvider() = default;
 void EvaluatorProvider::check(const config::Config& config) {
   if (config.text("evaluator.kind") == "local") return;
 #ifdef EVOCPG_WITH_DDS
-  (void)dist::DdsEvaluatorOptions::from_config(config);
+  check_security(dist::DdsEvaluatorOptions::from_config(config),
+                 static_cast<int>(config.integer("evaluator.spawn")));
 #else
   throw built_without_dds(config);
 #endif
