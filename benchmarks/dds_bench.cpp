@@ -2,9 +2,10 @@
 // processes on loopback. Reports numbers; asserts nothing.
 //   throughput: a near-null objective (De Jong F1, ~0.1 us) with 1, 2 and 4 workers
 //   overhead:   one worker, one slot: the full cycle master -> worker -> master per task
+//               (`--security`: with DDS Security, a set of `evocpg security init` in /tmp)
 //   requeue:    SIGKILL of a worker holding a task until the master re-queues it
-// `dist_bench overhead [REPEATS]` runs only the overhead line, REPEATS times (1), so that two
-// builds can be compared in alternation.
+// `dist_bench overhead [REPEATS] [--security]` runs only the overhead line, REPEATS times (1),
+// so that two builds, or security off and on, can be compared in alternation.
 #include <signal.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -20,6 +21,7 @@
 #include <string>
 
 #include "core/dist/dds_evaluator.hpp"
+#include "core/dist/security_authority.hpp"
 #include "experiments/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
 #include "tests/dist/dds_test_support.hpp"
@@ -58,17 +60,26 @@ double child_cpu_s(pid_t pid) {
   return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
 
-void throughput(int workers, int slots, std::size_t tasks_per_batch) {
+// A security directory of `evocpg security init` for `domain`, made anew in /tmp.
+fs::path security_directory(int domain) {
+  const fs::path directory = fs::temp_directory_path() / "evocpg-bench-security";
+  fs::remove_all(directory);
+  dist::create_security_directory(directory, domain, dist::valid_for(std::chrono::days(1)));
+  return directory;
+}
+
+void throughput(int workers, int slots, std::size_t tasks_per_batch, bool secure = false) {
   const int domain = use_loopback_domain();
   const config::Config config = null_objective();
   dist::DdsEvaluatorOptions options;
   options.domain = domain;
   options.min_workers = workers;
+  if (secure) options.security = security_directory(domain);
   dist::DdsEvaluator evaluator(config, make_problem(config).objective->failure_fitness(), options);
   std::vector<ChildProcess> processes;
   for (int i = 0; i < workers; ++i) {
-    processes.push_back(
-        start_worker(domain, fs::temp_directory_path() / "evocpg-bench.log", slots));
+    processes.push_back(start_worker(domain, fs::temp_directory_path() / "evocpg-bench.log", slots,
+                                     options.security));
   }
   evaluator.evaluate(spread_tasks(config, 500, 0),
                      Cancellation::never());  // joins, matching, warm caches
@@ -86,10 +97,10 @@ void throughput(int workers, int slots, std::size_t tasks_per_batch) {
   for (const auto& r : results) evaluating += r.wall_time_s;
   const double n = static_cast<double>(tasks.size());
   std::printf(
-      "null objective, %d worker(s), %d slot(s): %8.0f tasks/s, %6.1f us per task "
+      "null objective, %d worker(s), %d slot(s)%s: %8.0f tasks/s, %6.1f us per task "
       "(%.2f us of it evaluating); CPU per task: master %.1f us, workers %.1f us\n",
-      workers, slots, n / elapsed, 1e6 * elapsed / n, 1e6 * evaluating / n, 1e6 * master_cpu / n,
-      1e6 * workers_cpu / n);
+      workers, slots, secure ? ", DDS Security" : "", n / elapsed, 1e6 * elapsed / n,
+      1e6 * evaluating / n, 1e6 * master_cpu / n, 1e6 * workers_cpu / n);
 }
 
 void kill_to_requeue(double lease_s) {
@@ -134,7 +145,8 @@ void kill_to_requeue(double lease_s) {
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "overhead") {
     const int repeats = argc > 2 ? std::atoi(argv[2]) : 1;
-    for (int r = 0; r < repeats; ++r) throughput(1, 1, 5000);
+    const bool secure = argc > 3 && std::string(argv[3]) == "--security";
+    for (int r = 0; r < repeats; ++r) throughput(1, 1, 5000, secure);
     return 0;
   }
   throughput(1, 1, 5000);

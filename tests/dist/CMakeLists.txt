@@ -20,15 +20,21 @@ add_executable(dist_crashing_worker crashing_worker.cpp)
 target_link_libraries(dist_crashing_worker PRIVATE evocpg_dist evocpg_experiments evocpg_warnings
                                                    evocpg_fp)
 
+# A participant without a certificate that reads every topic of the protocol: what an
+# eavesdropper on the network receives.
+add_executable(dist_plain_reader plain_reader.cpp)
+target_link_libraries(dist_plain_reader PRIVATE evocpg_dist evocpg_warnings evocpg_fp)
+
 evocpg_add_test(dist_integration_tests
                 SOURCES failure_policy_test.cpp isolation_test.cpp cli_dds_test.cpp
                         across_hosts_test.cpp stop_signal_test.cpp churn_test.cpp churn.cpp
+                        security_test.cpp
                 LIBS evocpg_dist_test_support evocpg_store_test_support
                      nlohmann_json::nlohmann_json
                 LABEL integration THREADED
                 HEAVY DdsExperiment.Table1EqualsTheLocalOne
                       StopSignal.SigtermEndsADdsRunWhoseWorkersAreAllGoneWithinASecond)
-add_dependencies(dist_integration_tests evocpg dist_crashing_worker)
+add_dependencies(dist_integration_tests evocpg dist_crashing_worker dist_plain_reader)
 
 # The soak test: EVOCPG_SOAK_SECONDS (1200) of worker churn and master kills, then the local
 # reference; past ctest's default 1500 s limit.

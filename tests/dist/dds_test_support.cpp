@@ -43,6 +43,10 @@ std::filesystem::path crashing_worker_executable() {
   return std::filesystem::path(EVOCPG_BINARY_DIR) / "tests" / "dist" / "dist_crashing_worker";
 }
 
+std::filesystem::path plain_reader_executable() {
+  return std::filesystem::path(EVOCPG_BINARY_DIR) / "tests" / "dist" / "dist_plain_reader";
+}
+
 ChildProcess::ChildProcess(const std::filesystem::path& executable,
                            const std::vector<std::string>& arguments,
                            const std::filesystem::path& log_file) {
@@ -95,10 +99,12 @@ std::optional<int> ChildProcess::wait_for(std::chrono::milliseconds timeout) {
   return wait();
 }
 
-ChildProcess start_worker(int domain, const std::filesystem::path& log_file, int slots) {
-  return ChildProcess(
-      evocpg_executable(),
-      {"worker", "--domain", std::to_string(domain), "--slots", std::to_string(slots)}, log_file);
+ChildProcess start_worker(int domain, const std::filesystem::path& log_file, int slots,
+                          const std::filesystem::path& security) {
+  std::vector<std::string> arguments{"worker", "--domain", std::to_string(domain), "--slots",
+                                     std::to_string(slots)};
+  if (!security.empty()) arguments.insert(arguments.end(), {"--security", security.string()});
+  return ChildProcess(evocpg_executable(), arguments, log_file);
 }
 
 ChildProcess start_crashing_worker(int domain, const std::filesystem::path& log_file, int slots) {

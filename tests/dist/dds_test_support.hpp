@@ -34,6 +34,7 @@ class DdsTest : public ::testing::Test {
 
 std::filesystem::path evocpg_executable();
 std::filesystem::path crashing_worker_executable();
+std::filesystem::path plain_reader_executable();
 
 // A child process, SIGKILLed and reaped when it goes away unless it was waited for.
 class ChildProcess {
@@ -56,8 +57,9 @@ class ChildProcess {
   pid_t pid_ = -1;
 };
 
-// `evocpg worker --domain D --slots S`, logging to `log_file`.
-ChildProcess start_worker(int domain, const std::filesystem::path& log_file, int slots = 2);
+// `evocpg worker --domain D --slots S [--security DIR]`, logging to `log_file`.
+ChildProcess start_worker(int domain, const std::filesystem::path& log_file, int slots = 2,
+                          const std::filesystem::path& security = {});
 ChildProcess start_crashing_worker(int domain, const std::filesystem::path& log_file,
                                    int slots = 1);
 // A worker of the same build whose every evaluation takes `slowness` longer: a slow machine.
