@@ -49,6 +49,7 @@ add_library(evocpg_store
   store/sqlite_statement.cpp
   store/sqlite_transaction.cpp
   store/store_checksums.cpp
+  store/quarantine_records.cpp
   store/store_contents.cpp
   store/store_schema.cpp
 )

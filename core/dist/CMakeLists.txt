@@ -40,6 +40,7 @@ add_library(evocpg_dist
   local_worker_processes.cpp
   openssl_handles.cpp
   protocol.cpp
+  referee.cpp
   samples.cpp
   security_authority.cpp
   security_check.cpp
@@ -49,6 +50,7 @@ add_library(evocpg_dist
   task_losses.cpp
   task_scheduler.cpp
   qos.cpp
+  verification.cpp
   waitset.cpp
   dds_worker.cpp
 )

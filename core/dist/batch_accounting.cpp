@@ -22,9 +22,6 @@ void BatchAccounting::record(const DdsEvent& event) {
         stats_.queueing_s += seconds(event.time - sent->second);
       }
       break;
-    case DdsEventKind::result_accepted:
-      workers_.insert(event.worker_id);
-      break;
     default:
       break;
   }
@@ -40,8 +37,14 @@ void BatchAccounting::add_collection(Clock::duration spent) {
 
 BatchStats BatchAccounting::finish(const std::vector<TaskResult>& results,
                                    const BatchCounts& counts) {
-  for (const TaskResult& result : results) stats_.evaluation_s += result.wall_time_s;
-  stats_.workers_seen = static_cast<int>(workers_.size());
+  // The workers of the results kept: not those of results a quarantine voided, nor the
+  // master's own checks, nor a task given up.
+  std::set<std::string> workers;
+  for (const TaskResult& result : results) {
+    stats_.evaluation_s += result.wall_time_s;
+    if (!result.worker.empty() && result.worker != master_worker) workers.insert(result.worker);
+  }
+  stats_.workers_seen = static_cast<int>(workers.size());
   stats_.tasks_resent = counts.resent;
   stats_.backups_sent = counts.backups_sent;
   stats_.backups_won = counts.backups_won;

@@ -29,7 +29,6 @@ class BatchAccounting {
 
  private:
   std::map<std::pair<std::uint64_t, std::uint32_t>, Clock::time_point> sent_;
-  std::set<std::string> workers_;
   BatchStats stats_;
 };
 

@@ -45,6 +45,7 @@ DdsEvaluatorOptions DdsEvaluatorOptions::from_config(const config::Config& confi
   options.initial_timeout_s = config.real("evaluator.initial_timeout");
   options.backups = config.boolean("evaluator.backups");
   options.backup_after = config.real("evaluator.backup_after");
+  options.verify = config.real("evaluator.verify");
   return options;
 }
 

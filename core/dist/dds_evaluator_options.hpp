@@ -6,6 +6,7 @@
 
 #include "core/config/config.hpp"
 #include "core/dist/dds_event.hpp"
+#include "core/eval/objective.hpp"
 
 namespace evocpg::dist {
 
@@ -29,6 +30,12 @@ struct DdsEvaluatorOptions {
   // batch's median evaluation (and two leases); the first result wins.
   bool backups = true;
   double backup_after = 2.0;
+  // Results verified by a second computation (TaskScheduler::start_batch): the fraction of
+  // the tasks chosen (chosen_for_verification), and the run's objective, which computes in
+  // the master what no other worker can and settles a disagreement. It must outlive the
+  // evaluator; without it verify must be 0.
+  double verify = 0.0;
+  const Objective* verifier = nullptr;
   std::function<void(const DdsEvent&)> on_event;  // called on the evaluating thread
 
   // The evaluator.* keys of a config; evaluator.dds_config is resolved against the file

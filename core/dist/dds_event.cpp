@@ -30,6 +30,16 @@ std::string_view to_string(DdsEventKind kind) {
       return "result accepted";
     case DdsEventKind::result_dropped:
       return "result dropped";
+    case DdsEventKind::verification_queued:
+      return "verification queued";
+    case DdsEventKind::master_check:
+      return "master check";
+    case DdsEventKind::result_verified:
+      return "result verified";
+    case DdsEventKind::result_mismatch:
+      return "result mismatch";
+    case DdsEventKind::worker_quarantined:
+      return "worker quarantined";
   }
   return "unknown";
 }

@@ -23,6 +23,12 @@ enum class DdsEventKind {
   task_failed,      // lost on evaluator.max_attempts distinct workers that had started it
   result_accepted,  // detail "backup" when the backup copy answered first
   result_dropped,   // late, duplicate or from a worker no longer in the run
+  // evaluator.verify (TaskScheduler::start_batch):
+  verification_queued,  // the first result of a chosen task is in; a second computation waits
+  master_check,         // the master computes the task: no other worker, or results differ
+  result_verified,      // a second computation agreed; worker: who made it ("master")
+  result_mismatch,      // two workers' results differ; detail: which and how
+  worker_quarantined,   // its result differed from the master's: nothing more of the run
 };
 
 std::string_view to_string(DdsEventKind kind);

@@ -19,8 +19,10 @@
 
 #include "core/dist/batch_accounting.hpp"
 #include "core/dist/protocol.hpp"
+#include "core/dist/referee.hpp"
 #include "core/dist/samples.hpp"
 #include "core/dist/task_scheduler.hpp"
+#include "core/dist/verification.hpp"
 #include "core/dist/waitset.hpp"
 
 namespace evocpg::dist {
@@ -129,7 +131,16 @@ class DdsPool::Impl {
 
   OpenRun open_run(const config::Config& config, double failure_fitness,
                    const DdsEvaluatorOptions& options) {
+    if (options.verify > 0.0 && options.verifier == nullptr) {
+      throw std::invalid_argument("evaluator.verify needs the run's objective in the master");
+    }
     auto run = std::make_unique<Run>(*this, random_id(), failure_fitness, options);
+    if (options.verify > 0.0) {
+      run->referee = std::make_unique<Referee>(
+          *options.verifier, [this, id = run->id](std::uint64_t task_id, TaskResult result) {
+            take_master_result(id, task_id, std::move(result));
+          });
+    }
     run->yaml = config.to_yaml();
     run->hash = config.hash();
     run->announcement.run_id = borrow(run->id);
@@ -146,11 +157,17 @@ class DdsPool::Impl {
   }
 
   void close_run(const std::string& run_id) {
-    const std::lock_guard lock(mutex_);
-    const auto found = runs_.find(run_id);
-    if (found == runs_.end()) return;
-    dds_dispose(run_writer_.get(), &found->second->announcement);
-    runs_.erase(found);
+    std::unique_ptr<Run> closed;
+    {
+      const std::lock_guard lock(mutex_);
+      const auto found = runs_.find(run_id);
+      if (found == runs_.end()) return;
+      dds_dispose(run_writer_.get(), &found->second->announcement);
+      closed = std::move(found->second);
+      runs_.erase(found);
+    }
+    // Outside the lock: its referee's thread may be waiting for it to deliver a result.
+    closed.reset();
   }
 
   std::vector<TaskResult> evaluate(const std::string& run_id, const std::vector<Task>& tasks,
@@ -159,7 +176,11 @@ class DdsPool::Impl {
     Run& run = *runs_.at(run_id);
     run.batch = &tasks;
     run.accounting.start();
-    run.scheduler.start_batch(tasks.size());
+    std::vector<bool> verify(tasks.size());
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      verify[i] = chosen_for_verification(tasks[i].seed, run.options.verify);
+    }
+    run.scheduler.start_batch(tasks.size(), std::move(verify));
     run.batch_number = ++batches_begun_;
     run.idle_since = Clock::now();
     // A run already driving the pool is woken to dispatch this batch too.
@@ -172,6 +193,7 @@ class DdsPool::Impl {
         // late if it ever arrives, so a later batch starts clean; the workers themselves stop
         // once the run's announcement is disposed.
         run.scheduler.abandon_batch();
+        if (run.referee) run.referee->abandon();
         run.batch = nullptr;
         deliver_events(run, lock);
         throw Cancelled();
@@ -187,6 +209,7 @@ class DdsPool::Impl {
     run.batch = nullptr;
     run.accounting.add_collection(Clock::now() - collecting);
     run.last_stats = run.accounting.finish(results, run.scheduler.batch_counts());
+    run.last_stats.quarantines = run.scheduler.batch_quarantines();
     deliver_events(run, lock);
     return results;
   }
@@ -237,6 +260,7 @@ class DdsPool::Impl {
     std::vector<DdsEvent> pending_events;  // for its own thread, which was not driving
     BatchStats last_stats;
     std::shared_ptr<std::atomic<int>> live_workers = std::make_shared<std::atomic<int>>(0);
+    std::unique_ptr<Referee> referee;  // with evaluator.verify; last, so it stops first
   };
 
   // --- driving -------------------------------------------------------------------------
@@ -353,6 +377,11 @@ class DdsPool::Impl {
     for (Run* run : batches) {
       dispatch(*run, [&](auto send, auto at) { run->scheduler.dispatch_backups(send, at); });
     }
+    for (Run* run : batches) {
+      for (const MasterCheck& check : run->scheduler.take_master_checks()) {
+        run->referee->submit(check.task_id, (*run->batch)[check.task]);
+      }
+    }
     bool others_done = false;
     for (auto& [id, run] : runs_) {
       run->live_workers->store(run->scheduler.workers());
@@ -408,6 +437,20 @@ class DdsPool::Impl {
     emit(run, {kind, worker, 0, 0, detail, Clock::now()});
   }
 
+  // On the referee's thread: what the master computed to verify a result.
+  void take_master_result(const std::string& run_id, std::uint64_t task_id, TaskResult result) {
+    {
+      const std::lock_guard lock(mutex_);
+      if (closing_) return;
+      Run* run = run_named(run_id);
+      if (run == nullptr) return;
+      run->scheduler.master_result(task_id, std::move(result), Clock::now());
+    }
+    // The driver dispatches what a quarantine re-queued, and sees a batch that is done.
+    wake_.trigger();
+    batch_done_.notify_all();
+  }
+
   // --- workers joining and leaving -------------------------------------------------------
 
   void handle_states() {
@@ -441,6 +484,7 @@ class DdsPool::Impl {
     for (std::uint32_t i = 0; i < state.runs._length; ++i) listed.insert(state.runs._buffer[i]);
     for (auto& [run_id, run] : runs_) {
       const bool joined = run->scheduler.has_worker(id);
+      if (run->scheduler.quarantined(id)) continue;
       if (listed.contains(run_id) && !joined) {
         spdlog::info("run {}: worker {} joined ({}, pid {}, {} slots)", run_id, id, state.host,
                      state.pid, worker.slots);

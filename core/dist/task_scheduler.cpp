@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/dist/duration.hpp"
+#include "core/dist/verification.hpp"
 
 namespace evocpg::dist {
 
@@ -41,7 +42,7 @@ TaskScheduler::TaskScheduler(SchedulerPolicy policy, std::string run_id, EventSi
 // --- workers -------------------------------------------------------------------------------
 
 void TaskScheduler::join(const std::string& worker, std::uint32_t slots, Clock::time_point now) {
-  if (workers_.contains(worker)) return;
+  if (workers_.contains(worker) || quarantined_.contains(worker)) return;
   Worker joined;
   joined.slots = slots;
   joined.last_progress = now;
@@ -80,7 +81,7 @@ int TaskScheduler::matched_workers() const {
 
 // --- batches -------------------------------------------------------------------------------
 
-void TaskScheduler::start_batch(std::size_t size) {
+void TaskScheduler::start_batch(std::size_t size, std::vector<bool> verify) {
   // Task ids never repeat within a run, so a result of an earlier batch is recognised as
   // late whatever its index.
   first_task_id_ = next_task_id_;
@@ -88,11 +89,16 @@ void TaskScheduler::start_batch(std::size_t size) {
   progress_.assign(size, {});
   results_.assign(size, {});
   queue_.clear();
-  for (std::size_t i = 0; i < size; ++i) queue_.push_back(i);
+  for (std::size_t i = 0; i < size; ++i) {
+    queue_.push_back(i);
+    progress_[i].verify = i < verify.size() && verify[i];
+  }
   remaining_ = size;
   batch_evaluations_s_.clear();
   batch_median_s_.reset();
   counts_ = {};
+  master_checks_.clear();
+  batch_quarantines_.clear();
 }
 
 void TaskScheduler::abandon_batch() {
@@ -100,6 +106,9 @@ void TaskScheduler::abandon_batch() {
     for (Assignment& assignment : worker.inflight) assignment.abandoned = true;
   }
   queue_.clear();
+  // What the master still computes for the batch is only late.
+  master_checks_.clear();
+  for (Progress& progress : progress_) progress.in_master = false;
 }
 
 // --- what the workers say ------------------------------------------------------------------
@@ -165,13 +174,155 @@ void TaskScheduler::result(const std::string& worker, std::uint64_t task_id, std
   evaluations_seen_ = true;
   batch_evaluations_s_.push_back(result.wall_time_s);
   batch_median_s_.reset();
-  results_[task] = std::move(result);
-  progress_[task].done = true;
   progress_[task].copies = 0;
   abandon_copies(task_id);
+  if (progress_[task].verify) {
+    verification_result(task, worker, attempt, std::move(result), backup, now);
+  } else {
+    finish(task, worker, attempt, std::move(result), backup, now);
+  }
+}
+
+void TaskScheduler::finish(std::size_t task, const std::string& worker, std::uint32_t attempt,
+                           TaskResult result, bool backup, Clock::time_point now) {
+  Progress& progress = progress_[task];
+  results_[task] = std::move(result);
+  progress.done = true;
+  progress.accepted_from = worker;
   --remaining_;
   if (backup) ++counts_.backups_won;
-  emit(DdsEventKind::result_accepted, worker, task_id, attempt, backup ? "backup" : "", now);
+  emit(DdsEventKind::result_accepted, worker, first_task_id_ + task, attempt,
+       backup ? "backup" : "", now);
+}
+
+void TaskScheduler::verification_result(std::size_t task, const std::string& worker,
+                                        std::uint32_t attempt, TaskResult result, bool backup,
+                                        Clock::time_point now) {
+  Progress& progress = progress_[task];
+  const std::uint64_t task_id = first_task_id_ + task;
+  if (!progress.verifying) {
+    progress.verifying = true;
+    progress.first_worker = worker;
+    progress.first_attempt = attempt;
+    progress.first_backup = backup;
+    progress.first = std::move(result);
+    // To the front, as a retry: the generation waits for it like for any task.
+    queue_.push_front(task);
+    emit(DdsEventKind::verification_queued, worker, task_id, attempt, "", now);
+    return;
+  }
+  const std::string difference =
+      evaluation_difference(progress.first.evaluation, result.evaluation);
+  if (difference.empty()) {
+    emit(DdsEventKind::result_verified, worker, task_id, attempt,
+         "agrees with " + progress.first_worker, now);
+    progress.confirmed = true;
+    finish(task, progress.first_worker, progress.first_attempt, std::move(progress.first),
+           progress.first_backup, now);
+    return;
+  }
+  const std::string detail = fmt::format("{} and {} computed different results: {}",
+                                         progress.first_worker, worker, difference);
+  spdlog::warn("run {}: task {}: {}; the master computes it", run_id_, task_id, detail);
+  emit(DdsEventKind::result_mismatch, worker, task_id, attempt, detail, now);
+  progress.second_worker = worker;
+  progress.second = std::move(result);
+  hand_to_master(task, "results differ", now);
+}
+
+void TaskScheduler::hand_to_master(std::size_t task, const std::string& why,
+                                   Clock::time_point now) {
+  progress_[task].in_master = true;
+  master_checks_.push_back({task, first_task_id_ + task});
+  ++counts_.checked_in_master;
+  emit(DdsEventKind::master_check, std::string(master_worker), first_task_id_ + task, 0, why, now);
+}
+
+std::vector<MasterCheck> TaskScheduler::take_master_checks() {
+  return std::exchange(master_checks_, {});
+}
+
+void TaskScheduler::master_result(std::uint64_t task_id, TaskResult result, Clock::time_point now) {
+  if (task_id < first_task_id_ || task_id >= first_task_id_ + progress_.size()) return;
+  const std::size_t task = index_of(task_id);
+  Progress& progress = progress_[task];
+  if (progress.done || !progress.in_master) return;
+  progress.in_master = false;
+  result.worker = master_worker;
+  // The master is trusted: whoever disagrees with it computed wrong.
+  std::vector<std::pair<std::string, std::string>> wrong;
+  const auto compare = [&](const std::string& worker, const TaskResult& theirs) {
+    const std::string difference = evaluation_difference(theirs.evaluation, result.evaluation);
+    if (!difference.empty()) {
+      wrong.emplace_back(worker, fmt::format("task {}: {} (the master's)", task_id, difference));
+    }
+  };
+  if (progress.verifying) compare(progress.first_worker, progress.first);
+  if (!progress.second_worker.empty()) compare(progress.second_worker, progress.second);
+  const bool first_agrees =
+      progress.verifying && (wrong.empty() || wrong.front().first != progress.first_worker);
+  progress.confirmed = true;
+  emit(DdsEventKind::result_verified, std::string(master_worker), task_id, 0,
+       first_agrees ? "agrees with " + progress.first_worker : "", now);
+  if (first_agrees) {
+    finish(task, progress.first_worker, progress.first_attempt, std::move(progress.first),
+           progress.first_backup, now);
+  } else {
+    finish(task, std::string(master_worker), 0, std::move(result), false, now);
+  }
+  for (const auto& [worker, detail] : wrong) quarantine(worker, task, detail, now);
+}
+
+void TaskScheduler::quarantine(const std::string& worker, std::size_t task,
+                               const std::string& detail, Clock::time_point now) {
+  if (!quarantined_.insert(worker).second) return;
+  batch_quarantines_.push_back({worker, task, detail});
+  std::size_t requeued = 0;
+  if (const auto found = workers_.find(worker); found != workers_.end()) {
+    // Back to the queue as they were: the worker did not crash them.
+    for (const Assignment& assignment : found->second.inflight) {
+      if (assignment.abandoned) continue;
+      lost(index_of(assignment.task_id), worker, false, "its worker was quarantined", now);
+      ++requeued;
+    }
+    workers_.erase(found);
+  }
+  std::size_t recomputed = 0;
+  for (std::size_t t = 0; t < progress_.size(); ++t) {
+    Progress& progress = progress_[t];
+    if (progress.done && !progress.confirmed && progress.accepted_from == worker) {
+      reopen(t);
+      ++recomputed;
+    } else if (!progress.done && progress.verifying && progress.first_worker == worker &&
+               !progress.in_master) {
+      // Its first result is void; the second computation, queued or running, is now the
+      // first.
+      progress.verifying = false;
+      progress.first_worker.clear();
+      progress.first = {};
+      ++recomputed;
+    }
+  }
+  spdlog::warn(
+      "run {}: worker {} QUARANTINED for the run: {}; {} of its tasks re-queued, {} of its "
+      "results computed again",
+      run_id_, worker, detail, requeued, recomputed);
+  emit(DdsEventKind::worker_quarantined, worker, first_task_id_ + task, 0, detail, now);
+}
+
+void TaskScheduler::reopen(std::size_t task) {
+  Progress& progress = progress_[task];
+  const bool verify = progress.verify;
+  const TaskLosses losses = progress.losses;
+  const std::uint32_t sendings = progress.sendings;
+  // Attempt numbers go on, so that anything still coming for the task is recognised as late.
+  progress = {};
+  progress.verify = verify;
+  progress.losses = losses;
+  progress.sendings = sendings;
+  results_[task] = {};
+  ++remaining_;
+  queue_.push_back(task);
 }
 
 void TaskScheduler::abandon_copies(std::uint64_t task_id) {
@@ -303,7 +454,10 @@ void TaskScheduler::dispatch_queued(const std::function<bool(const Dispatch&)>& 
     for (auto& [id, worker] : workers_) {
       if (queue_.empty()) break;
       if (free_slots(id, worker) == 0) continue;
-      const std::size_t task = queue_.front();
+      const auto next = std::find_if(queue_.begin(), queue_.end(),
+                                     [&](std::size_t task) { return may_take(id, task); });
+      if (next == queue_.end()) continue;
+      const std::size_t task = *next;
       Progress& progress = progress_[task];
       const Dispatch sending{id, task, first_task_id_ + task, progress.sendings + 1};
       if (!send(sending)) {
@@ -312,8 +466,14 @@ void TaskScheduler::dispatch_queued(const std::function<bool(const Dispatch&)>& 
         worker.suspended = true;
         continue;
       }
-      queue_.pop_front();
-      if (progress.sendings > 0) ++counts_.resent;
+      queue_.erase(next);
+      const bool verification = progress.verifying && !progress.verification_sent;
+      if (verification) {
+        progress.verification_sent = true;
+        ++counts_.verifications_sent;
+      } else if (progress.sendings > 0) {
+        ++counts_.resent;
+      }
       progress.sendings = sending.attempt;
       ++progress.copies;
       if (!worker.owes_progress()) worker.last_progress = now;
@@ -321,9 +481,32 @@ void TaskScheduler::dispatch_queued(const std::function<bool(const Dispatch&)>& 
       assignment.task_id = sending.task_id;
       assignment.attempt = sending.attempt;
       worker.inflight.push_back(assignment);
-      emit(DdsEventKind::task_sent, id, sending.task_id, sending.attempt, "", now);
+      emit(DdsEventKind::task_sent, id, sending.task_id, sending.attempt,
+           verification ? "verification" : "", now);
       sent = true;
     }
+  }
+  hand_unverifiable_to_master(now);
+}
+
+bool TaskScheduler::may_take(const std::string& worker, std::size_t task) const {
+  const Progress& progress = progress_[task];
+  return !(progress.verifying && progress.first_worker == worker);
+}
+
+void TaskScheduler::hand_unverifiable_to_master(Clock::time_point now) {
+  for (auto queued = queue_.begin(); queued != queue_.end();) {
+    const std::size_t task = *queued;
+    const Progress& progress = progress_[task];
+    const bool another_worker =
+        std::any_of(workers_.begin(), workers_.end(),
+                    [&](const auto& entry) { return entry.first != progress.first_worker; });
+    if (!progress.verifying || another_worker) {
+      ++queued;
+      continue;
+    }
+    queued = queue_.erase(queued);
+    hand_to_master(task, "no other worker in the run", now);
   }
 }
 
@@ -400,6 +583,7 @@ void TaskScheduler::dispatch_backups(const std::function<bool(const Dispatch&)>&
     if (free_slots(id, worker) < worker.slots) continue;
     const auto chosen = std::find_if(running.begin(), running.end(), [&](const Running& r) {
       return std::find(copied.begin(), copied.end(), r.assignment->task_id) == copied.end() &&
+             may_take(id, index_of(r.assignment->task_id)) &&
              worth_a_copy(*r.assignment, *r.holder, worker, *batch_median, now);
     });
     if (chosen == running.end()) continue;

@@ -7,7 +7,9 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/dist/dds_event.hpp"
@@ -45,9 +47,20 @@ struct SchedulerPolicy {
 
 // What a batch cost beyond one sending per task, for the record.
 struct BatchCounts {
-  int resent = 0;        // sendings after the first of a task, backups excluded
+  int resent = 0;        // sendings after the first of a task, backups and verifications excluded
   int backups_sent = 0;  // second copies of straggling tasks
   int backups_won = 0;   // tasks whose accepted result was the backup's
+  int verifications_sent = 0;  // second computations of chosen results on another worker
+  int checked_in_master = 0;   // results the master computed: no other worker, or a mismatch
+};
+
+// The worker a result computed in the master is recorded with.
+inline constexpr std::string_view master_worker = "master";
+
+// A task the master must compute itself (TaskScheduler::take_master_checks).
+struct MasterCheck {
+  std::size_t task = 0;       // index in the batch
+  std::uint64_t task_id = 0;  // what master_result() is told
 };
 
 // One sending of a task to a worker.
@@ -80,8 +93,14 @@ class TaskScheduler {
   int matched_workers() const;
 
   // --- batches ---
-  // Queues tasks 0..size-1 under fresh task ids (ids never repeat within a run).
-  void start_batch(std::size_t size);
+  // Queues tasks 0..size-1 under fresh task ids (ids never repeat within a run). A task
+  // marked in `verify` (evaluator.verify; none when it is empty) is done only once a second
+  // computation agrees with its first result: on another worker, or in the master when no
+  // other worker is in the run. When two computations differ, the master computes the task,
+  // and each worker whose result differs from the master's is quarantined: removed from the
+  // run for good, its tasks in flight re-queued, and its results of the batch that nobody
+  // confirmed computed again.
+  void start_batch(std::size_t size, std::vector<bool> verify = {});
   std::size_t remaining() const { return remaining_; }
   // The batch's results in task order, once remaining() is 0.
   std::vector<TaskResult> take_results() { return std::move(results_); }
@@ -99,6 +118,16 @@ class TaskScheduler {
               TaskResult result, Clock::time_point now);
   void unreadable_result(const std::string& worker, std::uint64_t task_id, std::uint32_t attempt,
                          const std::string& why, Clock::time_point now);
+
+  // --- verification in the master ---
+  // The tasks the master is to compute since the last call, to hand to its own evaluation.
+  std::vector<MasterCheck> take_master_checks();
+  // What the master computed for `task_id`; ignored when it is of an earlier or abandoned
+  // batch.
+  void master_result(std::uint64_t task_id, TaskResult result, Clock::time_point now);
+  bool quarantined(const std::string& worker) const { return quarantined_.contains(worker); }
+  // The workers quarantined during the batch, in order.
+  const std::vector<WorkerQuarantine>& batch_quarantines() const { return batch_quarantines_; }
 
   // --- time ---
   // Workers that owe a result for longer than the task timeout are suspended (fed again
@@ -157,6 +186,19 @@ class TaskScheduler {
     bool backed_up = false;
     TaskLosses losses;
     bool done = false;
+    // Verification: a chosen task's first result waits for a second computation.
+    bool verify = false;
+    bool verifying = false;  // the first result is in (from first_worker)
+    bool verification_sent = false;
+    bool in_master = false;     // handed to the master, whose result settles it
+    bool confirmed = false;     // done with a result another computation agreed with
+    std::string accepted_from;  // the worker of the final result
+    std::string first_worker;
+    std::uint32_t first_attempt = 0;
+    bool first_backup = false;
+    TaskResult first;
+    std::string second_worker;  // whose result differed from the first
+    TaskResult second;
   };
 
   // Takes (task id, attempt) out of the worker's flight; false (and a dropped result) when
@@ -169,6 +211,22 @@ class TaskScheduler {
             Clock::time_point now);
   // The other copies of an answered task will only be late.
   void abandon_copies(std::uint64_t task_id);
+  // The task's result is final: `worker`'s of `attempt`.
+  void finish(std::size_t task, const std::string& worker, std::uint32_t attempt, TaskResult result,
+              bool backup, Clock::time_point now);
+  // What a result of a task chosen for verification does: the first waits for a second
+  // computation, the second settles it or calls the master in.
+  void verification_result(std::size_t task, const std::string& worker, std::uint32_t attempt,
+                           TaskResult result, bool backup, Clock::time_point now);
+  void hand_to_master(std::size_t task, const std::string& why, Clock::time_point now);
+  // Queued verifications no worker but their first one could take go to the master.
+  void hand_unverifiable_to_master(Clock::time_point now);
+  // A final result nobody confirmed, of a worker now quarantined: computed again.
+  void reopen(std::size_t task);
+  // Whether `worker` may compute `task`: never the second computation of its own result.
+  bool may_take(const std::string& worker, std::size_t task) const;
+  void quarantine(const std::string& worker, std::size_t task, const std::string& detail,
+                  Clock::time_point now);
   // What may be sent to the worker now: nothing when it is unmatched or suspended; all its
   // slots when it is idle.
   std::size_t free_slots(const std::string& id, const Worker& worker) const;
@@ -204,6 +262,9 @@ class TaskScheduler {
   mutable std::optional<double> batch_median_s_;
   BatchCounts counts_;
   std::function<std::size_t(const std::string&)> occupancy_;
+  std::vector<MasterCheck> master_checks_;  // not yet taken
+  std::set<std::string> quarantined_;       // for the rest of the run
+  std::vector<WorkerQuarantine> batch_quarantines_;
 };
 
 }  // namespace evocpg::dist

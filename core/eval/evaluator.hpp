@@ -22,10 +22,18 @@ struct TaskResult {
   std::string worker;  // who computed it, for the record; never part of the result's value
 };
 
-// Where the wall time of one batch went, for the record like TaskResult's wall time: never
-// part of a result, and free to differ between two evaluations of the same batch. Times are
-// seconds; summed ones add up over tasks, so with several workers they exceed the batch's
-// wall time.
+// A worker whose result of a task another computation contradicted (evaluator.verify): it
+// computes nothing more of the run, and its results of the batch are computed again.
+struct WorkerQuarantine {
+  std::string worker;
+  std::size_t task = 0;  // index in the batch of the task that gave it away
+  std::string detail;    // what differed
+};
+
+// Where the wall time of one batch went, and which workers were quarantined in it, for the
+// record like TaskResult's wall time and worker: never part of a result, and free to differ
+// between two evaluations of the same batch. Times are seconds; summed ones add up over
+// tasks, so with several workers they exceed the batch's wall time.
 struct BatchStats {
   double dispatch_s = 0.0;    // the master sending tasks
   double queueing_s = 0.0;    // summed over sendings a worker began: sent until it began
@@ -35,6 +43,7 @@ struct BatchStats {
   int tasks_resent = 0;       // sendings beyond each task's first, backups excluded
   int backups_sent = 0;       // second copies of slow tasks sent to idle workers
   int backups_won = 0;        // backups whose result was accepted before the original's
+  std::vector<WorkerQuarantine> quarantines;  // workers quarantined during the batch
 };
 
 // Evaluates a batch of candidates of one objective. Implementations (a local thread pool,

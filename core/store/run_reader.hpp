@@ -21,6 +21,8 @@ class RunReader {
   const RunSummary& summary() const { return contents_.summary; }
   // Every committed generation with its evaluations, in order.
   const std::vector<GenerationRecord>& history() const { return contents_.generations; }
+  // The workers evaluator.verify quarantined, by generation.
+  const std::vector<QuarantineRecord>& quarantines() const { return contents_.quarantines; }
   int schema_version() const { return contents_.schema_version; }
   bool checksums_verified() const { return contents_.checksums; }
 

@@ -5,6 +5,7 @@
 
 #include "core/json/json_number.hpp"
 #include "core/store/bad_store_error.hpp"
+#include "core/store/quarantine_records.hpp"
 #include "core/store/run_reader.hpp"
 #include "core/store/sqlite_transaction.hpp"
 #include "core/store/store_schema.hpp"
@@ -235,6 +236,7 @@ void SqliteRunStore::commit(const GenerationRecord& generation, const RunSummary
         .bind(9, std::int64_t{batch.backups_won})
         .bind(10, std::int64_t{generation.generation});
     update_timing_->run();
+    store_quarantines(*database_, generation.generation, batch.quarantines);
   }
   store_generation_checksum(*database_, generation.generation);
   update_run(summary);

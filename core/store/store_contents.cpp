@@ -474,6 +474,10 @@ StoreContents load_store_contents(const sqlite::Database& database, FileCheck ch
     read_evaluations(database, contents, expected_evaluations);
     check_checksums(database, checksums, contents.schema_version);
     check_run_against_history(database, contents);
+    std::vector<std::size_t> candidates;
+    for (const GenerationRecord& g : contents.generations)
+      candidates.push_back(g.evaluations.size());
+    contents.quarantines = load_quarantines(database, candidates);
   } catch (const sqlite::Error& e) {
     // The statements are this build's own, so a failure to prepare or run them on an intact
     // file means the file no longer holds the layout it declares.

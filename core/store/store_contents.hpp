@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "core/store/quarantine_records.hpp"
 #include "core/store/run_store.hpp"
 #include "core/store/sqlite_database.hpp"
 
@@ -24,6 +25,7 @@ struct StoreContents {
   StoredRun run;
   RunSummary summary;
   std::vector<GenerationRecord> generations;
+  std::vector<QuarantineRecord> quarantines;  // quarantine_records.hpp
 };
 
 // How much of SQLite's own checking to run first: quick_check (pages, records, free list) or

@@ -37,6 +37,9 @@ int check_command(const CheckArgs& args) {
         "above only\n",
         reader.schema_version());
   }
+  if (!reader.quarantines().empty()) {
+    fmt::print("{} quarantined worker(s), each row's checksum ok\n", reader.quarantines().size());
+  }
   fmt::print("sound\n");
   return 0;
 }

@@ -38,13 +38,35 @@ void print_timing(const std::vector<store::GenerationRecord>& history) {
   }
 }
 
+// The workers evaluator.verify found computing wrong, and at which candidate.
+void print_quarantines(const std::vector<store::QuarantineRecord>& quarantines) {
+  if (quarantines.empty()) return;
+  fmt::print("quarantined workers (their results were computed again)\n");
+  for (const store::QuarantineRecord& q : quarantines) {
+    fmt::print("  generation {} candidate {}: {}: {}\n", q.generation, q.candidate, q.worker,
+               q.detail);
+  }
+}
+
 }  // namespace
 
 int show_command(const ShowArgs& args) {
   const store::RunReader reader(args.directory);
   const store::RunSummary& summary = reader.summary();
   if (args.json) {
-    std::cout << store::to_json(summary).dump(2) << '\n';
+    nlohmann::json json = store::to_json(summary);
+    // Only when there are any: the summary of a run without them stays what it was.
+    if (!reader.quarantines().empty()) {
+      nlohmann::json quarantines = nlohmann::json::array();
+      for (const store::QuarantineRecord& q : reader.quarantines()) {
+        quarantines.push_back({{"generation", q.generation},
+                               {"candidate", q.candidate},
+                               {"worker", q.worker},
+                               {"detail", q.detail}});
+      }
+      json["quarantines"] = quarantines;
+    }
+    std::cout << json.dump(2) << '\n';
     return 0;
   }
   fmt::print("status       {}\ngenerations  {}\nevaluations  {}\n", summary.status,
@@ -57,6 +79,7 @@ int show_command(const ShowArgs& args) {
     }
   }
   print_timing(reader.history());
+  print_quarantines(reader.quarantines());
   return 0;
 }
 

@@ -23,16 +23,19 @@ nlohmann::json optional_number(const std::optional<double>& value) {
 }
 
 nlohmann::json to_json(const RunStatus& run) {
-  return {{"directory", run.directory.string()},
-          {"state", run.state},
-          {"generations", run.generations},
-          {"planned_generations", run.planned_generations},
-          {"best_fitness", optional_number(run.best_fitness)},
-          {"evaluations", run.evaluations},
-          {"evaluations_per_s", json_number(run.evaluations_per_s)},
-          {"eta_s", json_number(run.eta_s)},
-          {"workers_seen",
-           run.workers_seen ? nlohmann::json(*run.workers_seen) : nlohmann::json(nullptr)}};
+  nlohmann::json json = {{"directory", run.directory.string()},
+                         {"state", run.state},
+                         {"generations", run.generations},
+                         {"planned_generations", run.planned_generations},
+                         {"best_fitness", optional_number(run.best_fitness)},
+                         {"evaluations", run.evaluations},
+                         {"evaluations_per_s", json_number(run.evaluations_per_s)},
+                         {"eta_s", json_number(run.eta_s)},
+                         {"workers_seen", run.workers_seen ? nlohmann::json(*run.workers_seen)
+                                                           : nlohmann::json(nullptr)}};
+  // Only when there are any, like `show --json`.
+  if (!run.quarantined.empty()) json["quarantined"] = run.quarantined;
+  return json;
 }
 
 nlohmann::json to_json(const SweepStatus& sweep) {
@@ -65,6 +68,9 @@ std::string text_of(const RunStatus& run) {
   text += fmt::format("\nETA          {}\n", format_duration(run.eta_s));
   if (run.workers_seen) {
     text += fmt::format("workers      {} in the last generation\n", *run.workers_seen);
+  }
+  for (const std::string& worker : run.quarantined) {
+    text += fmt::format("quarantined  {}\n", worker);
   }
   return text;
 }

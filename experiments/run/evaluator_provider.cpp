@@ -62,6 +62,12 @@ std::vector<config::FieldSpec> evaluator_keys() {
       presentation(real("evaluator.backup_after", 2.0, at_least(1), at_most(1000), "",
                         "A task has stalled once it has run this many times the median "
                         "evaluation of its generation so far, and two leases.")),
+      presentation(real("evaluator.verify", 0.0, at_least(0), at_most(1), "",
+                        "Fraction of DDS results computed a second time, on another worker (in "
+                        "the master when there is none), chosen from (seed, generation, "
+                        "candidate); a worker whose result the master contradicts is "
+                        "quarantined for the run and its results of the generation computed "
+                        "again.")),
   };
 }
 
@@ -143,7 +149,8 @@ std::unique_ptr<Evaluator> EvaluatorProvider::make(const config::Config& config,
     return std::make_unique<LocalEvaluator>(*problem.objective, jobs_);
   }
 #ifdef EVOCPG_WITH_DDS
-  const dist::DdsEvaluatorOptions options = dist::DdsEvaluatorOptions::from_config(config);
+  dist::DdsEvaluatorOptions options = dist::DdsEvaluatorOptions::from_config(config);
+  options.verifier = problem.objective.get();
   // A run on another domain, configuration or lease than the first has a pool of its own.
   return std::make_unique<dist::DdsEvaluator>(config, problem.objective->failure_fitness(), options,
                                               pool_ && pool_->serves(options) ? pool_ : nullptr);

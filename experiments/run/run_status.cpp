@@ -95,6 +95,9 @@ RunStatus read_run_status(const std::filesystem::path& directory) {
   if (!reader.history().empty() && reader.history().back().timing) {
     status.workers_seen = reader.history().back().timing->batch.workers_seen;
   }
+  for (const store::QuarantineRecord& q : reader.quarantines()) {
+    status.quarantined.push_back(q.worker + " (generation " + std::to_string(q.generation) + ")");
+  }
   return status;
 }
 

@@ -24,6 +24,8 @@ struct RunStatus {
   double eta_s = 0.0;               // eta_seconds() of the committed generations; NaN: unknown
   std::optional<int> workers_seen;  // in the last generation, when the store recorded it
   std::vector<double> generation_times;  // wall time of each committed generation
+  // Workers evaluator.verify quarantined, "worker (generation G)", in order.
+  std::vector<std::string> quarantined;
 };
 
 // A sweep directory (summary.csv and one run directory per point, experiments/run/sweep.hpp).

@@ -12,6 +12,7 @@ target_compile_definitions(evocpg_dist_test_support PRIVATE
   EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 evocpg_add_test(dist_unit_tests SOURCES protocol_test.cpp task_losses_test.cpp task_scheduler_test.cpp
+                                        verification_test.cpp
                 LIBS evocpg_dist evocpg_experiments LABEL unit THREADED)
 
 # A worker whose objective kills its own process on a marked candidate, like an objective
@@ -28,7 +29,7 @@ target_link_libraries(dist_plain_reader PRIVATE evocpg_dist evocpg_warnings evoc
 evocpg_add_test(dist_integration_tests
                 SOURCES failure_policy_test.cpp isolation_test.cpp cli_dds_test.cpp
                         across_hosts_test.cpp stop_signal_test.cpp churn_test.cpp churn.cpp
-                        security_test.cpp
+                        security_test.cpp verify_test.cpp
                 LIBS evocpg_dist_test_support evocpg_store_test_support
                      nlohmann_json::nlohmann_json
                 LABEL integration THREADED

@@ -1,10 +1,13 @@
-// dist_crashing_worker [--domain D] [--slots N] [--slow-ms T]: an `evocpg worker` (same
-// DdsWorker, same objectives) except that a candidate whose first value is crash_marker
-// aborts the process, and that each evaluation takes T ms longer. The tests use it to have
-// one task fail on every worker that takes it, and to have a slow machine in the pool.
+// dist_crashing_worker [--domain D] [--slots N] [--slow-ms T] [--corrupt 1]: an `evocpg
+// worker` (same DdsWorker, same objectives) except that a candidate whose first value is
+// crash_marker aborts the process, that each evaluation takes T ms longer, and with
+// --corrupt that every fitness it returns is one ulp off. The tests use it to have one task
+// fail on every worker that takes it, to have a slow machine in the pool, and a faulty (or
+// lying) one for evaluator.verify to find.
 #include <signal.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 #include <thread>
@@ -18,19 +21,25 @@ namespace {
 
 class CrashingObjective final : public evocpg::Objective {
  public:
-  CrashingObjective(std::unique_ptr<evocpg::Objective> inner, std::chrono::milliseconds slowness)
-      : inner_(std::move(inner)), slowness_(slowness) {}
+  CrashingObjective(std::unique_ptr<evocpg::Objective> inner, std::chrono::milliseconds slowness,
+                    bool corrupt)
+      : inner_(std::move(inner)), slowness_(slowness), corrupt_(corrupt) {}
   evocpg::Evaluation evaluate(std::span<const double> values, std::uint64_t seed,
                               const evocpg::Cancellation& cancellation) const override {
     if (!values.empty() && values[0] == evocpg::testing::crash_marker) std::abort();
     std::this_thread::sleep_for(slowness_);
-    return inner_->evaluate(values, seed, cancellation);
+    evocpg::Evaluation evaluation = inner_->evaluate(values, seed, cancellation);
+    if (corrupt_) {
+      evaluation.fitness = std::nextafter(evaluation.fitness, HUGE_VAL);
+    }
+    return evaluation;
   }
   double failure_fitness() const override { return inner_->failure_fitness(); }
 
  private:
   std::unique_ptr<evocpg::Objective> inner_;
   std::chrono::milliseconds slowness_;
+  bool corrupt_;
 };
 
 }  // namespace
@@ -42,16 +51,18 @@ int main(int argc, char** argv) {
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
   evocpg::dist::DdsWorkerOptions options;
   std::chrono::milliseconds slowness{0};
+  bool corrupt = false;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     if (flag == "--domain") options.domain = std::stoi(argv[i + 1]);
     if (flag == "--slots") options.slots = std::stoi(argv[i + 1]);
     if (flag == "--slow-ms") slowness = std::chrono::milliseconds(std::stoi(argv[i + 1]));
+    if (flag == "--corrupt") corrupt = std::string(argv[i + 1]) == "1";
   }
   evocpg::dist::DdsWorker worker(options, evocpg::evocpg_schema(),
-                                 [slowness](const evocpg::config::Config& config) {
+                                 [slowness, corrupt](const evocpg::config::Config& config) {
                                    return std::make_unique<CrashingObjective>(
-                                       evocpg::make_problem(config).objective, slowness);
+                                       evocpg::make_problem(config).objective, slowness, corrupt);
                                  });
   std::jthread waiter([&worker, stop_signals] {
     int signal = 0;

@@ -121,6 +121,11 @@ ChildProcess start_slow_worker(int domain, const std::filesystem::path& log_file
       log_file);
 }
 
+ChildProcess start_corrupt_worker(int domain, const std::filesystem::path& log_file) {
+  return ChildProcess(crashing_worker_executable(),
+                      {"--domain", std::to_string(domain), "--corrupt", "1"}, log_file);
+}
+
 pid_t pid_of_worker(const std::string& worker_id) {
   const auto last = worker_id.rfind('-');
   const auto before = worker_id.rfind('-', last - 1);

@@ -66,6 +66,10 @@ ChildProcess start_crashing_worker(int domain, const std::filesystem::path& log_
 ChildProcess start_slow_worker(int domain, const std::filesystem::path& log_file,
                                std::chrono::milliseconds slowness);
 
+// A worker of the same build whose every fitness is one ulp off: a faulty host, or one that
+// lies.
+ChildProcess start_corrupt_worker(int domain, const std::filesystem::path& log_file);
+
 // The pid in a worker id ("<host>-<pid>-<random>").
 pid_t pid_of_worker(const std::string& worker_id);
 

@@ -6,7 +6,7 @@ target_compile_definitions(evocpg_store_test_support PRIVATE
   EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 evocpg_add_test(store_tests SOURCES sqlite_run_store_test.cpp
-                                     run_lock_test.cpp
+                                     run_lock_test.cpp quarantine_records_test.cpp
                 LIBS evocpg_store_test_support SQLite::SQLite3)
 
 evocpg_add_test(store_cli_tests SOURCES kill_resume_test.cpp store_cli_test.cpp sweep_test.cpp

@@ -51,7 +51,8 @@ store::GenerationRecord generation(int number) {
                   .workers_seen = 2 + number,
                   .tasks_resent = 1,
                   .backups_sent = 3,
-                  .backups_won = 2};
+                  .backups_won = 2,
+                  .quarantines = {}};
   g.timing = timing;
   for (std::size_t i = 0; i < 3; ++i) {
     store::EvaluationRecord e;
