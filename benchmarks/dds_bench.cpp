@@ -4,21 +4,27 @@
 //   overhead:   one worker, one slot: the full cycle master -> worker -> master per task
 //               (`--security`: with DDS Security, a set of `evocpg security init` in /tmp)
 //   requeue:    SIGKILL of a worker holding a task until the master re-queues it
+//   verify:     what evaluator.verify costs at F = 0.05 and 0.2 against 0, in alternation
+//               (`dist_bench verify [ROUNDS]`): two workers, batches of the sleep objective
+//               (10-30 ms a task, 64 a batch) and of the null objective
 // `dist_bench overhead [REPEATS] [--security]` runs only the overhead line, REPEATS times (1),
 // so that two builds, or security off and on, can be compared in alternation.
 #include <signal.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "core/dist/dds_evaluator.hpp"
 #include "core/dist/security_authority.hpp"
@@ -140,9 +146,95 @@ void kill_to_requeue(double lease_s) {
   }
 }
 
+// Wall time of `batches` batches of `tasks` on two workers at verify fraction `fraction`, and
+// the master's CPU per task.
+struct VerifyCost {
+  double wall_s = 0.0;
+  double master_cpu_us = 0.0;
+  int verified = 0;
+};
+
+VerifyCost verify_cost(const config::Config& config, double fraction, std::size_t tasks,
+                       int batches) {
+  const int domain = use_loopback_domain();
+  const Problem problem = make_problem(config);
+  int verified = 0;
+  dist::DdsEvaluatorOptions options;
+  options.domain = domain;
+  options.min_workers = 2;
+  options.verify = fraction;
+  options.verifier = problem.objective.get();
+  options.on_event = [&](const dist::DdsEvent& event) {
+    if (event.kind == dist::DdsEventKind::result_verified) ++verified;
+  };
+  dist::DdsEvaluator evaluator(config, problem.objective->failure_fitness(), options);
+  std::vector<ChildProcess> processes;
+  for (int i = 0; i < 2; ++i) {
+    processes.push_back(start_worker(domain, fs::temp_directory_path() / "evocpg-bench.log"));
+  }
+  evaluator.evaluate(spread_tasks(config, 64, 0), Cancellation::never());  // joins, warm caches
+  verified = 0;
+  const double cpu_start = process_cpu_s();
+  const auto start = Clock::now();
+  for (int b = 1; b <= batches; ++b) {
+    evaluator.evaluate(spread_tasks(config, tasks, static_cast<std::uint64_t>(b)),
+                       Cancellation::never());
+  }
+  VerifyCost cost;
+  cost.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  cost.master_cpu_us = 1e6 * (process_cpu_s() - cpu_start) /
+                       static_cast<double>(tasks * static_cast<std::size_t>(batches));
+  cost.verified = verified;
+  return cost;
+}
+
+double median_of(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+void verify_rounds(int rounds) {
+  const config::Config sleep =
+      config::Config::load(std::string(EVOCPG_SOURCE_DIR) + "/configs/benchmarks/sleep.yaml",
+                           {"sleep.min_ms=10", "sleep.max_ms=30"}, evocpg::evocpg_schema());
+  const config::Config null = null_objective();
+  const std::vector<double> fractions{0.0, 0.05, 0.2};
+  std::map<double, std::vector<double>> sleep_ratio;
+  std::map<double, std::vector<double>> null_ratio;
+  for (int round = 0; round < rounds; ++round) {
+    std::map<double, VerifyCost> sleeping;
+    std::map<double, VerifyCost> nulls;
+    for (const double f : fractions) {
+      sleeping[f] = verify_cost(sleep, f, 64, 5);
+      nulls[f] = verify_cost(null, f, 2000, 1);
+      std::printf(
+          "round %d, verify %.2f: sleep objective %.3f s for 5 x 64 tasks (%d verified); null "
+          "objective %.1f us per task (%d verified), master CPU %.1f us per task\n",
+          round, f, sleeping[f].wall_s, sleeping[f].verified, 1e6 * nulls[f].wall_s / 2000.0,
+          nulls[f].verified, nulls[f].master_cpu_us);
+      std::fflush(stdout);
+    }
+    for (const double f : {0.05, 0.2}) {
+      sleep_ratio[f].push_back(sleeping[f].wall_s / sleeping[0.0].wall_s);
+      null_ratio[f].push_back(nulls[f].wall_s / nulls[0.0].wall_s);
+    }
+  }
+  for (const double f : {0.05, 0.2}) {
+    std::printf(
+        "verify %.2f against 0, medians of %d rounds: sleep objective x%.3f, null objective "
+        "x%.3f\n",
+        f, rounds, median_of(sleep_ratio[f]), median_of(null_ratio[f]));
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "verify") {
+    verify_rounds(argc > 2 ? std::atoi(argv[2]) : 5);
+    return 0;
+  }
   if (argc > 1 && std::string(argv[1]) == "overhead") {
     const int repeats = argc > 2 ? std::atoi(argv[2]) : 1;
     const bool secure = argc > 3 && std::string(argv[3]) == "--security";

@@ -10,6 +10,7 @@
 #include <exception>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -56,7 +57,15 @@ struct RemoteWorker {
   std::uint32_t slots = 1;
   bool matched = false;
   std::set<std::string> runs;
+  // The participant that announced the worker. With DDS Security, whose participants are
+  // authenticated, a start notice or result naming the worker counts only from it: another
+  // worker of the CA cannot answer in its name.
+  std::optional<dds_guid_t> participant;
 };
+
+bool same_guid(const dds_guid_t& a, const dds_guid_t& b) {
+  return std::equal(std::begin(a.v), std::end(a.v), std::begin(b.v));
+}
 
 }  // namespace
 
@@ -318,8 +327,9 @@ class DdsPool::Impl {
   bool handle_everything(int triggered) {
     // Start notices and results before worker losses: what a lost worker said before it
     // went decides which of its tasks it had started.
-    handle_start_notices();
-    handle_results();
+    handle_unverified();
+    handle_start_notices(Thread::driving);
+    handle_results(Thread::driving);
     handle_states();
     if (triggered < 0 || static_cast<std::size_t>(triggered) > triggered_.size()) {
       refresh_matches();
@@ -349,8 +359,10 @@ class DdsPool::Impl {
           return;
         }
       }
-      handle_start_notices();
-      handle_results();
+      handle_start_notices(Thread::receiving);
+      handle_results(Thread::receiving);
+      // What came from writers not seen before waits for the driver, which can look them up.
+      if (!unverified_.empty()) wake_.trigger();
       const bool others_done = dispatch_batches(Clock::now());
       if (driver_->scheduler.remaining() == 0) wake_.trigger();
       lock.unlock();
@@ -457,7 +469,7 @@ class DdsPool::Impl {
     take_all<evocpg_dds_WorkerState>(state_reader_.get(), [&](const evocpg_dds_WorkerState& state,
                                                               const dds_sample_info_t& info) {
       if (info.instance_state == DDS_IST_ALIVE) {
-        if (info.valid_data) update(state, info.instance_handle);
+        if (info.valid_data) update(state, info.instance_handle, info.publication_handle);
         return;
       }
       const auto found = worker_of_instance_.find(info.instance_handle);
@@ -472,12 +484,17 @@ class DdsPool::Impl {
     });
   }
 
-  void update(const evocpg_dds_WorkerState& state, dds_instance_handle_t instance) {
+  void update(const evocpg_dds_WorkerState& state, dds_instance_handle_t instance,
+              dds_instance_handle_t publication) {
     const std::string id = state.worker_id;
     auto found = workers_.find(id);
     if (found == workers_.end()) {
-      if (!admit_worker(state, instance)) return;
+      if (!admit_worker(state, instance, publication)) return;
       found = workers_.find(id);
+    } else if (!sent_by(found->second, state_reader_.get(), publication)) {
+      spdlog::warn("pool {}: ignoring a state of worker {} written by another participant", id_,
+                   id);
+      return;
     }
     RemoteWorker& worker = found->second;
     std::set<std::string> listed;
@@ -499,7 +516,8 @@ class DdsPool::Impl {
   }
 
   // A worker new to the pool: its task writer, once it is known to compute as we do.
-  bool admit_worker(const evocpg_dds_WorkerState& state, dds_instance_handle_t instance) {
+  bool admit_worker(const evocpg_dds_WorkerState& state, dds_instance_handle_t instance,
+                    dds_instance_handle_t publication) {
     const std::string id = state.worker_id;
     std::string refusal;
     if (state.protocol_version != protocol_version) {
@@ -522,6 +540,8 @@ class DdsPool::Impl {
     }
     RemoteWorker worker;
     worker.slots = state.slots;
+    if (!options_.security.empty())
+      worker.participant = participant_of(state_reader_.get(), publication);
     worker.publisher = create_publisher(participant_.participant.get(), worker_partition(id_, id));
     worker.writer = create_queue_writer(worker.publisher.get(), topics_.task.get());
     check(dds_set_status_mask(worker.writer.get(), DDS_PUBLICATION_MATCHED_STATUS),
@@ -558,11 +578,88 @@ class DdsPool::Impl {
     check(dds_get_publication_matched_status(writer, &status),
           "dds_get_publication_matched_status");
     RemoteWorker& worker = workers_.at(id);
-    worker.matched = status.current_count > 0;
+    worker.matched = status.current_count > 0 && matched_by_its_participant(worker, status);
     for (auto& [run_id, run] : runs_) {
       if (run->scheduler.has_worker(id))
         run->scheduler.set_matched(id, worker.matched, Clock::now());
     }
+  }
+
+  // Whether the worker's own task reader is among those the writer matched. Another worker of
+  // the CA may read its partition too (its permissions allow every worker's), and tasks
+  // sent once that one matched would reach it and not the worker.
+  bool matched_by_its_participant(const RemoteWorker& worker,
+                                  const dds_publication_matched_status_t& status) {
+    if (!worker.participant) return true;
+    std::vector<dds_instance_handle_t> readers(status.current_count + 8);
+    const dds_return_t count =
+        check(dds_get_matched_subscriptions(worker.writer.get(), readers.data(), readers.size()),
+              "dds_get_matched_subscriptions");
+    const auto listed = std::min(static_cast<std::size_t>(count), readers.size());
+    for (std::size_t i = 0; i < listed; ++i) {
+      dds_builtintopic_endpoint_t* reader =
+          dds_get_matched_subscription_data(worker.writer.get(), readers[i]);
+      if (reader == nullptr) continue;
+      const bool its_own = same_guid(reader->participant_key, *worker.participant);
+      dds_builtintopic_free_endpoint(reader);
+      if (its_own) return true;
+    }
+    return false;
+  }
+
+  // The participant of a writer `reader` has matched, once per writer.
+  std::optional<dds_guid_t> participant_of(dds_entity_t reader, dds_instance_handle_t writer) {
+    if (const auto known = participant_of_writer_.find(writer);
+        known != participant_of_writer_.end()) {
+      return known->second;
+    }
+    dds_builtintopic_endpoint_t* endpoint = dds_get_matched_publication_data(reader, writer);
+    if (endpoint == nullptr) return std::nullopt;
+    const dds_guid_t participant = endpoint->participant_key;
+    dds_builtintopic_free_endpoint(endpoint);
+    participant_of_writer_.emplace(writer, participant);
+    return participant;
+  }
+
+  // Whether a sample `reader` took from `writer` comes from the participant that announced
+  // `worker`; always without DDS Security, where nobody is authenticated. Only a driving
+  // thread may ask Cyclone for a writer it has not seen: its receive thread, delivering the
+  // sample, holds locks that the lookup would take in another order.
+  enum class Thread { driving, receiving };
+  enum class Authorship { genuine, forged, unknown };
+  Authorship authorship(const RemoteWorker& worker, dds_entity_t reader,
+                        dds_instance_handle_t writer, Thread thread) {
+    if (!worker.participant) return Authorship::genuine;
+    std::optional<dds_guid_t> participant;
+    if (const auto known = participant_of_writer_.find(writer);
+        known != participant_of_writer_.end()) {
+      participant = known->second;
+    } else if (thread == Thread::receiving) {
+      return Authorship::unknown;
+    } else {
+      participant = participant_of(reader, writer);
+    }
+    return participant && same_guid(*participant, *worker.participant) ? Authorship::genuine
+                                                                       : Authorship::forged;
+  }
+
+  bool sent_by(const RemoteWorker& worker, dds_entity_t reader, dds_instance_handle_t writer) {
+    return authorship(worker, reader, writer, Thread::driving) == Authorship::genuine;
+  }
+
+  // Of a start notice or result naming `worker_id`, from `writer`: a worker of the CA posing
+  // as another is dropped. A name the pool does not know is left to the schedulers.
+  Authorship authorship_of(const char* worker_id, dds_entity_t reader, dds_instance_handle_t writer,
+                           Thread thread) {
+    const auto worker = workers_.find(worker_id);
+    if (worker == workers_.end()) return Authorship::genuine;
+    const Authorship verdict = authorship(worker->second, reader, writer, thread);
+    if (verdict == Authorship::forged) {
+      spdlog::warn(
+          "pool {}: dropping a sample in the name of worker {} written by another participant", id_,
+          worker_id);
+    }
+    return verdict;
   }
 
   void remove_worker(const std::string& id, DdsEventKind why, const std::string& detail) {
@@ -615,37 +712,91 @@ class DdsPool::Impl {
     return found == runs_.end() ? nullptr : found->second.get();
   }
 
-  void handle_start_notices() {
+  // A start notice or result as the master acts on it, decoded from its sample.
+  struct Arrival {
+    bool is_result = false;
+    std::string worker_id;
+    std::string run_id;
+    std::uint64_t task_id = 0;
+    std::uint32_t attempt = 0;
+    TaskResult result;
+    std::string unreadable;  // why the result could not be decoded
+    dds_entity_t reader = 0;
+    dds_instance_handle_t writer = 0;
+    Clock::time_point taken;  // since when the master is at it
+  };
+
+  template <class Sample>
+  static Arrival arrival_of(const Sample& sample, dds_entity_t reader,
+                            const dds_sample_info_t& info) {
+    Arrival arrival;
+    arrival.worker_id = sample.worker_id;
+    arrival.run_id = sample.run_id;
+    arrival.task_id = sample.task_id;
+    arrival.attempt = sample.attempt;
+    arrival.reader = reader;
+    arrival.writer = info.publication_handle;
+    arrival.taken = Clock::now();
+    return arrival;
+  }
+
+  void handle_start_notices(Thread thread) {
     take_all<evocpg_dds_TaskStarted>(
         started_reader_.get(),
         [&](const evocpg_dds_TaskStarted& sample, const dds_sample_info_t& info) {
           if (!info.valid_data) return;
-          if (Run* run = run_named(sample.run_id)) {
-            run->scheduler.started(sample.worker_id, sample.task_id, sample.attempt, Clock::now());
-          }
+          Arrival arrival = arrival_of(sample, started_reader_.get(), info);
+          arrive(std::move(arrival), thread);
         });
   }
 
-  void handle_results() {
+  void handle_results(Thread thread) {
     take_all<evocpg_dds_Result>(
         result_reader_.get(), [&](const evocpg_dds_Result& sample, const dds_sample_info_t& info) {
           if (!info.valid_data) return;
-          if (Run* run = run_named(sample.run_id)) handle_result(*run, sample);
+          Arrival arrival = arrival_of(sample, result_reader_.get(), info);
+          arrival.is_result = true;
+          try {
+            arrival.result = to_task_result(sample);
+          } catch (const std::invalid_argument& e) {
+            arrival.unreadable = e.what();
+          }
+          arrive(std::move(arrival), thread);
         });
   }
 
-  void handle_result(Run& run, const evocpg_dds_Result& sample) {
-    const auto now = Clock::now();
-    TaskResult result;
-    try {
-      result = to_task_result(sample);
-    } catch (const std::invalid_argument& e) {
-      run.scheduler.unreadable_result(sample.worker_id, sample.task_id, sample.attempt, e.what(),
-                                      now);
-      return;
+  // Those the receive thread took from writers it could not look up, in arrival order.
+  void handle_unverified() {
+    std::vector<Arrival> arrivals = std::exchange(unverified_, {});
+    for (Arrival& arrival : arrivals) {
+      arrival.taken = Clock::now();
+      arrive(std::move(arrival), Thread::driving);
     }
-    run.scheduler.result(sample.worker_id, sample.task_id, sample.attempt, std::move(result), now);
-    run.accounting.add_collection(Clock::now() - now);
+  }
+
+  void arrive(Arrival arrival, Thread thread) {
+    switch (authorship_of(arrival.worker_id.c_str(), arrival.reader, arrival.writer, thread)) {
+      case Authorship::forged:
+        return;
+      case Authorship::unknown:
+        unverified_.push_back(std::move(arrival));
+        return;
+      case Authorship::genuine:
+        break;
+    }
+    Run* run = run_named(arrival.run_id);
+    if (run == nullptr) return;
+    const auto now = Clock::now();
+    if (!arrival.is_result) {
+      run->scheduler.started(arrival.worker_id, arrival.task_id, arrival.attempt, now);
+    } else if (!arrival.unreadable.empty()) {
+      run->scheduler.unreadable_result(arrival.worker_id, arrival.task_id, arrival.attempt,
+                                       arrival.unreadable, now);
+    } else {
+      run->scheduler.result(arrival.worker_id, arrival.task_id, arrival.attempt,
+                            std::move(arrival.result), now);
+      run->accounting.add_collection(Clock::now() - arrival.taken);
+    }
   }
 
   DdsEvaluatorOptions options_;
@@ -676,6 +827,8 @@ class DdsPool::Impl {
   std::map<std::string, RemoteWorker> workers_;
   std::vector<dds_attach_t> triggered_;  // what the last wait woke for
   std::map<dds_instance_handle_t, std::string> worker_of_instance_;
+  std::map<dds_instance_handle_t, dds_guid_t> participant_of_writer_;
+  std::vector<Arrival> unverified_;
   std::set<std::string> refused_;
 };
 

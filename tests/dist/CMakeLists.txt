@@ -21,10 +21,10 @@ add_executable(dist_crashing_worker crashing_worker.cpp)
 target_link_libraries(dist_crashing_worker PRIVATE evocpg_dist evocpg_experiments evocpg_warnings
                                                    evocpg_fp)
 
-# A participant without a certificate that reads every topic of the protocol: what an
-# eavesdropper on the network receives.
-add_executable(dist_plain_reader plain_reader.cpp)
-target_link_libraries(dist_plain_reader PRIVATE evocpg_dist evocpg_warnings evocpg_fp)
+# A participant outside the pool that reads every topic of the protocol (what an eavesdropper
+# on the network receives) and, with a worker's certificate, answers in other workers' names.
+add_executable(dist_eavesdropper eavesdropper.cpp)
+target_link_libraries(dist_eavesdropper PRIVATE evocpg_dist evocpg_warnings evocpg_fp)
 
 evocpg_add_test(dist_integration_tests
                 SOURCES failure_policy_test.cpp isolation_test.cpp cli_dds_test.cpp
@@ -35,7 +35,7 @@ evocpg_add_test(dist_integration_tests
                 LABEL integration THREADED
                 HEAVY DdsExperiment.Table1EqualsTheLocalOne
                       StopSignal.SigtermEndsADdsRunWhoseWorkersAreAllGoneWithinASecond)
-add_dependencies(dist_integration_tests evocpg dist_crashing_worker dist_plain_reader)
+add_dependencies(dist_integration_tests evocpg dist_crashing_worker dist_eavesdropper)
 
 # The soak test: EVOCPG_SOAK_SECONDS (1200) of worker churn and master kills, then the local
 # reference; past ctest's default 1500 s limit.

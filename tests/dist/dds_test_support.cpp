@@ -43,8 +43,8 @@ std::filesystem::path crashing_worker_executable() {
   return std::filesystem::path(EVOCPG_BINARY_DIR) / "tests" / "dist" / "dist_crashing_worker";
 }
 
-std::filesystem::path plain_reader_executable() {
-  return std::filesystem::path(EVOCPG_BINARY_DIR) / "tests" / "dist" / "dist_plain_reader";
+std::filesystem::path eavesdropper_executable() {
+  return std::filesystem::path(EVOCPG_BINARY_DIR) / "tests" / "dist" / "dist_eavesdropper";
 }
 
 ChildProcess::ChildProcess(const std::filesystem::path& executable,

@@ -34,7 +34,7 @@ class DdsTest : public ::testing::Test {
 
 std::filesystem::path evocpg_executable();
 std::filesystem::path crashing_worker_executable();
-std::filesystem::path plain_reader_executable();
+std::filesystem::path eavesdropper_executable();
 
 // A child process, SIGKILLed and reaped when it goes away unless it was waited for.
 class ChildProcess {

@@ -139,12 +139,15 @@ TEST_F(Security, WorkersWithoutACertificateOrOfAnotherCaAreNeverAdmitted) {
   }
 }
 
-// What `dist_plain_reader` (no certificate) received from one master and its worker; nothing
-// is asserted here.
-std::string eavesdrop(int domain, const fs::path& security, const fs::path& logs,
+// What `dist_eavesdropper ARGUMENTS` received while a master of `security` (none when
+// empty) and its worker computed runs, each generation equal to the local one.
+std::string eavesdrop(int domain, const fs::path& security,
+                      const std::vector<std::string>& arguments, const fs::path& logs,
                       const std::string& name) {
-  const fs::path reader_log = logs / (name + "-reader.log");
-  ChildProcess reader(plain_reader_executable(), {"--domain", std::to_string(domain)}, reader_log);
+  const fs::path reader_log = logs / (name + "-eavesdropper.log");
+  std::vector<std::string> words{"--domain", std::to_string(domain)};
+  words.insert(words.end(), arguments.begin(), arguments.end());
+  ChildProcess reader(eavesdropper_executable(), words, reader_log);
   EXPECT_TRUE(wait_for_text(reader_log, "reading", std::chrono::seconds(30)));
   const auto reader_up = Clock::now();
   {
@@ -159,6 +162,7 @@ std::string eavesdrop(int domain, const fs::path& security, const fs::path& logs
     const auto started = Clock::now();
     ChildProcess worker = start_worker(domain, logs / (name + "-worker.log"), 2, security);
     evaluate_until(evaluator, config, started, std::chrono::seconds(0));
+    // The eavesdropper had every chance the worker had, five times over.
     evaluate_until(evaluator, config, reader_up, 5 * join_latency(events, started));
   }
   reader.signal(SIGTERM);
@@ -167,17 +171,30 @@ std::string eavesdrop(int domain, const fs::path& security, const fs::path& logs
 }
 
 TEST_F(Security, AReaderWithoutACertificateReceivesNothing) {
-  // Without security the same reader receives the run's announcement and its tasks: it
-  // would see them if DDS Security let it.
-  const std::string open = eavesdrop(domain_, {}, logs_, "open");
+  // Without security the same reader receives the run's announcement, its tasks and its
+  // results: it would see them if DDS Security let it.
+  const std::string open = eavesdrop(domain_, {}, {}, logs_, "open");
   EXPECT_EQ(open.find("received 0 tasks"), std::string::npos) << open;
   EXPECT_EQ(open.find(" 0 announcements"), std::string::npos) << open;
+  EXPECT_EQ(open.find(" 0 results"), std::string::npos) << open;
 
   const int secure_domain = domain_ % 229 + 1;
   const std::string secure =
-      eavesdrop(secure_domain, make_set("set", secure_domain), logs_, "secure");
+      eavesdrop(secure_domain, make_set("set", secure_domain), {}, logs_, "secure");
   EXPECT_NE(secure.find("received 0 tasks, 0 announcements, 0 results"), std::string::npos)
       << secure;
+}
+
+// A worker of the CA may read the tasks sent to others (its permissions allow every
+// worker's partition), but what it answers in their name is dropped: every generation still
+// equals the local one.
+TEST_F(Security, AWorkerOfTheCaCannotAnswerInAnothersName) {
+  const fs::path set = make_set("set", domain_);
+  const std::string forger =
+      eavesdrop(domain_, set, {"--security", set.string(), "--forge", "1"}, logs_, "forger");
+  EXPECT_EQ(forger.find("forged 0"), std::string::npos)
+      << "the forger never answered a task, so the test proves nothing:\n"
+      << forger;
 }
 
 TEST_F(Security, AHostIssuedFromAFreshDirectoryServesRuns) {
