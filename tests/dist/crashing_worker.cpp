@@ -16,6 +16,7 @@
 #include "experiments/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
 #include "tests/dist/crash_marker.hpp"
+#include "tests/dist/sigterm.hpp"
 
 namespace {
 
@@ -45,10 +46,7 @@ class CrashingObjective final : public evocpg::Objective {
 }  // namespace
 
 int main(int argc, char** argv) {
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  const sigset_t stop_signals = evocpg::testing::block_sigterm();
   evocpg::dist::DdsWorkerOptions options;
   std::chrono::milliseconds slowness{0};
   bool corrupt = false;

@@ -16,6 +16,7 @@
 
 #include "core/dist/protocol.hpp"
 #include "core/dist/samples.hpp"
+#include "tests/dist/sigterm.hpp"
 
 namespace {
 
@@ -39,10 +40,7 @@ void forge(dds_entity_t writer, const evocpg_dds_Task& task) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  const sigset_t stop_signals = evocpg::testing::block_sigterm();
   int domain = 0;
   std::filesystem::path security;
   bool forging = false;

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <set>
 
 #include "core/dist/dds_evaluator.hpp"
@@ -79,6 +80,31 @@ Clock::duration join_latency(const std::vector<DdsEvent>& events, Clock::time_po
   return std::chrono::seconds(0);
 }
 
+// What a master of `security` (none when empty) on `domain` heard while it computed
+// generations of f1, each equal to the local one, with the one worker `start_member` starts:
+// until that worker has joined, then until `outsiders_up` is five times its join latency
+// ago, so that whatever was up since then had every chance the worker had, five times over.
+struct Served {
+  std::vector<DdsEvent> events;
+  pid_t member = 0;
+};
+Served serve(int domain, const fs::path& security,
+             const std::function<ChildProcess()>& start_member, Clock::time_point outsiders_up) {
+  const config::Config config = paper_f1();
+  Served served;
+  dist::DdsEvaluatorOptions options;
+  options.domain = domain;
+  options.security = security;
+  options.on_event = [&](const DdsEvent& e) { served.events.push_back(e); };
+  dist::DdsEvaluator evaluator(config, make_problem(config).objective->failure_fitness(), options);
+  const auto started = Clock::now();
+  ChildProcess member = start_member();
+  served.member = member.pid();
+  evaluate_until(evaluator, config, started, std::chrono::seconds(0));
+  evaluate_until(evaluator, config, outsiders_up, 5 * join_latency(served.events, started));
+  return served;
+}
+
 TEST_F(Security, SecureDdsRunEqualsTheLocalRunBitForBit) {
   const fs::path set = logs_ / "set";
   const Outcome init =
@@ -112,26 +138,14 @@ TEST_F(Security, WorkersWithoutACertificateOrOfAnotherCaAreNeverAdmitted) {
   ChildProcess foreign = start_worker(domain_, log("foreign"), 2, other_ca);
   ASSERT_TRUE(wait_for_text(log("plain"), "on DDS domain", std::chrono::seconds(30)));
   ASSERT_TRUE(wait_for_text(log("foreign"), "on DDS domain", std::chrono::seconds(30)));
-  const auto outsiders_up = Clock::now();
-
-  const config::Config config = paper_f1();
-  std::vector<DdsEvent> events;
-  dist::DdsEvaluatorOptions options;
-  options.domain = domain_;
-  options.security = set;
-  options.on_event = [&](const DdsEvent& e) { events.push_back(e); };
-  dist::DdsEvaluator evaluator(config, make_problem(config).objective->failure_fitness(), options);
-  const auto started = Clock::now();
-  ChildProcess member = start_worker(domain_, log("member"), 2, set);
-  evaluate_until(evaluator, config, started, std::chrono::seconds(0));
-  // The outsiders had every chance the member had, five times over.
-  evaluate_until(evaluator, config, outsiders_up, 5 * join_latency(events, started));
+  const Served served = serve(
+      domain_, set, [&] { return start_worker(domain_, log("member"), 2, set); }, Clock::now());
 
   std::set<pid_t> heard;
-  for (const DdsEvent& event : events) {
+  for (const DdsEvent& event : served.events) {
     if (!event.worker_id.empty()) heard.insert(pid_of_worker(event.worker_id));
   }
-  EXPECT_EQ(heard, std::set<pid_t>{member.pid()});
+  EXPECT_EQ(heard, std::set<pid_t>{served.member});
   for (const char* outsider : {"plain", "foreign"}) {
     const std::string text = read_text(log(outsider));
     EXPECT_EQ(text.find("joining pool"), std::string::npos) << outsider << ":\n" << text;
@@ -149,22 +163,10 @@ std::string eavesdrop(int domain, const fs::path& security,
   words.insert(words.end(), arguments.begin(), arguments.end());
   ChildProcess reader(eavesdropper_executable(), words, reader_log);
   EXPECT_TRUE(wait_for_text(reader_log, "reading", std::chrono::seconds(30)));
-  const auto reader_up = Clock::now();
-  {
-    const config::Config config = paper_f1();
-    std::vector<DdsEvent> events;
-    dist::DdsEvaluatorOptions options;
-    options.domain = domain;
-    options.security = security;
-    options.on_event = [&](const DdsEvent& e) { events.push_back(e); };
-    dist::DdsEvaluator evaluator(config, make_problem(config).objective->failure_fitness(),
-                                 options);
-    const auto started = Clock::now();
-    ChildProcess worker = start_worker(domain, logs / (name + "-worker.log"), 2, security);
-    evaluate_until(evaluator, config, started, std::chrono::seconds(0));
-    // The eavesdropper had every chance the worker had, five times over.
-    evaluate_until(evaluator, config, reader_up, 5 * join_latency(events, started));
-  }
+  serve(
+      domain, security,
+      [&] { return start_worker(domain, logs / (name + "-worker.log"), 2, security); },
+      Clock::now());
   reader.signal(SIGTERM);
   reader.wait();
   return read_text(reader_log);
@@ -219,16 +221,11 @@ TEST_F(Security, AHostIssuedFromAFreshDirectoryServesRuns) {
   EXPECT_EQ(check.exit_code, 0) << check.output;
   EXPECT_NE(check.output.find("CN=host7,OU=worker,O=evocpg"), std::string::npos) << check.output;
 
-  const config::Config config = paper_f1();
-  std::vector<DdsEvent> events;
-  dist::DdsEvaluatorOptions options;
-  options.domain = domain_;
-  options.security = set;
-  options.on_event = [&](const DdsEvent& e) { events.push_back(e); };
-  dist::DdsEvaluator evaluator(config, make_problem(config).objective->failure_fitness(), options);
-  ChildProcess worker = start_worker(domain_, log("host7-worker"), 2, host);
-  evaluate_until(evaluator, config, Clock::now(), std::chrono::seconds(0));
-  EXPECT_EQ(count_events(events, DdsEventKind::worker_joined), 1u);
+  // Nobody else to wait for.
+  const Served served = serve(
+      domain_, set, [&] { return start_worker(domain_, log("host7-worker"), 2, host); },
+      Clock::time_point{});
+  EXPECT_EQ(count_events(served.events, DdsEventKind::worker_joined), 1u);
 }
 
 // Copies `set` to a directory of its own and breaks it with `damage`.

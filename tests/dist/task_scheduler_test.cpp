@@ -582,5 +582,171 @@ TEST_F(Scheduler, SlotsHeldByAnotherRunOfThePoolAreTaken) {
   EXPECT_EQ(sent[0].worker, "busy");
 }
 
+// evaluator.verify: results computed a second time (TaskScheduler::start_batch).
+
+// The sending of `task` among `sent`.
+Dispatch of_task(const std::vector<Dispatch>& sent, std::size_t task) {
+  const auto found =
+      std::find_if(sent.begin(), sent.end(), [&](const Dispatch& d) { return d.task == task; });
+  EXPECT_NE(found, sent.end()) << "task " << task << " was not sent";
+  return found == sent.end() ? Dispatch{} : *found;
+}
+
+// What the master computed.
+TaskResult verified_result(double fitness, const std::string& worker) {
+  TaskResult result;
+  result.evaluation.fitness = fitness;
+  result.worker = worker;
+  return result;
+}
+
+TEST_F(Scheduler, VerifyAChosenResultWaitsForAnotherWorkerToAgree) {
+  scheduler_.start_batch(1, {true});
+  join("a");
+  join("b");
+  const auto first = dispatch();
+  ASSERT_EQ(first.size(), 1u);
+  answer(first[0], 2.5);
+  EXPECT_EQ(scheduler_.remaining(), 1u) << "one computation is not enough";
+  const auto second = dispatch();
+  ASSERT_EQ(second.size(), 1u);
+  EXPECT_NE(second[0].worker, first[0].worker) << "never its own result's second computation";
+  EXPECT_GT(second[0].attempt, first[0].attempt);
+  answer(second[0], 2.5);
+  ASSERT_EQ(scheduler_.remaining(), 0u);
+  const auto results = scheduler_.take_results();
+  EXPECT_EQ(results[0].evaluation.fitness, 2.5);
+  EXPECT_EQ(results[0].worker, first[0].worker);
+  EXPECT_EQ(count(DdsEventKind::result_verified), 1);
+  EXPECT_EQ(scheduler_.batch_counts().verifications_sent, 1);
+  EXPECT_EQ(scheduler_.batch_counts().resent, 0);
+  EXPECT_TRUE(scheduler_.batch_quarantines().empty());
+}
+
+TEST_F(Scheduler, VerifyWithoutAnotherWorkerTheMasterComputesIt) {
+  scheduler_.start_batch(2, {true, false});
+  join("a");
+  auto sent = dispatch();
+  answer(sent[0], 1.0);
+  sent = dispatch();
+  ASSERT_EQ(sent.size(), 1u) << "the other task, not the check";
+  EXPECT_EQ(sent[0].task, 1u);
+  const auto checks = scheduler_.take_master_checks();
+  ASSERT_EQ(checks.size(), 1u);
+  EXPECT_EQ(checks[0].task, 0u);
+  EXPECT_TRUE(scheduler_.take_master_checks().empty()) << "handed over once";
+  answer(sent[0], 3.0);
+  EXPECT_EQ(scheduler_.remaining(), 1u);
+  scheduler_.master_result(checks[0].task_id, verified_result(1.0, ""), now_);
+  ASSERT_EQ(scheduler_.remaining(), 0u);
+  const auto results = scheduler_.take_results();
+  EXPECT_EQ(results[0].worker, "a") << "the master agreed with a";
+  EXPECT_EQ(scheduler_.batch_counts().checked_in_master, 1);
+  EXPECT_TRUE(scheduler_.batch_quarantines().empty());
+}
+
+// b returns a wrong result for the check of a's: the master settles it, b is quarantined,
+// and the result of b's nobody confirmed is computed again, by a.
+TEST_F(Scheduler, VerifyTheWorkerTheMasterContradictsIsQuarantinedAndItsResultsRedone) {
+  scheduler_.start_batch(3, {true, false, false});
+  join("a");
+  join("b");
+  auto sent = dispatch();
+  ASSERT_EQ(sent.size(), 2u);
+  const Dispatch on_a = of_task(sent, 0);
+  ASSERT_EQ(on_a.worker, "a");
+  answer(of_task(sent, 1), 7.0);  // b's, unverified
+  answer(on_a, 5.0);
+  sent = dispatch();
+  ASSERT_EQ(sent.size(), 2u);
+  EXPECT_EQ(of_task(sent, 2).worker, "a");
+  const Dispatch check = of_task(sent, 0);
+  EXPECT_EQ(check.worker, "b");
+  answer(check, 6.0);  // b lies
+  EXPECT_EQ(count(DdsEventKind::result_mismatch), 1);
+  const auto checks = scheduler_.take_master_checks();
+  ASSERT_EQ(checks.size(), 1u);
+  answer(of_task(sent, 2), 9.0);
+  scheduler_.master_result(checks[0].task_id, verified_result(5.0, ""), now_);
+
+  EXPECT_TRUE(scheduler_.quarantined("b"));
+  EXPECT_FALSE(scheduler_.quarantined("a"));
+  EXPECT_FALSE(scheduler_.has_worker("b"));
+  ASSERT_EQ(scheduler_.batch_quarantines().size(), 1u);
+  EXPECT_EQ(scheduler_.batch_quarantines()[0].worker, "b");
+  EXPECT_EQ(scheduler_.batch_quarantines()[0].task, 0u);
+  EXPECT_NE(scheduler_.batch_quarantines()[0].detail.find("fitness 6 against 5"), std::string::npos)
+      << scheduler_.batch_quarantines()[0].detail;
+  EXPECT_EQ(scheduler_.remaining(), 1u) << "b's result of task 1 is computed again";
+  join("b");
+  EXPECT_FALSE(scheduler_.has_worker("b")) << "quarantined for the rest of the run";
+  sent = dispatch();
+  ASSERT_EQ(sent.size(), 1u);
+  EXPECT_EQ(sent[0].worker, "a");
+  EXPECT_EQ(sent[0].task, 1u);
+  // What b sends now is dropped.
+  answer({"b", sent[0].task, sent[0].task_id, sent[0].attempt}, 8.0);
+  answer(sent[0], 7.5);
+  ASSERT_EQ(scheduler_.remaining(), 0u);
+  const auto results = scheduler_.take_results();
+  EXPECT_EQ(results[0].evaluation.fitness, 5.0);
+  EXPECT_EQ(results[0].worker, "a");
+  EXPECT_EQ(results[1].evaluation.fitness, 7.5);
+  EXPECT_EQ(results[1].worker, "a");
+  EXPECT_EQ(results[2].evaluation.fitness, 9.0);
+}
+
+// a computes wrong; b's check disagrees, the master sides with b: a is quarantined, its
+// task in flight goes back to the queue without counting as an attempt, and the master's
+// result is kept.
+TEST_F(Scheduler, VerifyAWrongFirstResultIsReplacedAndItsWorkersTasksReturned) {
+  scheduler_.start_batch(3, {true, false, false});
+  join("a");
+  join("b");
+  auto sent = dispatch();
+  const Dispatch on_a = of_task(sent, 0);
+  ASSERT_EQ(on_a.worker, "a");
+  answer(of_task(sent, 1), 7.0);
+  answer(on_a, 5.5);  // wrong
+  sent = dispatch();
+  const Dispatch held_by_a = of_task(sent, 2);
+  ASSERT_EQ(held_by_a.worker, "a");
+  scheduler_.started("a", held_by_a.task_id, held_by_a.attempt, now_);
+  answer(of_task(sent, 0), 5.0);
+  const auto checks = scheduler_.take_master_checks();
+  ASSERT_EQ(checks.size(), 1u);
+  scheduler_.master_result(checks[0].task_id, verified_result(5.0, ""), now_);
+  EXPECT_TRUE(scheduler_.quarantined("a"));
+  EXPECT_FALSE(scheduler_.quarantined("b"));
+  EXPECT_EQ(count(DdsEventKind::task_returned), 1) << "a's task is no attempt against it";
+  EXPECT_EQ(count(DdsEventKind::task_requeued), 0);
+  sent = dispatch();
+  ASSERT_EQ(sent.size(), 1u);
+  EXPECT_EQ(sent[0].worker, "b");
+  EXPECT_EQ(sent[0].task, 2u);
+  answer(sent[0], 9.0);
+  ASSERT_EQ(scheduler_.remaining(), 0u);
+  const auto results = scheduler_.take_results();
+  EXPECT_EQ(results[0].evaluation.fitness, 5.0);
+  EXPECT_EQ(results[0].worker, master_worker);
+  EXPECT_EQ(results[1].worker, "b");
+  EXPECT_EQ(results[2].worker, "b");
+}
+
+TEST_F(Scheduler, VerifyTheMastersResultOfAnAbandonedBatchIsIgnored) {
+  scheduler_.start_batch(1, {true});
+  join("a");
+  answer(dispatch()[0], 1.0);
+  dispatch();
+  const auto checks = scheduler_.take_master_checks();
+  ASSERT_EQ(checks.size(), 1u);
+  scheduler_.abandon_batch();
+  scheduler_.start_batch(1, {false});
+  scheduler_.master_result(checks[0].task_id, verified_result(2.0, ""), now_);
+  EXPECT_EQ(scheduler_.remaining(), 1u);
+  EXPECT_TRUE(scheduler_.batch_quarantines().empty());
+  EXPECT_FALSE(scheduler_.quarantined("a"));
+}
+
 }  // namespace
 }  // namespace evocpg::dist

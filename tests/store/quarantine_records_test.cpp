@@ -4,9 +4,9 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sqlite3.h>
 
 #include <filesystem>
+#include <stdexcept>
 
 #include "core/config/config.hpp"
 #include "core/store/bad_store_error.hpp"
@@ -14,6 +14,8 @@
 #include "core/store/sqlite_run_store.hpp"
 #include "core/store/store_schema.hpp"
 #include "experiments/evocpg_schema.hpp"
+#include "tests/store/command.hpp"
+#include "tests/store/store_files.hpp"
 
 namespace evocpg::testing {
 namespace {
@@ -23,12 +25,7 @@ using ::testing::HasSubstr;
 
 class QuarantineRecords : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("evocpg-quarantines-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-  }
+  void SetUp() override { dir_ = fresh_test_directory("evocpg-quarantines"); }
   void TearDown() override { fs::remove_all(dir_); }
 
   static store::GenerationRecord generation(int number, std::vector<WorkerQuarantine> quarantines) {
@@ -67,14 +64,6 @@ class QuarantineRecords : public ::testing::Test {
     store->commit(generation(1, {}), summary);
   }
 
-  void sql(const std::string& statement) const {
-    sqlite3* db = nullptr;
-    ASSERT_EQ(sqlite3_open(store::store_file(dir_).c_str(), &db), SQLITE_OK);
-    EXPECT_EQ(sqlite3_exec(db, statement.c_str(), nullptr, nullptr, nullptr), SQLITE_OK)
-        << sqlite3_errmsg(db);
-    sqlite3_close(db);
-  }
-
   fs::path dir_;
 };
 
@@ -98,15 +87,8 @@ TEST_F(QuarantineRecords, AStoreWithoutAnyHasTheLayoutItAlwaysHad) {
   const store::RunReader reader(dir_);
   EXPECT_TRUE(reader.quarantines().empty());
   EXPECT_EQ(reader.schema_version(), store::store_schema_version);
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(store::store_file(dir_).c_str(), &db), SQLITE_OK);
-  sqlite3_stmt* tables = nullptr;
-  sqlite3_prepare_v2(db, "SELECT count(*) FROM sqlite_master WHERE name = 'quarantines'", -1,
-                     &tables, nullptr);
-  ASSERT_EQ(sqlite3_step(tables), SQLITE_ROW);
-  EXPECT_EQ(sqlite3_column_int(tables, 0), 0);
-  sqlite3_finalize(tables);
-  sqlite3_close(db);
+  EXPECT_THROW(run_sql(store::store_file(dir_), "SELECT 1 FROM quarantines"), std::runtime_error)
+      << "the table exists";
 }
 
 TEST_F(QuarantineRecords, AnEditedRowIsRefusedNamingItsGeneration) {
@@ -115,7 +97,7 @@ TEST_F(QuarantineRecords, AnEditedRowIsRefusedNamingItsGeneration) {
         "UPDATE quarantines SET worker = 'someone-else'"}) {
     fs::remove_all(dir_);
     write_run({{"host-9-3-cd", 1, "task 2: fitness 1 against 2 (the master's)"}});
-    sql(edit);
+    run_sql(store::store_file(dir_), edit);
     try {
       const store::RunReader reader(dir_);
       ADD_FAILURE() << edit << ": accepted";
@@ -126,7 +108,7 @@ TEST_F(QuarantineRecords, AnEditedRowIsRefusedNamingItsGeneration) {
   }
   fs::remove_all(dir_);
   write_run({{"host-9-3-cd", 1, "task 2"}});
-  sql("UPDATE quarantines SET candidate = 'one'");
+  run_sql(store::store_file(dir_), "UPDATE quarantines SET candidate = 'one'");
   EXPECT_THROW(store::RunReader{dir_}, store::BadStoreError);
 }
 
