@@ -327,6 +327,7 @@ class DdsPool::Impl {
   bool handle_everything(int triggered) {
     // Start notices and results before worker losses: what a lost worker said before it
     // went decides which of its tasks it had started.
+    handle_master_results();
     handle_unverified();
     handle_start_notices(Thread::driving);
     handle_results(Thread::driving);
@@ -449,18 +450,24 @@ class DdsPool::Impl {
     emit(run, {kind, worker, 0, 0, detail, Clock::now()});
   }
 
-  // On the referee's thread: what the master computed to verify a result.
+  // On the referee's thread: what the master computed to verify a result. The driver takes
+  // it, so that what it causes (a quarantine, tasks re-queued) happens on a run's own thread
+  // like everything else the schedulers do.
   void take_master_result(const std::string& run_id, std::uint64_t task_id, TaskResult result) {
     {
       const std::lock_guard lock(mutex_);
       if (closing_) return;
-      Run* run = run_named(run_id);
-      if (run == nullptr) return;
-      run->scheduler.master_result(task_id, std::move(result), Clock::now());
+      master_results_.push_back({run_id, task_id, std::move(result)});
     }
-    // The driver dispatches what a quarantine re-queued, and sees a batch that is done.
     wake_.trigger();
-    batch_done_.notify_all();
+  }
+
+  void handle_master_results() {
+    for (MasterResult& computed : std::exchange(master_results_, {})) {
+      if (Run* run = run_named(computed.run_id)) {
+        run->scheduler.master_result(computed.task_id, std::move(computed.result), Clock::now());
+      }
+    }
   }
 
   // --- workers joining and leaving -------------------------------------------------------
@@ -829,6 +836,12 @@ class DdsPool::Impl {
   std::map<dds_instance_handle_t, std::string> worker_of_instance_;
   std::map<dds_instance_handle_t, dds_guid_t> participant_of_writer_;
   std::vector<Arrival> unverified_;
+  struct MasterResult {
+    std::string run_id;
+    std::uint64_t task_id = 0;
+    TaskResult result;
+  };
+  std::vector<MasterResult> master_results_;  // from the referees, for the driver
   std::set<std::string> refused_;
 };
 
