@@ -451,7 +451,9 @@ void TaskScheduler::dispatch_queued(const std::function<bool(const Dispatch&)>& 
   bool sent = true;
   while (!queue_.empty() && sent) {
     sent = false;
-    for (auto& [id, worker] : workers_) {
+    for (auto& entry : workers_) {
+      const std::string& id = entry.first;
+      Worker& worker = entry.second;  // names, not bindings: the lambda below captures `id`
       if (queue_.empty()) break;
       if (free_slots(id, worker) == 0) continue;
       const auto next = std::find_if(queue_.begin(), queue_.end(),
