@@ -10,6 +10,7 @@
 #include <exception>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -19,8 +20,10 @@
 
 #include "core/dist/batch_accounting.hpp"
 #include "core/dist/protocol.hpp"
+#include "core/dist/referee.hpp"
 #include "core/dist/samples.hpp"
 #include "core/dist/task_scheduler.hpp"
+#include "core/dist/verification.hpp"
 #include "core/dist/waitset.hpp"
 
 namespace evocpg::dist {
@@ -54,7 +57,15 @@ struct RemoteWorker {
   std::uint32_t slots = 1;
   bool matched = false;
   std::set<std::string> runs;
+  // The participant that announced the worker. With DDS Security, whose participants are
+  // authenticated, a start notice or result naming the worker counts only from it: another
+  // worker of the CA cannot answer in its name.
+  std::optional<dds_guid_t> participant;
 };
+
+bool same_guid(const dds_guid_t& a, const dds_guid_t& b) {
+  return std::equal(std::begin(a.v), std::end(a.v), std::begin(b.v));
+}
 
 }  // namespace
 
@@ -66,7 +77,9 @@ class DdsPool::Impl {
       : options_(options),
         id_(random_id()),
         build_(build_id()),
-        participant_(create_participant(options_.domain, options_.dds_config)),
+        participant_(
+            create_participant(options_.domain, options_.dds_config,
+                               security_identity(options_.security, SecurityRole::master))),
         topics_(create_topics(participant_.participant.get())),
         announcement_publisher_(
             create_publisher(participant_.participant.get(), discovery_partition())),
@@ -101,7 +114,9 @@ class DdsPool::Impl {
     announcement_.build_id = borrow(build_);
     announcement_.lease_s = options_.lease_s;
     check(dds_write(pool_writer_.get(), &announcement_), "dds_write PoolAnnouncement");
-    spdlog::info("pool {}: announced on DDS domain {}", id_, options_.domain);
+    spdlog::info(
+        "pool {}: announced on DDS domain {}{}", id_, options_.domain,
+        options_.security.empty() ? "" : ", DDS Security of " + options_.security.string());
   }
 
   ~Impl() {
@@ -120,12 +135,21 @@ class DdsPool::Impl {
 
   bool serves(const DdsEvaluatorOptions& options) const {
     return options.domain == options_.domain && options.dds_config == options_.dds_config &&
-           options.lease_s == options_.lease_s;
+           options.security == options_.security && options.lease_s == options_.lease_s;
   }
 
   OpenRun open_run(const config::Config& config, double failure_fitness,
                    const DdsEvaluatorOptions& options) {
+    if (options.verify > 0.0 && options.verifier == nullptr) {
+      throw std::invalid_argument("evaluator.verify needs the run's objective in the master");
+    }
     auto run = std::make_unique<Run>(*this, random_id(), failure_fitness, options);
+    if (options.verify > 0.0) {
+      run->referee = std::make_unique<Referee>(
+          *options.verifier, [this, id = run->id](std::uint64_t task_id, TaskResult result) {
+            take_master_result(id, task_id, std::move(result));
+          });
+    }
     run->yaml = config.to_yaml();
     run->hash = config.hash();
     run->announcement.run_id = borrow(run->id);
@@ -142,11 +166,17 @@ class DdsPool::Impl {
   }
 
   void close_run(const std::string& run_id) {
-    const std::lock_guard lock(mutex_);
-    const auto found = runs_.find(run_id);
-    if (found == runs_.end()) return;
-    dds_dispose(run_writer_.get(), &found->second->announcement);
-    runs_.erase(found);
+    std::unique_ptr<Run> closed;
+    {
+      const std::lock_guard lock(mutex_);
+      const auto found = runs_.find(run_id);
+      if (found == runs_.end()) return;
+      dds_dispose(run_writer_.get(), &found->second->announcement);
+      closed = std::move(found->second);
+      runs_.erase(found);
+    }
+    // Outside the lock: its referee's thread may be waiting for it to deliver a result.
+    closed.reset();
   }
 
   std::vector<TaskResult> evaluate(const std::string& run_id, const std::vector<Task>& tasks,
@@ -155,7 +185,11 @@ class DdsPool::Impl {
     Run& run = *runs_.at(run_id);
     run.batch = &tasks;
     run.accounting.start();
-    run.scheduler.start_batch(tasks.size());
+    std::vector<bool> verify(tasks.size());
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      verify[i] = chosen_for_verification(tasks[i].seed, run.options.verify);
+    }
+    run.scheduler.start_batch(tasks.size(), std::move(verify));
     run.batch_number = ++batches_begun_;
     run.idle_since = Clock::now();
     // A run already driving the pool is woken to dispatch this batch too.
@@ -168,6 +202,7 @@ class DdsPool::Impl {
         // late if it ever arrives, so a later batch starts clean; the workers themselves stop
         // once the run's announcement is disposed.
         run.scheduler.abandon_batch();
+        if (run.referee) run.referee->abandon();
         run.batch = nullptr;
         deliver_events(run, lock);
         throw Cancelled();
@@ -183,6 +218,7 @@ class DdsPool::Impl {
     run.batch = nullptr;
     run.accounting.add_collection(Clock::now() - collecting);
     run.last_stats = run.accounting.finish(results, run.scheduler.batch_counts());
+    run.last_stats.quarantines = run.scheduler.batch_quarantines();
     deliver_events(run, lock);
     return results;
   }
@@ -233,6 +269,7 @@ class DdsPool::Impl {
     std::vector<DdsEvent> pending_events;  // for its own thread, which was not driving
     BatchStats last_stats;
     std::shared_ptr<std::atomic<int>> live_workers = std::make_shared<std::atomic<int>>(0);
+    std::unique_ptr<Referee> referee;  // with evaluator.verify; last, so it stops first
   };
 
   // --- driving -------------------------------------------------------------------------
@@ -290,8 +327,10 @@ class DdsPool::Impl {
   bool handle_everything(int triggered) {
     // Start notices and results before worker losses: what a lost worker said before it
     // went decides which of its tasks it had started.
-    handle_start_notices();
-    handle_results();
+    handle_master_results();
+    handle_unverified();
+    handle_start_notices(Thread::driving);
+    handle_results(Thread::driving);
     handle_states();
     if (triggered < 0 || static_cast<std::size_t>(triggered) > triggered_.size()) {
       refresh_matches();
@@ -321,8 +360,10 @@ class DdsPool::Impl {
           return;
         }
       }
-      handle_start_notices();
-      handle_results();
+      handle_start_notices(Thread::receiving);
+      handle_results(Thread::receiving);
+      // What came from writers not seen before waits for the driver, which can look them up.
+      if (!unverified_.empty()) wake_.trigger();
       const bool others_done = dispatch_batches(Clock::now());
       if (driver_->scheduler.remaining() == 0) wake_.trigger();
       lock.unlock();
@@ -348,6 +389,11 @@ class DdsPool::Impl {
     }
     for (Run* run : batches) {
       dispatch(*run, [&](auto send, auto at) { run->scheduler.dispatch_backups(send, at); });
+    }
+    for (Run* run : batches) {
+      for (const MasterCheck& check : run->scheduler.take_master_checks()) {
+        run->referee->submit(check.task_id, (*run->batch)[check.task]);
+      }
     }
     bool others_done = false;
     for (auto& [id, run] : runs_) {
@@ -404,13 +450,33 @@ class DdsPool::Impl {
     emit(run, {kind, worker, 0, 0, detail, Clock::now()});
   }
 
+  // On the referee's thread: what the master computed to verify a result. The driver takes
+  // it, so that what it causes (a quarantine, tasks re-queued) happens on a run's own thread
+  // like everything else the schedulers do.
+  void take_master_result(const std::string& run_id, std::uint64_t task_id, TaskResult result) {
+    {
+      const std::lock_guard lock(mutex_);
+      if (closing_) return;
+      master_results_.push_back({run_id, task_id, std::move(result)});
+    }
+    wake_.trigger();
+  }
+
+  void handle_master_results() {
+    for (MasterResult& computed : std::exchange(master_results_, {})) {
+      if (Run* run = run_named(computed.run_id)) {
+        run->scheduler.master_result(computed.task_id, std::move(computed.result), Clock::now());
+      }
+    }
+  }
+
   // --- workers joining and leaving -------------------------------------------------------
 
   void handle_states() {
     take_all<evocpg_dds_WorkerState>(state_reader_.get(), [&](const evocpg_dds_WorkerState& state,
                                                               const dds_sample_info_t& info) {
       if (info.instance_state == DDS_IST_ALIVE) {
-        if (info.valid_data) update(state, info.instance_handle);
+        if (info.valid_data) update(state, info.instance_handle, info.publication_handle);
         return;
       }
       const auto found = worker_of_instance_.find(info.instance_handle);
@@ -425,18 +491,24 @@ class DdsPool::Impl {
     });
   }
 
-  void update(const evocpg_dds_WorkerState& state, dds_instance_handle_t instance) {
+  void update(const evocpg_dds_WorkerState& state, dds_instance_handle_t instance,
+              dds_instance_handle_t publication) {
     const std::string id = state.worker_id;
     auto found = workers_.find(id);
     if (found == workers_.end()) {
-      if (!admit_worker(state, instance)) return;
+      if (!admit_worker(state, instance, publication)) return;
       found = workers_.find(id);
+    } else if (!sent_by(found->second, state_reader_.get(), publication)) {
+      spdlog::warn("pool {}: ignoring a state of worker {} written by another participant", id_,
+                   id);
+      return;
     }
     RemoteWorker& worker = found->second;
     std::set<std::string> listed;
     for (std::uint32_t i = 0; i < state.runs._length; ++i) listed.insert(state.runs._buffer[i]);
     for (auto& [run_id, run] : runs_) {
       const bool joined = run->scheduler.has_worker(id);
+      if (run->scheduler.quarantined(id)) continue;
       if (listed.contains(run_id) && !joined) {
         spdlog::info("run {}: worker {} joined ({}, pid {}, {} slots)", run_id, id, state.host,
                      state.pid, worker.slots);
@@ -451,7 +523,8 @@ class DdsPool::Impl {
   }
 
   // A worker new to the pool: its task writer, once it is known to compute as we do.
-  bool admit_worker(const evocpg_dds_WorkerState& state, dds_instance_handle_t instance) {
+  bool admit_worker(const evocpg_dds_WorkerState& state, dds_instance_handle_t instance,
+                    dds_instance_handle_t publication) {
     const std::string id = state.worker_id;
     std::string refusal;
     if (state.protocol_version != protocol_version) {
@@ -474,6 +547,8 @@ class DdsPool::Impl {
     }
     RemoteWorker worker;
     worker.slots = state.slots;
+    if (!options_.security.empty())
+      worker.participant = participant_of(state_reader_.get(), publication);
     worker.publisher = create_publisher(participant_.participant.get(), worker_partition(id_, id));
     worker.writer = create_queue_writer(worker.publisher.get(), topics_.task.get());
     check(dds_set_status_mask(worker.writer.get(), DDS_PUBLICATION_MATCHED_STATUS),
@@ -510,11 +585,88 @@ class DdsPool::Impl {
     check(dds_get_publication_matched_status(writer, &status),
           "dds_get_publication_matched_status");
     RemoteWorker& worker = workers_.at(id);
-    worker.matched = status.current_count > 0;
+    worker.matched = status.current_count > 0 && matched_by_its_participant(worker, status);
     for (auto& [run_id, run] : runs_) {
       if (run->scheduler.has_worker(id))
         run->scheduler.set_matched(id, worker.matched, Clock::now());
     }
+  }
+
+  // Whether the worker's own task reader is among those the writer matched. Another worker of
+  // the CA may read its partition too (its permissions allow every worker's), and tasks
+  // sent once that one matched would reach it and not the worker.
+  bool matched_by_its_participant(const RemoteWorker& worker,
+                                  const dds_publication_matched_status_t& status) {
+    if (!worker.participant) return true;
+    std::vector<dds_instance_handle_t> readers(status.current_count + 8);
+    const dds_return_t count =
+        check(dds_get_matched_subscriptions(worker.writer.get(), readers.data(), readers.size()),
+              "dds_get_matched_subscriptions");
+    const auto listed = std::min(static_cast<std::size_t>(count), readers.size());
+    for (std::size_t i = 0; i < listed; ++i) {
+      dds_builtintopic_endpoint_t* reader =
+          dds_get_matched_subscription_data(worker.writer.get(), readers[i]);
+      if (reader == nullptr) continue;
+      const bool its_own = same_guid(reader->participant_key, *worker.participant);
+      dds_builtintopic_free_endpoint(reader);
+      if (its_own) return true;
+    }
+    return false;
+  }
+
+  // The participant of a writer `reader` has matched, once per writer.
+  std::optional<dds_guid_t> participant_of(dds_entity_t reader, dds_instance_handle_t writer) {
+    if (const auto known = participant_of_writer_.find(writer);
+        known != participant_of_writer_.end()) {
+      return known->second;
+    }
+    dds_builtintopic_endpoint_t* endpoint = dds_get_matched_publication_data(reader, writer);
+    if (endpoint == nullptr) return std::nullopt;
+    const dds_guid_t participant = endpoint->participant_key;
+    dds_builtintopic_free_endpoint(endpoint);
+    participant_of_writer_.emplace(writer, participant);
+    return participant;
+  }
+
+  // Whether a sample `reader` took from `writer` comes from the participant that announced
+  // `worker`; always without DDS Security, where nobody is authenticated. Only a driving
+  // thread may ask Cyclone for a writer it has not seen: its receive thread, delivering the
+  // sample, holds locks that the lookup would take in another order.
+  enum class Thread { driving, receiving };
+  enum class Authorship { genuine, forged, unknown };
+  Authorship authorship(const RemoteWorker& worker, dds_entity_t reader,
+                        dds_instance_handle_t writer, Thread thread) {
+    if (!worker.participant) return Authorship::genuine;
+    std::optional<dds_guid_t> participant;
+    if (const auto known = participant_of_writer_.find(writer);
+        known != participant_of_writer_.end()) {
+      participant = known->second;
+    } else if (thread == Thread::receiving) {
+      return Authorship::unknown;
+    } else {
+      participant = participant_of(reader, writer);
+    }
+    return participant && same_guid(*participant, *worker.participant) ? Authorship::genuine
+                                                                       : Authorship::forged;
+  }
+
+  bool sent_by(const RemoteWorker& worker, dds_entity_t reader, dds_instance_handle_t writer) {
+    return authorship(worker, reader, writer, Thread::driving) == Authorship::genuine;
+  }
+
+  // Of a start notice or result naming `worker_id`, from `writer`: a worker of the CA posing
+  // as another is dropped. A name the pool does not know is left to the schedulers.
+  Authorship authorship_of(const char* worker_id, dds_entity_t reader, dds_instance_handle_t writer,
+                           Thread thread) {
+    const auto worker = workers_.find(worker_id);
+    if (worker == workers_.end()) return Authorship::genuine;
+    const Authorship verdict = authorship(worker->second, reader, writer, thread);
+    if (verdict == Authorship::forged) {
+      spdlog::warn(
+          "pool {}: dropping a sample in the name of worker {} written by another participant", id_,
+          worker_id);
+    }
+    return verdict;
   }
 
   void remove_worker(const std::string& id, DdsEventKind why, const std::string& detail) {
@@ -569,37 +721,91 @@ class DdsPool::Impl {
     return found == runs_.end() ? nullptr : found->second.get();
   }
 
-  void handle_start_notices() {
+  // A start notice or result as the master acts on it, decoded from its sample.
+  struct Arrival {
+    bool is_result = false;
+    std::string worker_id;
+    std::string run_id;
+    std::uint64_t task_id = 0;
+    std::uint32_t attempt = 0;
+    TaskResult result;
+    std::string unreadable;  // why the result could not be decoded
+    dds_entity_t reader = 0;
+    dds_instance_handle_t writer = 0;
+    Clock::time_point taken;  // since when the master is at it
+  };
+
+  template <class Sample>
+  static Arrival arrival_of(const Sample& sample, dds_entity_t reader,
+                            const dds_sample_info_t& info) {
+    Arrival arrival;
+    arrival.worker_id = sample.worker_id;
+    arrival.run_id = sample.run_id;
+    arrival.task_id = sample.task_id;
+    arrival.attempt = sample.attempt;
+    arrival.reader = reader;
+    arrival.writer = info.publication_handle;
+    arrival.taken = Clock::now();
+    return arrival;
+  }
+
+  void handle_start_notices(Thread thread) {
     take_all<evocpg_dds_TaskStarted>(
         started_reader_.get(),
         [&](const evocpg_dds_TaskStarted& sample, const dds_sample_info_t& info) {
           if (!info.valid_data) return;
-          if (Run* run = run_named(sample.run_id)) {
-            run->scheduler.started(sample.worker_id, sample.task_id, sample.attempt, Clock::now());
-          }
+          Arrival arrival = arrival_of(sample, started_reader_.get(), info);
+          arrive(std::move(arrival), thread);
         });
   }
 
-  void handle_results() {
+  void handle_results(Thread thread) {
     take_all<evocpg_dds_Result>(
         result_reader_.get(), [&](const evocpg_dds_Result& sample, const dds_sample_info_t& info) {
           if (!info.valid_data) return;
-          if (Run* run = run_named(sample.run_id)) handle_result(*run, sample);
+          Arrival arrival = arrival_of(sample, result_reader_.get(), info);
+          arrival.is_result = true;
+          try {
+            arrival.result = to_task_result(sample);
+          } catch (const std::invalid_argument& e) {
+            arrival.unreadable = e.what();
+          }
+          arrive(std::move(arrival), thread);
         });
   }
 
-  void handle_result(Run& run, const evocpg_dds_Result& sample) {
-    const auto now = Clock::now();
-    TaskResult result;
-    try {
-      result = to_task_result(sample);
-    } catch (const std::invalid_argument& e) {
-      run.scheduler.unreadable_result(sample.worker_id, sample.task_id, sample.attempt, e.what(),
-                                      now);
-      return;
+  // Those the receive thread took from writers it could not look up, in arrival order.
+  void handle_unverified() {
+    std::vector<Arrival> arrivals = std::exchange(unverified_, {});
+    for (Arrival& arrival : arrivals) {
+      arrival.taken = Clock::now();
+      arrive(std::move(arrival), Thread::driving);
     }
-    run.scheduler.result(sample.worker_id, sample.task_id, sample.attempt, std::move(result), now);
-    run.accounting.add_collection(Clock::now() - now);
+  }
+
+  void arrive(Arrival arrival, Thread thread) {
+    switch (authorship_of(arrival.worker_id.c_str(), arrival.reader, arrival.writer, thread)) {
+      case Authorship::forged:
+        return;
+      case Authorship::unknown:
+        unverified_.push_back(std::move(arrival));
+        return;
+      case Authorship::genuine:
+        break;
+    }
+    Run* run = run_named(arrival.run_id);
+    if (run == nullptr) return;
+    const auto now = Clock::now();
+    if (!arrival.is_result) {
+      run->scheduler.started(arrival.worker_id, arrival.task_id, arrival.attempt, now);
+    } else if (!arrival.unreadable.empty()) {
+      run->scheduler.unreadable_result(arrival.worker_id, arrival.task_id, arrival.attempt,
+                                       arrival.unreadable, now);
+    } else {
+      run->scheduler.result(arrival.worker_id, arrival.task_id, arrival.attempt,
+                            std::move(arrival.result), now);
+      run->accounting.add_collection(Clock::now() - arrival.taken);
+    }
   }
 
   DdsEvaluatorOptions options_;
@@ -630,6 +836,14 @@ class DdsPool::Impl {
   std::map<std::string, RemoteWorker> workers_;
   std::vector<dds_attach_t> triggered_;  // what the last wait woke for
   std::map<dds_instance_handle_t, std::string> worker_of_instance_;
+  std::map<dds_instance_handle_t, dds_guid_t> participant_of_writer_;
+  std::vector<Arrival> unverified_;
+  struct MasterResult {
+    std::string run_id;
+    std::uint64_t task_id = 0;
+    TaskResult result;
+  };
+  std::vector<MasterResult> master_results_;  // from the referees, for the driver
   std::set<std::string> refused_;
 };
 

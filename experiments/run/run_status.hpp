@@ -25,6 +25,8 @@ struct RunStatus {
   std::optional<int> workers_seen;  // in the last generation, when the store recorded it
   // Wall times of the last committed generations (eta_recent_generations), oldest first.
   std::vector<double> generation_times;
+  // Workers evaluator.verify quarantined, "worker (generation G)", in order.
+  std::vector<std::string> quarantined;
 };
 
 // A sweep directory (summary.csv and one run directory per point, experiments/run/sweep.hpp).

@@ -12,6 +12,7 @@ target_compile_definitions(evocpg_dist_test_support PRIVATE
   EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 evocpg_add_test(dist_unit_tests SOURCES protocol_test.cpp task_losses_test.cpp task_scheduler_test.cpp
+                                        verification_test.cpp
                 LIBS evocpg_dist evocpg_experiments LABEL unit THREADED)
 
 # A worker whose objective kills its own process on a marked candidate, like an objective
@@ -20,15 +21,21 @@ add_executable(dist_crashing_worker crashing_worker.cpp)
 target_link_libraries(dist_crashing_worker PRIVATE evocpg_dist evocpg_experiments evocpg_warnings
                                                    evocpg_fp)
 
+# A participant outside the pool that reads every topic of the protocol (what an eavesdropper
+# on the network receives) and, with a worker's certificate, answers in other workers' names.
+add_executable(dist_eavesdropper eavesdropper.cpp)
+target_link_libraries(dist_eavesdropper PRIVATE evocpg_dist evocpg_warnings evocpg_fp)
+
 evocpg_add_test(dist_integration_tests
                 SOURCES failure_policy_test.cpp isolation_test.cpp cli_dds_test.cpp
                         across_hosts_test.cpp stop_signal_test.cpp churn_test.cpp churn.cpp
+                        security_test.cpp verify_test.cpp
                 LIBS evocpg_dist_test_support evocpg_store_test_support
                      nlohmann_json::nlohmann_json
                 LABEL integration THREADED
                 HEAVY DdsExperiment.Table1EqualsTheLocalOne
                       StopSignal.SigtermEndsADdsRunWhoseWorkersAreAllGoneWithinASecond)
-add_dependencies(dist_integration_tests evocpg dist_crashing_worker)
+add_dependencies(dist_integration_tests evocpg dist_crashing_worker dist_eavesdropper)
 
 # The soak test: EVOCPG_SOAK_SECONDS (1200) of worker churn and master kills, then the local
 # reference; past ctest's default 1500 s limit.
