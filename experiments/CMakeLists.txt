@@ -49,6 +49,7 @@ add_library(evocpg_cli STATIC
   paper/engines.cpp
   paper/fig8.cpp
   paper/paper_experiment.cpp
+  paper/robust.cpp
   paper/robustness.cpp
   paper/table1.cpp
   paper/walk_figures.cpp

@@ -72,6 +72,13 @@ Evaluation F2Objective::evaluate_under(std::span<const double> values, const Sce
                                        const Cancellation& cancellation) const {
   Evaluation e =
       walk(with_values(spec_, setters_, values), false, cancellation, &scenario).evaluation;
+  if (scenarios_.min_speed > 0.0 && e.status == EvalStatus::ok) {
+    const double shortfall =
+        std::max(0.0, scenarios_.min_speed * e.metrics.at("time_walked") -
+                          e.metrics.at("distance_commanded"));
+    e.metrics["distance_shortfall"] = shortfall;
+    e.fitness += scenarios_.speed_penalty * shortfall;
+  }
   // What the walk faced, for a user to see which disturbances a candidate fails.
   for (std::size_t i = 0; i < scenario.pushes.size(); ++i) {
     const sim::Push& push = scenario.pushes[i];

@@ -103,6 +103,12 @@ std::vector<config::FieldSpec> scenario_keys() {
                "Largest standard deviation of the FSR noise.")),
       key(real("scenarios.fsr.bias", 0.0, at_least(0), {}, "N",
                "Each FSR pad's bias is uniform in [-bias, bias].")),
+      key(real("scenarios.min_speed", 0.0, at_least(0), {}, "m/s",
+               "Speed the gait of a scenario walk must command: each metre its commanded "
+               "advance falls short of min_speed x time walked adds scenarios.speed_penalty "
+               "to its eq 24; 0: none.")),
+      key(real("scenarios.speed_penalty", 2000.0, at_least(0), {}, "1/m",
+               "What a metre of commanded advance short of scenarios.min_speed costs.")),
   };
 }
 
@@ -148,6 +154,8 @@ ScenarioDistribution compile_scenarios(const config::Config& config) {
   }
   d.fsr_noise = range_of(config, "scenarios.fsr.noise_min", "scenarios.fsr.noise_max");
   d.fsr_bias = config.real("scenarios.fsr.bias");
+  d.min_speed = config.real("scenarios.min_speed");
+  d.speed_penalty = config.real("scenarios.speed_penalty");
   return d;
 }
 

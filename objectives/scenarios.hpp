@@ -46,6 +46,12 @@ struct ScenarioDistribution {
   // Which engine walks each scenario: nullopt: the config's sim.engine; otherwise the
   // engines listed, in turn (scenario k walks in engines[k % size]).
   std::vector<sim::Engine> engines;
+  // The gait a scenario scores must walk: each metre its commanded advance falls short of
+  // min_speed times the time it walked adds speed_penalty to its eq 24 (a gait that marks
+  // time survives everything). The commanded advance, not the distance covered, so that a
+  // push that holds the robot back costs nothing here.
+  double min_speed = 0.0;  // m/s; 0: no such term
+  double speed_penalty = 2000.0;  // per m
 };
 
 // One disturbance scenario: everything a walk meets that the controller does not choose.

@@ -48,6 +48,11 @@ const std::vector<NamedExperiment>& experiments() {
        "Figs 7 and 8 and the robustness trials in Bullet and in MuJoCo, the same gaits side "
        "by side, and gains tuned in one engine walked in the other",
        &paper::engines, false},
+      {"robust",
+       "Gaits and feedback evolved against disturbance scenarios by QEA, random search and "
+       "CMA-ES (in MuJoCo unless --engine), measured on held-out scenarios and edge curves in "
+       "both engines",
+       &paper::robust, false},
   };
   return list;
 }
@@ -59,7 +64,8 @@ void add_paper_experiments(CLI::App& experiment, PaperExperimentArgs& args) {
   for (const NamedExperiment& named : experiments()) {
     commands.emplace_back(named.name, named.description);
   }
-  commands.emplace_back("all", "Every one of them but engines, in this order, into one --out");
+  commands.emplace_back("all",
+                        "Every one of them but engines and robust, in this order, into one --out");
   for (const auto& [name, description] : commands) {
     CLI::App* command = experiment.add_subcommand(name, description);
     command->add_option("--out", args.out, "Directory of the results (CSV, PNG, summary.json)")
@@ -72,7 +78,9 @@ void add_paper_experiments(CLI::App& experiment, PaperExperimentArgs& args) {
     command->add_flag("--dds", args.dds,
                       "Optimise over Cyclone DDS workers (evaluator.kind=dds) instead of local "
                       "threads");
-    command->add_option("--seeds", args.seeds, "QEA seeds 1..N of Table I and Fig. 8")
+    command->add_option("--seeds", args.seeds,
+                        "QEA seeds 1..N of Table I and Fig. 8; training seeds of robust (3 if "
+                        "not given)")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
     command
@@ -98,7 +106,13 @@ void add_paper_experiments(CLI::App& experiment, PaperExperimentArgs& args) {
     command->add_option("--source", args.source,
                         "Directory whose configs/ and scripts/ are used (default: evocpg's own, "
                         "the repository or <prefix>/share/evocpg)");
-    command->callback([&args, name = name] { args.name = name; });
+    command->callback([&args, name = name, command] {
+      args.name = name;
+      // robust trains 5 ways from every seed: 3 of them fit its time; it runs in MuJoCo, and
+      // the Fig. 8 gains it compares with are tuned there too, unless --engine says otherwise.
+      if (name == "robust" && command->count("--seeds") == 0) args.seeds = 3;
+      if (name == "robust" && args.engine.empty()) args.engine = "mujoco";
+    });
   }
 }
 

@@ -111,6 +111,9 @@ void fig8(Experiment& experiment);
 // Both need the gains of fig8 (and run it first when DIR has none).
 void robustness(Experiment& experiment);
 void animation(Experiment& experiment);
+// Walks evolved to survive disturbances (configs/robust/<engine>.yaml), measured on held-out
+// scenarios and edge curves in both engines; needs the gains of fig8 too.
+void robust(Experiment& experiment);
 // fig7, fig8 and robustness in each engine (DIR/engines/<engine>/, each with its own
 // summary.json), then the same gaits side by side and the tuned gains walked across engines.
 void engines(Experiment& experiment);

@@ -41,7 +41,10 @@ class KillAndResume : public ::testing::Test {
     ASSERT_EQ(run_evocpg(first, dir_ / "reference.log"), 0) << read_text(dir_ / "reference.log");
     const auto reference_time = std::chrono::duration_cast<std::chrono::milliseconds>(
         std::chrono::steady_clock::now() - reference_start);
-    const std::chrono::milliseconds window = std::max(nominal_window, reference_time / kills);
+    // Never past the uninterrupted run's own time: on a fast machine a kill would land after
+    // the end.
+    const std::chrono::milliseconds window =
+        std::min(std::max(nominal_window, reference_time / kills), reference_time);
 
     std::random_device device;
     const unsigned seed = device();
@@ -64,6 +67,8 @@ class KillAndResume : public ::testing::Test {
       if (store::holds_run(killed)) {
         const int committed = run_summary(killed).at("generations").get<int>();
         killed_midway += committed > 0 && committed < total ? 1 : 0;
+        // Finished before any kill landed amid it: once more from the start.
+        if (committed == total && killed_midway == 0) fs::remove_all(killed);
       }
     }
     const std::vector<std::string> last =
