@@ -35,8 +35,11 @@ def plot_problem(problem, curves, out_path):
     # Minimised benchmarks span many decades down to ~0; their log axis needs positive values.
     values = [v for c in curves.values() for v in c["q25"] + c["q75"] if math.isfinite(v)]
     log_y = problem["minimize"] and values and min(values) > 0
-    for name, curve in curves.items():
-        (line,) = ax.plot(curve["x"], curve["median"], label=name, linewidth=1.5)
+    # Up to 20 contestants: ten colours, solid for the first ten and dashed for the rest.
+    colours = plt.get_cmap("tab10").colors
+    for i, (name, curve) in enumerate(curves.items()):
+        (line,) = ax.plot(curve["x"], curve["median"], label=name, linewidth=1.5,
+                          color=colours[i % 10], linestyle="-" if i < 10 else "--")
         ax.fill_between(curve["x"], curve["q25"], curve["q75"], color=line.get_color(), alpha=0.15)
     ax.axhline(problem["target"], color="black", linestyle="--", linewidth=1,
                label="target: " + problem["target_text"])
