@@ -73,9 +73,8 @@ Evaluation F2Objective::evaluate_under(std::span<const double> values, const Sce
   Evaluation e =
       walk(with_values(spec_, setters_, values), false, cancellation, &scenario).evaluation;
   if (scenarios_.min_speed > 0.0 && e.status == EvalStatus::ok) {
-    const double shortfall =
-        std::max(0.0, scenarios_.min_speed * e.metrics.at("time_walked") -
-                          e.metrics.at("distance_commanded"));
+    const double shortfall = std::max(0.0, scenarios_.min_speed * e.metrics.at("time_walked") -
+                                               e.metrics.at("distance_commanded"));
     e.metrics["distance_shortfall"] = shortfall;
     e.fitness += scenarios_.speed_penalty * shortfall;
   }

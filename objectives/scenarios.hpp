@@ -50,7 +50,7 @@ struct ScenarioDistribution {
   // min_speed times the time it walked adds speed_penalty to its eq 24 (a gait that marks
   // time survives everything). The commanded advance, not the distance covered, so that a
   // push that holds the robot back costs nothing here.
-  double min_speed = 0.0;  // m/s; 0: no such term
+  double min_speed = 0.0;         // m/s; 0: no such term
   double speed_penalty = 2000.0;  // per m
 };
 

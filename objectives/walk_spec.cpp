@@ -146,15 +146,17 @@ std::vector<config::FieldSpec> walk_spec_keys() {
       integer("sim.iterations", 20, at_least(1), at_most(10000),
               "Bullet: constraint-solver iterations per step (see experiments/README.md for the "
               "convergence study behind 20)."),
-      boolean("sim.articulated_warmstarting", true,
-              "Bullet: start the solver's motor, limit and contact rows of the robot from last step's "
-              "impulses (Bullet's SOLVER_USE_ARTICULATED_WARMSTARTING)."),
+      boolean(
+          "sim.articulated_warmstarting", true,
+          "Bullet: start the solver's motor, limit and contact rows of the robot from last step's "
+          "impulses (Bullet's SOLVER_USE_ARTICULATED_WARMSTARTING)."),
       boolean("sim.implicit_cone_friction", false,
               "Bullet: solve each contact's two friction directions as one cone row (its default) "
               "instead of two independent rows."),
-      boolean("sim.merge_rigid_links", true,
-              "Bullet: build links behind frozen and fixed joints into their parent's body (one mass, "
-              "one compound collider)."),
+      boolean(
+          "sim.merge_rigid_links", true,
+          "Bullet: build links behind frozen and fixed joints into their parent's body (one mass, "
+          "one compound collider)."),
       boolean("sim.body_contact", false,
               "Links other than the feet collide with the ground (false: only the FSR feet do)."),
       boolean("sim.soft_contact", true,

@@ -149,7 +149,7 @@ void NloptOptimizer::tell(const std::vector<double>& fitness) {
   batch_.clear();
   if (incumbent_.beaten_by(value, settings_.minimize)) incumbent_.set_best({{}, point, value});
   if (static_cast<int>(told_.size()) >= settings_.max_evaluations) {
-    finish("evaluation budget of " + std::to_string(settings_.max_evaluations) + " reached");
+    finish(evaluation_budget_reached(settings_.max_evaluations));
     return;
   }
   solver_->answer(value);

@@ -286,8 +286,7 @@ void PagmoOptimizer::advance() {
       return;
     }
   }
-  incumbent_.finish("evaluation budget of " + std::to_string(settings_.max_evaluations) +
-                    " reached");
+  incumbent_.finish(evaluation_budget_reached(settings_.max_evaluations));
 }
 
 void PagmoOptimizer::make_batch(const std::vector<Point>& points) {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/optimize/incumbent.hpp"
 #include "core/optimize/saved_state.hpp"
 
 namespace evocpg {
@@ -55,8 +56,7 @@ std::string PolishedQea::termination_reason() const {
   if (!done()) return {};
   std::string reason = "QEA: " + qea_.termination_reason() + "; polish: ";
   if (polish_budget_spent()) {
-    reason +=
-        "evaluation budget of " + std::to_string(polish_settings_.max_evaluations) + " reached";
+    reason += evaluation_budget_reached(polish_settings_.max_evaluations);
   } else {
     reason += polish_->termination_reason();
   }

@@ -74,8 +74,7 @@ void RandomSearch::tell(const std::vector<double>& fitness) {
   evaluations_ += static_cast<int>(batch_.size());
   ++generation_;
   if (evaluations_ >= settings_.max_evaluations) {
-    incumbent_.finish("evaluation budget of " + std::to_string(settings_.max_evaluations) +
-                      " reached");
+    incumbent_.finish(evaluation_budget_reached(settings_.max_evaluations));
     batch_.clear();
     return;
   }

@@ -11,6 +11,12 @@
 
 namespace evocpg {
 
+// The termination reason of every optimiser that stops at `optimizer.evaluations`, as stores
+// record it.
+inline std::string evaluation_budget_reached(int budget) {
+  return "evaluation budget of " + std::to_string(budget) + " reached";
+}
+
 // The best solution an optimiser has been told of, and how its search ended: what every
 // optimiser answers has_best(), best(), done() and termination_reason() from.
 class Incumbent {

@@ -721,9 +721,8 @@ StoreContents load_store_contents(const sqlite::Database& database, FileCheck ch
   StoreContents contents;
   contents.head = verify_store(
       database, check, [&](const GenerationRecord& g) { contents.generations.push_back(g); });
-  contents.quarantines = refusing_damage([&] {
-    return load_quarantines(database, contents.head.summary.generations);
-  });
+  contents.quarantines = refusing_damage(
+      [&] { return load_quarantines(database, contents.head.summary.generations); });
   return contents;
 }
 

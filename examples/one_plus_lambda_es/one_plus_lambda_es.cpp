@@ -60,8 +60,7 @@ class OnePlusLambdaEs final : public evocpg::IncumbentOptimizer {
     evaluations_ += static_cast<int>(batch_.size());
     ++generation_;
     if (evaluations_ >= settings_.max_evaluations) {
-      incumbent_.finish("evaluation budget of " + std::to_string(settings_.max_evaluations) +
-                        " reached");
+      incumbent_.finish(evocpg::evaluation_budget_reached(settings_.max_evaluations));
       batch_.clear();
       return;
     }

@@ -78,9 +78,10 @@ void add_paper_experiments(CLI::App& experiment, PaperExperimentArgs& args) {
     command->add_flag("--dds", args.dds,
                       "Optimise over Cyclone DDS workers (evaluator.kind=dds) instead of local "
                       "threads");
-    command->add_option("--seeds", args.seeds,
-                        "QEA seeds 1..N of Table I and Fig. 8; training seeds of robust (3 if "
-                        "not given)")
+    command
+        ->add_option("--seeds", args.seeds,
+                     "QEA seeds 1..N of Table I and Fig. 8; training seeds of robust (3 if "
+                     "not given)")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
     command

@@ -81,10 +81,9 @@ int show_command(const ShowArgs& args) {
     // Every generation, each verified as it is read; only its line is kept.
     store::read_run_snapshot(args.directory, [&](const store::sqlite::Database& database) {
       rows.clear();
-      summary = store::verify_store(database, store::FileCheck::none,
-                                    [&](const store::GenerationRecord& g) {
-                                      rows.push_back(time_row_of(g));
-                                    })
+      summary = store::verify_store(
+                    database, store::FileCheck::none,
+                    [&](const store::GenerationRecord& g) { rows.push_back(time_row_of(g)); })
                     .summary;
       quarantines = store::load_quarantines(database, summary.generations);
     });

@@ -29,8 +29,8 @@ constexpr std::uint64_t kValidationSeed = 1001;  // scenario seeds apart from tr
 constexpr std::uint64_t kHeldOutSeed = 2002;
 constexpr int kValidationScenarios = 16;
 constexpr int kHeldOutScenarios = 200;
-constexpr int kShortlist = 4;  // a run's best candidates that go to validation
-constexpr int kCrnSeeds = 2;   // seeds of the redraw comparison's extra runs
+constexpr int kShortlist = 4;     // a run's best candidates that go to validation
+constexpr int kCrnSeeds = 2;      // seeds of the redraw comparison's extra runs
 constexpr int kNominalWalk = 20;  // s
 
 const char* other_engine(const std::string& engine) {
@@ -80,8 +80,8 @@ struct Controller {
 
 // A walk's disturbance, named for the tables and curves.
 struct Trial {
-  std::string group;  // "heldout", "validation", "push", "slope", "friction", "mass", "nominal"
-  double level = 0.0;      // N s, rad, friction coefficient or mass factor
+  std::string group;   // "heldout", "validation", "push", "slope", "friction", "mass", "nominal"
+  double level = 0.0;  // N s, rad, friction coefficient or mass factor
   double direction = 0.0;  // rad
   double time = 0.0;       // s: of the push
   Scenario scenario;
@@ -124,8 +124,9 @@ std::vector<Trial> edge_trials(int links) {
     for (int d = 0; d < 8; ++d) {
       for (const double time : {3.0, 3.6}) {
         Trial trial{"push", 0.5 * level, direction(d), time, {}};
-        trial.scenario.pushes.push_back(sim::Push{
-            time, 0.5 * level, 0.1, Eigen::Vector2d(std::cos(direction(d)), std::sin(direction(d)))});
+        trial.scenario.pushes.push_back(
+            sim::Push{time, 0.5 * level, 0.1,
+                      Eigen::Vector2d(std::cos(direction(d)), std::sin(direction(d)))});
         trials.push_back(trial);
       }
     }
@@ -209,7 +210,9 @@ struct Curve {
   std::vector<double> levels;
   std::vector<int> survived;
   std::vector<int> trials;
-  double rate(std::size_t i) const { return trials[i] == 0 ? 0.0 : double(survived[i]) / trials[i]; }
+  double rate(std::size_t i) const {
+    return trials[i] == 0 ? 0.0 : double(survived[i]) / trials[i];
+  }
 };
 
 Curve curve_of(const std::vector<Trial>& trials, const std::vector<Outcome>& outcomes,
@@ -281,15 +284,16 @@ double mean_f2(const std::vector<Outcome>& outcomes) {
 }
 
 int survivors(const std::vector<Outcome>& outcomes) {
-  return static_cast<int>(std::count_if(outcomes.begin(), outcomes.end(),
-                                        [](const Outcome& o) { return !o.fell; }));
+  return static_cast<int>(
+      std::count_if(outcomes.begin(), outcomes.end(), [](const Outcome& o) { return !o.fell; }));
 }
 
 }  // namespace
 
 void robust(Experiment& experiment) {
   // MuJoCo unless --engine says otherwise (the command line makes it the default).
-  const std::string engine = experiment.options().engine.empty() ? "mujoco" : experiment.options().engine;
+  const std::string engine =
+      experiment.options().engine.empty() ? "mujoco" : experiment.options().engine;
   const std::string config_file = "configs/robust/" + engine + ".yaml";
   const config::Config base = experiment.load(config_file);
   const int links = F2Objective(base).robot().link_count();
@@ -301,7 +305,8 @@ void robust(Experiment& experiment) {
   std::vector<std::string> runs;
   std::vector<std::pair<const Training*, int>> of_run;
   for (const Training& training : ways) {
-    const int seeds = training.main ? experiment.options().seeds : std::min(kCrnSeeds, experiment.options().seeds);
+    const int seeds = training.main ? experiment.options().seeds
+                                    : std::min(kCrnSeeds, experiment.options().seeds);
     for (int seed = 1; seed <= seeds; ++seed) {
       std::vector<std::string> overrides = training.overrides;
       overrides.push_back(fmt::format("seed={}", seed));
@@ -321,9 +326,9 @@ void robust(Experiment& experiment) {
     long walks = 0;
     for (const store::GenerationRecord& g : experiment.history(runs[r])) {
       walks += static_cast<long>(g.evaluations.size()) * walks_per_candidate;
-      curves.row({of_run[r].first->name, std::to_string(of_run[r].second), std::to_string(g.generation),
-                  std::to_string(walks), CsvWriter::number(g.best_fitness),
-                  CsvWriter::number(g.mean_fitness)});
+      curves.row({of_run[r].first->name, std::to_string(of_run[r].second),
+                  std::to_string(g.generation), std::to_string(walks),
+                  CsvWriter::number(g.best_fitness), CsvWriter::number(g.mean_fitness)});
     }
   }
   curves.close();
@@ -338,8 +343,12 @@ void robust(Experiment& experiment) {
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const std::vector<std::vector<double>> candidates = shortlist(experiment.history(runs[r]));
     for (std::size_t rank = 0; rank < candidates.size(); ++rank) {
-      const Controller controller{fmt::format("{} seed {} rank {}", of_run[r].first->name, of_run[r].second, rank),
-                                  config_file, {}, candidates[rank], engine};
+      const Controller controller{
+          fmt::format("{} seed {} rank {}", of_run[r].first->name, of_run[r].second, rank),
+          config_file,
+          {},
+          candidates[rank],
+          engine};
       const std::vector<Outcome> outcomes =
           walk_trials(experiment, controller, engine, "validation", validation, {});
       const double score = mean_f2(outcomes);
@@ -361,12 +370,14 @@ void robust(Experiment& experiment) {
   std::vector<Controller> controllers;
   for (const Training& training : ways) controllers.push_back(chosen.at(training.name).second);
   const auto gains = tuned_gains(experiment);
-  controllers.push_back({"paper gait", kFig8Config, {"feedback.enabled=false", walk_duration}, {}, ""});
+  controllers.push_back(
+      {"paper gait", kFig8Config, {"feedback.enabled=false", walk_duration}, {}, ""});
   std::vector<std::string> fig8 = feedback_overrides(gains);
   fig8.push_back(walk_duration);
   controllers.push_back({"fig8 gains", kFig8Config, fig8, {}, ""});
 
-  const std::vector<Trial> held_out = drawn_trials(base, kHeldOutSeed, kHeldOutScenarios, "heldout", links);
+  const std::vector<Trial> held_out =
+      drawn_trials(base, kHeldOutSeed, kHeldOutScenarios, "heldout", links);
   const std::vector<Trial> edges = edge_trials(links);
   // The nominal walk: flat ground, nothing wrong, long enough to read its distance.
   const std::vector<Trial> nominal = {{"nominal", 0.0, 0.0, 0.0, {}}};
@@ -374,15 +385,15 @@ void robust(Experiment& experiment) {
   CsvWriter survival(experiment.file("robust_survival.csv"));
   survival.row({"controller", "engine", "disturbance", "level", "survived", "trials", "rate",
                 "ci_low", "ci_high"});
-  nlohmann::json section = {{"engine", engine},
-                            {"config", config_file},
-                            {"seeds", experiment.options().seeds},
-                            {"walks_per_candidate", walks_per_candidate},
-                            {"candidates_per_run", base.integer("qea.population") *
-                                                       base.integer("qea.observations") *
-                                                       (base.integer("qea.generations") + 1)},
-                            {"validation_scenarios", kValidationScenarios},
-                            {"heldout_scenarios", kHeldOutScenarios}};
+  nlohmann::json section = {
+      {"engine", engine},
+      {"config", config_file},
+      {"seeds", experiment.options().seeds},
+      {"walks_per_candidate", walks_per_candidate},
+      {"candidates_per_run", base.integer("qea.population") * base.integer("qea.observations") *
+                                 (base.integer("qea.generations") + 1)},
+      {"validation_scenarios", kValidationScenarios},
+      {"heldout_scenarios", kHeldOutScenarios}};
   for (const Controller& controller : controllers) {
     const bool main_way = std::any_of(ways.begin(), ways.end(), [&](const Training& t) {
       return t.name == controller.name && t.main;
@@ -392,16 +403,18 @@ void robust(Experiment& experiment) {
     for (const std::string& walked_in : {engine, std::string(other_engine(engine))}) {
       // The redraw variants are compared in their own engine only.
       if (!main_way && !baseline && walked_in != engine) continue;
-      const std::vector<Outcome> held = walk_trials(experiment, controller, walked_in, "heldout", held_out, {});
-      const std::vector<Outcome> edge = (main_way || baseline)
-                                            ? walk_trials(experiment, controller, walked_in, "edges", edges, {})
-                                            : std::vector<Outcome>{};
-      nlohmann::json numbers = {
-          {"heldout_survival", double(survivors(held)) / double(held.size())},
-          {"heldout_mean_f2", mean_f2(held)}};
+      const std::vector<Outcome> held =
+          walk_trials(experiment, controller, walked_in, "heldout", held_out, {});
+      const std::vector<Outcome> edge =
+          (main_way || baseline)
+              ? walk_trials(experiment, controller, walked_in, "edges", edges, {})
+              : std::vector<Outcome>{};
+      nlohmann::json numbers = {{"heldout_survival", double(survivors(held)) / double(held.size())},
+                                {"heldout_mean_f2", mean_f2(held)}};
       const auto [low, high] = wilson(survivors(held), static_cast<int>(held.size()));
       survival.row({controller.name, walked_in, "heldout", "", std::to_string(survivors(held)),
-                    std::to_string(held.size()), CsvWriter::number(double(survivors(held)) / double(held.size())),
+                    std::to_string(held.size()),
+                    CsvWriter::number(double(survivors(held)) / double(held.size())),
                     CsvWriter::number(low), CsvWriter::number(high)});
       if (!edge.empty()) {
         for (const std::string group : {"push", "slope", "friction", "mass"}) {
@@ -411,7 +424,8 @@ void robust(Experiment& experiment) {
             const auto [lo, hi] = wilson(curve.survived[i], curve.trials[i]);
             survival.row({controller.name, walked_in, group, CsvWriter::number(curve.levels[i]),
                           std::to_string(curve.survived[i]), std::to_string(curve.trials[i]),
-                          CsvWriter::number(curve.rate(i)), CsvWriter::number(lo), CsvWriter::number(hi)});
+                          CsvWriter::number(curve.rate(i)), CsvWriter::number(lo),
+                          CsvWriter::number(hi)});
             points.push_back({curve.levels[i], curve.rate(i)});
           }
           numbers[group] = points;
@@ -419,7 +433,8 @@ void robust(Experiment& experiment) {
           if (group == "slope") numbers["slope_deg_at_90"] = slope_at_90(curve) / kDegree;
         }
         const Outcome flat =
-            walk_trials(experiment, controller, walked_in, "nominal", nominal, nominal_walk).front();
+            walk_trials(experiment, controller, walked_in, "nominal", nominal, nominal_walk)
+                .front();
         numbers["nominal"] = {{"fell", flat.fell},
                               {"distance_ratio", flat.distance_ratio},
                               {"ds_fraction", flat.ds_fraction},
@@ -449,11 +464,10 @@ void robust(Experiment& experiment) {
   }
   survival.close();
   experiment.record(section);
-  experiment.plot("plot_robust.py",
-                  {experiment.file("robust_training.csv").string(),
-                   experiment.file("robust_survival.csv").string(), engine,
-                   experiment.file("robust_training.png").string(),
-                   experiment.file("robust_survival.png").string()});
+  experiment.plot("plot_robust.py", {experiment.file("robust_training.csv").string(),
+                                     experiment.file("robust_survival.csv").string(), engine,
+                                     experiment.file("robust_training.png").string(),
+                                     experiment.file("robust_survival.png").string()});
 }
 
 }  // namespace evocpg::paper
