@@ -237,7 +237,6 @@ TEST_F(FailurePolicy, TaskLostOnMaxAttemptsWorkersIsRecordedFailed) {
   const config::Config config = dejong2();
   const Problem problem = make_problem(config);
   dist::DdsEvaluatorOptions o = options();
-  o.lease_s = 0.5;
   o.min_workers = 4;
   dist::DdsEvaluator evaluator(config, problem.objective->failure_fitness(), o);
   std::vector<ChildProcess> workers;
@@ -271,7 +270,6 @@ TEST_F(FailurePolicy, CrashCountsOnlyAgainstTheTaskTheWorkerHadStarted) {
   const config::Config config = dejong2();
   const Problem problem = make_problem(config);
   dist::DdsEvaluatorOptions o = options();
-  o.lease_s = 0.5;
   dist::DdsEvaluator evaluator(config, problem.objective->failure_fitness(), o);
   std::vector<ChildProcess> workers;
   const auto start_next = [&] {
