@@ -15,6 +15,7 @@
 #include <pagmo/bfe.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "core/config/config_error.hpp"
 #include "core/config/key_declarations.hpp"
@@ -114,6 +115,16 @@ pagmo::algorithm made(const config::Config& config, Make make) {
     throw config::ConfigError(config.where("pagmo.algorithm"), "pagmo.algorithm",
                               std::string("pagmo refuses the settings: ") + e.what());
   }
+}
+
+// An algorithm that evaluates through a batch evaluator: the default bfe, which calls the
+// problem's batch_fitness, so that a whole generation reaches our evaluator at once
+// (thread_bfe would ignore it).
+template <class Make>
+pagmo::algorithm made_batched(const config::Config& config, Make make) {
+  pagmo::algorithm algorithm = made(config, make);
+  algorithm.extract<std::invoke_result_t<Make>>()->set_bfe(pagmo::bfe{});
+  return algorithm;
 }
 
 PagmoAlgorithm cmaes() {
@@ -313,13 +324,11 @@ PagmoAlgorithm pso_gen() {
       .make =
           [](const config::Config& config) {
             const Reader s(config, "pso_gen");
-            pagmo::algorithm algorithm = made(config, [&] {
+            return made_batched(config, [&] {
               return pagmo::pso_gen(1, s.real("omega"), s.real("eta1"), s.real("eta2"),
                                     s.real("max_vel"), s.count("variant"), s.count("neighb_type"),
                                     s.count("neighb_param"), true);
             });
-            algorithm.extract<pagmo::pso_gen>()->set_bfe(pagmo::bfe{});
-            return algorithm;
           },
   };
 }
@@ -354,13 +363,11 @@ PagmoAlgorithm gaco() {
       .make =
           [](const config::Config& config) {
             const Reader s(config, "gaco");
-            pagmo::algorithm algorithm = made(config, [&] {
+            return made_batched(config, [&] {
               return pagmo::gaco(1, s.count("ker"), s.real("q"), s.real("oracle"), s.real("acc"),
                                  s.count("threshold"), s.count("n_gen_mark"), s.count("impstop"),
                                  s.count("evalstop"), s.real("focus"), true);
             });
-            algorithm.extract<pagmo::gaco>()->set_bfe(pagmo::bfe{});
-            return algorithm;
           },
   };
 }
