@@ -10,6 +10,10 @@ include(GoogleTest)
 # minutes in a Release build and up to a quarter of an hour under AddressSanitizer, which
 # CI runs in the Release tree only (README, Tests). One label per test: GoogleTest discovery
 # of CMake 3.25 flattens a list of labels.
+# Every test's scratch files go below this build tree's own temporary directory, so that the
+# suites of two build trees on one machine never share (or remove) each other's files.
+set(EVOCPG_TEST_TMPDIR "${PROJECT_BINARY_DIR}/test-tmp")
+file(MAKE_DIRECTORY "${EVOCPG_TEST_TMPDIR}")
 function(evocpg_add_test name)
   cmake_parse_arguments(T "THREADED" "LABEL;TIMEOUT" "SOURCES;LIBS;HEAVY" ${ARGN})
   if(NOT T_LABEL)
@@ -22,19 +26,19 @@ function(evocpg_add_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock evocpg_warnings evocpg_fp)
   target_compile_definitions(${name} PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  set(timeout)
+  set(properties ENVIRONMENT "TMPDIR=${EVOCPG_TEST_TMPDIR}")
   if(T_TIMEOUT)
-    set(timeout TIMEOUT ${T_TIMEOUT})
+    list(APPEND properties TIMEOUT ${T_TIMEOUT})
   endif()
   if(NOT T_HEAVY)
-    gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} ${timeout} DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} ${properties} DISCOVERY_TIMEOUT 60)
     return()
   endif()
   list(JOIN T_HEAVY ":" heavy)
   gtest_discover_tests(${name} TEST_FILTER "-${heavy}"
-                       PROPERTIES LABELS ${T_LABEL} ${timeout} DISCOVERY_TIMEOUT 60)
+                       PROPERTIES LABELS ${T_LABEL} ${properties} DISCOVERY_TIMEOUT 60)
   gtest_discover_tests(${name} TEST_FILTER "${heavy}"
-                       PROPERTIES LABELS heavy ${timeout} DISCOVERY_TIMEOUT 60)
+                       PROPERTIES LABELS heavy ${properties} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(config)

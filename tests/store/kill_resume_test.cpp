@@ -25,12 +25,11 @@ class KillAndResume : public ::testing::Test {
   }
 
   // Runs `config overrides` into `name` uninterrupted, then again into `name`-killed, killing
-  // the master `kills` times at random moments within a window and resuming it each time;
-  // compares the two. The window is `nominal_window`, or the uninterrupted run's time over
-  // `kills` when that is longer (a slow or sanitizer build): each killed start lasts half a
-  // window on average, so the kills together cover about half the run at any pace.
+  // the master at least `kills` times at random moments and resuming it each time, until at
+  // least one kill has landed amid the run (a run that ends first starts over); compares the
+  // two.
   void compare_with_killed_run(const std::string& config, const std::vector<std::string>& overrides,
-                               int kills, std::chrono::milliseconds nominal_window) {
+                               int kills) {
     const fs::path reference = dir_ / "reference";
     const fs::path killed = dir_ / "killed";
     std::vector<std::string> run{"run", config};
@@ -41,11 +40,9 @@ class KillAndResume : public ::testing::Test {
     ASSERT_EQ(run_evocpg(first, dir_ / "reference.log"), 0) << read_text(dir_ / "reference.log");
     const auto reference_time = std::chrono::duration_cast<std::chrono::milliseconds>(
         std::chrono::steady_clock::now() - reference_start);
-    // Never past the uninterrupted run's own time: on a fast machine a kill would land after
-    // the end.
-    const std::chrono::milliseconds window =
-        std::min(std::max(nominal_window, reference_time / kills), reference_time);
-
+    // Any moment of the uninterrupted run's own time, start-up included: a kill then lands
+    // amid the run often enough on a fast machine and on a loaded one alike.
+    const std::chrono::milliseconds window = reference_time;
     std::random_device device;
     const unsigned seed = device();
     std::mt19937 random(seed);
@@ -55,7 +52,7 @@ class KillAndResume : public ::testing::Test {
     const int total = static_cast<int>(run_history(reference).size());
     // On a loaded machine a kill may land before the first commit or after the last; a few
     // more then, so that at least one lands amid the run.
-    for (int attempt = 0; attempt < kills || (killed_midway == 0 && attempt < 3 * kills);
+    for (int attempt = 0; attempt < kills || (killed_midway == 0 && attempt < 5 * kills);
          ++attempt) {
       // The first start (and any before the store exists) is `run --resume`; later ones
       // are `resume DIR`, as a user would continue.
@@ -92,8 +89,7 @@ class KillAndResume : public ::testing::Test {
 
 TEST_F(KillAndResume, LocalEvaluatorGivesTheUninterruptedRunBitForBit) {
   compare_with_killed_run(std::string(EVOCPG_SOURCE_DIR) + "/configs/paper/f1.yaml",
-                          {"qea.generations=120", "seed=11", "evaluator.jobs=2"}, 5,
-                          std::chrono::milliseconds(1200));
+                          {"qea.generations=120", "seed=11", "evaluator.jobs=2"}, 5);
 }
 
 TEST_F(KillAndResume, DdsEvaluatorWithSpawnedWorkersGivesTheUninterruptedRunBitForBit) {
@@ -104,14 +100,13 @@ TEST_F(KillAndResume, DdsEvaluatorWithSpawnedWorkersGivesTheUninterruptedRunBitF
       {"qea.generations=100", "seed=5", "evaluator.kind=dds", "evaluator.spawn=2",
        "evaluator.min_workers=2", "evaluator.domain=" + std::to_string(domain),
        "evaluator.dds_config=" + loopback},
-      4, std::chrono::milliseconds(2500));
+      4);
 }
 
 // Scenario walks, each a task, redrawn every generation: the same scenarios after a resume.
 TEST_F(KillAndResume, ScenarioWalksGiveTheUninterruptedRunBitForBit) {
   compare_with_killed_run(std::string(EVOCPG_SOURCE_DIR) + "/configs/robust/smoke.yaml",
-                          {"qea.generations=12", "walk.duration=1", "evaluator.jobs=2"}, 4,
-                          std::chrono::milliseconds(1500));
+                          {"qea.generations=12", "walk.duration=1", "evaluator.jobs=2"}, 4);
 }
 
 // Every pagmo algorithm offered: one history on one thread, on two, over two DDS workers,
@@ -133,7 +128,7 @@ TEST_P(PagmoKillAndResume, OneHistoryOnOneAndTwoThreadsOverDdsAndAfterKills) {
       "pagmo.cmaes.ftol=0", "pagmo.cmaes.xtol=0", "pagmo.xnes.ftol=0", "pagmo.xnes.xtol=0"};
   std::vector<std::string> two_threads = run;
   two_threads.push_back("evaluator.jobs=2");
-  compare_with_killed_run(config, two_threads, 4, std::chrono::milliseconds(400));
+  compare_with_killed_run(config, two_threads, 4);
   const nlohmann::json expected = run_history(dir_ / "reference");
 
   std::vector<std::string> one_thread = {"run", config};
