@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string_view>
 #include <vector>
@@ -454,17 +455,44 @@ class ConfigLoader {
         existed = true;
       }
     }
-    if (!existed && rest.substr(dot + 1) != "bits") {
-      const FieldSpec& field = *config_.schema_->find(path);
-      parameter.min = field.min ? field.min->value : 0.0;
-      parameter.max = field.max ? field.max->value : parameter.min + 1.0;
+    const std::string attribute = rest.substr(dot + 1);
+    if (!existed) {
+      // A new entry, as in a file, needs both bounds: it waits for the other overrides.
+      OptimizedParameter& pending = pending_[path];
+      pending.path = path;
+      pending.where = where;
+      set_parameter_attribute(pending, attribute, node, where);
+      pending_bounds_[path].insert(attribute);
+      if (pending_bounds_[path].count("min") == 1 && pending_bounds_[path].count("max") == 1) {
+        add_parameter(pending);
+        pending_.erase(path);
+        pending_bounds_.erase(path);
+      }
+      return;
     }
-    set_parameter_attribute(parameter, rest.substr(dot + 1), node, where);
+    set_parameter_attribute(parameter, attribute, node, where);
     add_parameter(parameter);
   }
 
+ public:
+  // After the last override: an entry the overrides began must have both bounds, as in a file.
+  void refuse_unfinished_parameters() const {
+    for (const auto& [path, parameter] : pending_) {
+      const bool has_min = pending_bounds_.at(path).count("min") == 1;
+      throw ConfigError(parameter.where, "parameters." + path,
+                        "needs both min and max, as an entry of the parameters section does "
+                        "(add parameters." +
+                            path + (has_min ? ".max" : ".min") + "=...)");
+    }
+  }
+
+ private:
+
   Config& config_;
   std::map<std::string, Location> written_;  // key paths of the document, where first written
+  // Entries begun by overrides, not yet with both bounds, and the attributes they were given.
+  std::map<std::string, OptimizedParameter> pending_;
+  std::map<std::string, std::set<std::string>> pending_bounds_;
 };
 
 Config::Config(const Schema& schema) : schema_(&schema) {
@@ -484,6 +512,7 @@ Config Config::parse(const std::string& yaml_text, const std::string& source_nam
   ConfigLoader loader(config);
   loader.load_document(yaml_text, source_name);
   for (const auto& assignment : overrides) loader.apply_override(assignment);
+  loader.refuse_unfinished_parameters();
   check_count_limits(config);
   return config;
 }
@@ -573,6 +602,7 @@ Config Config::with_assignment(std::string_view key, const std::string& yaml_val
   Config copy = *this;
   ConfigLoader loader(copy);
   loader.apply_assignment(std::string(key), yaml_value, where);
+  loader.refuse_unfinished_parameters();
   return copy;
 }
 
