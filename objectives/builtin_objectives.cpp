@@ -13,6 +13,7 @@
 #include "objectives/knapsack.hpp"
 #include "objectives/scenarios.hpp"
 #include "objectives/sleep_objective.hpp"
+#include "objectives/walk_key_use.hpp"
 
 namespace evocpg {
 
@@ -83,7 +84,8 @@ ObjectiveType dejong_type(DeJongFunction function, std::string summary) {
             problem.space = dejong_search_space(function);
             problem.minimize = true;
             return problem;
-          }};
+          },
+          {}};
 }
 
 KnapsackInstance knapsack_instance(const config::Config& config) {
@@ -120,14 +122,14 @@ Problem knapsack_problem(const config::Config& config) {
 std::vector<ObjectiveType> builtin_objectives() {
   return {
       {"f1", "eq 23 (no physics)", walk_spec_keys(), walk_spec_count_limits(),
-       over_config_keys<F1Objective>},
+       over_config_keys<F1Objective>, f1_ignores},
       {"f2", "eq 24 (a walk of HSR-IX in Bullet or MuJoCo, or the mean over disturbance scenarios)",
-       f2_keys(), f2_count_limits(), over_config_keys<F2Objective>},
+       f2_keys(), f2_count_limits(), over_config_keys<F2Objective>, f2_ignores},
       dejong_type(DeJongFunction::kSphere, "De Jong F1"),
       dejong_type(DeJongFunction::kRosenbrock, "De Jong F2"),
       dejong_type(DeJongFunction::kStep, "De Jong F3"),
       dejong_type(DeJongFunction::kQuartic, "De Jong F4"),
-      {"knapsack", "0/1 knapsack", knapsack_keys(), knapsack_count_limits(), knapsack_problem},
+      {"knapsack", "0/1 knapsack", knapsack_keys(), knapsack_count_limits(), knapsack_problem, {}},
       sleep_objective_type(),
   };
 }

@@ -25,7 +25,16 @@ struct ObjectiveType {
   // From a config validated against a schema holding `keys`; throws config::ConfigError for
   // a config the objective cannot work with.
   std::function<Problem(const config::Config&)> make;
+  // Why a key of `keys` cannot change the objective's result under the rest of the config
+  // (f2 reads Bullet's keys only when it walks in Bullet), or "" when it can; an empty
+  // function: every one of them can. A config that optimises such a key is refused, and one
+  // that sets it is warned.
+  std::function<std::string(std::string_view key, const config::Config&)> ignores;
 };
+
+// Why the config's objective cannot be changed by `key` (ObjectiveType::ignores, or a key its
+// type does not declare), or "" when it reads it.
+std::string objective_ignores(std::string_view key, const config::Config& config);
 
 using ObjectiveRegistry = config::PluginRegistry<ObjectiveType>;
 

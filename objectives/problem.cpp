@@ -14,6 +14,15 @@ Problem make_problem(const config::Config& config) {
   return type->make(config);
 }
 
+void refuse_parameters_changing_nothing(const config::Config& config) {
+  for (const config::OptimizedParameter& parameter : config.parameters()) {
+    const std::string ignored = objective_ignores(parameter.path, config);
+    if (ignored.empty()) continue;
+    throw config::ConfigError(parameter.where, "parameters." + parameter.path,
+                              "optimising it would change nothing: " + ignored);
+  }
+}
+
 std::vector<double> current_values(const config::Config& config, const Problem& problem) {
   std::vector<double> values;
   for (const auto& path : problem.config_paths) values.push_back(config.real(path));

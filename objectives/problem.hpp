@@ -12,6 +12,11 @@ namespace evocpg {
 // `parameters:` section, a parameter the objective does not read).
 Problem make_problem(const config::Config& config);
 
+// Throws config::ConfigError at the first `parameters:` entry the objective does not read
+// (objective_ignores): a dimension that would change nothing. Called where a config is read
+// from its file, not for stored runs, which keep computing what they computed.
+void refuse_parameters_changing_nothing(const config::Config& config);
+
 // The values of the config's own optimised keys (what `evocpg eval` evaluates).
 std::vector<double> current_values(const config::Config& config, const Problem& problem);
 

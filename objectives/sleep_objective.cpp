@@ -140,7 +140,8 @@ ObjectiveType sleep_objective_type() {
             problem.objective = std::make_unique<SleepObjective>(settings);
             problem.minimize = true;
             return problem;
-          }};
+          },
+          {}};
 }
 
 }  // namespace evocpg
