@@ -2,6 +2,7 @@ add_library(evocpg_experiments
   atomic_file.cpp
   csv_writer.cpp
   evocpg_schema.cpp
+  key_use.cpp
   compare/anytime_statistics.cpp
   compare/compared_run.cpp
   compare/comparison.cpp
@@ -16,6 +17,7 @@ add_library(evocpg_experiments
   run/run_execution.cpp
   run/run_status.cpp
   run/stop_signal.cpp
+  run/stored_candidate.cpp
   run/sweep.cpp
   walk_trace_files.cpp
 )

@@ -1,10 +1,15 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstddef>
+#include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "core/config/config.hpp"
+#include "experiments/run/stored_candidate.hpp"
 #include "experiments/usage_error.hpp"
 
 namespace evocpg::cli {
@@ -15,16 +20,24 @@ struct ConfigArgs {
   std::vector<std::string> overrides;
 };
 
+// For the commands whose config may be a run directory: which of the run's evaluations stands
+// for its values (none given: the run's best).
+struct CandidateArgs {
+  std::optional<int> generation;
+  std::optional<std::size_t> candidate;
+};
+
 struct RunArgs : ConfigArgs {
   std::string out;
   int jobs = -1;  // -1: the config's evaluator.jobs
   bool resume = false;
 };
-struct EvalArgs : ConfigArgs {
+struct EvalArgs : ConfigArgs, CandidateArgs {
   bool json = false;
+  std::string engine;  // sim.engine; empty: the config's
   std::vector<double> values;
 };
-struct TraceArgs : ConfigArgs {
+struct TraceArgs : ConfigArgs, CandidateArgs {
   std::string csv;
   std::string skeleton;
 };
@@ -54,7 +67,7 @@ struct ResumeArgs {
   int jobs = -1;
 };
 // `config reference|check|show`.
-struct ConfigCommandArgs : ConfigArgs {
+struct ConfigCommandArgs : ConfigArgs, CandidateArgs {
   std::string name;  // the chosen subcommand
   bool markdown = false;
   std::string purpose = "run";  // check: what the config is checked for, run or eval
@@ -130,5 +143,19 @@ void add_paper_experiments(CLI::App& experiment, PaperExperimentArgs& args);
 
 // Shared by the commands: the config file and its overrides as one positional list.
 void add_config_arguments(CLI::App& command, ConfigArgs& args);
+// The same, for a command that also takes a run directory in place of the file, and the
+// --generation/--candidate options that choose one of its evaluations.
+void add_config_or_run_arguments(CLI::App& command, ConfigArgs& args, CandidateArgs& candidate);
+
+// Creates a command's output directory and its parents; UsageError saying why it cannot.
+void create_output_directory(const std::filesystem::path& directory);
+
+// What a command given a config file or a run directory works on: the config (a run's with
+// the chosen evaluation's values in place of its own) and, for a run, that evaluation.
+struct NamedConfig {
+  config::Config config;
+  std::optional<StoredCandidate> candidate;
+};
+NamedConfig load_named_config(const ConfigArgs& args, const CandidateArgs& candidate);
 
 }  // namespace evocpg::cli

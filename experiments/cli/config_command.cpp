@@ -7,6 +7,7 @@
 #include "core/config/sweep_expansion.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/evocpg_schema.hpp"
+#include "experiments/key_use.hpp"
 #include "experiments/run/evaluator_provider.hpp"
 #include "objectives/problem.hpp"
 #include "optimizers/optimizer_registry.hpp"
@@ -32,7 +33,7 @@ void add_config(CLI::App& app, ConfigCommandArgs& args) {
   check->callback([&args] { args.name = "check"; });
   CLI::App* show = config->add_subcommand(
       "show", "The effective config: the file and overrides with every default filled in");
-  add_config_arguments(*show, args);
+  add_config_or_run_arguments(*show, args, args);
   show->callback([&args] { args.name = "show"; });
 }
 
@@ -57,13 +58,14 @@ int config_command(const ConfigCommandArgs& args) {
                                                               : config::ReferenceFormat::text));
     return 0;
   }
-  const config::Config config = config::Config::load(args.config, args.overrides, schema);
   if (args.name == "show") {
-    fmt::print("{}", config.to_yaml());
+    fmt::print("{}", load_named_config(args, args).config.to_yaml());
     return 0;
   }
+  const config::Config config = config::Config::load(args.config, args.overrides, schema);
   const std::vector<config::SweepPoint> points = config::expand_sweep(config);
   for (const config::SweepPoint& point : points) check_usable(point.config, args.purpose);
+  check_keys_in_use(points.front().config);
   fmt::print("{}: valid for {}, objective {}, {} optimised parameter(s){}, config {}\n",
              args.config, args.purpose, config.text("objective"), config.parameters().size(),
              config.sweep().empty() ? "" : fmt::format(", {} sweep points", points.size()),

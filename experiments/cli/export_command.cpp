@@ -22,6 +22,15 @@ std::vector<std::string> value_names(const store::StoredRun& run, std::size_t co
 
 }  // namespace
 
+void create_output_directory(const std::filesystem::path& directory) {
+  std::error_code error;
+  std::filesystem::create_directories(directory, error);
+  if (error) {
+    throw UsageError(fmt::format("cannot create the output directory {}: {}", directory.string(),
+                                 error.message()));
+  }
+}
+
 void add_export(CLI::App& app, ExportArgs& args) {
   CLI::App* command = app.add_subcommand("export", "Write a run's history as CSV files");
   command->add_option("directory", args.directory, "Run directory")->required();
@@ -111,7 +120,7 @@ int export_command(const ExportArgs& args) {
                                  }
                                });
     const std::vector<std::string> names = value_names(head.run, dimensions);
-    std::filesystem::create_directories(args.csv);
+    create_output_directory(args.csv);
     CsvExport csv(args.csv, names, metric_names);
     store::verify_store(database, store::FileCheck::none,
                         [&](const store::GenerationRecord& generation) { csv.add(generation); });

@@ -7,6 +7,7 @@
 #include "core/store/store_schema.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/evocpg_schema.hpp"
+#include "experiments/key_use.hpp"
 #include "experiments/run/evaluator_provider.hpp"
 #include "experiments/run/run_execution.hpp"
 #include "experiments/run/stop_signal.hpp"
@@ -48,6 +49,7 @@ int run_command(const RunArgs& args) {
     throw UsageError(args.config + " has a sweep: section; run it with evocpg sweep " +
                      args.config + " --out DIR");
   }
+  check_keys_in_use(config);
   const std::filesystem::path directory =
       args.out.empty() ? default_run_directory(args.config) : std::filesystem::path(args.out);
   // Refused before anything starts: a run directory holds one run.

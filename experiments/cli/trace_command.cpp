@@ -5,7 +5,7 @@
 #include "core/config/config.hpp"
 #include "cpg/cpg_trace.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/evocpg_schema.hpp"
+#include "experiments/key_use.hpp"
 #include "experiments/walk_trace_files.hpp"
 #include "objectives/f2_objective.hpp"
 #include "objectives/walk_spec.hpp"
@@ -31,7 +31,7 @@ void add_trace(CLI::App& app, TraceArgs& args) {
       "trace",
       "Write the time series of the config's CPG and gait (eqs 1-16), and for f2 configs of "
       "the walk (pelvis attitude and position, FSR pads, contacts), as CSV");
-  add_config_arguments(*command, args);
+  add_config_or_run_arguments(*command, args, args);
   command->add_option("--csv", args.csv, "Output CSV file")->required();
   command->add_option("--skeleton", args.skeleton,
                       "Also write the robot's link positions over time as JSON, for "
@@ -39,8 +39,9 @@ void add_trace(CLI::App& app, TraceArgs& args) {
 }
 
 int trace_command(const TraceArgs& args) {
-  const config::Config config =
-      config::Config::load(args.config, args.overrides, evocpg::evocpg_schema());
+  const NamedConfig loaded = load_named_config(args, args);
+  const config::Config& config = loaded.config;
+  if (!loaded.candidate) check_keys_in_use(config);
   const std::string& objective = config.text("objective");
   if (objective != "f2" && !args.skeleton.empty()) {
     throw UsageError("--skeleton needs a walk: objective f2");

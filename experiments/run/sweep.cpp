@@ -11,6 +11,7 @@
 #include "core/store/store_schema.hpp"
 #include "experiments/csv_writer.hpp"
 #include "experiments/run/concurrent_runs.hpp"
+#include "experiments/key_use.hpp"
 #include "experiments/run/evaluator_provider.hpp"
 #include "experiments/run/run_execution.hpp"
 #include "experiments/run/stop_signal.hpp"
@@ -68,7 +69,10 @@ SweepTable run_sweep(const config::Config& base, const std::string& label,
   }
   std::vector<SweepRun> runs;
   std::set<std::string> names;
-  for (auto& point : config::expand_sweep(base)) {
+  std::vector<config::SweepPoint> points = config::expand_sweep(base);
+  for (const config::SweepPoint& point : points) refuse_parameters_changing_nothing(point.config);
+  check_keys_in_use(points.front().config);
+  for (auto& point : points) {
     require_search_space(point, label);
     std::string name = point.config.hash();
     // Points that differ only in keys that change no result are one run.
