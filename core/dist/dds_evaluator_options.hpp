@@ -1,19 +1,24 @@
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <string>
 
 #include "core/config/config.hpp"
 #include "core/dist/dds_event.hpp"
+#include "core/eval/objective.hpp"
 
 namespace evocpg::dist {
 
 struct DdsEvaluatorOptions {
   int domain = 0;
   std::string dds_config;  // Cyclone XML or file:// URI; empty: CYCLONEDDS_URI
-  int min_workers = 1;     // the first batch waits until this many workers have joined
-  double lease_s = 1.0;    // liveliness lease workers offer: how soon a crash is noticed
-  int max_attempts = 3;    // distinct workers that started a task may lose it before it is FAILED
+  // A security directory (`evocpg security init`): only workers of its CA are heard, as its
+  // master/ identity. Empty: DDS Security off.
+  std::filesystem::path security;
+  int min_workers = 1;   // the first batch waits until this many workers have joined
+  double lease_s = 1.0;  // liveliness lease workers offer: how soon a crash is noticed
+  int max_attempts = 3;  // distinct workers that started a task may lose it before it is FAILED
   // A worker holding tasks that returns nothing for max(timeout_min_s, timeout_factor x the
   // longest evaluation seen so far) is taken as hung; before any evaluation has been seen the
   // limit is initial_timeout_s.
@@ -25,6 +30,12 @@ struct DdsEvaluatorOptions {
   // batch's median evaluation (and two leases); the first result wins.
   bool backups = true;
   double backup_after = 2.0;
+  // Results verified by a second computation (TaskScheduler::start_batch): the fraction of
+  // the tasks chosen (chosen_for_verification), and the run's objective, which computes in
+  // the master what no other worker can and settles a disagreement. It must outlive the
+  // evaluator; without it verify must be 0.
+  double verify = 0.0;
+  const Objective* verifier = nullptr;
   std::function<void(const DdsEvent&)> on_event;  // called on the evaluating thread
 
   // The evaluator.* keys of a config; evaluator.dds_config is resolved against the file

@@ -36,6 +36,8 @@ class RunReader {
   // Every committed generation with its evaluations, in order; the optimiser's state as the
   // store holds it (StoreContents::generations).
   const std::vector<GenerationRecord>& history() const { return contents_.generations; }
+  // The workers evaluator.verify quarantined, by generation.
+  const std::vector<QuarantineRecord>& quarantines() const { return contents_.quarantines; }
   int schema_version() const { return contents_.head.schema_version; }
   bool checksums_verified() const { return contents_.head.checksums; }
 

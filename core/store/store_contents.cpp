@@ -721,21 +721,28 @@ StoreContents load_store_contents(const sqlite::Database& database, FileCheck ch
   StoreContents contents;
   contents.head = verify_store(
       database, check, [&](const GenerationRecord& g) { contents.generations.push_back(g); });
+  contents.quarantines = refusing_damage([&] {
+    return load_quarantines(database, contents.head.summary.generations);
+  });
   return contents;
 }
 
 RecentContents read_recent_contents(const sqlite::Database& database, int generations,
                                     StoredValues values) {
   return refusing_damage([&] {
-    if (pragma_integer(database, "user_version") < first_schema_with_state_once) {
-      return read_recent_whole(database, generations);
-    }
-    try {
-      return read_recent_end(database, generations, values);
-    } catch (const ChecksumMismatch&) {
-      // Parsed, the first value that differs from what was written is named.
-      return read_recent_end(database, generations, StoredValues::parsed);
-    }
+    RecentContents contents = [&] {
+      if (pragma_integer(database, "user_version") < first_schema_with_state_once) {
+        return read_recent_whole(database, generations);
+      }
+      try {
+        return read_recent_end(database, generations, values);
+      } catch (const ChecksumMismatch&) {
+        // Parsed, the first value that differs from what was written is named.
+        return read_recent_end(database, generations, StoredValues::parsed);
+      }
+    }();
+    contents.quarantines = load_quarantines(database, contents.head.summary.generations);
+    return contents;
   });
 }
 

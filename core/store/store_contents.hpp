@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/store/quarantine_records.hpp"
 #include "core/store/run_store.hpp"
 #include "core/store/sqlite_database.hpp"
 
@@ -33,6 +34,7 @@ struct StoreContents {
   // Every committed generation. The optimiser's state is the stored one: in a store of schema
   // 4 on, the last generation's only (the others' is null), before it every generation's.
   std::vector<GenerationRecord> generations;
+  std::vector<QuarantineRecord> quarantines;  // quarantine_records.hpp
 };
 
 // The last generations of a store and what they are part of.
@@ -41,6 +43,7 @@ struct RecentContents {
   // The last committed generations, oldest first, with their evaluations; the last one with
   // the optimiser's state after it (neither when read StoredValues::checksummed).
   std::vector<GenerationRecord> recent;
+  std::vector<QuarantineRecord> quarantines;  // all of them: a table of a few rows
 };
 
 // How much of SQLite's own checking to run first: none (a bounded read), quick_check (pages,

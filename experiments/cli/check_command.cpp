@@ -17,8 +17,10 @@ int check_command(const CheckArgs& args) {
   // means all of them passed.
   // A generation at a time: the memory it takes does not grow with the run.
   store::StoreHead head;
+  std::vector<store::QuarantineRecord> quarantines;
   store::read_run_snapshot(args.directory, [&](const store::sqlite::Database& database) {
     head = store::verify_store(database, store::FileCheck::full, [](const auto&) {});
+    quarantines = store::load_quarantines(database, head.summary.generations);
   });
   const store::RunSummary& summary = head.summary;
   fmt::print("{}: PRAGMA integrity_check ok\n", store::store_file(args.directory).string());
@@ -42,6 +44,9 @@ int check_command(const CheckArgs& args) {
         "no checksums: schema {} stores have none (a resume adds them); values verified as "
         "above only\n",
         head.schema_version);
+  }
+  if (!quarantines.empty()) {
+    fmt::print("{} quarantined worker(s), each row's checksum ok\n", quarantines.size());
   }
   fmt::print("sound\n");
   return 0;

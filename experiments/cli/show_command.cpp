@@ -61,28 +61,54 @@ void print_timing(const std::vector<GenerationTimeRow>& rows, int generations) {
   }
 }
 
+// The workers evaluator.verify found computing wrong, and at which candidate.
+void print_quarantines(const std::vector<store::QuarantineRecord>& quarantines) {
+  if (quarantines.empty()) return;
+  fmt::print("quarantined workers (their results were computed again)\n");
+  for (const store::QuarantineRecord& q : quarantines) {
+    fmt::print("  generation {} candidate {}: {}: {}\n", q.generation, q.candidate, q.worker,
+               q.detail);
+  }
+}
+
 }  // namespace
 
 int show_command(const ShowArgs& args) {
   store::RunSummary summary;
   std::vector<GenerationTimeRow> rows;
+  std::vector<store::QuarantineRecord> quarantines;
   if (args.all) {
     // Every generation, each verified as it is read; only its line is kept.
     store::read_run_snapshot(args.directory, [&](const store::sqlite::Database& database) {
       rows.clear();
-      summary = store::verify_store(
-                    database, store::FileCheck::none,
-                    [&](const store::GenerationRecord& g) { rows.push_back(time_row_of(g)); })
+      summary = store::verify_store(database, store::FileCheck::none,
+                                    [&](const store::GenerationRecord& g) {
+                                      rows.push_back(time_row_of(g));
+                                    })
                     .summary;
+      quarantines = store::load_quarantines(database, summary.generations);
     });
   } else {
-    const store::RecentContents contents =
+    store::RecentContents contents =
         store::read_recent_generations(args.directory, args.last, store::StoredValues::checksummed);
     summary = contents.head.summary;
     for (const auto& g : contents.recent) rows.push_back(time_row_of(g));
+    quarantines = std::move(contents.quarantines);
   }
   if (args.json) {
-    std::cout << store::to_json(summary).dump(2) << '\n';
+    nlohmann::json json = store::to_json(summary);
+    // Only when there are any: the summary of a run without them stays what it was.
+    if (!quarantines.empty()) {
+      nlohmann::json listed = nlohmann::json::array();
+      for (const store::QuarantineRecord& q : quarantines) {
+        listed.push_back({{"generation", q.generation},
+                          {"candidate", q.candidate},
+                          {"worker", q.worker},
+                          {"detail", q.detail}});
+      }
+      json["quarantines"] = listed;
+    }
+    std::cout << json.dump(2) << '\n';
     return 0;
   }
   fmt::print("status       {}\ngenerations  {}\nevaluations  {}\n", summary.status,
@@ -95,6 +121,7 @@ int show_command(const ShowArgs& args) {
     }
   }
   print_timing(rows, summary.generations);
+  print_quarantines(quarantines);
   return 0;
 }
 

@@ -99,6 +99,9 @@ RunStatus read_run_status(const std::filesystem::path& directory) {
   if (!contents.recent.empty() && contents.recent.back().timing) {
     status.workers_seen = contents.recent.back().timing->batch.workers_seen;
   }
+  for (const store::QuarantineRecord& q : contents.quarantines) {
+    status.quarantined.push_back(q.worker + " (generation " + std::to_string(q.generation) + ")");
+  }
   return status;
 }
 

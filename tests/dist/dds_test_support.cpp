@@ -43,6 +43,10 @@ std::filesystem::path crashing_worker_executable() {
   return std::filesystem::path(EVOCPG_BINARY_DIR) / "tests" / "dist" / "dist_crashing_worker";
 }
 
+std::filesystem::path eavesdropper_executable() {
+  return std::filesystem::path(EVOCPG_BINARY_DIR) / "tests" / "dist" / "dist_eavesdropper";
+}
+
 ChildProcess::ChildProcess(const std::filesystem::path& executable,
                            const std::vector<std::string>& arguments,
                            const std::filesystem::path& log_file) {
@@ -95,10 +99,12 @@ std::optional<int> ChildProcess::wait_for(std::chrono::milliseconds timeout) {
   return wait();
 }
 
-ChildProcess start_worker(int domain, const std::filesystem::path& log_file, int slots) {
-  return ChildProcess(
-      evocpg_executable(),
-      {"worker", "--domain", std::to_string(domain), "--slots", std::to_string(slots)}, log_file);
+ChildProcess start_worker(int domain, const std::filesystem::path& log_file, int slots,
+                          const std::filesystem::path& security) {
+  std::vector<std::string> arguments{"worker", "--domain", std::to_string(domain), "--slots",
+                                     std::to_string(slots)};
+  if (!security.empty()) arguments.insert(arguments.end(), {"--security", security.string()});
+  return ChildProcess(evocpg_executable(), arguments, log_file);
 }
 
 ChildProcess start_crashing_worker(int domain, const std::filesystem::path& log_file, int slots) {
@@ -113,6 +119,11 @@ ChildProcess start_slow_worker(int domain, const std::filesystem::path& log_file
       crashing_worker_executable(),
       {"--domain", std::to_string(domain), "--slow-ms", std::to_string(slowness.count())},
       log_file);
+}
+
+ChildProcess start_corrupt_worker(int domain, const std::filesystem::path& log_file) {
+  return ChildProcess(crashing_worker_executable(),
+                      {"--domain", std::to_string(domain), "--corrupt", "1"}, log_file);
 }
 
 pid_t pid_of_worker(const std::string& worker_id) {
