@@ -14,3 +14,8 @@ add_dependencies(config_command_tests evocpg)
 
 evocpg_add_test(completion_tests SOURCES completion_test.cpp LIBS evocpg_store_test_support)
 add_dependencies(completion_tests evocpg)
+
+# A run directory in place of a config: eval, trace and config show of a run's evaluation.
+evocpg_add_test(run_directory_tests SOURCES run_directory_test.cpp
+                LIBS nlohmann_json::nlohmann_json evocpg_store_test_support LABEL integration)
+add_dependencies(run_directory_tests evocpg)
