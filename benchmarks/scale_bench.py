@@ -195,7 +195,7 @@ class Master:
         self.process = subprocess.Popen(arguments, stdout=subprocess.PIPE,
                                         stderr=subprocess.STDOUT, env=env, text=True,
                                         start_new_session=True, bufsize=1)
-        self.marks = []  # (generation, monotonic time, master CPU ns)
+        self.marks = []  # (generations committed, monotonic time, master CPU ns)
         self.reader = threading.Thread(target=self._read, daemon=True)
         self.reader.start()
 

@@ -54,6 +54,11 @@ std::string of_total(const RunStatus& run) {
              : fmt::format("{} of ?", run.generations);
 }
 
+// No time left is shown for what no longer runs.
+std::string eta_text(const std::string& state, double eta_s) {
+  return state == "running" || state == "finished" ? format_duration(eta_s) : "-";
+}
+
 std::string best_text(const RunStatus& run) {
   return run.best_fitness ? fmt::format("{:.10g}", *run.best_fitness) : "-";
 }
@@ -65,7 +70,7 @@ std::string text_of(const RunStatus& run) {
   text += fmt::format("evaluations  {}", run.evaluations);
   if (std::isfinite(run.evaluations_per_s))
     text += fmt::format(" ({:.1f}/s)", run.evaluations_per_s);
-  text += fmt::format("\nETA          {}\n", format_duration(run.eta_s));
+  text += fmt::format("\nETA          {}\n", eta_text(run.state, run.eta_s));
   if (run.workers_seen) {
     text += fmt::format("workers      {} in the last generation\n", *run.workers_seen);
   }
@@ -78,7 +83,7 @@ std::string text_of(const RunStatus& run) {
 std::string text_of(const SweepStatus& sweep) {
   std::string text =
       fmt::format("sweep        {}\nstate        {}\nETA          {}\n", sweep.directory.string(),
-                  sweep.state, format_duration(sweep.eta_s));
+                  sweep.state, eta_text(sweep.state, sweep.eta_s));
   text += fmt::format("{:<18} {:<12} {:<14} {}\n", "run", "state", "generations", "best");
   for (const RunStatus& point : sweep.points) {
     text += fmt::format("{:<18} {:<12} {:<14} {}\n", point.directory.string(), point.state,

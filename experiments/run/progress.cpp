@@ -45,7 +45,7 @@ void ProgressReporter::report(const GenerationProgress& p) {
   const double eta = eta_seconds(generation_times_, total_ - done);
   std::string line =
       prefix_ + fmt::format("gen {:>4}/{}  best {:<12.6g} mean {:<12.6g} {:>8.1f} eval/s  ",
-                            p.generation, total_ - 1, p.best, p.mean, rate);
+                            p.generation + 1, total_, p.best, p.mean, rate);
   if (p.workers > 0) line += fmt::format("workers {}  ", p.workers);
   line += "ETA " + format_duration(eta);
   if (terminal_) {

@@ -19,8 +19,9 @@ struct GenerationProgress {
   int workers = 0;
 };
 
-// One line per generation on stderr: generation, best, mean, evaluations per second and the
-// time left. On a terminal the line also carries a bar and is redrawn in place.
+// One line per generation on stderr: the generations done of those planned (counted as status,
+// show and the result line count them: generation 0 included), best, mean, evaluations per
+// second and the time left. On a terminal the line also carries a bar and is redrawn in place.
 // `total_generations` is what the optimiser plans (planned_generations()); the workers shown
 // are those `evaluator` has.
 class ProgressReporter final : public GenerationObserver {

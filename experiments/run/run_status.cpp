@@ -51,6 +51,16 @@ std::vector<std::string> sweep_points(const std::filesystem::path& directory) {
   return points;
 }
 
+// Nothing is left to estimate for what no longer runs: a stopped run continues only when
+// resumed, at a pace of that time.
+void drop_eta_unless_running(RunStatus& status) {
+  if (status.state != "running" && status.state != "finished") status.eta_s = unknown;
+}
+
+// As read_run_status, but with the time a point still needs even when it does not run: a
+// running sweep continues its interrupted points.
+RunStatus read_point_status(const std::filesystem::path& directory);
+
 }  // namespace
 
 bool is_sweep_directory(const std::filesystem::path& directory) {
@@ -60,6 +70,14 @@ bool is_sweep_directory(const std::filesystem::path& directory) {
 }
 
 RunStatus read_run_status(const std::filesystem::path& directory) {
+  RunStatus status = read_point_status(directory);
+  drop_eta_unless_running(status);
+  return status;
+}
+
+namespace {
+
+RunStatus read_point_status(const std::filesystem::path& directory) {
   RunStatus status;
   status.directory = directory;
   const bool locked = store::RunLock::held(directory);
@@ -105,6 +123,8 @@ RunStatus read_run_status(const std::filesystem::path& directory) {
   return status;
 }
 
+}  // namespace
+
 SweepStatus read_sweep_status(const std::filesystem::path& directory) {
   SweepStatus sweep;
   sweep.directory = directory;
@@ -118,7 +138,7 @@ SweepStatus read_sweep_status(const std::filesystem::path& directory) {
     const std::filesystem::path point = directory / name;
     RunStatus status;
     if (store::holds_run(point) || store::RunLock::held(point)) {
-      status = read_run_status(point);
+      status = read_point_status(point);
     } else {
       status.state = "pending";
       status.evaluations_per_s = unknown;
@@ -145,6 +165,10 @@ SweepStatus read_sweep_status(const std::filesystem::path& directory) {
   }
   if (pending > 0) remaining_s += started > 0 ? pending * started_runs_s / started : unknown;
   sweep.eta_s = all_finished ? 0.0 : sweep_eta_seconds(remaining_s, running);
+  if (sweep.state != "running") {
+    if (!all_finished) sweep.eta_s = unknown;
+    for (RunStatus& point : sweep.points) drop_eta_unless_running(point);
+  }
   return sweep;
 }
 

@@ -20,8 +20,9 @@ struct RunStatus {
   int planned_generations = 0;  // what the optimiser plans; 0 when the stored config tells none
   std::optional<double> best_fitness;
   std::size_t evaluations = 0;
-  double evaluations_per_s = 0.0;   // over the committed generations' wall times; NaN: none yet
-  double eta_s = 0.0;               // eta_seconds() of the committed generations; NaN: unknown
+  double evaluations_per_s = 0.0;  // over the committed generations' wall times; NaN: none yet
+  // eta_seconds() of the committed generations; NaN: unknown, or the run no longer runs.
+  double eta_s = 0.0;
   std::optional<int> workers_seen;  // in the last generation, when the store recorded it
   // Wall times of the last committed generations (eta_recent_generations), oldest first.
   std::vector<double> generation_times;
@@ -36,7 +37,8 @@ struct SweepStatus {
   std::vector<RunStatus> points;  // in summary.csv's order; directory relative to the sweep's
   // The unfinished points' ETAs, a pending point counting as a whole run at the mean pace of
   // the points started, shared among the points running at once (sweep_eta_seconds). NaN
-  // while no point has a committed generation.
+  // while no point has a committed generation, and once the sweep stopped (its points that do
+  // not run then have none either).
   double eta_s = 0.0;
 };
 

@@ -163,7 +163,6 @@ TEST_F(Cli, ShowSummarisesARunAndRunRefusesToOverwriteIt) {
   const fs::path run = dir_ / "run";
   const Outcome r = evocpg("run " + paper_f1() + " qea.generations=2 --out " + run.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.err, HasSubstr("gen    2/2"));
   EXPECT_THAT(r.err, HasSubstr("eval/s"));
   EXPECT_THAT(r.err, HasSubstr("ETA"));
 
@@ -181,6 +180,19 @@ TEST_F(Cli, ShowSummarisesARunAndRunRefusesToOverwriteIt) {
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_THAT(again.err, HasSubstr("already holds a run"));
   EXPECT_EQ(evocpg("show " + (dir_ / "nothing").string()).exit_code, 2);
+}
+
+// qea.generations: 2 evolves two generations from the initial one: the progress line, the
+// result line, status and show all count the three.
+TEST_F(Cli, EveryCountOfGenerationsIsTheSame) {
+  const fs::path run = dir_ / "run";
+  const Outcome r = evocpg("run " + paper_f1() + " qea.generations=2 --out " + run.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("gen    3/3"));
+  EXPECT_THAT(r.err, ::testing::Not(HasSubstr("gen    2/2")));
+  EXPECT_THAT(r.out, HasSubstr("finished after 3 generations"));
+  EXPECT_THAT(evocpg("status " + run.string()).out, HasSubstr("generations  3 of 3\n"));
+  EXPECT_THAT(evocpg("show " + run.string()).out, HasSubstr("generations  3\n"));
 }
 
 TEST_F(Cli, TraceWritesTheDocumentedColumns) {

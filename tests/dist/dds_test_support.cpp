@@ -215,7 +215,8 @@ std::size_t count_events(const std::vector<dist::DdsEvent>& events, dist::DdsEve
 
 std::string progress_line(std::size_t generation, long of) {
   char line[64];
-  std::snprintf(line, sizeof line, "gen %4zu/%ld ", generation, of);
+  // Counted as every count of generations is: generation 0 included.
+  std::snprintf(line, sizeof line, "gen %4zu/%ld ", generation + 1, of + 1);
   return line;
 }
 

@@ -94,7 +94,8 @@ std::string differences(const std::vector<TaskResult>& expected,
 
 std::size_t count_events(const std::vector<dist::DdsEvent>& events, dist::DdsEventKind kind);
 
-// The progress line `evocpg run` prints once generation `generation` of `of` is committed.
+// The progress line `evocpg run` prints once generation `generation` of a run of
+// qea.generations=`of` is committed.
 std::string progress_line(std::size_t generation, long of);
 
 // What differs between two generations of run_history, evaluation by evaluation: the full

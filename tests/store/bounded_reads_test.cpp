@@ -100,7 +100,7 @@ TEST_F(BoundedReads, StatusShowAndResumeAnswerWhileTheOldRowsAreUnreadable) {
   EXPECT_EQ(status.at("planned_generations"), 401);
   EXPECT_EQ(status.at("evaluations"), 300 * 30);
   EXPECT_GT(status.at("evaluations_per_s").get<double>(), 0.0);
-  EXPECT_GE(status.at("eta_s").get<double>(), 0.0);
+  EXPECT_TRUE(status.at("eta_s").is_null()) << "an ETA for a run that no longer runs";
 
   ASSERT_EQ(evocpg({"show", "--json", run.string()}), 0) << read_text(log());
   EXPECT_EQ(nlohmann::json::parse(read_text(log())).at("generations"), 300);

@@ -267,6 +267,7 @@ TEST_F(RunStatusCli, WatchFollowsARunUntilItEnds) {
   const nlohmann::json last = nlohmann::json::parse(looks.back());
   EXPECT_EQ(last.at("state"), "interrupted");
   EXPECT_EQ(last.at("generations"), committed_generations(run));
+  EXPECT_TRUE(last.at("eta_s").is_null()) << "an ETA for a run that no longer runs";
   int previous = 0;
   for (const auto& look : looks) {
     const int generations = nlohmann::json::parse(look).at("generations");
@@ -277,6 +278,7 @@ TEST_F(RunStatusCli, WatchFollowsARunUntilItEnds) {
   // Watching a run that no longer runs is one look.
   EXPECT_EQ(evocpg({"status", run.string(), "--watch", "--interval", "0.05"}), 0);
   EXPECT_THAT(read_text(log()), HasSubstr("state        interrupted\n"));
+  EXPECT_THAT(read_text(log()), HasSubstr("ETA          -\n"));
 }
 
 TEST_F(RunStatusCli, AFinishedSweep) {
@@ -333,6 +335,11 @@ TEST_F(RunStatusCli, ALiveSweepHasOneRunningPointAndAnEta) {
   EXPECT_EQ(stopped.at("state"), "stopped");
   EXPECT_EQ(stopped.at("points")[0].at("state"), "interrupted");
   EXPECT_EQ(stopped.at("points")[1].at("state"), "pending");
+  // Nothing runs: no time left, of the sweep or of its points.
+  EXPECT_TRUE(stopped.at("eta_s").is_null()) << stopped.dump();
+  EXPECT_TRUE(stopped.at("points")[0].at("eta_s").is_null()) << stopped.dump();
+  ASSERT_EQ(evocpg({"status", out.string()}), 0);
+  EXPECT_THAT(read_text(log()), HasSubstr("state        stopped\nETA          -\n"));
 }
 
 }  // namespace
