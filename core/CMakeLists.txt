@@ -34,6 +34,7 @@ target_link_libraries(evocpg_optimize PUBLIC evocpg_eval evocpg_json nlohmann_js
 
 add_library(evocpg_config
   config/config.cpp
+  config/config_difference.cpp
   config/config_error.cpp
   config/count_limit.cpp
   config/schema.cpp

@@ -113,13 +113,21 @@ OptimizerPlan qea_plan(const config::Config& config) {
   return plan;
 }
 
+// QEA reads its number of generations only to stop; a polish starts where QEA stopped, so a
+// polished run cannot be given more generations afterwards.
+std::vector<std::string> qea_extendable_budgets(const config::Config& config) {
+  if (config.text("optimizer.polish") != "none") return {};
+  return {"qea.generations"};
+}
+
 OptimizerType qea_type() {
   return {.name = "qea",
           .summary = "Han & Kim's QEA (qea.*), with optimizer.polish after it if set",
           .keys = qea_keys(),
           .count_limits = qea_count_limits(),
           .make = make_qea,
-          .plan = qea_plan};
+          .plan = qea_plan,
+          .extendable_budgets = qea_extendable_budgets};
 }
 
 std::vector<config::FieldSpec> nlopt_keys() {

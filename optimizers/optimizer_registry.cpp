@@ -63,6 +63,11 @@ OptimizerPlan planned(const config::Config& config) {
   return type ? type->plan(config) : OptimizerPlan{};
 }
 
+std::vector<std::string> extendable_budgets(const config::Config& config) {
+  const OptimizerType& type = optimizer_type(config);
+  return type.extendable_budgets ? type.extendable_budgets(config) : std::vector<std::string>{};
+}
+
 int planned_generations(const config::Config& config) {
   return planned(config).generations;
 }

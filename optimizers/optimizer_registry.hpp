@@ -38,6 +38,10 @@ struct OptimizerType {
   // throws config::ConfigError, naming the key, for a config or problem it cannot work with.
   std::function<std::unique_ptr<Optimizer>(const config::Config&, const Problem&)> make;
   std::function<OptimizerPlan(const config::Config&)> plan;
+  // The budget keys of a config whose increase a resume continues a run to, its history then
+  // that of a run given the larger budget from the start (the optimiser's load() continues a
+  // state saved under a smaller budget); none when unset.
+  std::function<std::vector<std::string>(const config::Config&)> extendable_budgets = {};
 };
 
 using OptimizerRegistry = config::PluginRegistry<OptimizerType>;
@@ -62,6 +66,9 @@ const OptimizerType& optimizer_type(const config::Config& config);
 // The optimiser the config asks for, over the problem's search space. Throws
 // config::ConfigError for a problem without parameters, and whatever the type refuses.
 std::unique_ptr<Optimizer> make_optimizer(const config::Config& config, const Problem& problem);
+
+// OptimizerType::extendable_budgets of the config's optimiser.
+std::vector<std::string> extendable_budgets(const config::Config& config);
 
 // What the config's optimiser plans (OptimizerPlan); 0 generations for an unknown kind.
 OptimizerPlan planned(const config::Config& config);

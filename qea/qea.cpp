@@ -230,6 +230,16 @@ void Qea::check_termination() {
   }
 }
 
+// Nothing before the end of a search reads max_generations: a search ended by it observes
+// the batch it would have observed had its budget been larger. One ended by gamma stays
+// ended, as it would have.
+void Qea::continue_under_larger_budget() {
+  if (!done() || termination_reason().rfind("max_generations:", 0) != 0) return;
+  if (generation_ - 1 >= settings_.max_generations) return;
+  incumbent_.reopen();
+  observe_batch();
+}
+
 bool Qea::at_least_as_good(double candidate, double reference) const {
   return settings_.minimize ? candidate <= reference : candidate >= reference;
 }

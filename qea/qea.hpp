@@ -50,6 +50,8 @@ class Qea final : public IncumbentOptimizer {
   nlohmann::json save_fields() const override;
   // Accepts only a state saved by a Qea with the same search space size and settings.
   void load_fields(const nlohmann::json& state) override;
+  std::string budget_setting() const override { return "max_generations"; }
+  void continue_under_larger_budget() override;
 
   void observe_batch();
   void store_initial_bests(const std::vector<double>& fitness);

@@ -36,6 +36,11 @@ class Incumbent {
     done_ = true;
     termination_reason_ = std::move(reason);
   }
+  // The search goes on after all: its budget grew.
+  void reopen() {
+    done_ = false;
+    termination_reason_.clear();
+  }
   bool done() const { return done_; }
   const std::string& termination_reason() const { return termination_reason_; }
 
@@ -68,7 +73,9 @@ class IncumbentOptimizer : public Optimizer {
 
   nlohmann::json save() const final;
   // Refuses (std::invalid_argument) a state of another format, of other settings or of
-  // another space, and leaves the optimiser as it was.
+  // another space, and leaves the optimiser as it was. A state saved under a smaller budget
+  // (budget_setting()) is the exception: the search goes on from it under this optimiser's
+  // larger one, as if it had been given that from the start (continue_under_larger_budget()).
   void load(const nlohmann::json& state) final;
 
   const SearchSpace& space() const { return space_; }
@@ -86,6 +93,13 @@ class IncumbentOptimizer : public Optimizer {
   // Reads what save_fields() wrote; checks everything before changing a member, so that a
   // state it refuses leaves the optimiser as it was.
   virtual void load_fields(const nlohmann::json& state) = 0;
+  // The field of settings_json() that is the search's budget, an integer, for an optimiser
+  // whose search does not depend on it until it runs out; empty (the default) when a search
+  // cannot be extended.
+  virtual std::string budget_setting() const { return {}; }
+  // After loading a state saved under a smaller budget: go on where a search given this
+  // optimiser's budget from the start would (when the smaller one had ended the search).
+  virtual void continue_under_larger_budget() {}
 
   const char* name() const { return name_; }
 
@@ -93,6 +107,8 @@ class IncumbentOptimizer : public Optimizer {
   SearchSpace space_;
 
  private:
+  bool saved_under_smaller_budget(const nlohmann::json& state) const;
+
   const char* name_;
   const char* format_;
 };

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <ctime>
 
+#include "core/config/config_difference.hpp"
 #include "core/json/json_number.hpp"
 #include "core/store/bad_store_error.hpp"
 #include "core/store/quarantine_records.hpp"
@@ -64,6 +65,8 @@ std::unique_ptr<SqliteRunStore> SqliteRunStore::open(const std::filesystem::path
       read_recent_generations(directory, generations_verified_on_resume);
   StoredState stored;
   stored.config_hash = contents.head.run.config_hash;
+  stored.config_yaml = contents.head.run.config_yaml;
+  stored.config_source = contents.head.run.config_source;
   stored.schema_version = contents.head.schema_version;
   if (!contents.recent.empty()) {
     const GenerationRecord& last = contents.recent.back();
@@ -136,18 +139,57 @@ std::optional<ResumePoint> SqliteRunStore::create_run(const config::Config& conf
   return std::nullopt;
 }
 
+// What makes `config` another than the run's, key by key; a stored config this build no
+// longer reads tells only that.
+std::string SqliteRunStore::differing_keys(const config::Config& config) const {
+  try {
+    const config::Config stored =
+        config::Config::parse(stored_->config_yaml, stored_->config_source, {}, config.schema());
+    const std::vector<config::ConfigDifference> differing = config::differences(stored, config);
+    if (!differing.empty()) {
+      return "; keys that change results differ:" +
+             config::describe(differing, "the run", "this config");
+    }
+  } catch (const std::exception&) {
+  }
+  return " (this build reads the stored config differently)";
+}
+
+void SqliteRunStore::allow_larger_budget() {
+  if (!stored_) throw BadStoreError(directory_.string() + ": no run to extend");
+  if (stored_->schema_version != store_schema_version) {
+    throw BadStoreError(store_file(directory_).string() + ": a store of layout " +
+                        std::to_string(stored_->schema_version) +
+                        " is extended only once a resume brought it to layout " +
+                        std::to_string(store_schema_version));
+  }
+  larger_budget_allowed_ = true;
+}
+
+void SqliteRunStore::store_config(const config::Config& config) {
+  sqlite::Transaction transaction(*database_);
+  sqlite::Statement update(*database_,
+                           "UPDATE run SET config_hash = ?, config_yaml = ?, status = 'running', "
+                           "updated_at = ? WHERE id = 1");
+  update.bind(1, config.hash()).bind(2, config.to_yaml()).bind(3, utc_now());
+  update.run();
+  store_run_checksum(*database_);
+  transaction.commit();
+  stored_->config_hash = config.hash();
+}
+
 std::optional<ResumePoint> SqliteRunStore::continue_run(const config::Config& config) {
   const std::string file = store_file(directory_).string();
-  if (stored_->config_hash != config.hash()) {
+  const bool extends = larger_budget_allowed_ && stored_->config_hash != config.hash();
+  if (stored_->config_hash != config.hash() && !extends) {
     throw BadStoreError(file + ": the run was made with config " + stored_->config_hash + ", not " +
-                        config.hash() +
-                        " (a key that changes results differs, or this build reads the "
-                        "config differently)");
+                        config.hash() + differing_keys(config));
   }
   // Only now, with the run known to be this one, may the store be written.
   database_.emplace(store_file(directory_), sqlite::Database::Mode::read_write);
   use_wal(*database_);
   prepare_statements();
+  if (extends) store_config(config);
   return stored_->resume;
 }
 

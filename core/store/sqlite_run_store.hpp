@@ -32,6 +32,12 @@ class SqliteRunStore final : public RunStore {
   // or it cannot be read. begin() then refuses a config of another hash.
   static std::unique_ptr<SqliteRunStore> open(const std::filesystem::path& directory);
 
+  // Lets begin() continue the opened run under a config of another hash: one whose keys differ
+  // from the stored config's only in a budget the optimiser extends (the caller checked that).
+  // begin() then stores that config as the run's, and the run as running again. Throws
+  // BadStoreError for a store of an older layout, whose first commit rewrites it.
+  void allow_larger_budget();
+
   std::optional<ResumePoint> begin(const config::Config& config) override;
   void commit(const GenerationRecord& generation, const RunSummary& summary) override;
   void finish(const RunSummary& summary) override;
@@ -42,6 +48,8 @@ class SqliteRunStore final : public RunStore {
   // What open() verified of an existing run: enough to refuse another config and continue.
   struct StoredState {
     std::string config_hash;
+    std::string config_yaml;
+    std::string config_source;
     int schema_version = 0;
     std::optional<ResumePoint> resume;
   };
@@ -53,6 +61,8 @@ class SqliteRunStore final : public RunStore {
   void prepare_current_statements();
   void update_run(const RunSummary& summary, const StoreTotals& totals);
   void upgrade_if_older();
+  void store_config(const config::Config& config);
+  std::string differing_keys(const config::Config& config) const;
 
   std::filesystem::path directory_;
   RunLock lock_;                              // released after the database is closed
@@ -64,6 +74,7 @@ class SqliteRunStore final : public RunStore {
   std::unique_ptr<sqlite::Statement> update_timing_;
   std::unique_ptr<sqlite::Statement> replace_state_;
   std::unique_ptr<sqlite::Statement> update_run_;
+  bool larger_budget_allowed_ = false;  // allow_larger_budget()
 };
 
 }  // namespace evocpg::store

@@ -168,6 +168,34 @@ TEST(QeaCheckpoint, DoneStateRoundTrips) {
   EXPECT_EQ(restored.best().bits, original.best().bits);
 }
 
+// A search ended by its budget goes on, given a larger one, as if given it from the start.
+TEST(QeaCheckpoint, AFinishedSearchGoesOnUnderALargerBudget) {
+  for (const Problem& problem : {noisy_quartic(6), knapsack(6)}) {
+    Problem smaller = problem;
+    smaller.settings.max_generations = 15;
+    History history;
+    Qea first(smaller.space, smaller.settings, smaller.repair);
+    run_to_end(first, smaller, history);
+    ASSERT_EQ(first.termination_reason().rfind("max_generations:", 0), 0u);
+    Qea extended(problem.space, problem.settings, problem.repair);
+    extended.load(nlohmann::json::parse(first.save().dump()));
+    EXPECT_FALSE(extended.done());
+    EXPECT_EQ(extended.generation(), 16);
+    run_to_end(extended, problem, history);
+    EXPECT_EQ(history, uninterrupted(problem));
+    EXPECT_EQ(extended.save(), [&] {
+      Qea whole(problem.space, problem.settings, problem.repair);
+      History ignored;
+      run_to_end(whole, problem, ignored);
+      return whole.save();
+    }());
+
+    // A budget only grows: a state of a larger one is another search's.
+    Qea shorter(smaller.space, smaller.settings, smaller.repair);
+    EXPECT_THROW(shorter.load(extended.save()), std::invalid_argument);
+  }
+}
+
 TEST(QeaCheckpoint, RejectsStateOfDifferentSettingsOrSpace) {
   QeaSettings settings;
   Qea original(testing::bit_space(1, 8), settings);

@@ -36,3 +36,8 @@ add_dependencies(store_scale_tests evocpg)
 # The CI smoke optimisation: f2 over DDS with spawned workers, kill-and-resume included.
 evocpg_add_test(smoke_tests SOURCES smoke_test.cpp LIBS evocpg_store_test_support LABEL smoke)
 add_dependencies(smoke_tests evocpg)
+
+# resume with a larger budget, and what a refused resume says.
+evocpg_add_test(extend_run_tests SOURCES extend_run_test.cpp
+                LIBS evocpg_store_test_support LABEL integration)
+add_dependencies(extend_run_tests evocpg)
