@@ -1,5 +1,6 @@
 add_library(evocpg_experiments
   atomic_file.cpp
+  csv_reader.cpp
   csv_writer.cpp
   evocpg_schema.cpp
   key_use.cpp
@@ -32,6 +33,7 @@ endif()
 # The paper's experiments and the command line, as a library so that a program with
 # objectives of its own (examples/sphere_objective) is evocpg with one more registration.
 add_library(evocpg_cli STATIC
+  cli/aligned_table.cpp
   cli/command_line.cpp
   cli/config_arguments.cpp
   cli/eval_command.cpp

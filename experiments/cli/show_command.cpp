@@ -1,17 +1,23 @@
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <vector>
 
 #include "core/store/run_reader.hpp"
+#include "experiments/cli/aligned_table.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/csv_reader.hpp"
+#include "experiments/run/run_status.hpp"
 
 namespace evocpg::cli {
 
 void add_show(CLI::App& app, ShowArgs& args) {
-  CLI::App* command = app.add_subcommand("show", "Summarise a run directory");
-  command->add_option("directory", args.directory, "Run directory")->required();
+  CLI::App* command =
+      app.add_subcommand("show", "Summarise a run directory, or print a sweep directory's table");
+  command->add_option("directory", args.directory, "Run or sweep directory")->required();
   command->add_flag("--json", args.json, "Print the summary as JSON");
   CLI::Option* last =
       command
@@ -71,9 +77,33 @@ void print_quarantines(const std::vector<store::QuarantineRecord>& quarantines) 
   }
 }
 
+// A sweep directory: its table, summary.csv's columns aligned, or one object per point.
+int show_sweep(const ShowArgs& args) {
+  const std::vector<std::vector<std::string>> rows =
+      read_csv_rows(std::filesystem::path(args.directory) / "summary.csv");
+  if (rows.empty()) return 0;
+  const std::vector<std::string>& header = rows.front();
+  if (args.json) {
+    nlohmann::json points = nlohmann::json::array();
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+      nlohmann::json point = nlohmann::json::object();
+      for (std::size_t c = 0; c < header.size() && c < rows[r].size(); ++c) {
+        point[header[c]] = rows[r][c];
+      }
+      points.push_back(point);
+    }
+    std::cout << nlohmann::json{{"kind", "sweep"}, {"points", points}}.dump(2) << '\n';
+    return 0;
+  }
+  fmt::print("sweep {}: {} points\n", args.directory, rows.size() - 1);
+  print_aligned(rows);
+  return 0;
+}
+
 }  // namespace
 
 int show_command(const ShowArgs& args) {
+  if (is_sweep_directory(args.directory)) return show_sweep(args);
   store::RunSummary summary;
   std::vector<GenerationTimeRow> rows;
   std::vector<store::QuarantineRecord> quarantines;
@@ -81,10 +111,9 @@ int show_command(const ShowArgs& args) {
     // Every generation, each verified as it is read; only its line is kept.
     store::read_run_snapshot(args.directory, [&](const store::sqlite::Database& database) {
       rows.clear();
-      summary = store::verify_store(database, store::FileCheck::none,
-                                    [&](const store::GenerationRecord& g) {
-                                      rows.push_back(time_row_of(g));
-                                    })
+      summary = store::verify_store(
+                    database, store::FileCheck::none,
+                    [&](const store::GenerationRecord& g) { rows.push_back(time_row_of(g)); })
                     .summary;
       quarantines = store::load_quarantines(database, summary.generations);
     });

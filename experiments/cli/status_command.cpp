@@ -13,6 +13,7 @@
 #include "experiments/run/progress.hpp"
 #include "experiments/run/run_status.hpp"
 #include "experiments/run/stop_signal.hpp"
+#include "experiments/run/sweep.hpp"
 
 namespace evocpg::cli {
 
@@ -40,7 +41,14 @@ nlohmann::json to_json(const RunStatus& run) {
 
 nlohmann::json to_json(const SweepStatus& sweep) {
   nlohmann::json points = nlohmann::json::array();
-  for (const RunStatus& point : sweep.points) points.push_back(to_json(point));
+  for (const RunStatus& point : sweep.points) {
+    nlohmann::json json = to_json(point);
+    json["name"] = sweep_point_name(point.swept_values);
+    nlohmann::json values = nlohmann::json::object();
+    for (const auto& [path, value] : point.swept_values) values[path] = value;
+    json["values"] = values;
+    points.push_back(json);
+  }
   return {{"kind", "sweep"},
           {"directory", sweep.directory.string()},
           {"state", sweep.state},
@@ -84,10 +92,16 @@ std::string text_of(const SweepStatus& sweep) {
   std::string text =
       fmt::format("sweep        {}\nstate        {}\nETA          {}\n", sweep.directory.string(),
                   sweep.state, eta_text(sweep.state, sweep.eta_s));
-  text += fmt::format("{:<18} {:<12} {:<14} {}\n", "run", "state", "generations", "best");
+  std::size_t width = 5;
   for (const RunStatus& point : sweep.points) {
-    text += fmt::format("{:<18} {:<12} {:<14} {}\n", point.directory.string(), point.state,
-                        point.state == "pending" ? "-" : of_total(point), best_text(point));
+    width = std::max(width, sweep_point_name(point.swept_values).size());
+  }
+  text += fmt::format("{:<{}}  {:<12} {:<14} {:<18} {}\n", "point", width, "state", "generations",
+                      "best", "run");
+  for (const RunStatus& point : sweep.points) {
+    text += fmt::format("{:<{}}  {:<12} {:<14} {:<18} {}\n", sweep_point_name(point.swept_values),
+                        width, point.state, point.state == "pending" ? "-" : of_total(point),
+                        best_text(point), point.directory.string());
   }
   return text;
 }

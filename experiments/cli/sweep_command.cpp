@@ -1,34 +1,10 @@
-#include <fmt/format.h>
-
-#include <algorithm>
-
 #include "core/config/config.hpp"
+#include "experiments/cli/aligned_table.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/evocpg_schema.hpp"
 #include "experiments/run/sweep.hpp"
 
 namespace evocpg::cli {
-
-namespace {
-
-void print_table(const SweepTable& table) {
-  std::vector<std::vector<std::string>> rows{table.header};
-  rows.insert(rows.end(), table.rows.begin(), table.rows.end());
-  const std::vector<std::string>& header = table.header;
-  std::vector<std::size_t> widths(header.size(), 0);
-  for (const auto& row : rows) {
-    for (std::size_t i = 0; i < row.size(); ++i) widths[i] = std::max(widths[i], row[i].size());
-  }
-  for (const auto& row : rows) {
-    std::string line;
-    for (std::size_t i = 0; i < row.size(); ++i) {
-      line += i + 1 < row.size() ? fmt::format("{:<{}}", row[i], widths[i] + 2) : row[i];
-    }
-    fmt::print("{}\n", line);
-  }
-}
-
-}  // namespace
 
 void add_sweep(CLI::App& app, SweepArgs& args) {
   CLI::App* command = app.add_subcommand(
@@ -47,7 +23,9 @@ int sweep_command(const SweepArgs& args) {
   const config::Config base =
       config::Config::load(args.config, args.overrides, evocpg::evocpg_schema());
   const SweepTable table = run_sweep(base, args.config, args.out, args.jobs, args.concurrent);
-  print_table(table);
+  std::vector<std::vector<std::string>> rows{table.header};
+  rows.insert(rows.end(), table.rows.begin(), table.rows.end());
+  print_aligned(rows);
   return table.all_finished ? 0 : 130;
 }
 

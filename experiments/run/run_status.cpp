@@ -1,13 +1,13 @@
 #include "experiments/run/run_status.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 
 #include "core/config/config.hpp"
 #include "core/store/run_lock.hpp"
 #include "core/store/run_reader.hpp"
 #include "core/store/store_schema.hpp"
+#include "experiments/csv_reader.hpp"
 #include "experiments/evocpg_schema.hpp"
 #include "experiments/run/eta.hpp"
 #include "experiments/usage_error.hpp"
@@ -38,15 +38,31 @@ std::string state_of(bool locked, const std::string& stored) {
   return stored == "running" ? "stopped" : stored;
 }
 
-// The `run` column of summary.csv: config hashes, which need no quoting.
-std::vector<std::string> sweep_points(const std::filesystem::path& directory) {
-  std::ifstream csv(directory / "summary.csv");
-  if (!csv) throw UsageError((directory / "summary.csv").string() + ": cannot read");
-  std::vector<std::string> points;
-  std::string line;
-  std::getline(csv, line);  // the header
-  while (std::getline(csv, line)) {
-    if (!line.empty()) points.push_back(line.substr(0, line.find(',')));
+// summary.csv's points: the `run` column (the directory) and the swept values after it,
+// up to the status column.
+struct SweepPointRow {
+  std::string directory;
+  std::vector<std::pair<std::string, std::string>> swept_values;
+};
+
+std::vector<SweepPointRow> sweep_points(const std::filesystem::path& directory) {
+  std::vector<std::vector<std::string>> rows;
+  try {
+    rows = read_csv_rows(directory / "summary.csv");
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+  std::vector<SweepPointRow> points;
+  if (rows.empty()) return points;
+  const std::vector<std::string>& header = rows.front();
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    const std::vector<std::string>& row = rows[r];
+    if (row.empty() || row.front().empty()) continue;
+    SweepPointRow point{row.front(), {}};
+    for (std::size_t c = 1; c < header.size() && c < row.size() && header[c] != "status"; ++c) {
+      point.swept_values.emplace_back(header[c], row[c]);
+    }
+    points.push_back(std::move(point));
   }
   return points;
 }
@@ -134,7 +150,8 @@ SweepStatus read_sweep_status(const std::filesystem::path& directory) {
   int pending = 0;
   int running = 0;
   double remaining_s = 0.0;
-  for (const std::string& name : sweep_points(directory)) {
+  for (SweepPointRow& row : sweep_points(directory)) {
+    const std::string& name = row.directory;
     const std::filesystem::path point = directory / name;
     RunStatus status;
     if (store::holds_run(point) || store::RunLock::held(point)) {
@@ -145,6 +162,7 @@ SweepStatus read_sweep_status(const std::filesystem::path& directory) {
       status.eta_s = unknown;
     }
     status.directory = name;
+    status.swept_values = std::move(row.swept_values);
     all_finished &= status.state == "finished";
     running += status.state == "running" ? 1 : 0;
     if (status.state == "pending") {

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace evocpg {
@@ -28,6 +29,8 @@ struct RunStatus {
   std::vector<double> generation_times;
   // Workers evaluator.verify quarantined, "worker (generation G)", in order.
   std::vector<std::string> quarantined;
+  // A sweep's point: its swept keys and their values, as summary.csv has them.
+  std::vector<std::pair<std::string, std::string>> swept_values;
 };
 
 // A sweep directory (summary.csv and one run directory per point, experiments/run/sweep.hpp).

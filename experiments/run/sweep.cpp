@@ -62,6 +62,12 @@ void require_search_space(const config::SweepPoint& point, const std::string& fi
 
 }  // namespace
 
+std::string sweep_point_name(const std::vector<std::pair<std::string, std::string>>& values) {
+  std::string name;
+  for (const auto& [path, value] : values) name += (name.empty() ? "" : " ") + path + "=" + value;
+  return name;
+}
+
 SweepTable run_sweep(const config::Config& base, const std::string& label,
                      const std::filesystem::path& out, int jobs, int concurrent) {
   if (base.sweep().empty()) {
@@ -109,7 +115,7 @@ SweepTable run_sweep(const config::Config& base, const std::string& label,
         const std::filesystem::path directory = out / run.name;
         const auto store = store::holds_run(directory) ? store::SqliteRunStore::open(directory)
                                                        : store::SqliteRunStore::create(directory);
-        const SharedRun shared{run.name, halt, &pool};
+        const SharedRun shared{sweep_point_name(run.point.assignments), halt, &pool};
         const store::RunSummary summary =
             execute_run(run.point.config, label, directory, *store, evaluators, &shared);
         const std::lock_guard lock(summary_mutex);

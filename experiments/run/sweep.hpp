@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/config/config.hpp"
@@ -15,6 +16,11 @@ struct SweepTable {
   std::vector<std::vector<std::string>> rows;
   bool all_finished = false;
 };
+
+// A point as its swept values name it wherever it is shown: "cpg.tau=0.8 seed=1". Its
+// directory keeps the config hash, which a resume and the points that differ in nothing
+// that changes a result share.
+std::string sweep_point_name(const std::vector<std::pair<std::string, std::string>>& values);
 
 // Runs every point of `base`'s sweep: section as one optimisation into `out`/<config hash>,
 // skipping finished runs and resuming interrupted ones, up to `concurrent` at once on one

@@ -283,8 +283,10 @@ TEST_F(RunStatusCli, WatchFollowsARunUntilItEnds) {
 
 TEST_F(RunStatusCli, AFinishedSweep) {
   const fs::path out = dir_ / "sweep";
-  ASSERT_EQ(evocpg({"sweep", sweep_config("2").string(), "--out", out.string()}), 0)
-      << read_text(log());
+  ASSERT_EQ(
+      run_evocpg({"sweep", sweep_config("2").string(), "--out", out.string()}, dir_ / "sweep.log"),
+      0)
+      << read_text(dir_ / "sweep.log");
   const auto points = sweep_points(out);
   ASSERT_EQ(points.size(), 2u);
   const nlohmann::json status = status_json(out);
@@ -301,10 +303,27 @@ TEST_F(RunStatusCli, AFinishedSweep) {
     EXPECT_EQ(point.at("best_fitness").get<double>(),
               store::RunReader(out / points[i]).summary().best_fitness);
   }
+  // Each point named by its swept values, in the table and in JSON.
+  EXPECT_EQ(status.at("points")[1].at("name"), "seed=2");
+  EXPECT_EQ(status.at("points")[1].at("values"), nlohmann::json({{"seed", "2"}}));
   ASSERT_EQ(evocpg({"status", out.string()}), 0);
   const std::string text = read_text(log());
   EXPECT_THAT(text, HasSubstr("state        finished\n"));
-  EXPECT_THAT(text, HasSubstr(points[1] + "   finished     3 of 3"));
+  EXPECT_THAT(text, ::testing::ContainsRegex("\nseed=2 +finished +3 of 3 .* " + points[1]));
+
+  // The sweep's progress lines name the point the same way.
+  EXPECT_THAT(read_text(dir_ / "sweep.log"), HasSubstr("seed=1: gen    1/3"));
+
+  // show prints the sweep's table.
+  ASSERT_EQ(evocpg({"show", out.string()}), 0) << read_text(log());
+  const std::string shown = read_text(log());
+  EXPECT_THAT(shown, HasSubstr("2 points"));
+  EXPECT_THAT(shown, ::testing::ContainsRegex("\n" + points[0] + " +1 +finished +3 +"));
+  ASSERT_EQ(evocpg({"show", out.string(), "--json"}), 0) << read_text(log());
+  const nlohmann::json table = nlohmann::json::parse(read_text(log()));
+  EXPECT_EQ(table.at("kind"), "sweep");
+  EXPECT_EQ(table.at("points")[1].at("seed"), "2");
+  EXPECT_EQ(table.at("points")[1].at("run"), points[1]);
 }
 
 TEST_F(RunStatusCli, ALiveSweepHasOneRunningPointAndAnEta) {
