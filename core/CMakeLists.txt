@@ -33,6 +33,7 @@ target_link_libraries(evocpg_optimize PUBLIC evocpg_eval evocpg_json nlohmann_js
                                       PRIVATE evocpg_warnings evocpg_fp)
 
 add_library(evocpg_config
+  config/command_line_sweep.cpp
   config/config.cpp
   config/config_difference.cpp
   config/config_error.cpp

@@ -487,7 +487,6 @@ class ConfigLoader {
   }
 
  private:
-
   Config& config_;
   std::map<std::string, Location> written_;  // key paths of the document, where first written
   // Entries begun by overrides, not yet with both bounds, and the attributes they were given.
@@ -594,6 +593,22 @@ const std::string& Config::text(std::string_view path) const {
 Config Config::without_sweep() const {
   Config copy = *this;
   copy.sweep_ = {};
+  return copy;
+}
+
+Config Config::with_grid_axes(std::vector<SweepAxis> axes) const {
+  Config copy = *this;
+  for (SweepAxis& axis : axes) {
+    for (const auto* swept : {&copy.sweep_.grid, &copy.sweep_.zip}) {
+      for (const SweepAxis& other : *swept) {
+        if (other.path == axis.path) {
+          throw ConfigError(axis.where, axis.path,
+                            "swept twice (also at " + describe(other.where) + ")");
+        }
+      }
+    }
+    copy.sweep_.grid.push_back(std::move(axis));
+  }
   return copy;
 }
 

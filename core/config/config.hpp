@@ -52,6 +52,9 @@ class Config {
   // The `sweep:` section (empty for a config of one run); expand it with expand_sweep().
   const Sweep& sweep() const { return sweep_; }
   Config without_sweep() const;
+  // A copy whose sweep grid has `axes` after its own (innermost); ConfigError at an axis
+  // whose key the sweep already sweeps.
+  Config with_grid_axes(std::vector<SweepAxis> axes) const;
 
   // A copy with `path` set to `value`, validated like a value in a file.
   Config with_value(std::string_view path, const Value& value) const;

@@ -204,6 +204,50 @@ TEST_F(SweepCli, AKilledConcurrentSweepContinuesToTheSameSummary) {
   EXPECT_EQ(read_text(out / "summary.csv"), read_text(reference / "summary.csv"));
 }
 
+// Hydra's grammar: key=a,b,c on the command line is a grid axis, after the file's.
+TEST_F(SweepCli, ACommandLineSweepEqualsTheSameGridInYaml) {
+  const char* base = R"(objective: f1
+qea:
+  generations: 1
+evaluator:
+  jobs: 2
+parameters:
+  cpg.w1: {min: 0.0, max: 8.0, bits: 12}
+)";
+  const fs::path in_yaml = dir_ / "in_yaml.yaml";
+  std::ofstream(in_yaml) << base << "sweep:\n  grid:\n    gait.uz: [0.0, 0.4]\n"
+                         << "    cpg.tau: [1.0, 1.5]\n    seed: [1, 2]\n";
+  const fs::path plain = dir_ / "plain.yaml";
+  std::ofstream(plain) << base;
+  const fs::path partly = dir_ / "partly.yaml";
+  std::ofstream(partly) << base << "sweep:\n  grid:\n    gait.uz: [0.0, 0.4]\n";
+
+  ASSERT_EQ(run_evocpg({"sweep", in_yaml.string(), "--out", (dir_ / "yaml").string()}, dir_ / "l1"),
+            0)
+      << read_text(dir_ / "l1");
+  ASSERT_EQ(run_evocpg({"sweep", plain.string(), "gait.uz=0.0,0.4", "cpg.tau=1.0,1.5", "seed=1,2",
+                        "--out", (dir_ / "command_line").string()},
+                       dir_ / "l2"),
+            0)
+      << read_text(dir_ / "l2");
+  ASSERT_EQ(run_evocpg({"sweep", partly.string(), "cpg.tau=1.0,1.5", "seed=1,2", "--out",
+                        (dir_ / "both").string()},
+                       dir_ / "l3"),
+            0)
+      << read_text(dir_ / "l3");
+  const std::string summary = read_text(dir_ / "yaml" / "summary.csv");
+  EXPECT_THAT(summary, HasSubstr(",0.4,1.5,2,finished,"));
+  EXPECT_EQ(read_text(dir_ / "command_line" / "summary.csv"), summary);
+  EXPECT_EQ(read_text(dir_ / "both" / "summary.csv"), summary);
+
+  // A key swept in the file and on the command line is refused.
+  EXPECT_EQ(
+      run_evocpg({"sweep", partly.string(), "gait.uz=0.2,0.6", "--out", (dir_ / "twice").string()},
+                 dir_ / "l4"),
+      2);
+  EXPECT_THAT(read_text(dir_ / "l4"), HasSubstr("swept twice"));
+}
+
 TEST_F(SweepCli, RefusesAConfigWithoutSweepOrParameters) {
   const fs::path plain = dir_ / "plain.yaml";
   std::ofstream(plain) << "objective: f1\nparameters:\n  cpg.w1: {min: 0, max: 8}\n";
