@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/config/config_error.hpp"
@@ -164,6 +165,22 @@ std::string join(const std::string& prefix, const std::string& key) {
 
 }  // namespace
 
+// The first tab (0-based line and column) in the indentation of the lines up to `last_line`:
+// yaml-cpp reports one as whatever it makes of the line ("illegal map value").
+std::optional<std::pair<int, int>> indenting_tab(const std::string& text, int last_line) {
+  int line = 0;
+  std::size_t start = 0;
+  while (start <= text.size() && line <= last_line) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    for (std::size_t i = start; i < end && (text[i] == ' ' || text[i] == '\t'); ++i) {
+      if (text[i] == '\t') return std::pair{line, static_cast<int>(i - start)};
+    }
+    start = end + 1;
+    ++line;
+  }
+  return std::nullopt;
+}
+
 class ConfigLoader {
  public:
   explicit ConfigLoader(Config& config) : config_(config) {}
@@ -179,6 +196,10 @@ class ConfigLoader {
                         "lists or mappings nested too deeply (the parser stops at depth " +
                             std::to_string(e.depth()) + ")");
     } catch (const YAML::ParserException& e) {
+      if (const auto tab = indenting_tab(text, e.mark.line)) {
+        throw ConfigError({source, tab->first + 1, tab->second + 1}, "",
+                          "a tab in the indentation; YAML indents with spaces only");
+      }
       throw ConfigError({source, e.mark.line + 1, e.mark.column + 1},
                         key_path_at_syntax_error(text), e.msg);
     }

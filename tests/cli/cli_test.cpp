@@ -398,6 +398,18 @@ TEST_F(Cli, WhatIsNotAConfigFileIsRefused) {
   }
 }
 
+TEST_F(Cli, ATabInTheIndentationIsNamedAsOne) {
+  const fs::path first = write("first.yaml", "objective: f1\ncpg:\n\ttau: 1.0\n");
+  Outcome r = evocpg("eval " + first.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("first.yaml:3:1: a tab in the indentation")) << r.err;
+  EXPECT_THAT(r.err, ::testing::Not(HasSubstr("illegal map value")));
+  const fs::path later = write("later.yaml", "objective: f1\ncpg:\n  tau: 1.0\n  \tw1: 2.0\n");
+  r = evocpg("eval " + later.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("later.yaml:4:3: a tab in the indentation")) << r.err;
+}
+
 TEST_F(Cli, DuplicateKeysNameBothPlaces) {
   const fs::path dotted = write("dotted.yaml", "cpg.tau: 1.5\nseed: 2\ncpg: {tau: 1.0}\n");
   Outcome o = evocpg("eval " + dotted.string());
