@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
+#include <stdexcept>
 #include <vector>
 
 namespace evocpg::config {
@@ -91,7 +93,24 @@ std::string range_description(const FieldSpec& field) {
   return "";
 }
 
-std::string schema_reference(const Schema& schema, ReferenceFormat format) {
+std::string schema_reference(const Schema& schema, ReferenceFormat format,
+                             const std::vector<std::string>& sections) {
+  const auto all = by_section(schema);
+  const auto name_of = [](const std::string& section) {
+    return section.empty() ? std::string("top") : section;
+  };
+  for (const std::string& wanted : sections) {
+    const bool known = std::any_of(all.begin(), all.end(), [&](const auto& s) {
+      return !s.second.empty() && name_of(s.first) == wanted;
+    });
+    if (!known) {
+      std::string names;
+      for (const auto& s : all) {
+        if (!s.second.empty()) names += (names.empty() ? "" : ", ") + name_of(s.first);
+      }
+      throw std::invalid_argument("no section " + wanted + " (sections: " + names + ")");
+    }
+  }
   std::string out;
   if (format == ReferenceFormat::markdown) {
     out +=
@@ -107,8 +126,12 @@ std::string schema_reference(const Schema& schema, ReferenceFormat format) {
         "written beside them): they are left out of the config hash, so a run resumed with "
         "other ones is the same run.\n";
   }
-  for (const auto& [section, fields] : by_section(schema)) {
+  for (const auto& [section, fields] : all) {
     if (fields.empty()) continue;
+    if (!sections.empty() &&
+        std::find(sections.begin(), sections.end(), name_of(section)) == sections.end()) {
+      continue;
+    }
     const std::string title = section.empty() ? "Top level" : section;
     if (format == ReferenceFormat::markdown) {
       out += fmt::format(

@@ -82,7 +82,8 @@ struct ResumeArgs {
 struct ConfigCommandArgs : ConfigArgs, CandidateArgs {
   std::string name;  // the chosen subcommand
   bool markdown = false;
-  std::string purpose = "run";  // check: what the config is checked for, run or eval
+  std::vector<std::string> sections;  // reference: only these
+  std::string purpose = "run";        // check: what the config is checked for, run or eval
 };
 // `complete WORDS...`: what the bash completion asks for.
 struct CompleteArgs {

@@ -9,6 +9,7 @@
 #include "experiments/evocpg_schema.hpp"
 #include "experiments/key_use.hpp"
 #include "experiments/run/evaluator_provider.hpp"
+#include "experiments/usage_error.hpp"
 #include "objectives/problem.hpp"
 #include "optimizers/optimizer_registry.hpp"
 
@@ -20,6 +21,8 @@ void add_config(CLI::App& app, ConfigCommandArgs& args) {
   CLI::App* reference = config->add_subcommand(
       "reference", "Every key: section, type, default, range, unit and meaning");
   reference->add_flag("--markdown", args.markdown, "As docs/config.md has it");
+  reference->add_option("sections", args.sections,
+                        "Only these sections (cpg, qea, ...; top for the top-level keys)");
   reference->callback([&args] { args.name = "reference"; });
   CLI::App* check = config->add_subcommand(
       "check", "Validate a config as a run would, without running it (exit 2 if invalid)");
@@ -53,9 +56,14 @@ void check_usable(const config::Config& config, const std::string& purpose) {
 int config_command(const ConfigCommandArgs& args) {
   const config::Schema& schema = evocpg_schema();
   if (args.name == "reference") {
-    fmt::print("{}",
-               config::schema_reference(schema, args.markdown ? config::ReferenceFormat::markdown
-                                                              : config::ReferenceFormat::text));
+    try {
+      fmt::print("{}", config::schema_reference(schema,
+                                                args.markdown ? config::ReferenceFormat::markdown
+                                                              : config::ReferenceFormat::text,
+                                                args.sections));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("config reference: ") + e.what());
+    }
     return 0;
   }
   if (args.name == "show") {

@@ -51,6 +51,19 @@ TEST_F(ConfigCommand, ReferenceDescribesEveryKey) {
   EXPECT_THAT(reference, HasSubstr("gait.ux (real or null, default null"));
 }
 
+TEST_F(ConfigCommand, ReferenceOfSomeSectionsOnly) {
+  const auto [status, reference] = evocpg({"config", "reference", "cpg", "top"});
+  ASSERT_EQ(status, 0);
+  EXPECT_THAT(reference, HasSubstr("cpg.tau (real, default 1, > 0, s)"));
+  EXPECT_THAT(reference, HasSubstr("Top level:"));
+  EXPECT_THAT(reference, ::testing::Not(HasSubstr("evaluator.kind")));
+  EXPECT_THAT(reference, ::testing::Not(HasSubstr("gait.ux")));
+  const auto [refused, message] = evocpg({"config", "reference", "feedbak"});
+  EXPECT_EQ(refused, 2);
+  EXPECT_THAT(message, HasSubstr("no section feedbak (sections: top, "));
+  EXPECT_THAT(message, HasSubstr("feedback"));
+}
+
 // The walks of Fig. 7 are configs of `evocpg eval` and `trace`; every other one is run.
 TEST_F(ConfigCommand, CheckAcceptsEveryShippedConfig) {
   for (const auto& entry :
