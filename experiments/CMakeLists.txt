@@ -1,7 +1,9 @@
 add_library(evocpg_experiments
   atomic_file.cpp
+  csv_reader.cpp
   csv_writer.cpp
   evocpg_schema.cpp
+  key_use.cpp
   compare/anytime_statistics.cpp
   compare/compared_run.cpp
   compare/comparison.cpp
@@ -16,6 +18,7 @@ add_library(evocpg_experiments
   run/run_execution.cpp
   run/run_status.cpp
   run/stop_signal.cpp
+  run/stored_candidate.cpp
   run/sweep.cpp
   walk_trace_files.cpp
 )
@@ -30,6 +33,7 @@ endif()
 # The paper's experiments and the command line, as a library so that a program with
 # objectives of its own (examples/sphere_objective) is evocpg with one more registration.
 add_library(evocpg_cli STATIC
+  cli/aligned_table.cpp
   cli/command_line.cpp
   cli/config_arguments.cpp
   cli/eval_command.cpp

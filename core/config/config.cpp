@@ -8,8 +8,10 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/config/config_error.hpp"
@@ -163,6 +165,22 @@ std::string join(const std::string& prefix, const std::string& key) {
 
 }  // namespace
 
+// The first tab (0-based line and column) in the indentation of the lines up to `last_line`:
+// yaml-cpp reports one as whatever it makes of the line ("illegal map value").
+std::optional<std::pair<int, int>> indenting_tab(const std::string& text, int last_line) {
+  int line = 0;
+  std::size_t start = 0;
+  while (start <= text.size() && line <= last_line) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    for (std::size_t i = start; i < end && (text[i] == ' ' || text[i] == '\t'); ++i) {
+      if (text[i] == '\t') return std::pair{line, static_cast<int>(i - start)};
+    }
+    start = end + 1;
+    ++line;
+  }
+  return std::nullopt;
+}
+
 class ConfigLoader {
  public:
   explicit ConfigLoader(Config& config) : config_(config) {}
@@ -178,6 +196,10 @@ class ConfigLoader {
                         "lists or mappings nested too deeply (the parser stops at depth " +
                             std::to_string(e.depth()) + ")");
     } catch (const YAML::ParserException& e) {
+      if (const auto tab = indenting_tab(text, e.mark.line)) {
+        throw ConfigError({source, tab->first + 1, tab->second + 1}, "",
+                          "a tab in the indentation; YAML indents with spaces only");
+      }
       throw ConfigError({source, e.mark.line + 1, e.mark.column + 1},
                         key_path_at_syntax_error(text), e.msg);
     }
@@ -454,17 +476,43 @@ class ConfigLoader {
         existed = true;
       }
     }
-    if (!existed && rest.substr(dot + 1) != "bits") {
-      const FieldSpec& field = *config_.schema_->find(path);
-      parameter.min = field.min ? field.min->value : 0.0;
-      parameter.max = field.max ? field.max->value : parameter.min + 1.0;
+    const std::string attribute = rest.substr(dot + 1);
+    if (!existed) {
+      // A new entry, as in a file, needs both bounds: it waits for the other overrides.
+      OptimizedParameter& pending = pending_[path];
+      pending.path = path;
+      pending.where = where;
+      set_parameter_attribute(pending, attribute, node, where);
+      pending_bounds_[path].insert(attribute);
+      if (pending_bounds_[path].count("min") == 1 && pending_bounds_[path].count("max") == 1) {
+        add_parameter(pending);
+        pending_.erase(path);
+        pending_bounds_.erase(path);
+      }
+      return;
     }
-    set_parameter_attribute(parameter, rest.substr(dot + 1), node, where);
+    set_parameter_attribute(parameter, attribute, node, where);
     add_parameter(parameter);
   }
 
+ public:
+  // After the last override: an entry the overrides began must have both bounds, as in a file.
+  void refuse_unfinished_parameters() const {
+    for (const auto& [path, parameter] : pending_) {
+      const bool has_min = pending_bounds_.at(path).count("min") == 1;
+      throw ConfigError(parameter.where, "parameters." + path,
+                        "needs both min and max, as an entry of the parameters section does "
+                        "(add parameters." +
+                            path + (has_min ? ".max" : ".min") + "=...)");
+    }
+  }
+
+ private:
   Config& config_;
   std::map<std::string, Location> written_;  // key paths of the document, where first written
+  // Entries begun by overrides, not yet with both bounds, and the attributes they were given.
+  std::map<std::string, OptimizedParameter> pending_;
+  std::map<std::string, std::set<std::string>> pending_bounds_;
 };
 
 Config::Config(const Schema& schema) : schema_(&schema) {
@@ -484,6 +532,7 @@ Config Config::parse(const std::string& yaml_text, const std::string& source_nam
   ConfigLoader loader(config);
   loader.load_document(yaml_text, source_name);
   for (const auto& assignment : overrides) loader.apply_override(assignment);
+  loader.refuse_unfinished_parameters();
   check_count_limits(config);
   return config;
 }
@@ -568,11 +617,28 @@ Config Config::without_sweep() const {
   return copy;
 }
 
+Config Config::with_grid_axes(std::vector<SweepAxis> axes) const {
+  Config copy = *this;
+  for (SweepAxis& axis : axes) {
+    for (const auto* swept : {&copy.sweep_.grid, &copy.sweep_.zip}) {
+      for (const SweepAxis& other : *swept) {
+        if (other.path == axis.path) {
+          throw ConfigError(axis.where, axis.path,
+                            "swept twice (also at " + describe(other.where) + ")");
+        }
+      }
+    }
+    copy.sweep_.grid.push_back(std::move(axis));
+  }
+  return copy;
+}
+
 Config Config::with_assignment(std::string_view key, const std::string& yaml_value,
                                const Location& where) const {
   Config copy = *this;
   ConfigLoader loader(copy);
   loader.apply_assignment(std::string(key), yaml_value, where);
+  loader.refuse_unfinished_parameters();
   return copy;
 }
 

@@ -7,7 +7,9 @@
 #include "core/config/sweep_expansion.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/evocpg_schema.hpp"
+#include "experiments/key_use.hpp"
 #include "experiments/run/evaluator_provider.hpp"
+#include "experiments/usage_error.hpp"
 #include "objectives/problem.hpp"
 #include "optimizers/optimizer_registry.hpp"
 
@@ -19,6 +21,8 @@ void add_config(CLI::App& app, ConfigCommandArgs& args) {
   CLI::App* reference = config->add_subcommand(
       "reference", "Every key: section, type, default, range, unit and meaning");
   reference->add_flag("--markdown", args.markdown, "As docs/config.md has it");
+  reference->add_option("sections", args.sections,
+                        "Only these sections (cpg, qea, ...; top for the top-level keys)");
   reference->callback([&args] { args.name = "reference"; });
   CLI::App* check = config->add_subcommand(
       "check", "Validate a config as a run would, without running it (exit 2 if invalid)");
@@ -32,7 +36,7 @@ void add_config(CLI::App& app, ConfigCommandArgs& args) {
   check->callback([&args] { args.name = "check"; });
   CLI::App* show = config->add_subcommand(
       "show", "The effective config: the file and overrides with every default filled in");
-  add_config_arguments(*show, args);
+  add_config_or_run_arguments(*show, args, args);
   show->callback([&args] { args.name = "show"; });
 }
 
@@ -52,18 +56,24 @@ void check_usable(const config::Config& config, const std::string& purpose) {
 int config_command(const ConfigCommandArgs& args) {
   const config::Schema& schema = evocpg_schema();
   if (args.name == "reference") {
-    fmt::print("{}",
-               config::schema_reference(schema, args.markdown ? config::ReferenceFormat::markdown
-                                                              : config::ReferenceFormat::text));
+    try {
+      fmt::print("{}", config::schema_reference(schema,
+                                                args.markdown ? config::ReferenceFormat::markdown
+                                                              : config::ReferenceFormat::text,
+                                                args.sections));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("config reference: ") + e.what());
+    }
+    return 0;
+  }
+  if (args.name == "show") {
+    fmt::print("{}", load_named_config(args, args).config.to_yaml());
     return 0;
   }
   const config::Config config = config::Config::load(args.config, args.overrides, schema);
-  if (args.name == "show") {
-    fmt::print("{}", config.to_yaml());
-    return 0;
-  }
   const std::vector<config::SweepPoint> points = config::expand_sweep(config);
   for (const config::SweepPoint& point : points) check_usable(point.config, args.purpose);
+  check_keys_in_use(points.front().config);
   fmt::print("{}: valid for {}, objective {}, {} optimised parameter(s){}, config {}\n",
              args.config, args.purpose, config.text("objective"), config.parameters().size(),
              config.sweep().empty() ? "" : fmt::format(", {} sweep points", points.size()),

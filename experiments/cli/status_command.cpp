@@ -13,6 +13,7 @@
 #include "experiments/run/progress.hpp"
 #include "experiments/run/run_status.hpp"
 #include "experiments/run/stop_signal.hpp"
+#include "experiments/run/sweep.hpp"
 
 namespace evocpg::cli {
 
@@ -40,7 +41,14 @@ nlohmann::json to_json(const RunStatus& run) {
 
 nlohmann::json to_json(const SweepStatus& sweep) {
   nlohmann::json points = nlohmann::json::array();
-  for (const RunStatus& point : sweep.points) points.push_back(to_json(point));
+  for (const RunStatus& point : sweep.points) {
+    nlohmann::json json = to_json(point);
+    json["name"] = sweep_point_name(point.swept_values);
+    nlohmann::json values = nlohmann::json::object();
+    for (const auto& [path, value] : point.swept_values) values[path] = value;
+    json["values"] = values;
+    points.push_back(json);
+  }
   return {{"kind", "sweep"},
           {"directory", sweep.directory.string()},
           {"state", sweep.state},
@@ -54,6 +62,11 @@ std::string of_total(const RunStatus& run) {
              : fmt::format("{} of ?", run.generations);
 }
 
+// No time left is shown for what no longer runs.
+std::string eta_text(const std::string& state, double eta_s) {
+  return state == "running" || state == "finished" ? format_duration(eta_s) : "-";
+}
+
 std::string best_text(const RunStatus& run) {
   return run.best_fitness ? fmt::format("{:.10g}", *run.best_fitness) : "-";
 }
@@ -65,7 +78,7 @@ std::string text_of(const RunStatus& run) {
   text += fmt::format("evaluations  {}", run.evaluations);
   if (std::isfinite(run.evaluations_per_s))
     text += fmt::format(" ({:.1f}/s)", run.evaluations_per_s);
-  text += fmt::format("\nETA          {}\n", format_duration(run.eta_s));
+  text += fmt::format("\nETA          {}\n", eta_text(run.state, run.eta_s));
   if (run.workers_seen) {
     text += fmt::format("workers      {} in the last generation\n", *run.workers_seen);
   }
@@ -78,11 +91,17 @@ std::string text_of(const RunStatus& run) {
 std::string text_of(const SweepStatus& sweep) {
   std::string text =
       fmt::format("sweep        {}\nstate        {}\nETA          {}\n", sweep.directory.string(),
-                  sweep.state, format_duration(sweep.eta_s));
-  text += fmt::format("{:<18} {:<12} {:<14} {}\n", "run", "state", "generations", "best");
+                  sweep.state, eta_text(sweep.state, sweep.eta_s));
+  std::size_t width = 5;
   for (const RunStatus& point : sweep.points) {
-    text += fmt::format("{:<18} {:<12} {:<14} {}\n", point.directory.string(), point.state,
-                        point.state == "pending" ? "-" : of_total(point), best_text(point));
+    width = std::max(width, sweep_point_name(point.swept_values).size());
+  }
+  text += fmt::format("{:<{}}  {:<12} {:<14} {:<18} {}\n", "point", width, "state", "generations",
+                      "best", "run");
+  for (const RunStatus& point : sweep.points) {
+    text += fmt::format("{:<{}}  {:<12} {:<14} {:<18} {}\n", sweep_point_name(point.swept_values),
+                        width, point.state, point.state == "pending" ? "-" : of_total(point),
+                        best_text(point), point.directory.string());
   }
   return text;
 }

@@ -1,38 +1,17 @@
-#include <fmt/format.h>
-
-#include <algorithm>
-
+#include "core/config/command_line_sweep.hpp"
 #include "core/config/config.hpp"
+#include "experiments/cli/aligned_table.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/evocpg_schema.hpp"
 #include "experiments/run/sweep.hpp"
 
 namespace evocpg::cli {
 
-namespace {
-
-void print_table(const SweepTable& table) {
-  std::vector<std::vector<std::string>> rows{table.header};
-  rows.insert(rows.end(), table.rows.begin(), table.rows.end());
-  const std::vector<std::string>& header = table.header;
-  std::vector<std::size_t> widths(header.size(), 0);
-  for (const auto& row : rows) {
-    for (std::size_t i = 0; i < row.size(); ++i) widths[i] = std::max(widths[i], row[i].size());
-  }
-  for (const auto& row : rows) {
-    std::string line;
-    for (std::size_t i = 0; i < row.size(); ++i) {
-      line += i + 1 < row.size() ? fmt::format("{:<{}}", row[i], widths[i] + 2) : row[i];
-    }
-    fmt::print("{}\n", line);
-  }
-}
-
-}  // namespace
-
 void add_sweep(CLI::App& app, SweepArgs& args) {
   CLI::App* command = app.add_subcommand(
-      "sweep", "Run every config a sweep: section describes, skipping finished runs");
+      "sweep",
+      "Run every config a sweep: section and the command line's key=a,b,c describe, skipping "
+      "finished runs");
   add_config_arguments(*command, args);
   command->add_option("--out", args.out, "Sweep directory: one run per config hash")->required();
   command->add_option("--jobs", args.jobs, "Local evaluator threads (0: every core)")
@@ -44,10 +23,14 @@ void add_sweep(CLI::App& app, SweepArgs& args) {
 }
 
 int sweep_command(const SweepArgs& args) {
+  const config::CommandLineSweep swept = config::split_command_line_sweep(args.overrides);
   const config::Config base =
-      config::Config::load(args.config, args.overrides, evocpg::evocpg_schema());
+      config::Config::load(args.config, swept.overrides, evocpg::evocpg_schema())
+          .with_grid_axes(swept.axes);
   const SweepTable table = run_sweep(base, args.config, args.out, args.jobs, args.concurrent);
-  print_table(table);
+  std::vector<std::vector<std::string>> rows{table.header};
+  rows.insert(rows.end(), table.rows.begin(), table.rows.end());
+  print_aligned(rows);
   return table.all_finished ? 0 : 130;
 }
 

@@ -1,13 +1,13 @@
 #include "experiments/run/run_status.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 
 #include "core/config/config.hpp"
 #include "core/store/run_lock.hpp"
 #include "core/store/run_reader.hpp"
 #include "core/store/store_schema.hpp"
+#include "experiments/csv_reader.hpp"
 #include "experiments/evocpg_schema.hpp"
 #include "experiments/run/eta.hpp"
 #include "experiments/usage_error.hpp"
@@ -38,18 +38,44 @@ std::string state_of(bool locked, const std::string& stored) {
   return stored == "running" ? "stopped" : stored;
 }
 
-// The `run` column of summary.csv: config hashes, which need no quoting.
-std::vector<std::string> sweep_points(const std::filesystem::path& directory) {
-  std::ifstream csv(directory / "summary.csv");
-  if (!csv) throw UsageError((directory / "summary.csv").string() + ": cannot read");
-  std::vector<std::string> points;
-  std::string line;
-  std::getline(csv, line);  // the header
-  while (std::getline(csv, line)) {
-    if (!line.empty()) points.push_back(line.substr(0, line.find(',')));
+// summary.csv's points: the `run` column (the directory) and the swept values after it,
+// up to the status column.
+struct SweepPointRow {
+  std::string directory;
+  std::vector<std::pair<std::string, std::string>> swept_values;
+};
+
+std::vector<SweepPointRow> sweep_points(const std::filesystem::path& directory) {
+  std::vector<std::vector<std::string>> rows;
+  try {
+    rows = read_csv_rows(directory / "summary.csv");
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+  std::vector<SweepPointRow> points;
+  if (rows.empty()) return points;
+  const std::vector<std::string>& header = rows.front();
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    const std::vector<std::string>& row = rows[r];
+    if (row.empty() || row.front().empty()) continue;
+    SweepPointRow point{row.front(), {}};
+    for (std::size_t c = 1; c < header.size() && c < row.size() && header[c] != "status"; ++c) {
+      point.swept_values.emplace_back(header[c], row[c]);
+    }
+    points.push_back(std::move(point));
   }
   return points;
 }
+
+// Nothing is left to estimate for what no longer runs: a stopped run continues only when
+// resumed, at a pace of that time.
+void drop_eta_unless_running(RunStatus& status) {
+  if (status.state != "running" && status.state != "finished") status.eta_s = unknown;
+}
+
+// As read_run_status, but with the time a point still needs even when it does not run: a
+// running sweep continues its interrupted points.
+RunStatus read_point_status(const std::filesystem::path& directory);
 
 }  // namespace
 
@@ -60,6 +86,14 @@ bool is_sweep_directory(const std::filesystem::path& directory) {
 }
 
 RunStatus read_run_status(const std::filesystem::path& directory) {
+  RunStatus status = read_point_status(directory);
+  drop_eta_unless_running(status);
+  return status;
+}
+
+namespace {
+
+RunStatus read_point_status(const std::filesystem::path& directory) {
   RunStatus status;
   status.directory = directory;
   const bool locked = store::RunLock::held(directory);
@@ -105,6 +139,8 @@ RunStatus read_run_status(const std::filesystem::path& directory) {
   return status;
 }
 
+}  // namespace
+
 SweepStatus read_sweep_status(const std::filesystem::path& directory) {
   SweepStatus sweep;
   sweep.directory = directory;
@@ -114,17 +150,19 @@ SweepStatus read_sweep_status(const std::filesystem::path& directory) {
   int pending = 0;
   int running = 0;
   double remaining_s = 0.0;
-  for (const std::string& name : sweep_points(directory)) {
+  for (SweepPointRow& row : sweep_points(directory)) {
+    const std::string& name = row.directory;
     const std::filesystem::path point = directory / name;
     RunStatus status;
     if (store::holds_run(point) || store::RunLock::held(point)) {
-      status = read_run_status(point);
+      status = read_point_status(point);
     } else {
       status.state = "pending";
       status.evaluations_per_s = unknown;
       status.eta_s = unknown;
     }
     status.directory = name;
+    status.swept_values = std::move(row.swept_values);
     all_finished &= status.state == "finished";
     running += status.state == "running" ? 1 : 0;
     if (status.state == "pending") {
@@ -145,6 +183,10 @@ SweepStatus read_sweep_status(const std::filesystem::path& directory) {
   }
   if (pending > 0) remaining_s += started > 0 ? pending * started_runs_s / started : unknown;
   sweep.eta_s = all_finished ? 0.0 : sweep_eta_seconds(remaining_s, running);
+  if (sweep.state != "running") {
+    if (!all_finished) sweep.eta_s = unknown;
+    for (RunStatus& point : sweep.points) drop_eta_unless_running(point);
+  }
   return sweep;
 }
 

@@ -11,6 +11,7 @@
 #include "core/store/store_schema.hpp"
 #include "experiments/csv_writer.hpp"
 #include "experiments/run/concurrent_runs.hpp"
+#include "experiments/key_use.hpp"
 #include "experiments/run/evaluator_provider.hpp"
 #include "experiments/run/run_execution.hpp"
 #include "experiments/run/stop_signal.hpp"
@@ -61,6 +62,12 @@ void require_search_space(const config::SweepPoint& point, const std::string& fi
 
 }  // namespace
 
+std::string sweep_point_name(const std::vector<std::pair<std::string, std::string>>& values) {
+  std::string name;
+  for (const auto& [path, value] : values) name += (name.empty() ? "" : " ") + path + "=" + value;
+  return name;
+}
+
 SweepTable run_sweep(const config::Config& base, const std::string& label,
                      const std::filesystem::path& out, int jobs, int concurrent) {
   if (base.sweep().empty()) {
@@ -68,7 +75,10 @@ SweepTable run_sweep(const config::Config& base, const std::string& label,
   }
   std::vector<SweepRun> runs;
   std::set<std::string> names;
-  for (auto& point : config::expand_sweep(base)) {
+  std::vector<config::SweepPoint> points = config::expand_sweep(base);
+  for (const config::SweepPoint& point : points) refuse_parameters_changing_nothing(point.config);
+  check_keys_in_use(points.front().config);
+  for (auto& point : points) {
     require_search_space(point, label);
     std::string name = point.config.hash();
     // Points that differ only in keys that change no result are one run.
@@ -105,7 +115,7 @@ SweepTable run_sweep(const config::Config& base, const std::string& label,
         const std::filesystem::path directory = out / run.name;
         const auto store = store::holds_run(directory) ? store::SqliteRunStore::open(directory)
                                                        : store::SqliteRunStore::create(directory);
-        const SharedRun shared{run.name, halt, &pool};
+        const SharedRun shared{sweep_point_name(run.point.assignments), halt, &pool};
         const store::RunSummary summary =
             execute_run(run.point.config, label, directory, *store, evaluators, &shared);
         const std::lock_guard lock(summary_mutex);
