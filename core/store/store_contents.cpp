@@ -502,11 +502,15 @@ class GenerationStream {
     if (record.bits.find_first_not_of("01") != std::string::npos) {
       where.damaged("bits", "'" + record.bits + "' is not a bit string");
     }
-    if (bit_count_ && *bit_count_ != record.bits.size()) {
-      where.damaged(
-          "bits", std::to_string(record.bits.size()) + " bits, not " + std::to_string(*bit_count_));
+    // A point an optimiser chose in the continuous space (a polish's, NLopt's, pagmo's) has
+    // no bit string; every bit string of a run has one length.
+    if (!record.bits.empty()) {
+      if (bit_count_ && *bit_count_ != record.bits.size()) {
+        where.damaged("bits", std::to_string(record.bits.size()) + " bits, not " +
+                                  std::to_string(*bit_count_));
+      }
+      bit_count_ = record.bits.size();
     }
-    bit_count_ = record.bits.size();
     Evaluation& evaluation = record.result.evaluation;
     evaluation.fitness = real_at(row, 4, "fitness", where);
     const std::string status = text_at(row, 5, "status", where);

@@ -83,5 +83,20 @@ TEST_F(ExtendRun, ARefusedResumeNamesEveryKeyThatDiffersWithBothValues) {
   EXPECT_EQ(directory_contents(out), before) << "a refused resume changed the run";
 }
 
+// A polished QEA run stores the polish's points without bit strings beside QEA's: the store
+// reads back, and a finished one is said to be so.
+TEST_F(ExtendRun, AFinishedPolishedRunReadsBackAndIsNotExtended) {
+  const fs::path out = dir_ / "polished";
+  ASSERT_EQ(evocpg({"run", dejong_f1(), "qea.generations=3", "optimizer.polish=LN_BOBYQA",
+                    "--out", out.string()}),
+            0)
+      << read_text(log());
+  ASSERT_EQ(evocpg({"check", out.string()}), 0) << read_text(log());
+  ASSERT_EQ(evocpg({"resume", out.string()}), 0) << read_text(log());
+  EXPECT_THAT(read_text(log()), HasSubstr("nothing to resume"));
+  EXPECT_EQ(evocpg({"resume", out.string(), "qea.generations=6"}), 2);
+  EXPECT_THAT(read_text(log()), HasSubstr("cannot extend a run"));
+}
+
 }  // namespace
 }  // namespace evocpg::testing
