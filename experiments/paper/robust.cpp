@@ -178,9 +178,15 @@ std::vector<Outcome> walk_trials(Experiment& experiment, const Controller& contr
   std::vector<std::string> overrides = controller.overrides;
   overrides.push_back("sim.engine=" + engine);
   overrides.insert(overrides.end(), walk_overrides.begin(), walk_overrides.end());
-  const F2Objective objective(experiment.load(controller.config_file, overrides));
+  const config::Config config = experiment.load(controller.config_file, overrides);
+  // A hand-set gait walks at its config's own values of the parameters it declares.
+  std::vector<double> values = controller.values;
+  if (values.empty()) {
+    for (const auto& parameter : config.parameters()) values.push_back(config.real(parameter.path));
+  }
+  const F2Objective objective(config);
   experiment.parallel(trials.size(), [&](std::size_t i) {
-    outcomes[i] = outcome_of(objective.evaluate_under(controller.values, trials[i].scenario));
+    outcomes[i] = outcome_of(objective.evaluate_under(values, trials[i].scenario));
   });
   nlohmann::json saved = nlohmann::json::array();
   for (const Outcome& o : outcomes) {
