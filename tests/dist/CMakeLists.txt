@@ -29,13 +29,19 @@ target_link_libraries(dist_eavesdropper PRIVATE evocpg_dist evocpg_warnings evoc
 evocpg_add_test(dist_integration_tests
                 SOURCES failure_policy_test.cpp isolation_test.cpp cli_dds_test.cpp
                         across_hosts_test.cpp stop_signal_test.cpp churn_test.cpp churn.cpp
-                        security_test.cpp verify_test.cpp
                 LIBS evocpg_dist_test_support evocpg_store_test_support
                      nlohmann_json::nlohmann_json
                 LABEL integration THREADED
                 HEAVY DdsExperiment.Table1EqualsTheLocalOne
                       StopSignal.SigtermEndsADdsRunWhoseWorkersAreAllGoneWithinASecond)
 add_dependencies(dist_integration_tests evocpg dist_crashing_worker dist_eavesdropper)
+
+# DDS Security and evaluator.verify with real workers: label `dds`.
+evocpg_add_test(dist_security_tests SOURCES security_test.cpp verify_test.cpp
+                LIBS evocpg_dist_test_support evocpg_store_test_support
+                     nlohmann_json::nlohmann_json
+                LABEL dds THREADED)
+add_dependencies(dist_security_tests evocpg dist_crashing_worker dist_eavesdropper)
 
 # The soak test: EVOCPG_SOAK_SECONDS (1200) of worker churn and master kills, then the local
 # reference; past ctest's default 1500 s limit.
