@@ -127,6 +127,7 @@ INSTANTIATE_TEST_SUITE_P(Pagmo, EveryPagmoAlgorithm, ::testing::ValuesIn(algorit
 // algorithm evaluates, in order, up to a budget.
 struct BudgetSpent {};
 struct LoggedSphere {
+  static constexpr std::ptrdiff_t kDimension = 3;
   std::vector<std::vector<double>>* log = nullptr;
   std::size_t budget = 0;
   pagmo::vector_double fitness(const pagmo::vector_double& x) const {
@@ -134,8 +135,17 @@ struct LoggedSphere {
     log->push_back(x);
     return {dejong_sphere(x)};
   }
+  // In order on this thread, as our problem's batch_fitness does: without it pagmo's default
+  // batch evaluator would call fitness from several threads at once, onto one log.
+  pagmo::vector_double batch_fitness(const pagmo::vector_double& points) const {
+    pagmo::vector_double values;
+    for (auto first = points.begin(); first != points.end(); first += kDimension) {
+      values.push_back(fitness(pagmo::vector_double(first, first + kDimension))[0]);
+    }
+    return values;
+  }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
-    return {std::vector<double>(3, -5.12), std::vector<double>(3, 5.12)};
+    return {std::vector<double>(kDimension, -5.12), std::vector<double>(kDimension, 5.12)};
   }
 };
 
