@@ -14,6 +14,7 @@
 #include "core/config/config.hpp"
 #include "experiments/evocpg_schema.hpp"
 #include "objectives/f2_objective.hpp"
+#include "sim/mujoco_compiled_model.hpp"
 
 namespace {
 
@@ -85,5 +86,33 @@ BENCHMARK(BM_Fig7Walk)
     ->DenseRange(0, static_cast<int>(kSettings.size()) - 1)
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
+
+// A MuJoCo walk of range(0) seconds per iteration, its model compiled for it (range(1) = 0,
+// as every walk did before compiled models were shared) or shared with the walks before it
+// (1). CPU time per walk; compare interleaved:
+//   build/benchmarks/evocpg_bench --benchmark_filter=MujocoWalk --benchmark_repetitions=9
+//     --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
+void BM_MujocoWalk(benchmark::State& state) {
+  const auto config = evocpg::config::Config::load(
+      EVOCPG_SOURCE_DIR "/configs/paper/fig7-uz04.yaml",
+      {"sim.engine=mujoco", "walk.duration=" + std::to_string(state.range(0))},
+      evocpg::evocpg_schema());
+  const evocpg::F2Objective objective(config);
+  const bool shared = state.range(1) != 0;
+  objective.walk(false);  // the shared model, compiled before the first timed walk
+  double cpu = 0.0;
+  for (auto _ : state) {
+    if (!shared) evocpg::sim::forget_compiled_mujoco_models();
+    const double start = thread_cpu_seconds();
+    benchmark::DoNotOptimize(objective.walk(false).evaluation.fitness);
+    cpu += thread_cpu_seconds() - start;
+  }
+  state.SetLabel(shared ? "shared model" : "compiled per walk");
+  state.counters["cpu_ms_per_walk"] = 1e3 * cpu / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_MujocoWalk)
+    ->ArgNames({"seconds", "shared"})
+    ->ArgsProduct({{1, 10}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

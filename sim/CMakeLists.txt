@@ -21,6 +21,7 @@ add_library(evocpg_sim
   world.cpp
   bullet_world.cpp
   mujoco_model.cpp
+  mujoco_compiled_model.cpp
   mujoco_world.cpp
   walk.cpp
 )

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <mutex>
 #include <stdexcept>
 
 #include "sim/engines.hpp"
+#include "sim/mujoco_compiled_model.hpp"
 #include "sim/mujoco_model.hpp"
 
 namespace evocpg::sim {
@@ -30,35 +30,9 @@ void install_mujoco_handlers() {
   });
 }
 
-struct ModelDeleter {
-  void operator()(mjModel* model) const { mj_deleteModel(model); }
-};
 struct DataDeleter {
   void operator()(mjData* data) const { mj_deleteData(data); }
 };
-struct VfsDeleter {
-  void operator()(mjVFS* vfs) const {
-    mj_deleteVFS(vfs);
-    delete vfs;
-  }
-};
-
-// Compiles an MJCF document held in memory (MuJoCo 2.2 reads models only through its
-// virtual file system).
-std::unique_ptr<mjModel, ModelDeleter> compile(const std::string& xml) {
-  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
-  mj_defaultVFS(vfs.get());
-  const char* name = "robot.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) {
-    throw std::runtime_error("MuJoCo: cannot hold the model in its file system");
-  }
-  const int file = mj_findFileVFS(vfs.get(), name);
-  std::memcpy(vfs->filedata[file], xml.data(), xml.size());
-  std::array<char, 1000> error{};
-  mjModel* model = mj_loadXML(name, vfs.get(), error.data(), static_cast<int>(error.size()));
-  if (model == nullptr) throw std::runtime_error(std::string("MuJoCo: ") + error.data());
-  return std::unique_ptr<mjModel, ModelDeleter>(model);
-}
 
 int id_of(const mjModel* model, mjtObj type, const std::string& name) {
   const int id = mj_name2id(model, type, name.c_str());
@@ -87,9 +61,9 @@ constexpr std::array<std::pair<int, const char*>, 6> kFatalWarnings{{
 
 }  // namespace
 
-// The MuJoCo engine. The model is compiled per World from the generated MJCF (a few
-// milliseconds, see benchmarks/bench_physics.cpp), so a World is a function of its arguments
-// alone, as a Bullet one is.
+// The MuJoCo engine. The model is compiled from the generated MJCF, once for every World of
+// the same document (see mujoco_compiled_model.hpp); each World steps its own mjData, so a
+// World is a function of its arguments alone, as a Bullet one is.
 class MujocoWorld final : public World {
  public:
   MujocoWorld(std::shared_ptr<const RobotModel> model, const WorldSettings& settings,
@@ -105,7 +79,7 @@ class MujocoWorld final : public World {
             initial.joint_positions[static_cast<std::size_t>(joint)];
       }
     }
-    mj_model_ = compile(mujoco_model_xml(m, settings_, locked_));
+    mj_model_ = compiled_mujoco_model(mujoco_model_xml(m, settings_, locked_));
     data_.reset(mj_makeData(mj_model_.get()));
     if (!data_) throw std::runtime_error("MuJoCo: cannot allocate the simulation data");
     index_model(initial);
@@ -299,7 +273,7 @@ class MujocoWorld final : public World {
   std::shared_ptr<const RobotModel> model_;
   WorldSettings settings_;
   std::vector<std::optional<double>> locked_;  // per model joint; set if frozen
-  std::unique_ptr<mjModel, ModelDeleter> mj_model_;
+  std::shared_ptr<const mjModel> mj_model_;
   std::unique_ptr<mjData, DataDeleter> data_;
   int pelvis_ = -1;
   std::vector<int> body_;         // per model link

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "sim/leg_ik.hpp"
+#include "sim/mujoco_compiled_model.hpp"
 #include "sim/mujoco_model.hpp"
 #include "sim/walk.hpp"
 #include "sim/world.hpp"
@@ -123,6 +124,47 @@ TEST(MujocoWorld, StandsWhereBulletStands) {
   const BaseState mujoco_state = stand(mujoco());
   EXPECT_NEAR(mujoco_state.position.z(), bullet.position.z(), 1e-3);
   EXPECT_LT((mujoco_state.position - bullet.position).head<2>().norm(), 2e-3);
+}
+
+// One document, one compiled model, whichever World asks; another document, another model.
+TEST(MujocoCompiledModel, OneDocumentIsCompiledOnceAndAnotherApart) {
+  const RobotModel& model = *hsr_ix();
+  const std::vector<std::optional<double>> unlocked(static_cast<std::size_t>(model.joint_count()));
+  const std::string xml = mujoco_model_xml(model, mujoco(), unlocked);
+  WorldSettings heavier_friction = mujoco();
+  heavier_friction.ground_friction *= 2.0;
+  const std::string other = mujoco_model_xml(model, heavier_friction, unlocked);
+  ASSERT_NE(xml, other);
+  const auto first = compiled_mujoco_model(xml);
+  EXPECT_EQ(compiled_mujoco_model(xml), first);
+  EXPECT_NE(compiled_mujoco_model(other), first);
+  forget_compiled_mujoco_models();
+  EXPECT_NE(compiled_mujoco_model(xml), first);
+}
+
+// A walk on a model compiled before for another walk is the walk on a model compiled for it,
+// to the last bit: the shared model is only read while the walks step it.
+TEST(MujocoCompiledModel, AWalkOnASharedModelIsTheWalkOnItsOwn) {
+  WalkSettings settings;
+  settings.world = mujoco();
+  settings.duration = 1.0;
+  settings.record_trace = true;
+  cpg::GaitParams gait;
+  gait.ax = 0.015;
+  gait.ay = 0.03;
+  gait.az = 0.01;
+  gait.uz = 0.4;
+  const cpg::CpgModelResult cpg = cpg::make_cpg_model(cpg::MatsuokaParams{}, gait);
+  ASSERT_TRUE(cpg.model);
+  forget_compiled_mujoco_models();
+  const WalkResult own = walk(hsr_ix(), *cpg.model, settings);
+  const WalkResult shared = walk(hsr_ix(), *cpg.model, settings);
+  EXPECT_EQ(shared.evaluation.fitness, own.evaluation.fitness);
+  ASSERT_EQ(shared.trace.size(), own.trace.size());
+  for (std::size_t i = 0; i < own.trace.size(); ++i) {
+    ASSERT_EQ(shared.trace[i].pelvis, own.trace[i].pelvis) << "sample " << i;
+    ASSERT_EQ(shared.trace[i].pitch, own.trace[i].pitch) << "sample " << i;
+  }
 }
 
 }  // namespace
