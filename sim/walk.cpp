@@ -144,46 +144,54 @@ std::vector<int> still_upper_body_joints(const RobotModel& model) {
   return still;
 }
 
-WalkResult walk(const std::shared_ptr<const RobotModel>& model, const cpg::CpgModel& cpg_model,
-                const WalkSettings& s, const Cancellation& cancellation) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  WalkResult result;
-  Evaluation& e = result.evaluation;
+namespace {
 
+// The physics steps of one control period, or nothing if the period is not a whole number of
+// them.
+std::optional<long> physics_steps_per_control(const WalkSettings& s) {
   const double physics_dt = s.world.solver.time_step;
-  const long physics_per_control = std::lround(s.control_period / physics_dt);
-  if (physics_per_control < 1 || std::fabs(static_cast<double>(physics_per_control) * physics_dt -
-                                           s.control_period) > 1e-9 * s.control_period) {
-    e = {failed_walk_fitness(s),
-         EvalStatus::invalid,
-         "the control period (cpg.dt) must be a whole number of physics steps (sim.dt)",
-         {}};
-    return result;
+  const long steps = std::lround(s.control_period / physics_dt);
+  if (steps < 1 || std::fabs(static_cast<double>(steps) * physics_dt - s.control_period) >
+                       1e-9 * s.control_period) {
+    return std::nullopt;
+  }
+  return steps;
+}
+
+// What one walk changes as it goes, beside the robot model and the settings it only reads (as
+// MuJoCo keeps mjData beside mjModel).
+struct WalkState {
+  WalkState(const std::shared_ptr<const RobotModel>& model, const cpg::CpgModel& cpg_model,
+            const WalkSettings& s)
+      : arms(shoulder_joints(*model)),
+        controller(cpg_model),
+        zc(cpg_model.gait.params.zc),
+        fsr(s.fsr_error) {
+    WorldSettings world_settings = s.world;
+    if (s.freeze_upper_body) world_settings.frozen_joints = still_upper_body_joints(*model);
+    targets = walking_ready_pose(*model, zc);
+    const cpg::GaitPose first = scaled_pose(controller.pose(), zc, ramp_share(0.0, s.ramp));
+    if (set_gait_targets(*model, arms, first, targets)) ik_clamped = 1;
+    InitialState initial;
+    initial.joint_positions = targets;
+    world = make_world(model, world_settings, initial);
+    world->set_joint_targets(targets);
+    state = world->base_state();
+    late_targets.assign(static_cast<std::size_t>(std::max(0, s.control_delay)), targets);
   }
 
-  const ShoulderJoints arms = shoulder_joints(*model);
-  WorldSettings world_settings = s.world;
-  if (s.freeze_upper_body) world_settings.frozen_joints = still_upper_body_joints(*model);
-
-  cpg::CpgController controller(cpg_model);
-  const double zc = cpg_model.gait.params.zc;
-  std::vector<double> targets = walking_ready_pose(*model, zc);
-  long ik_clamped =
-      set_gait_targets(*model, arms, scaled_pose(controller.pose(), zc, ramp_share(0.0, s.ramp)),
-                       targets)
-          ? 1
-          : 0;
-  InitialState initial;
-  initial.joint_positions = targets;
-  const std::unique_ptr<World> built = make_world(model, world_settings, initial);
-  World& world = *built;
-  world.set_joint_targets(targets);
-
-  const double weight = s.mass * cpg::kGravity;
-  const long settle_steps = std::lround(s.settle / s.control_period);
-  const long walk_steps = std::lround(s.duration / s.control_period);
-  const long sample_every = std::max(1L, std::lround(s.sample_period / s.control_period));
-
+  ShoulderJoints arms;
+  cpg::CpgController controller;
+  double zc;
+  std::vector<double> targets;
+  long ik_clamped = 0;
+  std::unique_ptr<World> world;
+  FsrSensor fsr;
+  // Targets computed but not yet received by the servos, oldest first.
+  std::deque<std::vector<double>> late_targets;
+  BaseState start_state;
+  BaseState state;
+  // What the score and the metrics sum.
   double physics_wall_s = 0.0;
   double f_p = 0.0, f_r = 0.0;
   long samples = 0;
@@ -192,13 +200,157 @@ WalkResult walk(const std::shared_ptr<const RobotModel>& model, const cpg::CpgMo
   bool fell = false;
   std::optional<std::string> diverged;
   double time_walked = 0.0;
-  BaseState start_state;
-  BaseState state = world.base_state();
-  FsrSensor fsr(s.fsr_error);
-  // Targets computed but not yet received by the servos, oldest first.
-  std::deque<std::vector<double>> late_targets(
-      static_cast<std::size_t>(std::max(0, s.control_delay)), targets);
+};
 
+// Control period k: the CPG's step (eqs 1-3, with the FSR feedback of eqs 17-22) and its
+// pose as joint targets (eqs 4-10, 13-16), which the servos receive control_delay periods
+// later.
+void control(WalkState& w, const RobotModel& model, const WalkSettings& s, long k) {
+  cpg::CpgFeeds feeds{};
+  if (s.feedback_enabled) {
+    const cpg::CpgVector y = w.controller.outputs();
+    feeds = cpg::feedback_feeds(
+        cpg::posture_signals(fsr_reading(w.fsr.read(w.world->filtered_pad_forces())), s.mass),
+        s.gains, y[0] - y[1]);
+  }
+  const double t = static_cast<double>(k) * s.control_period;
+  const cpg::GaitPose before = scaled_pose(w.controller.pose(), w.zc, ramp_share(t, s.ramp));
+  const cpg::GaitPose pose = scaled_pose(w.controller.step(feeds, s.control_period), w.zc,
+                                         ramp_share(t + s.control_period, s.ramp));
+  w.commanded += commanded_advance(before, pose);
+  if (set_gait_targets(model, w.arms, pose, w.targets)) ++w.ik_clamped;
+  if (w.late_targets.empty()) {
+    w.world->set_joint_targets(w.targets);
+  } else {
+    w.late_targets.push_back(w.targets);
+    w.world->set_joint_targets(w.late_targets.front());
+    w.late_targets.pop_front();
+  }
+}
+
+// The physics steps of control period k, under the pushes of its start, each step checked for
+// divergence. False once the engine diverged.
+bool step_physics(WalkState& w, const WalkSettings& s, long k, long physics_per_control) {
+  const auto physics_start = std::chrono::steady_clock::now();
+  const double t_control = static_cast<double>(k) * s.control_period;
+  const Eigen::Vector3d force = push_force(s.pushes, t_control, w.start_state.yaw);
+  const bool pushed = force != Eigen::Vector3d::Zero();
+  for (long i = 0; i < physics_per_control && !w.diverged; ++i) {
+    if (pushed) w.world->push_base(force);
+    w.world->step();
+    w.diverged = w.world->divergence();
+  }
+  w.physics_wall_s +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - physics_start).count();
+  return !w.diverged;
+}
+
+// Which feet carry more than ds_load_threshold of the robot's weight: both in double support.
+std::array<bool, 2> foot_load(const PadForces& pads, const WalkSettings& s) {
+  const double weight = s.mass * cpg::kGravity;
+  std::array<bool, 2> loaded{};
+  for (std::size_t side = 0; side < 2; ++side) {
+    double total = 0.0;
+    for (double f : pads[side]) total += f;
+    loaded[side] = total > s.ds_load_threshold * weight;
+  }
+  return loaded;
+}
+
+// The trace's sample at the end of control period k.
+WalkSample record(const WalkState& w, const RobotModel& model, const WalkSettings& s,
+                  const PadForces& pads, const std::array<bool, 2>& loaded, long k) {
+  const cpg::CpgVector y = w.controller.outputs();
+  WalkSample sample;
+  sample.t = static_cast<double>(k + 1) * s.control_period;
+  for (int i = 0; i < cpg::kCpgNeurons; ++i) sample.y[static_cast<std::size_t>(i)] = y[i];
+  sample.pose = w.controller.pose();
+  sample.pitch = w.state.pitch;
+  sample.roll = w.state.roll;
+  sample.pelvis = w.state.position;
+  sample.pads = pads;
+  sample.loaded = loaded;
+  sample.link_origins.reserve(static_cast<std::size_t>(model.link_count()));
+  for (int link = 0; link < model.link_count(); ++link) {
+    sample.link_origins.push_back(w.world->link_pose(link).translation());
+  }
+  return sample;
+}
+
+// Control period k of the walk proper: eq 24's sums of |pitch| and |roll| at the sample period,
+// the double-support count, and the fall check. False once the robot fell.
+bool score(WalkState& w, const WalkSettings& s, const std::array<bool, 2>& loaded, long k,
+           long sample_every) {
+  w.time_walked = static_cast<double>(k + 1) * s.control_period;
+  if ((k + 1) % sample_every == 0) {
+    w.f_p += std::fabs(w.state.pitch);
+    w.f_r += std::fabs(w.state.roll);
+    ++w.samples;
+  }
+  if (loaded[0] && loaded[1]) ++w.both_loaded_steps;
+  w.fell = w.state.position.z() < s.fall_height || std::fabs(w.state.pitch) > s.fall_tilt ||
+           std::fabs(w.state.roll) > s.fall_tilt;
+  return !w.fell;
+}
+
+// The walk's fitness (eq 24 with its fall penalty) and its metrics.
+void finish(const WalkState& w, const WalkSettings& s, Evaluation& e) {
+  const double walked_steps = w.time_walked / s.control_period;
+  const Eigen::Vector3d moved = w.state.position - w.start_state.position;
+  const double heading = w.start_state.yaw;
+  const double forward = std::cos(heading) * moved.x() + std::sin(heading) * moved.y();
+  const double lateral = -std::sin(heading) * moved.x() + std::cos(heading) * moved.y();
+  const double samples = static_cast<double>(w.samples);
+  e.metrics = {
+      {"fell", w.fell ? 1.0 : 0.0},
+      {"time_walked", w.time_walked},
+      {"sim_time", w.time_walked},
+      {"distance_forward", forward},
+      {"distance_lateral", lateral},
+      {"distance_commanded", w.commanded},
+      {"distance_ratio", w.commanded != 0.0 ? forward / w.commanded : 0.0},
+      {"heading_drift", wrap_angle(w.state.yaw - w.start_state.yaw) * kDegrees},
+      {"ds_fraction",
+       walked_steps > 0 ? static_cast<double>(w.both_loaded_steps) / walked_steps : 0.0},
+      {"f_p", w.f_p},
+      {"f_r", w.f_r},
+      {"pitch_abs_mean", w.samples > 0 ? w.f_p / samples * kDegrees : 0.0},
+      {"roll_abs_mean", w.samples > 0 ? w.f_r / samples * kDegrees : 0.0},
+      {"ik_clamped", static_cast<double>(w.ik_clamped)},
+  };
+  if (w.diverged) {
+    e.fitness = failed_walk_fitness(s);
+    e.status = EvalStatus::physics_diverged;
+    e.reason = *w.diverged;
+  } else {
+    const double penalty =
+        w.fell ? s.fall_penalty * (2.0 - w.time_walked / std::max(s.duration, 1e-12)) : 0.0;
+    e.fitness = s.kp * w.f_p + s.kr * w.f_r + penalty;  // eq 24
+    if (w.fell) e.reason = "fell after " + std::to_string(w.time_walked) + " s";
+  }
+}
+
+}  // namespace
+
+// The settle (k < 0: the robot stands in the CPG's first pose) and the walk, one control period
+// at a time: control, physics, foot load, the trace, the score.
+WalkResult walk(const std::shared_ptr<const RobotModel>& model, const cpg::CpgModel& cpg_model,
+                const WalkSettings& s, const Cancellation& cancellation) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  WalkResult result;
+  Evaluation& e = result.evaluation;
+  const std::optional<long> physics_per_control = physics_steps_per_control(s);
+  if (!physics_per_control) {
+    e = {failed_walk_fitness(s),
+         EvalStatus::invalid,
+         "the control period (cpg.dt) must be a whole number of physics steps (sim.dt)",
+         {}};
+    return result;
+  }
+  WalkState w(model, cpg_model, s);
+  const long settle_steps = std::lround(s.settle / s.control_period);
+  const long walk_steps = std::lround(s.duration / s.control_period);
+  const long sample_every = std::max(1L, std::lround(s.sample_period / s.control_period));
   for (long k = -settle_steps; k < walk_steps; ++k) {
     // One relaxed load per control period, beside a control step and its physics steps.
     if (cancellation.cancelled()) {
@@ -209,120 +361,21 @@ WalkResult walk(const std::shared_ptr<const RobotModel>& model, const cpg::CpgMo
            {}};
       return result;
     }
-    if (k >= 0) {
-      cpg::CpgFeeds feeds{};
-      if (s.feedback_enabled) {
-        const cpg::CpgVector y = controller.outputs();
-        feeds = cpg::feedback_feeds(
-            cpg::posture_signals(fsr_reading(fsr.read(world.filtered_pad_forces())), s.mass),
-            s.gains, y[0] - y[1]);
-      }
-      const double t = static_cast<double>(k) * s.control_period;
-      const cpg::GaitPose before = scaled_pose(controller.pose(), zc, ramp_share(t, s.ramp));
-      const cpg::GaitPose pose = scaled_pose(controller.step(feeds, s.control_period), zc,
-                                             ramp_share(t + s.control_period, s.ramp));
-      commanded += commanded_advance(before, pose);
-      if (set_gait_targets(*model, arms, pose, targets)) ++ik_clamped;
-      if (late_targets.empty()) {
-        world.set_joint_targets(targets);
-      } else {
-        late_targets.push_back(targets);
-        world.set_joint_targets(late_targets.front());
-        late_targets.pop_front();
-      }
-    }
-    const auto physics_start = std::chrono::steady_clock::now();
-    const double t_control = static_cast<double>(k) * s.control_period;
-    const Eigen::Vector3d force = push_force(s.pushes, t_control, start_state.yaw);
-    const bool pushed = force != Eigen::Vector3d::Zero();
-    for (long i = 0; i < physics_per_control && !diverged; ++i) {
-      if (pushed) world.push_base(force);
-      world.step();
-      diverged = world.divergence();
-    }
-    physics_wall_s +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - physics_start).count();
-    if (diverged) break;
-    state = world.base_state();
-    if (k == -1 || (k == 0 && settle_steps == 0)) start_state = state;
-
-    const PadForces& pads = world.filtered_pad_forces();
-    std::array<bool, 2> loaded{};
-    for (std::size_t side = 0; side < 2; ++side) {
-      double total = 0.0;
-      for (double f : pads[side]) total += f;
-      loaded[side] = total > s.ds_load_threshold * weight;
-    }
-    if (s.record_trace) {
-      const cpg::CpgVector y = controller.outputs();
-      WalkSample sample;
-      sample.t = static_cast<double>(k + 1) * s.control_period;
-      for (int i = 0; i < cpg::kCpgNeurons; ++i) sample.y[static_cast<std::size_t>(i)] = y[i];
-      sample.pose = controller.pose();
-      sample.pitch = state.pitch;
-      sample.roll = state.roll;
-      sample.pelvis = state.position;
-      sample.pads = pads;
-      sample.loaded = loaded;
-      sample.link_origins.reserve(static_cast<std::size_t>(model->link_count()));
-      for (int link = 0; link < model->link_count(); ++link) {
-        sample.link_origins.push_back(world.link_pose(link).translation());
-      }
-      result.trace.push_back(std::move(sample));
-    }
-    if (k < 0) continue;
-
-    time_walked = static_cast<double>(k + 1) * s.control_period;
-    if ((k + 1) % sample_every == 0) {
-      f_p += std::fabs(state.pitch);
-      f_r += std::fabs(state.roll);
-      ++samples;
-    }
-    if (loaded[0] && loaded[1]) ++both_loaded_steps;
-    if (state.position.z() < s.fall_height || std::fabs(state.pitch) > s.fall_tilt ||
-        std::fabs(state.roll) > s.fall_tilt) {
-      fell = true;
-      break;
-    }
+    if (k >= 0) control(w, *model, s, k);
+    if (!step_physics(w, s, k, *physics_per_control)) break;
+    w.state = w.world->base_state();
+    if (k == -1 || (k == 0 && settle_steps == 0)) w.start_state = w.state;
+    const PadForces& pads = w.world->filtered_pad_forces();
+    const std::array<bool, 2> loaded = foot_load(pads, s);
+    if (s.record_trace) result.trace.push_back(record(w, *model, s, pads, loaded, k));
+    if (k >= 0 && !score(w, s, loaded, k, sample_every)) break;
   }
-
-  const double walked_steps = time_walked / s.control_period;
-  const Eigen::Vector3d moved = state.position - start_state.position;
-  const double heading = start_state.yaw;
-  const double forward = std::cos(heading) * moved.x() + std::sin(heading) * moved.y();
-  const double lateral = -std::sin(heading) * moved.x() + std::cos(heading) * moved.y();
-  e.metrics = {
-      {"fell", fell ? 1.0 : 0.0},
-      {"time_walked", time_walked},
-      {"sim_time", time_walked},
-      {"distance_forward", forward},
-      {"distance_lateral", lateral},
-      {"distance_commanded", commanded},
-      {"distance_ratio", commanded != 0.0 ? forward / commanded : 0.0},
-      {"heading_drift", wrap_angle(state.yaw - start_state.yaw) * kDegrees},
-      {"ds_fraction",
-       walked_steps > 0 ? static_cast<double>(both_loaded_steps) / walked_steps : 0.0},
-      {"f_p", f_p},
-      {"f_r", f_r},
-      {"pitch_abs_mean", samples > 0 ? f_p / static_cast<double>(samples) * kDegrees : 0.0},
-      {"roll_abs_mean", samples > 0 ? f_r / static_cast<double>(samples) * kDegrees : 0.0},
-      {"ik_clamped", static_cast<double>(ik_clamped)},
-  };
-  if (diverged) {
-    e.fitness = failed_walk_fitness(s);
-    e.status = EvalStatus::physics_diverged;
-    e.reason = *diverged;
-  } else {
-    const double penalty =
-        fell ? s.fall_penalty * (2.0 - time_walked / std::max(s.duration, 1e-12)) : 0.0;
-    e.fitness = s.kp * f_p + s.kr * f_r + penalty;  // eq 24
-    if (fell) e.reason = "fell after " + std::to_string(time_walked) + " s";
-  }
+  finish(w, s, e);
   // The only metrics that are not a function of the inputs: how long this machine took, in
   // all and inside the physics engine (the rest is CPG, IK, FSR feedback and bookkeeping).
   e.metrics["wall_time"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  e.metrics["wall_time_physics"] = physics_wall_s;
+  e.metrics["wall_time_physics"] = w.physics_wall_s;
   return result;
 }
 
