@@ -10,11 +10,11 @@ of every link origin. Each view follows the pelvis.
 import argparse
 import json
 
-import matplotlib
+from python_packages import pyplot, require
 
-matplotlib.use("Agg")
-import matplotlib.animation as animation  # noqa: E402
-import matplotlib.pyplot as plt  # noqa: E402
+plt = pyplot()
+animation = require("matplotlib.animation")
+require("PIL")  # matplotlib's GIF writer
 
 
 def main():

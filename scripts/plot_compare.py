@@ -13,10 +13,9 @@ import json
 import math
 import pathlib
 
-import matplotlib
+from python_packages import pyplot
 
-matplotlib.use("Agg")  # files only; no display is needed or assumed
-import matplotlib.pyplot as plt  # noqa: E402
+plt = pyplot()
 
 
 def read_curves(path):

@@ -10,11 +10,10 @@ import argparse
 import csv
 import math
 
-import matplotlib
+from python_packages import pyplot, require
 
-matplotlib.use("Agg")
-import matplotlib.colors as colors  # noqa: E402
-import matplotlib.pyplot as plt  # noqa: E402
+plt = pyplot()
+colors = require("matplotlib.colors")
 
 
 def read_grid(path):

@@ -15,10 +15,9 @@ import csv
 import math
 import statistics
 
-import matplotlib
+from python_packages import pyplot
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+plt = pyplot()
 
 DISTURBANCES = [
     ("push", "push on the pelvis (N s over 0.1 s, 8 directions, 2 phases)", 1.0),

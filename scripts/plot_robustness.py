@@ -10,10 +10,9 @@ import argparse
 import collections
 import csv
 
-import matplotlib
+from python_packages import pyplot
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+plt = pyplot()
 
 
 def main():

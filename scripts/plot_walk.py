@@ -11,10 +11,9 @@ import csv
 import math
 import sys
 
-import matplotlib
+from python_packages import pyplot
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+plt = pyplot()
 
 
 def read_trace(path):
