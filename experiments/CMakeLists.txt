@@ -3,6 +3,7 @@ add_library(evocpg_experiments
   csv_reader.cpp
   csv_writer.cpp
   evocpg_schema.cpp
+  history_tables.cpp
   key_use.cpp
   compare/anytime_statistics.cpp
   compare/compared_run.cpp

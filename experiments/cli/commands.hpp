@@ -162,9 +162,6 @@ void add_config_arguments(CLI::App& command, ConfigArgs& args);
 // --generation/--candidate options that choose one of its evaluations.
 void add_config_or_run_arguments(CLI::App& command, ConfigArgs& args, CandidateArgs& candidate);
 
-// Creates a command's output directory and its parents; UsageError saying why it cannot.
-void create_output_directory(const std::filesystem::path& directory);
-
 // What a command given a config file or a run directory works on: the config (a run's with
 // the chosen evaluation's values in place of its own) and, for a run, that evaluation.
 struct NamedConfig {

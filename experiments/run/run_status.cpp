@@ -38,35 +38,6 @@ std::string state_of(bool locked, const std::string& stored) {
   return stored == "running" ? "stopped" : stored;
 }
 
-// summary.csv's points: the `run` column (the directory) and the swept values after it,
-// up to the status column.
-struct SweepPointRow {
-  std::string directory;
-  std::vector<std::pair<std::string, std::string>> swept_values;
-};
-
-std::vector<SweepPointRow> sweep_points(const std::filesystem::path& directory) {
-  std::vector<std::vector<std::string>> rows;
-  try {
-    rows = read_csv_rows(directory / "summary.csv");
-  } catch (const std::runtime_error& e) {
-    throw UsageError(e.what());
-  }
-  std::vector<SweepPointRow> points;
-  if (rows.empty()) return points;
-  const std::vector<std::string>& header = rows.front();
-  for (std::size_t r = 1; r < rows.size(); ++r) {
-    const std::vector<std::string>& row = rows[r];
-    if (row.empty() || row.front().empty()) continue;
-    SweepPointRow point{row.front(), {}};
-    for (std::size_t c = 1; c < header.size() && c < row.size() && header[c] != "status"; ++c) {
-      point.swept_values.emplace_back(header[c], row[c]);
-    }
-    points.push_back(std::move(point));
-  }
-  return points;
-}
-
 // Nothing is left to estimate for what no longer runs: a stopped run continues only when
 // resumed, at a pace of that time.
 void drop_eta_unless_running(RunStatus& status) {
@@ -83,6 +54,29 @@ bool is_sweep_directory(const std::filesystem::path& directory) {
   std::error_code error;
   return std::filesystem::is_regular_file(directory / "summary.csv", error) &&
          !std::filesystem::exists(store::store_file(directory), error);
+}
+
+std::vector<SweepPointRow> read_sweep_points(const std::filesystem::path& directory) {
+  std::vector<std::vector<std::string>> rows;
+  try {
+    rows = read_csv_rows(directory / "summary.csv");
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+  std::vector<SweepPointRow> points;
+  if (rows.empty()) return points;
+  const std::vector<std::string>& header = rows.front();
+  // The `run` column (the directory), then the swept values up to the status column.
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    const std::vector<std::string>& row = rows[r];
+    if (row.empty() || row.front().empty()) continue;
+    SweepPointRow point{row.front(), {}};
+    for (std::size_t c = 1; c < header.size() && c < row.size() && header[c] != "status"; ++c) {
+      point.swept_values.emplace_back(header[c], row[c]);
+    }
+    points.push_back(std::move(point));
+  }
+  return points;
 }
 
 RunStatus read_run_status(const std::filesystem::path& directory) {
@@ -150,7 +144,7 @@ SweepStatus read_sweep_status(const std::filesystem::path& directory) {
   int pending = 0;
   int running = 0;
   double remaining_s = 0.0;
-  for (SweepPointRow& row : sweep_points(directory)) {
+  for (SweepPointRow& row : read_sweep_points(directory)) {
     const std::string& name = row.directory;
     const std::filesystem::path point = directory / name;
     RunStatus status;

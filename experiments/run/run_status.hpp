@@ -45,7 +45,16 @@ struct SweepStatus {
   double eta_s = 0.0;
 };
 
+// A point of a sweep directory as its summary.csv lists it: its run directory (the config hash,
+// relative to the sweep's) and its swept keys with their values, in the table's order.
+struct SweepPointRow {
+  std::string directory;
+  std::vector<std::pair<std::string, std::string>> swept_values;
+};
+
 bool is_sweep_directory(const std::filesystem::path& directory);
+// summary.csv's points, in its order; UsageError naming the file when it cannot be read.
+std::vector<SweepPointRow> read_sweep_points(const std::filesystem::path& directory);
 // BadStoreError for a directory without an intact store (unless a writer holds its lock and
 // has not created the store yet: a run starting, 0 generations).
 RunStatus read_run_status(const std::filesystem::path& directory);

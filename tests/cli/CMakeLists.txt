@@ -19,3 +19,8 @@ add_dependencies(completion_tests evocpg)
 evocpg_add_test(run_directory_tests SOURCES run_directory_test.cpp
                 LIBS nlohmann_json::nlohmann_json evocpg_store_test_support LABEL integration)
 add_dependencies(run_directory_tests evocpg)
+
+# The export of a sweep directory.
+evocpg_add_test(report_tests SOURCES sweep_export_test.cpp
+                LIBS nlohmann_json::nlohmann_json evocpg_store_test_support LABEL integration)
+add_dependencies(report_tests evocpg)
