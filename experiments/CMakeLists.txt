@@ -21,6 +21,7 @@ add_library(evocpg_experiments
   run/stop_signal.cpp
   run/stored_candidate.cpp
   run/sweep.cpp
+  script_process.cpp
   walk_trace_files.cpp
 )
 target_link_libraries(evocpg_experiments

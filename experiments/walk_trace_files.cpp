@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/config/key_declarations.hpp"
+#include "objectives/f2_objective.hpp"
 
 namespace evocpg {
 
@@ -60,6 +61,16 @@ nlohmann::json walk_skeleton(const sim::RobotModel& model,
                       {"points", std::move(points)}});
   }
   return {{"links", std::move(links)}, {"frames", std::move(frames)}};
+}
+
+TracedWalk trace_walk(const config::Config& config, std::ostream& csv, std::ostream* skeleton) {
+  const auto every = static_cast<std::size_t>(config.integer("trace.every"));
+  const F2Objective objective(config);
+  const sim::WalkResult walk = objective.walk(true);
+  write_walk_csv(csv, walk.trace, every);
+  if (skeleton != nullptr)
+    *skeleton << walk_skeleton(objective.robot(), walk.trace, every).dump() << "\n";
+  return {walk.evaluation, (walk.trace.size() + every - 1) / every};
 }
 
 }  // namespace evocpg

@@ -1,9 +1,11 @@
 #pragma once
 
+#include <cstddef>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <vector>
 
+#include "core/config/config.hpp"
 #include "core/config/count_limit.hpp"
 #include "core/config/schema.hpp"
 #include "sim/robot_model.hpp"
@@ -25,5 +27,16 @@ void write_walk_csv(std::ostream& out, const std::vector<sim::WalkSample>& sampl
 // parent, and per kept sample the time and the world position of every link origin.
 nlohmann::json walk_skeleton(const sim::RobotModel& model,
                              const std::vector<sim::WalkSample>& samples, std::size_t every);
+
+// What trace_walk walked.
+struct TracedWalk {
+  Evaluation evaluation;
+  std::size_t rows = 0;  // of the CSV
+};
+
+// The walk of an f2 config's own values, as long as its walk.duration, traced as `evocpg
+// trace` writes it: its time series into `csv` (write_walk_csv, every trace.every-th sample)
+// and, when `skeleton` is given, the robot over the walk into it (walk_skeleton).
+TracedWalk trace_walk(const config::Config& config, std::ostream& csv, std::ostream* skeleton);
 
 }  // namespace evocpg

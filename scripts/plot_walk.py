@@ -41,7 +41,7 @@ def segments(t, y, flags):
             start = i
 
 
-def fig6(trace_path, out):
+def fig6_figure(trace_path):
     w = walking(read_trace(trace_path))
     t = w["t"]
     ds = [d > 0.5 for d in w["ds"]]
@@ -62,15 +62,15 @@ def fig6(trace_path, out):
     fig.suptitle("Fig. 6: pelvis trajectories of the simulated walk\n"
                  "(thick: single support, thin: double support)")
     fig.tight_layout()
-    fig.savefig(out, dpi=120)
+    return fig
 
 
-def fig7(out, arguments):
-    title = "Pelvis (COP) pitch and roll while walking"
-    if arguments and arguments[0].startswith("--title="):
-        title = arguments[0][len("--title="):]
-        arguments = arguments[1:]
-    labelled_traces = arguments
+def fig6(trace_path, out):
+    fig6_figure(trace_path).savefig(out, dpi=120)
+
+
+def fig7_figure(labelled_traces, title="Pelvis (COP) pitch and roll while walking"):
+    """labelled_traces: LABEL=TRACE.csv items."""
     fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     for item in labelled_traces:
         label, path = item.rsplit("=", 1)
@@ -85,7 +85,15 @@ def fig7(out, arguments):
         ax.legend(loc="upper right")
     fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(out, dpi=120)
+    return fig
+
+
+def fig7(out, arguments):
+    options = {}
+    if arguments and arguments[0].startswith("--title="):
+        options["title"] = arguments[0][len("--title="):]
+        arguments = arguments[1:]
+    fig7_figure(arguments, **options).savefig(out, dpi=120)
 
 
 def main(argv):

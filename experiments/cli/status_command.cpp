@@ -2,11 +2,9 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 #include "core/json/json_number.hpp"
 #include "experiments/cli/commands.hpp"
@@ -123,16 +121,6 @@ Snapshot look_at(const StatusArgs& args) {
   return {args.json ? json.dump() + "\n" : text_of(run), run.state == "running"};
 }
 
-// False when a signal asked to stop watching.
-bool wait_for_next_look(double interval_s) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(interval_s);
-  while (std::chrono::steady_clock::now() < until) {
-    if (stop_requested.cancelled()) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return !stop_requested.cancelled();
-}
-
 }  // namespace
 
 void add_status(CLI::App& app, StatusArgs& args) {
@@ -157,7 +145,7 @@ int status_command(const StatusArgs& args) {
     fmt::print("{}", snapshot.text);
     std::fflush(stdout);
     shown_lines = static_cast<int>(std::count(snapshot.text.begin(), snapshot.text.end(), '\n'));
-    if (!args.watch || !snapshot.running || !wait_for_next_look(args.interval_s)) return 0;
+    if (!args.watch || !snapshot.running || !wait_unless_stopped(args.interval_s)) return 0;
   }
 }
 

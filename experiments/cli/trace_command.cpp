@@ -7,7 +7,6 @@
 #include "experiments/cli/commands.hpp"
 #include "experiments/key_use.hpp"
 #include "experiments/walk_trace_files.hpp"
-#include "objectives/f2_objective.hpp"
 #include "objectives/walk_spec.hpp"
 
 namespace evocpg::cli {
@@ -61,15 +60,11 @@ int trace_command(const TraceArgs& args) {
     rows = kept.size();
   } else {
     // The walk of the config's own values, as long as the config's walk.
-    const F2Objective objective_of_config(config);
-    const sim::WalkResult walk = objective_of_config.walk(true);
-    write_walk_csv(out, walk.trace, every);
-    if (!args.skeleton.empty()) {
-      std::ofstream skeleton(args.skeleton);
-      skeleton << walk_skeleton(objective_of_config.robot(), walk.trace, every).dump() << "\n";
-      if (!skeleton) throw UsageError("cannot write " + args.skeleton);
-    }
-    rows = (walk.trace.size() + every - 1) / every;
+    std::ofstream skeleton;
+    if (!args.skeleton.empty()) skeleton.open(args.skeleton);
+    const TracedWalk walk = trace_walk(config, out, args.skeleton.empty() ? nullptr : &skeleton);
+    if (!args.skeleton.empty() && !skeleton) throw UsageError("cannot write " + args.skeleton);
+    rows = walk.rows;
     fmt::print(stderr, "walk: {}{}\n", to_string(walk.evaluation.status),
                walk.evaluation.reason.empty() ? "" : " (" + walk.evaluation.reason + ")");
   }

@@ -1,11 +1,8 @@
 #include "experiments/paper/paper_experiment.hpp"
 
 #include <fmt/format.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <algorithm>
-#include <cstring>
 #include <fstream>
 #include <thread>
 
@@ -19,11 +16,10 @@
 #include "experiments/run/evaluator_provider.hpp"
 #include "experiments/run/run_execution.hpp"
 #include "experiments/run/stop_signal.hpp"
+#include "experiments/script_process.hpp"
 #include "experiments/walk_trace_files.hpp"
 #include "objectives/f2_objective.hpp"
 #include "optimizers/optimizer_registry.hpp"
-
-extern char** environ;
 
 namespace evocpg::paper {
 
@@ -144,23 +140,14 @@ void Experiment::write_skeleton(const sim::WalkResult& walk, const config::Confi
 }
 
 void Experiment::plot(const std::string& script, const std::vector<std::string>& arguments) {
-  const std::string program = (options_.source / "scripts" / script).string();
-  std::vector<std::string> words{program};
-  words.insert(words.end(), arguments.begin(), arguments.end());
-  std::vector<char*> argv;
-  for (std::string& word : words) argv.push_back(word.data());
-  argv.push_back(nullptr);
-  pid_t child = 0;
-  int status = 0;
-  const int spawned = posix_spawn(&child, program.c_str(), nullptr, nullptr, argv.data(), environ);
-  if (spawned == 0) waitpid(child, &status, 0);
-  if (spawned != 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  const std::optional<std::string> failure =
+      run_script(options_.source / "scripts" / script, arguments);
+  if (failure) {
     plots_failed_ = true;
     fmt::print(stderr,
                "evocpg experiment {}: {} failed ({}); its data is in {} (scripts/setup installs "
                "python3-matplotlib)\n",
-               name_, script, spawned != 0 ? std::strerror(spawned) : "non-zero exit",
-               file("").string());
+               name_, script, *failure, file("").string());
   }
 }
 

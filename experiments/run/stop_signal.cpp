@@ -1,6 +1,8 @@
 #include "experiments/run/stop_signal.hpp"
 
+#include <chrono>
 #include <csignal>
+#include <thread>
 
 namespace evocpg {
 
@@ -20,6 +22,15 @@ void request_stop(int signal) {
 void install_stop_handlers() {
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
+}
+
+bool wait_unless_stopped(double seconds) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < until) {
+    if (stop_requested.cancelled()) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return !stop_requested.cancelled();
 }
 
 }  // namespace evocpg

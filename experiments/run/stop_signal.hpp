@@ -10,4 +10,8 @@ namespace evocpg {
 extern Cancellation stop_requested;
 void install_stop_handlers();
 
+// Waits `seconds`, or less once the stop signal has arrived: false then. What a command that
+// looks again and again (status --watch, report --watch) waits with between looks.
+bool wait_unless_stopped(double seconds);
+
 }  // namespace evocpg
