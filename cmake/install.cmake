@@ -61,8 +61,9 @@ install(TARGETS evocpg RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT run
 install(DIRECTORY configs DESTINATION ${CMAKE_INSTALL_DATADIR}/evocpg COMPONENT runtime)
 install(FILES sim/models/hsr_ix.urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/evocpg/sim/models
         COMPONENT runtime)
+# Executable as in the repository: evocpg runs them by their #! line (report, experiments).
 install(DIRECTORY scripts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/evocpg/scripts
-        COMPONENT runtime FILES_MATCHING PATTERN "*.py")
+        COMPONENT runtime USE_SOURCE_PERMISSIONS FILES_MATCHING PATTERN "*.py")
 install(FILES scripts/evocpg-completion.bash
         DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME evocpg
         COMPONENT runtime)

@@ -44,6 +44,8 @@ add_library(evocpg_cli STATIC
   cli/completion.cpp
   cli/config_command.cpp
   cli/export_command.cpp
+  cli/report_command.cpp
+  cli/report_data.cpp
   cli/resume_command.cpp
   cli/run_command.cpp
   cli/show_command.cpp

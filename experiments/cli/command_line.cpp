@@ -42,6 +42,7 @@ int run_command_line(int argc, char** argv) {
   SecurityArgs security;
   ResumeArgs resume;
   ExportArgs export_args;
+  ReportArgs report;
   SweepArgs sweep;
   ExperimentArgs experiment;
   PaperExperimentArgs paper_experiment;
@@ -55,6 +56,7 @@ int run_command_line(int argc, char** argv) {
   add_status(app, status);
   add_resume(app, resume);
   add_export(app, export_args);
+  add_report(app, report);
   add_sweep(app, sweep);
   add_experiment(app, experiment, paper_experiment);
   add_config(app, config_args);
@@ -82,6 +84,7 @@ int run_command_line(int argc, char** argv) {
     if (name == "status") return status_command(status);
     if (name == "resume") return resume_command(resume);
     if (name == "export") return export_command(export_args);
+    if (name == "report") return report_command(report);
     if (name == "config") return config_command(config_args);
     if (name == "complete") return complete_command(app, complete);
     if (name == "sweep") return sweep_command(sweep);

@@ -93,6 +93,13 @@ struct ExportArgs {
   std::string directory;
   std::string csv;
 };
+// `report DIR`: a run's, sweep's or experiment's page (cli/report_command.cpp).
+struct ReportArgs {
+  std::string directory;
+  std::string out;  // empty: DIR/report.html
+  bool watch = false;
+  double interval_s = 2.0;
+};
 struct SweepArgs : ConfigArgs {
   std::string out;
   int jobs = -1;
@@ -131,6 +138,7 @@ void add_check(CLI::App& app, CheckArgs& args);
 void add_status(CLI::App& app, StatusArgs& args);
 void add_resume(CLI::App& app, ResumeArgs& args);
 void add_export(CLI::App& app, ExportArgs& args);
+void add_report(CLI::App& app, ReportArgs& args);
 void add_sweep(CLI::App& app, SweepArgs& args);
 void add_experiment(CLI::App& app, ExperimentArgs& args, PaperExperimentArgs& paper);
 void add_config(CLI::App& app, ConfigCommandArgs& args);
@@ -146,6 +154,7 @@ int check_command(const CheckArgs& args);
 int status_command(const StatusArgs& args);
 int resume_command(const ResumeArgs& args);
 int export_command(const ExportArgs& args);
+int report_command(const ReportArgs& args);
 int sweep_command(const SweepArgs& args);
 int experiment_command(const ExperimentArgs& args);
 int paper_experiment_command(const PaperExperimentArgs& args);

@@ -20,9 +20,14 @@ evocpg_add_test(run_directory_tests SOURCES run_directory_test.cpp
                 LIBS nlohmann_json::nlohmann_json evocpg_store_test_support LABEL integration)
 add_dependencies(run_directory_tests evocpg)
 
-# The export of a sweep directory, and the Python scripts under a python3 without matplotlib.
+# report's pages opened in a headless browser, the export of a sweep, and the Python scripts
+# under a python3 without matplotlib. The browser is looked for here, and its absence fails
+# the report tests rather than skipping them (scripts/setup installs Debian's chromium).
+find_program(EVOCPG_CHROMIUM NAMES chromium chromium-browser
+             DOC "The headless browser that opens evocpg report's pages in the tests")
 find_program(EVOCPG_PYTHON3 NAMES python3 DOC "A python3 to run scripts/*.py with in the tests")
-evocpg_add_test(report_tests SOURCES sweep_export_test.cpp scripts_test.cpp
+evocpg_add_test(report_tests SOURCES report_test.cpp sweep_export_test.cpp scripts_test.cpp
                 LIBS nlohmann_json::nlohmann_json evocpg_store_test_support LABEL integration)
-target_compile_definitions(report_tests PRIVATE EVOCPG_PYTHON3="${EVOCPG_PYTHON3}")
+target_compile_definitions(report_tests PRIVATE EVOCPG_CHROMIUM="${EVOCPG_CHROMIUM}"
+                                                EVOCPG_PYTHON3="${EVOCPG_PYTHON3}")
 add_dependencies(report_tests evocpg)

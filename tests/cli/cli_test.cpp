@@ -60,9 +60,9 @@ class Cli : public ::testing::Test {
 
 TEST_F(Cli, EverySubcommandHasHelp) {
   for (const std::string sub :
-       {"run", "eval", "trace", "show", "status", "resume", "export", "sweep", "experiment compare",
-        "experiment table1", "experiment fig6", "experiment fig7", "experiment fig8",
-        "experiment robustness", "experiment animation", "experiment all"}) {
+       {"run", "eval", "trace", "show", "status", "resume", "export", "report", "sweep",
+        "experiment compare", "experiment table1", "experiment fig6", "experiment fig7",
+        "experiment fig8", "experiment robustness", "experiment animation", "experiment all"}) {
     const Outcome o = evocpg(sub + " --help");
     EXPECT_EQ(o.exit_code, 0) << sub;
     EXPECT_THAT(o.out, HasSubstr("Usage")) << sub;

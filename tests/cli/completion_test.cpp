@@ -71,7 +71,7 @@ TEST_F(Completion, OffersSubcommandsButNotItsOwn) {
   EXPECT_THAT(top, Contains("config"));
   EXPECT_THAT(top, Contains("status"));
   EXPECT_THAT(top, Not(Contains("complete")));
-  EXPECT_THAT(complete({"re"}), ElementsAre("resume"));
+  EXPECT_THAT(complete({"re"}), ElementsAre("report", "resume"));
   EXPECT_THAT(complete({"config", ""}), ElementsAre("check", "reference", "show"));
   EXPECT_THAT(complete({"experiment", "fig"}), ElementsAre("fig6", "fig7", "fig8"));
 }

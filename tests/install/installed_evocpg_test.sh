@@ -6,8 +6,9 @@
 #            runtime packages only, and every library the program links belongs to one of them.
 # Then, with the source and build trees hidden (an empty tmpfs over each, in a private mount
 # namespace), the installed evocpg evaluates a walk from its own share/evocpg and runs the
-# smoke optimisation over two DDS workers it spawns, and (install) the examples run their own
-# objective and optimiser: what is installed suffices.
+# smoke optimisation over two DDS workers it spawns, writes that run's report with its installed
+# scripts, and (install) the examples run their own objective and optimiser: what is
+# installed suffices.
 set -euo pipefail
 mode="$1"
 source_tree="$(cd "$2" && pwd)"
@@ -93,6 +94,8 @@ grep -q '^  time_walked  *2$' "$work/eval.txt"
   --out "$work/smoke" >"$work/smoke.txt"
 grep -q 'finished after 3 generations, 24 evaluations' "$work/smoke.txt"
 grep -q '^best fitness $smoke_best ' "$work/smoke.txt"
+"\$evocpg" report "$work/smoke" --out "$work/smoke.html" >"$work/report.txt"
+grep -q 'data:image/png;base64,' "$work/smoke.html"
 if [ -x "$work/sphere_objective/evocpg-sphere" ]; then
   "$work/sphere_objective/evocpg-sphere" run "$work/sphere.yaml" qea.generations=20 \
     --out "$work/sphere-run" >"$work/sphere.txt"
