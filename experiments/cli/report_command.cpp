@@ -23,11 +23,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The temporary directory, or /tmp when TMPDIR names none (as Python's tempfile falls back):
+// a report needs a few scratch files, not that variable.
+fs::path temporary_directory() {
+  std::error_code error;
+  fs::path directory = fs::temp_directory_path(error);
+  return error ? fs::path("/tmp") : directory;
+}
+
 // A directory of the report's own under the temporary directory, removed with this.
 class ScratchDirectory {
  public:
   ScratchDirectory() {
-    std::string pattern = (fs::temp_directory_path() / "evocpg-report-XXXXXX").string();
+    std::string pattern = (temporary_directory() / "evocpg-report-XXXXXX").string();
     if (::mkdtemp(pattern.data()) == nullptr) {
       throw std::runtime_error("cannot create a temporary directory like " + pattern);
     }

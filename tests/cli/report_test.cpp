@@ -126,10 +126,14 @@ TEST_F(Report, ARunsPageShowsWhatShowSaysAndEveryFigureLoads) {
   EXPECT_EQ(matches(dom, "data-status=\"ok\">([0-9]+)<"),
             std::vector<std::string>{text_of(dom, "evaluations")});
 
-  // --out writes it elsewhere, and the run directory's page stays as it was.
+  // --out writes it elsewhere; a TMPDIR that names no directory (a hidden one) does not stop it.
   const fs::path elsewhere = dir_ / "elsewhere.html";
-  ASSERT_EQ(evocpg({"report", run.string(), "--out", elsewhere.string()}), 0) << read_text(log());
-  EXPECT_TRUE(fs::is_regular_file(elsewhere));
+  const Output output =
+      run_program({"env", "TMPDIR=" + (dir_ / "absent").string(), evocpg_executable().string(),
+                   "report", run.string(), "--out", elsewhere.string()},
+                  dir_);
+  EXPECT_EQ(output.status, 0) << output.err;
+  EXPECT_THAT(read_text(elsewhere), HasSubstr("<img src=\"data:image/png;base64,"));
 }
 
 TEST_F(Report, AWalkingRunsPageDrawsItsBestWalk) {
