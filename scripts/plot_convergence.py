@@ -96,9 +96,9 @@ def read_convergence(path):
     elif all(column in header for column in FIG8_COLUMNS):
         kind, curves = "fig8", read_fig8(rows)
     else:
-        sys.exit(f"{path}: neither a generations.csv of `evocpg export` ({','.join(EXPORT_COLUMNS)}) "
-                 f"nor fig8_convergence.csv ({','.join(FIG8_COLUMNS)}); its columns: "
-                 f"{','.join(header)}")
+        sys.exit(f"{path}: neither a generations.csv of `evocpg export` "
+                 f"({','.join(EXPORT_COLUMNS)}) nor fig8_convergence.csv "
+                 f"({','.join(FIG8_COLUMNS)}); its columns: {','.join(header)}")
     if not curves:
         sys.exit(f"{path}: no generations")
     return kind, curves

@@ -268,15 +268,15 @@ def sweep_page(data, out):
     header = list(swept) + ["state", "status", "generations", "evaluations", "best fitness",
                             "run"]
     # Each point's row carries its directory, for a reader matching rows to runs.
-    sections.append("<h2>Points</h2>" + table(
-        header, rows, ' id="points"', [f' class="point" data-run="{esc(p["run"])}"' for p in points]))
+    row_attributes = [f' class="point" data-run="{esc(p["run"])}"' for p in points]
+    sections.append("<h2>Points</h2>" + table(header, rows, ' id="points"', row_attributes))
     against = best_against_swept(points, swept)
     if against:
         sections.append("<h2>Best fitness against the swept values</h2>" + against)
     if any(p["generations"] > 0 for p in points):
+        title = "convergence of every point, labelled by its swept values"
         sections.append("<h2>Convergence of every point</h2>" +
-                        convergence_figure(data["generations_csv"],
-                                           "convergence of every point, labelled by its swept values"))
+                        convergence_figure(data["generations_csv"], title))
     return sections
 
 
@@ -299,9 +299,9 @@ def experiment_summary(summary):
     for name, section in summary.items():
         rows = list(flattened(section))
         opened = " open" if len(rows) <= 30 else ""
-        parts.append(f'<details{opened}><summary><b>{esc(name)}</b> ({len(rows)} values)</summary>' +
-                     table(["key", "value"], [[key, (esc(value), "number")] for key, value in rows]) +
-                     "</details>")
+        cells = [[key, (esc(value), "number")] for key, value in rows]
+        parts.append(f"<details{opened}><summary><b>{esc(name)}</b> ({len(rows)} values)"
+                     "</summary>" + table(["key", "value"], cells) + "</details>")
     return "\n".join(parts)
 
 
