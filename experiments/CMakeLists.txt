@@ -3,6 +3,7 @@ add_library(evocpg_experiments
   csv_reader.cpp
   csv_writer.cpp
   evocpg_schema.cpp
+  history_tables.cpp
   key_use.cpp
   compare/anytime_statistics.cpp
   compare/compared_run.cpp
@@ -20,6 +21,7 @@ add_library(evocpg_experiments
   run/stop_signal.cpp
   run/stored_candidate.cpp
   run/sweep.cpp
+  script_process.cpp
   walk_trace_files.cpp
 )
 target_link_libraries(evocpg_experiments
@@ -42,6 +44,8 @@ add_library(evocpg_cli STATIC
   cli/completion.cpp
   cli/config_command.cpp
   cli/export_command.cpp
+  cli/report_command.cpp
+  cli/report_data.cpp
   cli/resume_command.cpp
   cli/run_command.cpp
   cli/show_command.cpp
