@@ -41,6 +41,16 @@ int count_elements(const std::string& xml, const std::string& tag) {
   return count;
 }
 
+// A gait of small steps with the lengthened double support (u_z = 0.4).
+cpg::CpgModelResult small_gait() {
+  cpg::GaitParams gait;
+  gait.ax = 0.015;
+  gait.ay = 0.03;
+  gait.az = 0.01;
+  gait.uz = 0.4;
+  return cpg::make_cpg_model(cpg::MatsuokaParams{}, gait);
+}
+
 // One body per URDF link, a free base, one joint and one servo per joint that moves and is not
 // frozen, and the eight FSR pads by name.
 TEST(MujocoModel, IsTheRobotModelsRobot) {
@@ -86,12 +96,7 @@ TEST(MujocoWorld, ABlowUpIsAWalkStatusNotACrash) {
   settings.world = mujoco();
   settings.duration = 1.0;
   settings.pushes = {Push{0.2, std::numeric_limits<double>::infinity(), 0.1}};
-  cpg::GaitParams gait;
-  gait.ax = 0.015;
-  gait.ay = 0.03;
-  gait.az = 0.01;
-  gait.uz = 0.4;
-  const cpg::CpgModelResult cpg = cpg::make_cpg_model(cpg::MatsuokaParams{}, gait);
+  const cpg::CpgModelResult cpg = small_gait();
   ASSERT_TRUE(cpg.model);
   const Evaluation e = walk(hsr_ix(), *cpg.model, settings).evaluation;
   EXPECT_EQ(e.status, EvalStatus::physics_diverged);
@@ -149,12 +154,7 @@ TEST(MujocoCompiledModel, AWalkOnASharedModelIsTheWalkOnItsOwn) {
   settings.world = mujoco();
   settings.duration = 1.0;
   settings.record_trace = true;
-  cpg::GaitParams gait;
-  gait.ax = 0.015;
-  gait.ay = 0.03;
-  gait.az = 0.01;
-  gait.uz = 0.4;
-  const cpg::CpgModelResult cpg = cpg::make_cpg_model(cpg::MatsuokaParams{}, gait);
+  const cpg::CpgModelResult cpg = small_gait();
   ASSERT_TRUE(cpg.model);
   forget_compiled_mujoco_models();
   const WalkResult own = walk(hsr_ix(), *cpg.model, settings);
