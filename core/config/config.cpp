@@ -271,10 +271,22 @@ class ConfigLoader {
   }
 
  private:
-  ConfigError unknown_key(const std::string& path, const Location& where) const {
-    const std::string hint = config_.schema_->closest(path);
+  // `path` less `prefix` is what the schema is asked about: an entry of `parameters:` names a
+  // key of the schema.
+  ConfigError unknown_key(const std::string& path, const Location& where,
+                          const std::string& prefix = "") const {
+    const std::vector<std::string> hints =
+        prefix.empty() ? config_.schema_->suggestions(path, {"parameters", "sweep"})
+                       : config_.schema_->suggestions(path.substr(prefix.size()));
+    std::string hint;
+    for (std::size_t i = 0; i < hints.size(); ++i) {
+      hint += (i == 0                  ? ""
+               : i + 1 == hints.size() ? " or "
+                                       : ", ") +
+              ("'" + prefix + hints[i] + "'");
+    }
     return ConfigError(where, path,
-                       "unknown key" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+                       "unknown key" + (hint.empty() ? "" : " (did you mean " + hint + "?)"));
   }
 
   void set(const FieldSpec& field, const Value& value, const Location& where) {
@@ -383,7 +395,7 @@ class ConfigLoader {
 
   const FieldSpec& optimizable_field(const std::string& path, const Location& where) const {
     const FieldSpec* field = config_.schema_->find(path);
-    if (!field) throw unknown_key("parameters." + path, where);
+    if (!field) throw unknown_key("parameters." + path, where, "parameters.");
     if (field->kind != Kind::real) {
       throw ConfigError(
           where, "parameters." + path,

@@ -2,27 +2,40 @@
 
 #include <algorithm>
 #include <limits>
+#include <set>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace evocpg::config {
 
 namespace {
 
+// Insertions, deletions, substitutions and transpositions of neighbours (optimal string
+// alignment): `tua` is one edit from `tau`, as a typist makes it, and two from `u0`.
 std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
+      d[i][j] = std::min(
+          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
     }
   }
-  return row[b.size()];
+  return d[a.size()][b.size()];
 }
+
+std::string_view last_part(std::string_view path) {
+  const std::size_t dot = path.rfind('.');
+  return dot == std::string_view::npos ? path : path.substr(dot + 1);
+}
+
+// More would bury the likely one.
+constexpr std::size_t kMostSuggestions = 3;
 
 }  // namespace
 
@@ -51,18 +64,53 @@ bool Schema::is_section(std::string_view prefix) const {
   });
 }
 
-std::string Schema::closest(std::string_view path) const {
-  std::string best;
-  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
-  for (const auto& field : fields_) {
-    const std::size_t d = edit_distance(path, field.path);
-    if (d < best_distance) {
-      best_distance = d;
-      best = field.path;
+std::vector<std::string> Schema::suggestions(std::string_view path,
+                                             const std::vector<std::string>& more_sections) const {
+  // Keys and sections in the order they were declared (the paper's sections first).
+  std::vector<std::string> names;
+  std::set<std::string, std::less<>> seen{std::string(path)};
+  const auto add = [&](std::string name) {
+    if (seen.insert(name).second) names.push_back(std::move(name));
+  };
+  for (const FieldSpec& field : fields_) {
+    for (std::size_t dot = field.path.find('.'); dot != std::string::npos;
+         dot = field.path.find('.', dot + 1)) {
+      add(field.path.substr(0, dot));
     }
+    add(field.path);
   }
+  for (const std::string& section : more_sections) add(section);
+  const auto at_most_a_few = [](std::vector<std::string> chosen) {
+    if (chosen.size() > kMostSuggestions) chosen.resize(kMostSuggestions);
+    return chosen;
+  };
+
+  // A typo: at most two edits, and no more than a third of what was written.
+  std::size_t fewest = std::numeric_limits<std::size_t>::max();
+  for (const std::string& name : names) fewest = std::min(fewest, edit_distance(path, name));
+  if (fewest <= 2 && fewest * 3 <= path.size()) {
+    std::vector<std::string> typos;
+    for (const std::string& name : names) {
+      if (edit_distance(path, name) == fewest) typos.push_back(name);
+    }
+    return at_most_a_few(std::move(typos));
+  }
+
+  // The right name in the wrong place.
+  const std::string_view leaf = last_part(path);
+  std::vector<std::string> elsewhere;
+  for (const std::string& name : names) {
+    if (last_part(name) == leaf) elsewhere.push_back(name);
+  }
+  if (!elsewhere.empty()) return at_most_a_few(std::move(elsewhere));
+
   // A hint that needs more edits than a third of the key is noise.
-  return best_distance * 3 <= path.size() ? best : std::string{};
+  if (fewest * 3 > path.size()) return {};
+  std::vector<std::string> near;
+  for (const std::string& name : names) {
+    if (edit_distance(path, name) == fewest) near.push_back(name);
+  }
+  return at_most_a_few(std::move(near));
 }
 
 }  // namespace evocpg::config

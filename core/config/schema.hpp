@@ -44,8 +44,14 @@ class Schema {
   const std::vector<CountLimit>& count_limits() const { return count_limits_; }
   // True when `prefix` names a section (e.g. "cpg") that holds declared keys.
   bool is_section(std::string_view prefix) const;
-  // The declared key closest to `path` by edit distance, for "did you mean" hints.
-  std::string closest(std::string_view path) const;
+  // What a user who wrote the undeclared `path` may have meant, best first, for "did you
+  // mean" hints: a declared key or section a typo away (`feedbak` -> feedback); else the keys
+  // and sections of the same name in other sections, for a key written in the wrong section
+  // or dedented out of its own (`walk.population` -> qea.population, `uz` -> gait.uz); else
+  // the nearest by edit distance, when it is near. `more_sections` are sections the schema
+  // does not declare keys of (the config's own `parameters`, `sweep`). Empty: no good guess.
+  std::vector<std::string> suggestions(std::string_view path,
+                                       const std::vector<std::string>& more_sections = {}) const;
 
  private:
   std::vector<FieldSpec> fields_;

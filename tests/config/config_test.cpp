@@ -50,6 +50,30 @@ TEST(Config, UnknownKeyNamesFileLineAndKeyWithAHint) {
   EXPECT_THAT(error_of("nonsense: 1\n"), HasSubstr("test.yaml:1:1: nonsense: unknown key"));
 }
 
+// A misspelt section, a key dedented out of its section, a key in the wrong section: each
+// hint names what was meant, not the nearest string.
+TEST(Config, UnknownKeyHintsTheSectionOrTheSectionOfThatName) {
+  EXPECT_THAT(error_of("feedbak:\n  enabled: true\n"),
+              HasSubstr("test.yaml:1:1: feedbak: unknown key (did you mean 'feedback'?)"));
+  EXPECT_THAT(error_of("gait:\n  zc: 0.2\nuz: 0.1\n"),
+              HasSubstr("test.yaml:3:1: uz: unknown key (did you mean 'gait.uz'?)"));
+  const std::string misplaced = error_of("walk:\n  population: 20\n");
+  EXPECT_THAT(misplaced, HasSubstr("test.yaml:2:3: walk.population: unknown key (did you mean "
+                                   "'qea.population', "));
+  EXPECT_THAT(misplaced, HasSubstr("'pagmo.population'"));
+  EXPECT_THAT(misplaced, Not(HasSubstr("walk.duration")));
+  // The config's own sections too, and an override as a file's key.
+  EXPECT_THAT(error_of("parameter:\n  cpg.w1: {min: 0, max: 1}\n"),
+              HasSubstr("did you mean 'parameters'?"));
+  EXPECT_THAT(error_of("seed: 1\n", {"walk.population=20"}),
+              HasSubstr("command line: walk.population: unknown key (did you mean "
+                        "'qea.population'"));
+  // An entry of parameters: names a key, and is hinted as one.
+  EXPECT_THAT(error_of("parameters:\n  cpg.w3: {min: 0, max: 1}\n"),
+              HasSubstr("parameters.cpg.w3: unknown key (did you mean 'parameters.cpg.w1' or "
+                        "'parameters.cpg.w2'?)"));
+}
+
 TEST(Config, WrongTypeIsReported) {
   EXPECT_THAT(error_of("cpg:\n  tau: fast\n"),
               HasSubstr("test.yaml:2:3: cpg.tau: wrong type: expected a number"));
