@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <map>
 
 #include "experiments/walk_trace_files.hpp"
 #include "objectives/objective_registry.hpp"
@@ -49,8 +50,7 @@ std::string trace_ignores(const std::string& path, const config::Config& config)
 }  // namespace
 
 std::string why_nothing_reads(const std::string& path, const config::Config& config) {
-  if (path == "description" || path == "objective" || path == "seed" ||
-      path == "optimizer.kind") {
+  if (path == "description" || path == "objective" || path == "seed" || path == "optimizer.kind") {
     return "";
   }
   if (starts_with(path, "evaluator.")) return evaluator_ignores(path, config);
@@ -74,6 +74,27 @@ std::vector<IdleKey> idle_keys(const config::Config& config) {
     if (!why.empty()) idle.push_back({field.path, where, std::move(why)});
   }
   return idle;
+}
+
+std::vector<std::string> unread_sections(const config::Config& config) {
+  const auto section_of = [](const std::string& path) { return path.substr(0, path.find('.')); };
+  std::vector<std::string> order;
+  std::map<std::string, bool> read;
+  for (const config::FieldSpec& field : config.schema().fields()) {
+    if (field.path.find('.') == std::string::npos) continue;  // a top-level key
+    const std::string section = section_of(field.path);
+    if (read.emplace(section, false).second) order.push_back(section);
+    read[section] = read[section] || config.where(field.path).source != "default" ||
+                    why_nothing_reads(field.path, config).empty();
+  }
+  for (const config::OptimizedParameter& parameter : config.parameters()) {
+    read[section_of(parameter.path)] = true;
+  }
+  std::vector<std::string> unread;
+  for (const std::string& section : order) {
+    if (!read[section]) unread.push_back(section);
+  }
+  return unread;
 }
 
 void check_keys_in_use(const config::Config& config) {

@@ -24,6 +24,12 @@ std::string why_nothing_reads(const std::string& path, const config::Config& con
 // The keys the config sets that nothing reads, in the schema's order.
 std::vector<IdleKey> idle_keys(const config::Config& config);
 
+// The sections of the config's schema (their first part: dejong, mujoco, pagmo, ...) of which
+// nothing the config runs reads a key and in which it sets or optimises none: the dejong
+// section of a walk, mujoco of one in Bullet. What `evocpg config show` leaves out unless
+// asked for everything; a config read back without them is the same config.
+std::vector<std::string> unread_sections(const config::Config& config);
+
 // What a command that reads a config from its file does with these: refuses a `parameters:`
 // entry that would change nothing (ConfigError at its line) and warns, at its line, of every
 // other key set that changes nothing. Not for stored runs: they keep computing what they did.

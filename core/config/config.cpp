@@ -740,8 +740,31 @@ void emit_entries(YAML::Emitter& out, const YamlTree& tree) {
 }  // namespace
 
 std::string Config::to_yaml() const {
+  return shown_keys_yaml([](std::string_view) { return true; });
+}
+
+std::string Config::shown_yaml(const std::function<bool(std::string_view path)>& shown) const {
+  std::string text = shown_keys_yaml(shown);
+  const auto axes = [&text](const std::string& kind, const std::vector<SweepAxis>& listed) {
+    if (listed.empty()) return;
+    text += "  " + kind + ":\n";
+    for (const SweepAxis& axis : listed) {
+      text += "    " + axis.path + ":\n";
+      for (const SweepValue& value : axis.values) text += "      - " + value.yaml + "\n";
+    }
+  };
+  if (!sweep_.empty()) {
+    text += "sweep:\n";
+    axes("grid", sweep_.grid);
+    axes("zip", sweep_.zip);
+  }
+  return text;
+}
+
+std::string Config::shown_keys_yaml(const std::function<bool(std::string_view path)>& shown) const {
   YamlTree root;
   for (const auto& [path, entry] : values_) {
+    if (!shown(path)) continue;
     YamlTree* node = &root;
     std::stringstream split(path);
     for (std::string part; std::getline(split, part, '.');) node = &node->children[part];

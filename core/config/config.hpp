@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -73,6 +74,9 @@ class Config {
   std::string canonical() const;
   std::string hash() const;     // 16 hex digits of FNV-1a over canonical()
   std::string to_yaml() const;  // the effective config, nested, every key present
+  // The config as `evocpg config show` prints it: to_yaml() of the keys `shown` keeps, then
+  // the `sweep:` section, so that the text read back is the same config.
+  std::string shown_yaml(const std::function<bool(std::string_view path)>& shown) const;
 
  private:
   struct Entry {
@@ -80,6 +84,7 @@ class Config {
     Location where;
   };
   explicit Config(const Schema& schema);
+  std::string shown_keys_yaml(const std::function<bool(std::string_view path)>& shown) const;
 
   const Schema* schema_;
   std::map<std::string, Entry, std::less<>> values_;

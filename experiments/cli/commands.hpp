@@ -84,6 +84,7 @@ struct ConfigCommandArgs : ConfigArgs, CandidateArgs {
   bool markdown = false;
   std::vector<std::string> sections;  // reference: only these
   std::string purpose = "run";        // check: what the config is checked for, run or eval
+  bool all = false;                   // show: also the sections nothing the config runs reads
 };
 // `complete WORDS...`: what the bash completion asks for.
 struct CompleteArgs {

@@ -1,6 +1,11 @@
 // `evocpg config reference|check|show`: the keys a config may set, and a config validated or
 // printed without running it.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <string_view>
+#include <vector>
 
 #include "core/config/config.hpp"
 #include "core/config/schema_reference.hpp"
@@ -37,6 +42,9 @@ void add_config(CLI::App& app, ConfigCommandArgs& args) {
   CLI::App* show = config->add_subcommand(
       "show", "The effective config: the file and overrides with every default filled in");
   add_config_or_run_arguments(*show, args, args);
+  show->add_flag("--all", args.all,
+                 "Every section, also those nothing the config runs reads (another "
+                 "objective's, the engine it does not walk in)");
   show->callback([&args] { args.name = "show"; });
 }
 
@@ -67,7 +75,17 @@ int config_command(const ConfigCommandArgs& args) {
     return 0;
   }
   if (args.name == "show") {
-    fmt::print("{}", load_named_config(args, args).config.to_yaml());
+    const config::Config config = load_named_config(args, args).config;
+    const std::vector<std::string> unread =
+        args.all ? std::vector<std::string>{} : unread_sections(config);
+    fmt::print("{}", config.shown_yaml([&unread](std::string_view path) {
+      const std::string_view section = path.substr(0, path.find('.'));
+      return std::find(unread.begin(), unread.end(), section) == unread.end();
+    }));
+    if (!unread.empty()) {
+      fmt::print("# Not shown, as nothing this config runs reads them (--all shows them): {}\n",
+                 fmt::join(unread, ", "));
+    }
     return 0;
   }
   const config::Config config = config::Config::load(args.config, args.overrides, schema);

@@ -194,4 +194,47 @@ TEST_F(ConfigCommand, ShowFillsInTheDefaultsAndIsTheSameConfig) {
   EXPECT_THAT(shown, Not(HasSubstr("error")));
 }
 
+// A walk in Bullet: the sections of the other objectives and of MuJoCo are left out, and
+// named; --all shows them.
+TEST_F(ConfigCommand, ShowLeavesOutTheSectionsNothingTheConfigRunsReads) {
+  const fs::path file = write("walk.yaml", "objective: f2\ncpg:\n  tau: 1.7\n");
+  const auto [status, text] = evocpg({"config", "show", file.string()});
+  ASSERT_EQ(status, 0) << text;
+  const std::string shown = "\n" + text;  // each section's line begins after a newline
+  for (const std::string read : {"\ncpg:", "\nwalk:", "\nsim:", "\nqea:", "\nevaluator:"}) {
+    EXPECT_THAT(shown, HasSubstr(read)) << shown;
+  }
+  for (const std::string unread : {"\ndejong:", "\nknapsack:", "\nsleep:", "\nmujoco:", "\nf1:"}) {
+    EXPECT_THAT(shown, Not(HasSubstr(unread))) << shown;
+  }
+  EXPECT_THAT(shown, HasSubstr("# Not shown, as nothing this config runs reads them (--all shows "
+                               "them): "));
+  EXPECT_THAT(shown, HasSubstr("mujoco"));
+  const auto [all_status, all_text] = evocpg({"config", "show", file.string(), "--all"});
+  const std::string all = "\n" + all_text;
+  ASSERT_EQ(all_status, 0);
+  for (const std::string section : {"\ndejong:", "\nknapsack:", "\nmujoco:", "\nf1:"}) {
+    EXPECT_THAT(all, HasSubstr(section)) << all;
+  }
+  EXPECT_THAT(all, Not(HasSubstr("Not shown")));
+  // A section the config sets is shown, read or not: the text read back is the same config.
+  const auto [set_status, set] = evocpg({"config", "show", file.string(), "mujoco.impratio=2"});
+  ASSERT_EQ(set_status, 0);
+  EXPECT_THAT(set, HasSubstr("\nmujoco:"));
+}
+
+TEST_F(ConfigCommand, ShowIncludesTheSweep) {
+  const fs::path sweep = fs::path(EVOCPG_SOURCE_DIR) / "configs/sweeps/uz.yaml";
+  const auto [status, shown] = evocpg({"config", "show", sweep.string()});
+  ASSERT_EQ(status, 0) << shown;
+  EXPECT_THAT(shown, HasSubstr("\nsweep:\n  grid:\n"));
+  // Read back, it is the same sweep.
+  const fs::path again = write("shown.yaml", shown);
+  const auto [original_status, original] = evocpg({"config", "check", sweep.string()});
+  const auto [again_status, reread] = evocpg({"config", "check", again.string()});
+  ASSERT_EQ(original_status, 0) << original;
+  ASSERT_EQ(again_status, 0) << reread;
+  EXPECT_EQ(original.substr(original.find(": valid")), reread.substr(reread.find(": valid")));
+}
+
 }  // namespace
