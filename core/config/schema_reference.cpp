@@ -58,6 +58,75 @@ std::string markdown_cell(std::string text) {
   return escaped;
 }
 
+// The two sections of a config that are not keys of the schema: what the optimiser sets, and
+// the runs of a sweep. One row a field: its name, type, default and meaning.
+struct StructureField {
+  const char* name;
+  const char* type;
+  const char* default_value;
+  const char* meaning;
+};
+
+struct StructureSection {
+  const char* name;
+  const char* field_path;  // a field's place in a config, less the field's name
+  const char* summary;
+  std::vector<StructureField> fields;
+};
+
+const std::vector<StructureSection>& structure_sections() {
+  static const std::vector<StructureSection> sections = {
+      {"parameters",
+       "parameters.KEY.",
+       "A map from real-valued keys of the schema to the interval the optimiser searches, e.g. "
+       "`parameters: {feedback.k1: {min: -0.005, max: 0.005, bits: 8}}`. Each entry replaces "
+       "its key's value in every candidate; the key's own value is unused (`evocpg eval` and "
+       "`trace` of a run directory use its best candidate's). An override sets a field of an "
+       "entry: `parameters.cpg.w1.bits=12`; a new entry needs both bounds.",
+       {{"min", "real", "required",
+         "Lower end of the interval, included; within the key's own range."},
+        {"max", "real", "required",
+         "Upper end of the interval, included; above min and within the key's own range."},
+        {"bits", "integer in [1, 32]", "16",
+         "Binary digits of the key's code: the QEA, random search and pagmo's sga and gaco "
+         "search its 2^bits values, min + code (max - min) / (2^bits - 1); NLopt and pagmo's "
+         "other algorithms search the interval itself."}}},
+      {"sweep",
+       "sweep.",
+       "Runs of one config with some keys varied, by `evocpg sweep` (one run directory a "
+       "point). Each of `grid` and `zip` maps a key (any key an override may set: `gait.uz`, "
+       "`seed`, `parameters.cpg.w1.bits`) to a non-empty list of single values, each validated "
+       "as that key's value in the file; a key is swept once, in grid or zip.",
+       {{"grid", "map of key to list", "none",
+         "Every combination of the lists, the first key outermost: `grid: {gait.uz: [0, 0.2], "
+         "seed: [1, 2, 3]}` is 6 runs."},
+        {"zip", "map of key to list", "none",
+         "Lists of one length, advancing together as one more axis, innermost: `zip: {cpg.w1: "
+         "[4, 5], cpg.w2: [-3, -4]}` is 2 runs, each with the pair at its place."}}},
+  };
+  return sections;
+}
+
+std::string structure_reference(const StructureSection& section, ReferenceFormat format) {
+  std::string out;
+  if (format == ReferenceFormat::markdown) {
+    out +=
+        fmt::format("\n## `{}:`\n\n{}\n\n| field | type | default | meaning |\n|---|---|---|---|\n",
+                    section.name, section.summary);
+    for (const StructureField& field : section.fields) {
+      out += fmt::format("| `{}` | {} | {} | {} |\n", field.name, field.type, field.default_value,
+                         markdown_cell(field.meaning));
+    }
+    return out;
+  }
+  out += fmt::format("{}: (section)\n      {}\n", section.name, section.summary);
+  for (const StructureField& field : section.fields) {
+    out += fmt::format("  {}{} ({}, default {})\n      {}\n", section.field_path, field.name,
+                       field.type, field.default_value, field.meaning);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string kind_description(const FieldSpec& field) {
@@ -99,16 +168,23 @@ std::string schema_reference(const Schema& schema, ReferenceFormat format,
   const auto name_of = [](const std::string& section) {
     return section.empty() ? std::string("top") : section;
   };
-  for (const std::string& wanted : sections) {
-    const bool known = std::any_of(all.begin(), all.end(), [&](const auto& s) {
-      return !s.second.empty() && name_of(s.first) == wanted;
-    });
+  const auto wanted = [&sections](const std::string& name) {
+    return sections.empty() || std::find(sections.begin(), sections.end(), name) != sections.end();
+  };
+  for (const std::string& asked : sections) {
+    const bool known = std::any_of(all.begin(), all.end(),
+                                   [&](const auto& s) {
+                                     return !s.second.empty() && name_of(s.first) == asked;
+                                   }) ||
+                       std::any_of(structure_sections().begin(), structure_sections().end(),
+                                   [&](const StructureSection& s) { return s.name == asked; });
     if (!known) {
       std::string names;
       for (const auto& s : all) {
         if (!s.second.empty()) names += (names.empty() ? "" : ", ") + name_of(s.first);
       }
-      throw std::invalid_argument("no section " + wanted + " (sections: " + names + ")");
+      for (const StructureSection& s : structure_sections()) names += std::string(", ") + s.name;
+      throw std::invalid_argument("no section " + asked + " (sections: " + names + ")");
     }
   }
   std::string out;
@@ -128,10 +204,7 @@ std::string schema_reference(const Schema& schema, ReferenceFormat format,
   }
   for (const auto& [section, fields] : all) {
     if (fields.empty()) continue;
-    if (!sections.empty() &&
-        std::find(sections.begin(), sections.end(), name_of(section)) == sections.end()) {
-      continue;
-    }
+    if (!wanted(name_of(section))) continue;
     const std::string title = section.empty() ? "Top level" : section;
     if (format == ReferenceFormat::markdown) {
       out += fmt::format(
@@ -157,6 +230,11 @@ std::string schema_reference(const Schema& schema, ReferenceFormat format,
         out += fmt::format("  {} ({})\n      {}\n", field->path, facts, field->doc);
       }
     }
+  }
+  for (const StructureSection& section : structure_sections()) {
+    if (!wanted(section.name)) continue;
+    if (format == ReferenceFormat::text && !out.empty()) out += '\n';
+    out += structure_reference(section, format);
   }
   return out;
 }

@@ -11,7 +11,9 @@ enum class ReferenceFormat { text, markdown };
 
 // Every key of `schema`, section by section in declaration order: type, default, range, unit
 // and meaning, as `evocpg config reference` prints it (docs/config.md is its markdown).
-// `sections` (their names: cpg, qea, ...; "top" for the top-level keys) keeps only those;
+// Then the fields of a `parameters:` entry and of `sweep:`, which are not keys of the schema.
+// `sections` (their names: cpg, qea, ...; "top" for the top-level keys; parameters, sweep)
+// keeps only those;
 // empty keeps every one. Throws std::invalid_argument naming a section the schema lacks and
 // listing those it has.
 std::string schema_reference(const Schema& schema, ReferenceFormat format,

@@ -51,6 +51,23 @@ TEST_F(ConfigCommand, ReferenceDescribesEveryKey) {
   EXPECT_THAT(reference, HasSubstr("gait.ux (real or null, default null"));
 }
 
+// What is not a key of the schema: the fields of an entry of parameters:, and of sweep:.
+TEST_F(ConfigCommand, ReferenceDescribesParametersEntriesAndTheSweep) {
+  const auto [status, markdown] = evocpg({"config", "reference", "--markdown"});
+  ASSERT_EQ(status, 0);
+  EXPECT_THAT(markdown, HasSubstr("\n## `parameters:`\n"));
+  EXPECT_THAT(markdown, HasSubstr("| `min` | real | required |"));
+  EXPECT_THAT(markdown, HasSubstr("| `max` | real | required |"));
+  EXPECT_THAT(markdown, HasSubstr("| `bits` | integer in [1, 32] | 16 |"));
+  EXPECT_THAT(markdown, HasSubstr("\n## `sweep:`\n"));
+  EXPECT_THAT(markdown, HasSubstr("| `grid` | map of key to list |"));
+  EXPECT_THAT(markdown, HasSubstr("| `zip` | map of key to list |"));
+  const auto [text_status, sweep] = evocpg({"config", "reference", "sweep"});
+  ASSERT_EQ(text_status, 0);
+  EXPECT_THAT(sweep, HasSubstr("sweep.grid (map of key to list, default none)"));
+  EXPECT_THAT(sweep, Not(HasSubstr("cpg.tau")));
+}
+
 TEST_F(ConfigCommand, ReferenceOfSomeSectionsOnly) {
   const auto [status, reference] = evocpg({"config", "reference", "cpg", "top"});
   ASSERT_EQ(status, 0);
