@@ -10,6 +10,7 @@ add_library(evocpg_objectives
   problem.cpp
   scenarios.cpp
   sleep_objective.cpp
+  walk_engines.cpp
   walk_key_use.cpp
   walk_spec.cpp
 )

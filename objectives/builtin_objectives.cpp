@@ -13,6 +13,7 @@
 #include "objectives/knapsack.hpp"
 #include "objectives/scenarios.hpp"
 #include "objectives/sleep_objective.hpp"
+#include "objectives/walk_engines.hpp"
 #include "objectives/walk_key_use.hpp"
 
 namespace evocpg {
@@ -76,7 +77,11 @@ std::vector<config::CountLimit> knapsack_count_limits() {
 
 ObjectiveType dejong_type(DeJongFunction function, std::string summary) {
   const std::string name = "dejong" + std::to_string(static_cast<int>(function));
-  return {name, std::move(summary), dejong_keys(), {}, [function](const config::Config& config) {
+  return {name,
+          std::move(summary),
+          dejong_keys(),
+          {},
+          [function](const config::Config& config) {
             require_no_parameters(config);
             Problem problem;
             problem.objective =
@@ -124,7 +129,7 @@ std::vector<ObjectiveType> builtin_objectives() {
       {"f1", "eq 23 (no physics)", walk_spec_keys(), walk_spec_count_limits(),
        over_config_keys<F1Objective>, f1_ignores},
       {"f2", "eq 24 (a walk of HSR-IX in Bullet or MuJoCo, or the mean over disturbance scenarios)",
-       f2_keys(), f2_count_limits(), over_config_keys<F2Objective>, f2_ignores},
+       f2_keys(), f2_count_limits(), over_config_keys<F2Objective>, f2_ignores, walk_engines},
       dejong_type(DeJongFunction::kSphere, "De Jong F1"),
       dejong_type(DeJongFunction::kRosenbrock, "De Jong F2"),
       dejong_type(DeJongFunction::kStep, "De Jong F3"),

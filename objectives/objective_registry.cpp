@@ -15,6 +15,13 @@ ObjectiveRegistry& objective_registry() {
   return registry;
 }
 
+std::string objective_description(const config::Config& config) {
+  const std::string& name = config.text("objective");
+  const ObjectiveType* type = objective_registry().find(name);
+  if (type == nullptr || !type->engines) return name;
+  return name + ", walks in " + type->engines(config);
+}
+
 std::string objective_ignores(std::string_view key, const config::Config& config) {
   const std::string& name = config.text("objective");
   const ObjectiveType* type = objective_registry().find(name);

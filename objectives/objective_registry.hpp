@@ -30,7 +30,14 @@ struct ObjectiveType {
   // function: every one of them can. A config that optimises such a key is refused, and one
   // that sets it is warned.
   std::function<std::string(std::string_view key, const config::Config&)> ignores;
+  // For an objective that walks the robot: the physics engines its walks of a config run in
+  // (walk_engines), which a run names in its header. Empty for the others.
+  std::function<std::string(const config::Config&)> engines = {};
 };
+
+// What a run's header says of the config's objective: its name, and the engines its walks run
+// in for one that walks ("f2, walks in bullet").
+std::string objective_description(const config::Config& config);
 
 // Why the config's objective cannot be changed by `key` (ObjectiveType::ignores, or a key its
 // type does not declare), or "" when it reads it.

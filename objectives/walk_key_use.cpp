@@ -2,6 +2,8 @@
 
 #include <array>
 
+#include "objectives/walk_engines.hpp"
+
 namespace evocpg {
 
 namespace {
@@ -13,9 +15,12 @@ bool in_section(std::string_view key, std::string_view section) {
 
 // The sim.* keys that only the Bullet engine reads (their documentation says "Bullet:").
 constexpr std::array kBulletOnly{
-    std::string_view{"sim.iterations"},        std::string_view{"sim.articulated_warmstarting"},
-    std::string_view{"sim.implicit_cone_friction"}, std::string_view{"sim.merge_rigid_links"},
-    std::string_view{"sim.soft_contact"},      std::string_view{"sim.contact_stiffness"},
+    std::string_view{"sim.iterations"},
+    std::string_view{"sim.articulated_warmstarting"},
+    std::string_view{"sim.implicit_cone_friction"},
+    std::string_view{"sim.merge_rigid_links"},
+    std::string_view{"sim.soft_contact"},
+    std::string_view{"sim.contact_stiffness"},
     std::string_view{"sim.contact_damping"},
 };
 
@@ -24,16 +29,6 @@ bool bullet_only(std::string_view key) {
     if (key == bullet) return true;
   }
   return false;
-}
-
-// The engines the walks of the config use: its own, or those the scenarios name.
-bool walks_in(std::string_view engine, const config::Config& config) {
-  if (config.integer("scenarios.count") > 0) {
-    const std::string& scenarios = config.text("scenarios.engine");
-    if (scenarios == "both") return true;
-    if (scenarios != "config") return scenarios == engine;
-  }
-  return config.text("sim.engine") == engine;
 }
 
 bool optimised(const config::Config& config, std::string_view key) {
@@ -46,7 +41,8 @@ bool optimised(const config::Config& config, std::string_view key) {
 }  // namespace
 
 std::string f1_ignores(std::string_view key, const config::Config&) {
-  const bool reads = in_section(key, "cpg") ? key != "cpg.dt" : key == "gait.uz" || in_section(key, "f1");
+  const bool reads =
+      in_section(key, "cpg") ? key != "cpg.dt" : key == "gait.uz" || in_section(key, "f1");
   return reads ? ""
                : "f1 evaluates the free-running network: it reads the cpg section (but cpg.dt), "
                  "gait.uz and the f1 section";
@@ -58,7 +54,8 @@ std::string f2_ignores(std::string_view key, const config::Config& config) {
     return "a MuJoCo key, and the walks are in Bullet (sim.engine)";
   }
   if (bullet_only(key)) {
-    if (!walks_in("bullet", config)) return "a Bullet key, and the walks are in MuJoCo (sim.engine)";
+    if (!walks_in("bullet", config))
+      return "a Bullet key, and the walks are in MuJoCo (sim.engine)";
     if ((key == "sim.contact_stiffness" || key == "sim.contact_damping") &&
         !config.boolean("sim.soft_contact")) {
       return "the pads are rigid (sim.soft_contact: false)";

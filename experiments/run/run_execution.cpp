@@ -8,6 +8,7 @@
 #include "experiments/run/optimization_run.hpp"
 #include "experiments/run/progress.hpp"
 #include "experiments/run/stop_signal.hpp"
+#include "objectives/objective_registry.hpp"
 #include "objectives/problem.hpp"
 #include "optimizers/optimizer_registry.hpp"
 
@@ -19,8 +20,9 @@ store::RunSummary execute_run(const config::Config& config, const std::string& l
   const Problem problem = make_problem(config);
   const auto optimizer = make_optimizer(config, problem);
   const std::unique_ptr<Evaluator> evaluator = evaluators.make(config, problem);
-  fmt::print(stderr, "evocpg run: {} ({}), config {}, {} -> {}\n", label, config.text("objective"),
-             config.hash(), evaluator->description(), directory.string());
+  fmt::print(stderr, "evocpg run: {} ({}), config {}, {} -> {}\n", label,
+             objective_description(config), config.hash(), evaluator->description(),
+             directory.string());
   ProgressReporter progress(planned_generations(config), *evaluator,
                             shared == nullptr && ProgressReporter::stderr_is_terminal(), stderr,
                             shared != nullptr ? shared->name + ": " : "");

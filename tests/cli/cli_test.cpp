@@ -58,6 +58,31 @@ class Cli : public ::testing::Test {
   fs::path dir_;
 };
 
+// The header of a run says what evaluates a candidate, for a walk the engine it walks in.
+TEST_F(Cli, RunHeaderNamesTheEngineOfTheWalks) {
+  const fs::path walk =
+      write("walk.yaml",
+            "objective: f2\nwalk: {duration: 0.2}\nqea: {population: 1, observations: 1, "
+            "generations: 0}\nparameters:\n  cpg.w1: {min: 4.0, max: 5.0, bits: 4}\n");
+  const Outcome bullet = evocpg("run " + walk.string() + " --out " + (dir_ / "bullet").string());
+  ASSERT_EQ(bullet.exit_code, 0) << bullet.err;
+  EXPECT_THAT(bullet.err,
+              HasSubstr("evocpg run: " + walk.string() + " (f2, walks in bullet), config "));
+  const Outcome mujoco =
+      evocpg("run " + walk.string() + " sim.engine=mujoco --out " + (dir_ / "mujoco").string());
+  ASSERT_EQ(mujoco.exit_code, 0) << mujoco.err;
+  EXPECT_THAT(mujoco.err, HasSubstr(" (f2, walks in mujoco), config "));
+  const Outcome both =
+      evocpg("run " + walk.string() + " scenarios.count=2 scenarios.engine=both --out " +
+             (dir_ / "both").string());
+  ASSERT_EQ(both.exit_code, 0) << both.err;
+  EXPECT_THAT(both.err, HasSubstr(" (f2, walks in bullet and mujoco), config "));
+  const Outcome f1 =
+      evocpg("run " + paper_f1() + " qea.generations=0 --out " + (dir_ / "f1").string());
+  ASSERT_EQ(f1.exit_code, 0) << f1.err;
+  EXPECT_THAT(f1.err, HasSubstr(" (f1), config "));
+}
+
 TEST_F(Cli, EverySubcommandHasHelp) {
   for (const std::string sub :
        {"run", "eval", "trace", "show", "status", "resume", "export", "sweep", "experiment compare",
