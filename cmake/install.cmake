@@ -56,6 +56,11 @@ install(FILES ${PROJECT_BINARY_DIR}/evocpgConfig.cmake
               ${PROJECT_BINARY_DIR}/evocpgConfigVersion.cmake
               cmake/evocpg_find_mujoco.cmake
         DESTINATION ${evocpg_cmake_dir} COMPONENT development)
+# The build tree is the same package (find_package(evocpg) with -DCMAKE_PREFIX_PATH=build):
+# beside its evocpgConfig.cmake, the targets as built here and the module the config includes.
+export(EXPORT evocpgTargets NAMESPACE evocpg:: FILE ${PROJECT_BINARY_DIR}/evocpgTargets.cmake)
+configure_file(cmake/evocpg_find_mujoco.cmake ${PROJECT_BINARY_DIR}/evocpg_find_mujoco.cmake
+               COPYONLY)
 
 install(TARGETS evocpg RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 install(DIRECTORY configs DESTINATION ${CMAKE_INSTALL_DATADIR}/evocpg COMPONENT runtime)

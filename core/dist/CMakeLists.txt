@@ -17,10 +17,11 @@ idlc_generate(TARGET evocpg_dds_types FILES evocpg.idl WARNINGS no-implicit-exte
 # idlc's target hands its generated source to every consumer; compiling it once here keeps
 # the type descriptors defined once in any binary that links evocpg_dist.
 add_library(evocpg_dds_wire STATIC)
-# The generated sources are compiled into this library, so the installed package has no
-# target of idlc's.
-target_link_libraries(evocpg_dds_wire PRIVATE $<BUILD_INTERFACE:evocpg_dds_types>
-                                      PUBLIC CycloneDDS::ddsc)
+# The generated sources are compiled into this library, so the package, installed or in the
+# build tree, has no target of idlc's.
+get_target_property(evocpg_dds_generated evocpg_dds_types INTERFACE_SOURCES)
+target_sources(evocpg_dds_wire PRIVATE ${evocpg_dds_generated})
+target_link_libraries(evocpg_dds_wire PUBLIC CycloneDDS::ddsc)
 target_include_directories(evocpg_dds_wire PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/evocpg>)
 add_dependencies(evocpg_dds_wire evocpg_dds_types_generate)

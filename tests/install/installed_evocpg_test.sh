@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # tests/install/installed_evocpg_test.sh install|package SOURCE BUILD
-#   install: `cmake --install` into a fresh prefix, the example objective and the example
-#            optimiser built against it with find_package(evocpg);
+#   install: the example objective and the example optimiser built against the build tree
+#            (-DCMAKE_PREFIX_PATH=BUILD) and run there; then `cmake --install` into a fresh
+#            prefix, and both built against it with find_package(evocpg);
 #   package: the .deb of scripts/package, unpacked into a fresh root; its Depends are Debian
 #            runtime packages only, and every library the program links belongs to one of them.
 # Then, with the source and build trees hidden (an empty tmpfs over each, in a private mount
@@ -22,9 +23,24 @@ trap 'rm -rf "$work"' EXIT
 
 case "$mode" in
   install)
+    compiler="$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build_tree/CMakeCache.txt")"
+    # The build tree is a package too: a program of one's own builds against it uninstalled.
+    for example in sphere_objective one_plus_lambda_es; do
+      cmake -S "$source_tree/examples/$example" -B "$work/build-tree-$example" \
+        -DCMAKE_PREFIX_PATH="$build_tree" -DCMAKE_CXX_COMPILER="$compiler" \
+        -DCMAKE_BUILD_TYPE=Release >"$work/build-tree-$example-configure.log" 2>&1 ||
+        fail "$example does not configure against the build tree: $(cat "$work/build-tree-$example-configure.log")"
+      cmake --build "$work/build-tree-$example" -j2 >"$work/build-tree-$example-build.log" 2>&1 ||
+        fail "$example does not build against the build tree: $(tail -20 "$work/build-tree-$example-build.log")"
+    done
+    "$work/build-tree-sphere_objective/evocpg-sphere" run \
+      "$source_tree/examples/sphere_objective/sphere.yaml" qea.generations=2 \
+      --out "$work/build-tree-sphere-run" >"$work/build-tree-sphere.txt" 2>&1 ||
+      fail "the example built against the build tree does not run: $(tail -20 "$work/build-tree-sphere.txt")"
+    grep -q 'finished after 3 generations' "$work/build-tree-sphere.txt" ||
+      fail "the example built against the build tree: $(tail -20 "$work/build-tree-sphere.txt")"
     cmake --install "$build_tree" --prefix "$work/prefix" >"$work/install.log"
     prefix="$work/prefix"
-    compiler="$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build_tree/CMakeCache.txt")"
     for example in sphere_objective one_plus_lambda_es; do
       cmake -S "$source_tree/examples/$example" -B "$work/$example" \
         -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER="$compiler" \
