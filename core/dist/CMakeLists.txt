@@ -33,6 +33,8 @@ set(EVOCPG_BUILD_ID
 
 add_library(evocpg_dist
   batch_accounting.cpp
+  cyclone_config.cpp
+  cyclone_log.cpp
   dds_evaluator.cpp
   dds_evaluator_options.cpp
   dds_event.cpp

@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "core/config/config_error.hpp"
+#include "core/dist/cyclone_config.hpp"
 
 namespace evocpg::dist {
 
@@ -31,8 +32,7 @@ DdsEvaluatorOptions DdsEvaluatorOptions::from_config(const config::Config& confi
   DdsEvaluatorOptions options;
   options.domain = static_cast<int>(config.integer("evaluator.domain"));
   if (!config.text("evaluator.dds_config").empty()) {
-    const std::filesystem::path file = config.existing_file("evaluator.dds_config");
-    options.dds_config = "file://" + std::filesystem::absolute(file).string();
+    options.dds_config = cyclone_config_of_file(config.existing_file("evaluator.dds_config"));
   }
   if (!config.text("evaluator.security").empty()) {
     options.security = existing_directory(config, "evaluator.security");

@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "core/dist/cyclone_config.hpp"
 #include "core/dist/qos.hpp"
 #include "core/dist/security_check.hpp"
 #include "core/dist/security_config.hpp"
@@ -49,7 +50,11 @@ SharedDomain::SharedDomain(dds_domainid_t id, const std::string& dds_config) : i
   const std::lock_guard lock(domains_mutex);
   DomainUse& use = domains[id];
   if (use.users == 0) {
-    use.domain.emplace(dds_create_domain(id, dds_config.c_str()), "dds_create_domain");
+    // Cyclone's log (through CycloneLog) has said what it refused in the configuration.
+    const std::string operation =
+        "dds_create_domain " + std::to_string(id) + " (Cyclone configuration: " +
+        describe_cyclone_config(dds_config.substr(0, dds_config.find(",<"))) + ")";
+    use.domain.emplace(dds_create_domain(id, dds_config.c_str()), operation.c_str());
     use.config = dds_config;
   } else if (use.config != dds_config) {
     throw std::runtime_error("DDS domain " + std::to_string(id) +
@@ -87,7 +92,10 @@ DomainParticipant create_participant(int domain, const std::string& dds_config,
                         "DDS Security refused a participant on domain " + std::to_string(domain) +
                             " with these files (Cyclone's log above says why)");
   }
-  result.participant = Entity(participant, "dds_create_participant (is CYCLONEDDS_URI valid?)");
+  const std::string operation = "dds_create_participant on domain " + std::to_string(domain) +
+                                " (Cyclone configuration: " + describe_cyclone_config(dds_config) +
+                                ")";
+  result.participant = Entity(participant, operation.c_str());
   return result;
 }
 

@@ -11,6 +11,7 @@
 
 #include "core/config/config_error.hpp"
 #ifdef EVOCPG_WITH_DDS
+#include "core/dist/cyclone_log.hpp"
 #include "core/dist/protocol.hpp"
 #include "core/dist/security_error.hpp"
 #endif
@@ -71,6 +72,10 @@ int run_command_line(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   spdlog::set_pattern("%^%l%$: %v");
+#ifdef EVOCPG_WITH_DDS
+  // Cyclone's warnings in the same lines as ours, for as long as any command can use DDS.
+  const dist::CycloneLog cyclone_log;
+#endif
   try {
     const CLI::App* chosen = app.get_subcommands().front();
     const std::string name = chosen->get_name();

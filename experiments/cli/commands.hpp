@@ -45,7 +45,8 @@ struct WorkerArgs {
   int domain = 0;
   int slots = 2;
   int threads = 1;
-  std::string security;  // a security directory; empty: no DDS Security
+  std::string security;    // a security directory; empty: no DDS Security
+  std::string dds_config;  // a Cyclone configuration file; empty: CYCLONEDDS_URI
 };
 // `security init|issue|check`: the files of DDS Security (README, Security).
 struct SecurityArgs {

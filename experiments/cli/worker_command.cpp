@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "core/dist/cyclone_config.hpp"
 #include "core/dist/dds_worker.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/evocpg_schema.hpp"
@@ -25,6 +26,9 @@ void add_worker(CLI::App& app, WorkerArgs& args) {
   command->add_option("--threads", args.threads, "Evaluations running at once")
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();
+  command->add_option("--dds-config", args.dds_config,
+                      "Cyclone DDS XML configuration file, used instead of CYCLONEDDS_URI (as a "
+                      "master's evaluator.dds_config is)");
   command->add_option("--security", args.security,
                       "Security directory (evocpg security init): DDS Security with its worker "
                       "identity; only masters of its CA are served");
@@ -43,6 +47,12 @@ int worker_command(const WorkerArgs& args) {
   options.domain = args.domain;
   options.slots = args.slots;
   options.threads = args.threads;
+  if (!args.dds_config.empty()) {
+    if (!std::filesystem::is_regular_file(args.dds_config)) {
+      throw UsageError("--dds-config " + args.dds_config + ": no such file");
+    }
+    options.dds_config = dist::cyclone_config_of_file(args.dds_config);
+  }
   if (!args.security.empty()) {
     if (!std::filesystem::is_directory(args.security)) {
       throw UsageError("--security " + args.security + ": no such directory");

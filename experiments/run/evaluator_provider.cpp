@@ -1,7 +1,6 @@
 #include "experiments/run/evaluator_provider.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 
 #include "core/config/key_declarations.hpp"
@@ -32,7 +31,8 @@ std::vector<config::FieldSpec> evaluator_keys() {
       presentation(integer("evaluator.domain", 0, at_least(0), at_most(230),
                            "DDS domain id of the master and its workers.")),
       presentation(text("evaluator.dds_config", "",
-                        "Cyclone DDS XML configuration file; empty uses CYCLONEDDS_URI.")),
+                        "Cyclone DDS XML configuration file, used instead of CYCLONEDDS_URI (as a "
+                        "worker's --dds-config is); empty: CYCLONEDDS_URI.")),
       presentation(text("evaluator.security", "",
                         "Security directory made by `evocpg security init`: DDS Security with "
                         "its master identity (only workers of its CA join; every topic "
@@ -91,8 +91,16 @@ void check_security(const dist::DdsEvaluatorOptions& options, int spawn) {
                              options.domain);
 }
 
-std::vector<std::string> worker_arguments(const dist::DdsEvaluatorOptions& options) {
+// The children find the master through the same Cyclone configuration.
+std::vector<std::string> worker_arguments(const config::Config& config,
+                                          const dist::DdsEvaluatorOptions& options) {
   std::vector<std::string> arguments{"worker", "--domain", std::to_string(options.domain)};
+  if (!config.text("evaluator.dds_config").empty()) {
+    arguments.insert(
+        arguments.end(),
+        {"--dds-config",
+         std::filesystem::absolute(config.existing_file("evaluator.dds_config")).string()});
+  }
   if (!options.security.empty()) {
     arguments.insert(arguments.end(), {"--security", options.security.string()});
   }
@@ -125,10 +133,8 @@ EvaluatorProvider::EvaluatorProvider(const config::Config& config, int jobs)
   check_security(options, spawn);
   pool_ = std::make_shared<dist::DdsPool>(options);
   if (spawn > 0) {
-    // The children find the master through the same Cyclone configuration.
-    if (!options.dds_config.empty()) setenv("CYCLONEDDS_URI", options.dds_config.c_str(), 1);
     spawned_ = std::make_unique<dist::LocalWorkerProcesses>(
-        std::filesystem::read_symlink("/proc/self/exe"), worker_arguments(options), spawn);
+        std::filesystem::read_symlink("/proc/self/exe"), worker_arguments(config, options), spawn);
   }
 #else
   throw built_without_dds(config);

@@ -29,6 +29,7 @@ target_link_libraries(dist_eavesdropper PRIVATE evocpg_dist evocpg_warnings evoc
 evocpg_add_test(dist_integration_tests
                 SOURCES failure_policy_test.cpp isolation_test.cpp cli_dds_test.cpp
                         across_hosts_test.cpp stop_signal_test.cpp churn_test.cpp churn.cpp
+                        dds_diagnostics_test.cpp
                 LIBS evocpg_dist_test_support evocpg_store_test_support
                      nlohmann_json::nlohmann_json
                 LABEL integration THREADED
