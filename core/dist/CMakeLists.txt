@@ -39,6 +39,7 @@ add_library(evocpg_dist
   dds_evaluator_options.cpp
   dds_event.cpp
   dds_pool.cpp
+  discovery_report.cpp
   entity.cpp
   local_worker_processes.cpp
   openssl_handles.cpp

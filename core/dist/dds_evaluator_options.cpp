@@ -38,6 +38,7 @@ DdsEvaluatorOptions DdsEvaluatorOptions::from_config(const config::Config& confi
     options.security = existing_directory(config, "evaluator.security");
   }
   options.min_workers = static_cast<int>(config.integer("evaluator.min_workers"));
+  options.discovery_timeout_s = config.real("evaluator.discovery_timeout");
   options.lease_s = config.real("evaluator.lease");
   options.max_attempts = static_cast<int>(config.integer("evaluator.max_attempts"));
   options.timeout_factor = config.real("evaluator.timeout_factor");

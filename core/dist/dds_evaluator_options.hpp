@@ -16,7 +16,10 @@ struct DdsEvaluatorOptions {
   // A security directory (`evocpg security init`): only workers of its CA are heard, as its
   // master/ identity. Empty: DDS Security off.
   std::filesystem::path security;
-  int min_workers = 1;   // the first batch waits until this many workers have joined
+  int min_workers = 1;  // the first batch waits until this many workers have joined
+  // The first batch fails, saying what to check (discovery_failure_message), when no worker
+  // has joined the run this long after it began; 0 waits for ever.
+  double discovery_timeout_s = 30.0;
   double lease_s = 1.0;  // liveliness lease workers offer: how soon a crash is noticed
   int max_attempts = 3;  // distinct workers that started a task may lose it before it is FAILED
   // A worker holding tasks that returns nothing for max(timeout_min_s, timeout_factor x the

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/dist/batch_accounting.hpp"
+#include "core/dist/discovery_report.hpp"
 #include "core/dist/protocol.hpp"
 #include "core/dist/referee.hpp"
 #include "core/dist/samples.hpp"
@@ -192,11 +193,19 @@ class DdsPool::Impl {
     run.scheduler.start_batch(tasks.size(), std::move(verify));
     run.batch_number = ++batches_begun_;
     run.idle_since = Clock::now();
+    if (!run.ready && !run.discovery_began) run.discovery_began = run.idle_since;
     // A run already driving the pool is woken to dispatch this batch too.
     if (driver_ != nullptr) wake_.trigger();
     while (run.scheduler.remaining() > 0) {
       deliver_events(run, lock);
       if (failure_) std::rethrow_exception(failure_);
+      if (no_worker_found(run)) {
+        // Nothing was sent: the run fails as it stands, every generation stored kept.
+        run.scheduler.abandon_batch();
+        run.batch = nullptr;
+        deliver_events(run, lock);
+        throw std::runtime_error(discovery_failure_message(discovery_facts(run)));
+      }
       if (cancellation.cancelled()) {
         // Nothing more is sent. What the workers still compute for this batch is dropped as
         // late if it ever arrives, so a later batch starts clean; the workers themselves stop
@@ -262,8 +271,9 @@ class DdsPool::Impl {
     std::string hash;
     evocpg_dds_RunAnnouncement announcement{};
     const std::vector<Task>* batch = nullptr;
-    std::uint64_t batch_number = 0;  // when its batch began, over the pool's runs
-    bool ready = false;              // min_workers have been matched once
+    std::uint64_t batch_number = 0;                    // when its batch began, over the pool's runs
+    bool ready = false;                                // min_workers have been matched once
+    std::optional<Clock::time_point> discovery_began;  // its first batch began, not ready
     Clock::time_point last_wait_report = Clock::now() - std::chrono::seconds(10);
     Clock::time_point idle_since;
     std::vector<DdsEvent> pending_events;  // for its own thread, which was not driving
@@ -287,7 +297,7 @@ class DdsPool::Impl {
     } hand_over{*this};
     try {
       int triggered = -1;  // nothing waited for yet: every worker's match is looked at
-      while (run.scheduler.remaining() > 0 && !cancellation.cancelled()) {
+      while (run.scheduler.remaining() > 0 && !cancellation.cancelled() && !no_worker_found(run)) {
         const bool others_done = handle_everything(triggered);
         if (others_done) batch_done_.notify_all();
         if (run.scheduler.remaining() == 0) break;
@@ -310,6 +320,27 @@ class DdsPool::Impl {
       failure_ = std::current_exception();
       throw;
     }
+  }
+
+  // Whether the run's first batch has waited its discovery timeout without a worker.
+  bool no_worker_found(const Run& run) const {
+    if (run.ready || !run.discovery_began || run.options.discovery_timeout_s <= 0.0) return false;
+    if (run.scheduler.matched_workers() > 0) return false;
+    return Clock::now() - *run.discovery_began >=
+           std::chrono::duration<double>(run.options.discovery_timeout_s);
+  }
+
+  DiscoveryFacts discovery_facts(const Run& run) const {
+    DiscoveryFacts facts;
+    facts.domain = options_.domain;
+    facts.dds_config = options_.dds_config;
+    facts.security = options_.security;
+    facts.timeout_s = run.options.discovery_timeout_s;
+    for (const auto& [id, why] : refused_) facts.refused.push_back(why);
+    for (const auto& [id, worker] : workers_) {
+      if (!worker.runs.contains(run.id)) ++facts.in_pool_not_joined;
+    }
+    return facts;
   }
 
   // Whether the wake-up condition is among what the last wait returned (when more triggered
@@ -536,7 +567,9 @@ class DdsPool::Impl {
       refusal = "it offers no slots";
     }
     if (!refusal.empty()) {
-      if (refused_.insert(id).second) {
+      const std::string described =
+          fmt::format("{} ({}, pid {}): {}", id, state.host, state.pid, refusal);
+      if (refused_.emplace(id, described).second) {
         spdlog::warn("pool {}: refusing worker {} ({}, pid {}): {}", id_, id, state.host, state.pid,
                      refusal);
         for (auto& [run_id, run] : runs_) {
@@ -843,8 +876,8 @@ class DdsPool::Impl {
     std::uint64_t task_id = 0;
     TaskResult result;
   };
-  std::vector<MasterResult> master_results_;  // from the referees, for the driver
-  std::set<std::string> refused_;
+  std::vector<MasterResult> master_results_;    // from the referees, for the driver
+  std::map<std::string, std::string> refused_;  // worker id -> who it is and why
 };
 
 DdsPool::DdsPool(const DdsEvaluatorOptions& options) : impl_(std::make_unique<Impl>(options)) {}

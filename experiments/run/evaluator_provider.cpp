@@ -40,6 +40,10 @@ std::vector<config::FieldSpec> evaluator_keys() {
                         "none.")),
       presentation(integer("evaluator.min_workers", 1, at_least(1), at_most(10000),
                            "DDS workers to wait for before the first generation.")),
+      presentation(real("evaluator.discovery_timeout", 30.0, at_least(0), at_most(kOneDay), "s",
+                        "A DDS run whose first generation finds no worker in this time fails, "
+                        "naming its domain, Cyclone configuration and what to check (the run "
+                        "is kept for evocpg resume); 0 waits for ever.")),
       presentation(integer("evaluator.spawn", 0, at_least(0), at_most(256),
                            "Local `evocpg worker` processes the master starts and stops.")),
       presentation(real("evaluator.lease", 1.0, above(0), at_most(3600), "s",

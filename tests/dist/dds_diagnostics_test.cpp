@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tests/dist/dds_test_support.hpp"
+#include "tests/store/run_history.hpp"
 
 namespace evocpg::testing {
 namespace {
@@ -55,7 +56,7 @@ TEST_F(DdsDiagnostics, WorkerTakesItsCycloneConfigurationAsTheMasterDoes) {
   const std::optional<int> status =
       evocpg({"run", kF1, "qea.generations=1", "evaluator.kind=dds",
               "evaluator.domain=" + std::to_string(domain_), "evaluator.dds_config=" + kLoopback,
-              "--out", (logs_ / "run").string()},
+              "evaluator.discovery_timeout=60", "--out", (logs_ / "run").string()},
              "master");
   ASSERT_TRUE(status.has_value()) << read_text(log("master")) << read_text(log("worker"));
   EXPECT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0)
@@ -93,6 +94,56 @@ TEST_F(DdsDiagnostics, CycloneLogsThroughEvocpgsLogWithItsLevels) {
                                  "interface"));
   EXPECT_THAT(refused, HasSubstr("Cyclone configuration: CYCLONEDDS_URI=file://"));
   EXPECT_THAT(refused, Not(HasSubstr(cyclones_own))) << refused;
+}
+
+// A master that finds no worker in evaluator.discovery_timeout fails, saying where it looked
+// and what to check, and keeps what it had stored: resumed with a worker, the run is the one
+// that never stopped.
+TEST_F(DdsDiagnostics, MasterFindingNoWorkerFailsSayingWhyAndKeepsTheRun) {
+  const fs::path run = logs_ / "run";
+  const fs::path whole = logs_ / "whole";
+  ASSERT_EQ(evocpg({"run", kF1, "qea.generations=2", "--out", run.string()}, "begun"), 0)
+      << read_text(log("begun"));
+  ASSERT_EQ(evocpg({"run", kF1, "qea.generations=4", "--out", whole.string()}, "whole"), 0)
+      << read_text(log("whole"));
+  const std::vector<std::string> over_dds{"qea.generations=4", "evaluator.kind=dds",
+                                          "evaluator.domain=" + std::to_string(domain_),
+                                          "evaluator.dds_config=" + kLoopback};
+
+  constexpr double kTimeout = 2.0;
+  std::vector<std::string> waiting{"resume", run.string()};
+  waiting.insert(waiting.end(), over_dds.begin(), over_dds.end());
+  waiting.push_back("evaluator.discovery_timeout=" + std::to_string(kTimeout));
+  const auto start = std::chrono::steady_clock::now();
+  const std::optional<int> status = evocpg(waiting, "no-worker", std::chrono::seconds(60));
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_TRUE(status.has_value()) << "still waiting after 60 s";
+  EXPECT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 1) << read_text(log("no-worker"));
+  // The timeout, and no more than a process start and the pool's polling after it.
+  EXPECT_GE(elapsed, kTimeout);
+  EXPECT_LE(elapsed, kTimeout + 8.0);
+  const std::string message = read_text(log("no-worker"));
+  EXPECT_THAT(message, HasSubstr("no DDS worker joined the run within 2 s "
+                                 "(evaluator.discovery_timeout) on DDS domain " +
+                                 std::to_string(domain_)));
+  EXPECT_THAT(message, HasSubstr("Cyclone configuration: file " + kLoopback));
+  EXPECT_THAT(message, HasSubstr("network interfaces of this host: "));
+  EXPECT_THAT(message, HasSubstr("Cyclone DDS warned: selected interface \"lo\""));
+  EXPECT_THAT(message, HasSubstr("evocpg worker --domain " + std::to_string(domain_) +
+                                 " --dds-config " + kLoopback));
+  EXPECT_THAT(message, HasSubstr("ddsperf -i " + std::to_string(domain_)));
+  EXPECT_EQ(committed_generations(run), 3);
+
+  ChildProcess worker(evocpg_executable(),
+                      {"worker", "--domain", std::to_string(domain_), "--dds-config", kLoopback},
+                      log("worker"));
+  std::vector<std::string> resumed{"resume", run.string()};
+  resumed.insert(resumed.end(), over_dds.begin(), over_dds.end());
+  const std::optional<int> finished = evocpg(resumed, "resumed");
+  ASSERT_TRUE(finished.has_value()) << read_text(log("resumed"));
+  EXPECT_TRUE(WIFEXITED(*finished) && WEXITSTATUS(*finished) == 0) << read_text(log("resumed"));
+  EXPECT_EQ(run_history(run), run_history(whole));
 }
 
 }  // namespace
