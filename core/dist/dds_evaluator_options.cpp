@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "core/config/config_error.hpp"
+#include "core/dist/cyclone_config.hpp"
 
 namespace evocpg::dist {
 
@@ -31,13 +32,13 @@ DdsEvaluatorOptions DdsEvaluatorOptions::from_config(const config::Config& confi
   DdsEvaluatorOptions options;
   options.domain = static_cast<int>(config.integer("evaluator.domain"));
   if (!config.text("evaluator.dds_config").empty()) {
-    const std::filesystem::path file = config.existing_file("evaluator.dds_config");
-    options.dds_config = "file://" + std::filesystem::absolute(file).string();
+    options.dds_config = cyclone_config_of_file(config.existing_file("evaluator.dds_config"));
   }
   if (!config.text("evaluator.security").empty()) {
     options.security = existing_directory(config, "evaluator.security");
   }
   options.min_workers = static_cast<int>(config.integer("evaluator.min_workers"));
+  options.discovery_timeout_s = config.real("evaluator.discovery_timeout");
   options.lease_s = config.real("evaluator.lease");
   options.max_attempts = static_cast<int>(config.integer("evaluator.max_attempts"));
   options.timeout_factor = config.real("evaluator.timeout_factor");

@@ -45,7 +45,8 @@ struct WorkerArgs {
   int domain = 0;
   int slots = 2;
   int threads = 1;
-  std::string security;  // a security directory; empty: no DDS Security
+  std::string security;    // a security directory; empty: no DDS Security
+  std::string dds_config;  // a Cyclone configuration file; empty: CYCLONEDDS_URI
 };
 // `security init|issue|check`: the files of DDS Security (README, Security).
 struct SecurityArgs {
@@ -84,6 +85,7 @@ struct ConfigCommandArgs : ConfigArgs, CandidateArgs {
   bool markdown = false;
   std::vector<std::string> sections;  // reference: only these
   std::string purpose = "run";        // check: what the config is checked for, run or eval
+  bool all = false;                   // show: also the sections nothing the config runs reads
 };
 // `complete WORDS...`: what the bash completion asks for.
 struct CompleteArgs {
