@@ -17,7 +17,8 @@ add_dependencies(completion_tests evocpg)
 
 # A run directory in place of a config: eval, trace and config show of a run's evaluation.
 evocpg_add_test(run_directory_tests SOURCES run_directory_test.cpp
-                LIBS nlohmann_json::nlohmann_json evocpg_store_test_support LABEL integration)
+                LIBS nlohmann_json::nlohmann_json evocpg_store_test_support LABEL integration
+                HEAVY RunDirectory.EvalAndTraceOfAnF2RunWithScenarios)
 add_dependencies(run_directory_tests evocpg)
 
 # report's pages opened in a headless browser, the export of a sweep, and the Python scripts

@@ -34,7 +34,12 @@ evocpg_add_test(dist_integration_tests
                      nlohmann_json::nlohmann_json
                 LABEL integration THREADED
                 HEAVY DdsExperiment.Table1EqualsTheLocalOne
-                      StopSignal.SigtermEndsADdsRunWhoseWorkersAreAllGoneWithinASecond)
+                      StopSignal.SigtermEndsADdsRunWhoseWorkersAreAllGoneWithinASecond
+                      StopSignal.SigtermAbandonsAGenerationOfLongWalksWithinTwoSeconds
+                      StopSignal.AWorkerAbandonsTheTaskOfARunThatEnded
+                      DdsRun.ScenarioWalksAsTasksGiveTheRunOfWholeCandidates
+                      DdsRun.TwoMastersShareOnePoolFairly
+                      WorkerChurn.KillsAndAStopDuringAnF1RunLeaveItsHistoryUnchanged)
 add_dependencies(dist_integration_tests evocpg dist_crashing_worker dist_eavesdropper)
 
 # DDS Security and evaluator.verify with real workers: label `dds`.

@@ -14,8 +14,11 @@ evocpg_add_test(store_cli_tests SOURCES kill_resume_test.cpp store_cli_test.cpp 
                                          run_lock_cli_test.cpp
                 LIBS evocpg_store_test_support LABEL integration THREADED
                 HEAVY KillAndResume.* Pagmo/PagmoKillAndResume.* RunLockCli.*
+                      SweepCli.RunsEveryPointAndSummarisesThem
                       SweepCli.AKilledSweepContinuesWithoutRedoingFinishedRuns
-                      SweepCli.RunsEveryPointAndSummarisesThem)
+                      SweepCli.ConcurrentPointsEqualThePointsRunOneAfterAnother
+                      SweepCli.AKilledConcurrentSweepContinuesToTheSameSummary
+                      SweepCli.ACommandLineSweepEqualsTheSameGridInYaml)
 add_dependencies(store_cli_tests evocpg)
 
 # Damaged stores, read-only readers and consistent snapshots, through the command line.
