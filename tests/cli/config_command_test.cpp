@@ -126,6 +126,44 @@ TEST_F(ConfigCommand, CheckRefusesWhatTheRunWouldRefuse) {
   EXPECT_EQ(evocpg({"config", "check", missing_model.string()}).first, 2);
 }
 
+// A key that cannot change what the config computes: optimised, refused at its line; set,
+// warned of at its line, for f1, f2 in each engine, the evaluator, the trace and a benchmark.
+TEST_F(ConfigCommand, KeysThatCannotChangeTheResultAreRefusedOrWarnedAtTheirLine) {
+  const fs::path f1 =
+      write("f1.yaml", "objective: f1\nparameters:\n  feedback.k1: {min: 0, max: 1}\n");
+  auto [status, output] = evocpg({"config", "check", f1.string()});
+  EXPECT_EQ(status, 2);
+  EXPECT_THAT(output, HasSubstr("f1.yaml:3:"));
+  EXPECT_THAT(output, HasSubstr("optimising it would change nothing"));
+
+  const auto warned = [&](const std::string& name, const std::string& yaml, int line,
+                          const std::string& key, const std::string& why) {
+    const fs::path file = write(name, yaml);
+    const auto [code, text] = evocpg({"config", "check", file.string(), "--for", "eval"});
+    EXPECT_EQ(code, 0) << text;
+    EXPECT_THAT(text, HasSubstr(name + ":" + std::to_string(line) + ":")) << name;
+    EXPECT_THAT(text, HasSubstr(key + ": changes nothing: " + why)) << name;
+  };
+  warned("f1_walk.yaml", "objective: f1\nwalk:\n  duration: 5\n", 3, "walk.duration",
+         "f1 evaluates the free-running network");
+  warned("mujoco_bullet.yaml", "objective: f2\nsim:\n  engine: mujoco\n  iterations: 30\n", 4,
+         "sim.iterations", "a Bullet key, and the walks are in MuJoCo");
+  warned("bullet_mujoco.yaml", "objective: f2\nmujoco:\n  impratio: 2\n", 3, "mujoco.impratio",
+         "a MuJoCo key, and the walks are in Bullet");
+  warned("spawn.yaml", "objective: f2\nevaluator:\n  spawn: 2\n", 3, "evaluator.spawn",
+         "a DDS setting, and evaluator.kind is local");
+  warned("trace.yaml", "objective: f2\ntrace:\n  duration: 4\n", 3, "trace.duration",
+         "an f2 trace is the walk");
+  warned("dejong.yaml", "objective: dejong1\nfeedback:\n  k1: 0.1\n", 3, "feedback.k1", "");
+
+  // An entry made by an override follows the rules of one in the file.
+  const fs::path plain = write("plain.yaml", "objective: f2\n");
+  std::tie(status, output) =
+      evocpg({"config", "check", plain.string(), "parameters.feedback.k1.min=0"});
+  EXPECT_EQ(status, 2);
+  EXPECT_THAT(output, HasSubstr("needs both min and max"));
+}
+
 // pagmo's settings, and what an algorithm needs of its population and its problem, refused
 // before the first evaluation at the line of the key.
 TEST_F(ConfigCommand, CheckRefusesPagmoSettingsThatCannotWorkNamingFileLineAndKey) {
