@@ -18,38 +18,17 @@ double parabolic_peak_offset(double before, double at, double after) {
   return std::clamp(0.5 * (before - after) / curvature, -0.5, 0.5);
 }
 
-}  // namespace
+struct Cycle {
+  double peak_time;
+  double peak;
+  double trough;
+};
 
-OscillationAnalysis analyse_oscillation(std::span<const double> samples, double dt,
-                                        double start_time, const OscillationCriteria& criteria) {
-  OscillationAnalysis result;
-  if (samples.size() < 3) {
-    result.reason = "window shorter than three samples";
-    return result;
-  }
-  if (!std::all_of(samples.begin(), samples.end(), [](double x) { return std::isfinite(x); })) {
-    result.reason = "signal is not finite (the network diverged)";
-    return result;
-  }
-  const auto [min_it, max_it] = std::minmax_element(samples.begin(), samples.end());
-  result.amplitude = 0.5 * (*max_it - *min_it);
-  result.mean = 0.5 * (*max_it + *min_it);
-  if (!(result.amplitude >= criteria.min_amplitude)) {
-    result.reason = fmt::format("amplitude {:.3g} below {:.3g} (fixed point)", result.amplitude,
-                                criteria.min_amplitude);
-    return result;
-  }
-
-  // Cycles are delimited by a Schmitt trigger around the mid level so that ripple or a flat
-  // segment (y_i = 0 clips the outputs) cannot count as extra cycles. One maximum is taken
-  // between each upward and the following downward threshold crossing.
-  const double high = result.mean + 0.5 * result.amplitude;
-  const double low = result.mean - 0.5 * result.amplitude;
-  struct Cycle {
-    double peak_time;
-    double peak;
-    double trough;
-  };
+// Cycles are delimited by a Schmitt trigger around the mid level (thresholds high and low) so
+// that ripple or a flat segment (y_i = 0 clips the outputs) cannot count as extra cycles. One
+// maximum is taken between each upward and the following downward threshold crossing.
+std::vector<Cycle> schmitt_cycles(std::span<const double> samples, double dt, double start_time,
+                                  double high, double low) {
   std::vector<Cycle> cycles;
   bool above = samples[0] > high;
   bool armed = false;  // a full low excursion was seen, so the next high excursion is a cycle
@@ -78,7 +57,34 @@ OscillationAnalysis analyse_oscillation(std::span<const double> samples, double 
       }
     }
   }
+  return cycles;
+}
 
+}  // namespace
+
+OscillationAnalysis analyse_oscillation(std::span<const double> samples, double dt,
+                                        double start_time, const OscillationCriteria& criteria) {
+  OscillationAnalysis result;
+  if (samples.size() < 3) {
+    result.reason = "window shorter than three samples";
+    return result;
+  }
+  if (!std::all_of(samples.begin(), samples.end(), [](double x) { return std::isfinite(x); })) {
+    result.reason = "signal is not finite (the network diverged)";
+    return result;
+  }
+  const auto [min_it, max_it] = std::minmax_element(samples.begin(), samples.end());
+  result.amplitude = 0.5 * (*max_it - *min_it);
+  result.mean = 0.5 * (*max_it + *min_it);
+  if (!(result.amplitude >= criteria.min_amplitude)) {
+    result.reason = fmt::format("amplitude {:.3g} below {:.3g} (fixed point)", result.amplitude,
+                                criteria.min_amplitude);
+    return result;
+  }
+
+  const std::vector<Cycle> cycles =
+      schmitt_cycles(samples, dt, start_time, result.mean + 0.5 * result.amplitude,
+                     result.mean - 0.5 * result.amplitude);
   if (static_cast<int>(cycles.size()) < criteria.min_cycles + 1) {
     // A runaway (amplitude growing without bound) also ends here: the mid level is set by
     // its last values, so the earlier swings never cross the trigger band.

@@ -180,6 +180,10 @@ struct BulletWorld::Impl {
   void assign_bodies();
   void build_body(const InitialState& initial);
   void add_colliders();
+  // The compound shape of body b, its owner's shapes first; sets foot[s] if it holds foot s.
+  std::unique_ptr<btCompoundShape> compound_shape(std::size_t b,
+                                                  const std::array<int, 2>& foot_links,
+                                                  std::array<bool, 2>& foot);
   void add_constraints(const InitialState& initial);
   void collect_pad_forces();
   bool merged(int link) const { return owner[static_cast<std::size_t>(link)] != link; }
@@ -379,6 +383,41 @@ void BulletWorld::Impl::build_body(const InitialState& initial) {
   }
 }
 
+std::unique_ptr<btCompoundShape> BulletWorld::Impl::compound_shape(
+    std::size_t b, const std::array<int, 2>& foot_links, std::array<bool, 2>& foot) {
+  const RobotModel& m = *model;
+  const int o = bodies[b];
+  const std::vector<int>& parts = body_parts[b];
+  // The owner's shapes come first and in URDF order, so a contact's child index is the
+  // collision index of the owner's link (the feet's FSR pads are found that way).
+  int shape_count = 0;
+  for (int l : parts) shape_count += static_cast<int>(m.link(l).collisions.size());
+  auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false, shape_count);
+  const Eigen::Isometry3d link_in_com =
+      mass_frames[static_cast<std::size_t>(o)].com_in_link.inverse();
+  for (int l : parts) {
+    for (std::size_t s = 0; s < 2; ++s) {
+      if (l != foot_links[s]) continue;
+      foot[s] = true;
+      pad_of_child[s].assign(
+          static_cast<std::size_t>(compound->getNumChildShapes()) + m.link(l).collisions.size(),
+          -1);
+      for (int pad = 0; pad < kPadCount; ++pad) {
+        const int index = m.foot(kSides[s]).pads[static_cast<std::size_t>(pad)].collision_index;
+        pad_of_child[s][static_cast<std::size_t>(compound->getNumChildShapes() + index)] = pad;
+      }
+    }
+    for (const CollisionShape& shape : m.link(l).collisions) {
+      auto& child = shapes.emplace_back(make_shape(shape.geometry));
+      const Eigen::Isometry3d shape_in_com =
+          merged(l) ? link_in_com * in_owner[static_cast<std::size_t>(l)] * shape.origin
+                    : link_in_com * shape.origin;
+      compound->addChildShape(to_bt(shape_in_com), child.get());
+    }
+  }
+  return compound;
+}
+
 void BulletWorld::Impl::add_colliders() {
   const RobotModel& m = *model;
   std::array<int, 2> foot_links{};
@@ -391,42 +430,16 @@ void BulletWorld::Impl::add_colliders() {
 
   std::vector<bool> has_geometry;
   std::vector<bool> is_foot;
+  // Every body gets a collider, even one without collision geometry: Bullet assigns a
+  // joint motor or limit to the simulation island of its links' colliders, and a constraint
+  // between two links that have none belongs to no island and is silently never solved
+  // (the hip roll joints, between two housings, would be free). Geometry-less colliders
+  // are added with an empty collision mask, so they never make a contact pair.
   for (std::size_t b = 0; b < bodies.size(); ++b) {
-    const int o = bodies[b];
-    const std::vector<int>& parts = body_parts[b];
-    // Every body gets a collider, even one without collision geometry: Bullet assigns a
-    // joint motor or limit to the simulation island of its links' colliders, and a constraint
-    // between two links that have none belongs to no island and is silently never solved
-    // (the hip roll joints, between two housings, would be free). Geometry-less colliders
-    // are added with an empty collision mask, so they never make a contact pair.
-    // The owner's shapes come first and in URDF order, so a contact's child index is the
-    // collision index of the owner's link (the feet's FSR pads are found that way).
-    int shape_count = 0;
-    for (int l : parts) shape_count += static_cast<int>(m.link(l).collisions.size());
-    auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false, shape_count);
-    const Eigen::Isometry3d link_in_com =
-        mass_frames[static_cast<std::size_t>(o)].com_in_link.inverse();
     std::array<bool, 2> foot{};
-    for (int l : parts) {
-      for (std::size_t s = 0; s < 2; ++s) {
-        if (l != foot_links[s]) continue;
-        foot[s] = true;
-        pad_of_child[s].assign(
-            static_cast<std::size_t>(compound->getNumChildShapes()) + m.link(l).collisions.size(),
-            -1);
-        for (int pad = 0; pad < kPadCount; ++pad) {
-          const int index = m.foot(kSides[s]).pads[static_cast<std::size_t>(pad)].collision_index;
-          pad_of_child[s][static_cast<std::size_t>(compound->getNumChildShapes() + index)] = pad;
-        }
-      }
-      for (const CollisionShape& shape : m.link(l).collisions) {
-        auto& child = shapes.emplace_back(make_shape(shape.geometry));
-        const Eigen::Isometry3d shape_in_com =
-            merged(l) ? link_in_com * in_owner[static_cast<std::size_t>(l)] * shape.origin
-                      : link_in_com * shape.origin;
-        compound->addChildShape(to_bt(shape_in_com), child.get());
-      }
-    }
+    std::unique_ptr<btCompoundShape> compound = compound_shape(b, foot_links, foot);
+    const int shape_count = compound->getNumChildShapes();
+    const int o = bodies[b];
     const int index = bullet_link[static_cast<std::size_t>(o)];
     auto collider = InWorld<btMultiBodyLinkCollider>(new btMultiBodyLinkCollider(body.get(), index),
                                                      RemoveFromWorld{world.get()});
