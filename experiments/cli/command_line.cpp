@@ -20,19 +20,10 @@
 
 namespace evocpg::cli {
 
-int run_command_line(int argc, char** argv) {
-  CLI::App app{"evocpg: evolve Central Pattern Generator walking controllers (Park, Hong & Kim)"};
-  app.require_subcommand(1);
-  app.set_help_all_flag("--help-all", "Help of every subcommand");
-  // The package version; the build id is what a worker announces, and only hosts of one build
-  // share a run.
-#ifdef EVOCPG_WITH_DDS
-  app.set_version_flag(
-      "--version", fmt::format("evocpg {}\nbuild {}", EVOCPG_PACKAGE_VERSION, dist::build_id()));
-#else
-  app.set_version_flag("--version", fmt::format("evocpg {}", EVOCPG_PACKAGE_VERSION));
-#endif
+namespace {
 
+// Every subcommand's arguments, as CLI11 fills them in.
+struct Subcommands {
   RunArgs run;
   EvalArgs eval;
   TraceArgs trace;
@@ -49,24 +40,70 @@ int run_command_line(int argc, char** argv) {
   PaperExperimentArgs paper_experiment;
   ConfigCommandArgs config_args;
   CompleteArgs complete;
-  add_run(app, run);
-  add_eval(app, eval);
-  add_trace(app, trace);
-  add_show(app, show);
-  add_check(app, check);
-  add_status(app, status);
-  add_resume(app, resume);
-  add_export(app, export_args);
-  add_report(app, report);
-  add_sweep(app, sweep);
-  add_experiment(app, experiment, paper_experiment);
-  add_config(app, config_args);
-  add_complete(app, complete);
-#ifdef EVOCPG_WITH_DDS
-  add_worker(app, worker);
-  add_security(app, security);
-#endif
+};
 
+void declare(CLI::App& app, Subcommands& s) {
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Help of every subcommand");
+  // The package version; the build id is what a worker announces, and only hosts of one build
+  // share a run.
+#ifdef EVOCPG_WITH_DDS
+  app.set_version_flag(
+      "--version", fmt::format("evocpg {}\nbuild {}", EVOCPG_PACKAGE_VERSION, dist::build_id()));
+#else
+  app.set_version_flag("--version", fmt::format("evocpg {}", EVOCPG_PACKAGE_VERSION));
+#endif
+  add_run(app, s.run);
+  add_eval(app, s.eval);
+  add_trace(app, s.trace);
+  add_show(app, s.show);
+  add_check(app, s.check);
+  add_status(app, s.status);
+  add_resume(app, s.resume);
+  add_export(app, s.export_args);
+  add_report(app, s.report);
+  add_sweep(app, s.sweep);
+  add_experiment(app, s.experiment, s.paper_experiment);
+  add_config(app, s.config_args);
+  add_complete(app, s.complete);
+#ifdef EVOCPG_WITH_DDS
+  add_worker(app, s.worker);
+  add_security(app, s.security);
+#endif
+}
+
+// The exit status of the subcommand the command line chose.
+int dispatch(CLI::App& app, const Subcommands& s) {
+  const std::string name = app.get_subcommands().front()->get_name();
+  if (name == "run") return run_command(s.run);
+  if (name == "eval") return eval_command(s.eval);
+  if (name == "trace") return trace_command(s.trace);
+  if (name == "show") return show_command(s.show);
+  if (name == "check") return check_command(s.check);
+  if (name == "status") return status_command(s.status);
+  if (name == "resume") return resume_command(s.resume);
+  if (name == "export") return export_command(s.export_args);
+  if (name == "report") return report_command(s.report);
+  if (name == "config") return config_command(s.config_args);
+  if (name == "complete") return complete_command(app, s.complete);
+  if (name == "sweep") return sweep_command(s.sweep);
+  if (name == "experiment") {
+    return s.paper_experiment.name.empty() ? experiment_command(s.experiment)
+                                           : paper_experiment_command(s.paper_experiment);
+  }
+#ifdef EVOCPG_WITH_DDS
+  if (name == "worker") return worker_command(s.worker);
+  if (name == "security") return security_command(s.security);
+#endif
+  return 1;
+}
+
+}  // namespace
+
+int run_command_line(int argc, char** argv) {
+  CLI::App app{"evocpg: evolve Central Pattern Generator walking controllers (Park, Hong & Kim)"};
+  Subcommands subcommands;
+  declare(app, subcommands);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -79,28 +116,7 @@ int run_command_line(int argc, char** argv) {
   const dist::CycloneLog cyclone_log;
 #endif
   try {
-    const CLI::App* chosen = app.get_subcommands().front();
-    const std::string name = chosen->get_name();
-    if (name == "run") return run_command(run);
-    if (name == "eval") return eval_command(eval);
-    if (name == "trace") return trace_command(trace);
-    if (name == "show") return show_command(show);
-    if (name == "check") return check_command(check);
-    if (name == "status") return status_command(status);
-    if (name == "resume") return resume_command(resume);
-    if (name == "export") return export_command(export_args);
-    if (name == "report") return report_command(report);
-    if (name == "config") return config_command(config_args);
-    if (name == "complete") return complete_command(app, complete);
-    if (name == "sweep") return sweep_command(sweep);
-    if (name == "experiment") {
-      return paper_experiment.name.empty() ? experiment_command(experiment)
-                                           : paper_experiment_command(paper_experiment);
-    }
-#ifdef EVOCPG_WITH_DDS
-    if (name == "worker") return worker_command(worker);
-    if (name == "security") return security_command(security);
-#endif
+    return dispatch(app, subcommands);
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
@@ -119,7 +135,6 @@ int run_command_line(int argc, char** argv) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;
   }
-  return 1;
 }
 
 }  // namespace evocpg::cli
