@@ -57,6 +57,45 @@ std::size_t evaluations_to_best(const std::vector<store::GenerationRecord>& hist
   return reached;
 }
 
+// f1 over the config's ranges of w1 and w2 on a grid, as f1_landscape.csv; how much of it
+// oscillates and lags by a quarter period.
+nlohmann::json f1_landscape(Experiment& experiment, const Problem& problem) {
+  const ParameterSpec& w1_range = problem.space.parameters.at(0);
+  const ParameterSpec& w2_range = problem.space.parameters.at(1);
+  const auto steps = [](const ParameterSpec& range) {
+    return static_cast<std::size_t>(std::lround((range.max - range.min) / kGridStep)) + 1;
+  };
+  const std::size_t n1 = steps(w1_range);
+  const std::size_t n2 = steps(w2_range);
+  std::vector<Evaluation> grid(n1 * n2);
+  experiment.parallel(grid.size(), [&](std::size_t i) {
+    grid[i] = f1_at(problem, w1_range.min + kGridStep * static_cast<double>(i / n2),
+                    w2_range.min + kGridStep * static_cast<double>(i % n2));
+  });
+  CsvWriter landscape(experiment.file("f1_landscape.csv"));
+  landscape.row({"w1", "w2", "f1", "phase_lag_fraction", "amplitude_12"});
+  std::size_t oscillating = 0;
+  std::size_t quarter_lag = 0;
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const Evaluation& e = grid[i];
+    const bool ok = e.status == EvalStatus::ok;
+    const double lag = ok ? e.metrics.at("phase_lag_fraction") : 0.0;
+    if (ok) {
+      ++oscillating;
+      if (std::fabs(lag - 0.25) <= 0.0025) ++quarter_lag;
+    }
+    landscape.row({CsvWriter::number(w1_range.min + kGridStep * static_cast<double>(i / n2)),
+                   CsvWriter::number(w2_range.min + kGridStep * static_cast<double>(i % n2)),
+                   ok ? CsvWriter::number(e.fitness) : "", ok ? CsvWriter::number(lag) : "",
+                   ok ? CsvWriter::number(e.metrics.at("amplitude_12")) : ""});
+  }
+  landscape.close();
+  return {{"grid_step", kGridStep},
+          {"points", grid.size()},
+          {"oscillating", oscillating},
+          {"quarter_lag_within_1_percent", quarter_lag}};
+}
+
 }  // namespace
 
 void table1(Experiment& experiment) {
@@ -97,41 +136,7 @@ void table1(Experiment& experiment) {
   table.close();
   section["qea"] = seeds;
 
-  // The landscape over the config's ranges of w1 and w2, on a grid.
-  const ParameterSpec& w1_range = problem.space.parameters.at(0);
-  const ParameterSpec& w2_range = problem.space.parameters.at(1);
-  const auto steps = [](const ParameterSpec& range) {
-    return static_cast<std::size_t>(std::lround((range.max - range.min) / kGridStep)) + 1;
-  };
-  const std::size_t n1 = steps(w1_range);
-  const std::size_t n2 = steps(w2_range);
-  std::vector<Evaluation> grid(n1 * n2);
-  experiment.parallel(grid.size(), [&](std::size_t i) {
-    grid[i] = f1_at(problem, w1_range.min + kGridStep * static_cast<double>(i / n2),
-                    w2_range.min + kGridStep * static_cast<double>(i % n2));
-  });
-  CsvWriter landscape(experiment.file("f1_landscape.csv"));
-  landscape.row({"w1", "w2", "f1", "phase_lag_fraction", "amplitude_12"});
-  std::size_t oscillating = 0;
-  std::size_t quarter_lag = 0;
-  for (std::size_t i = 0; i < grid.size(); ++i) {
-    const Evaluation& e = grid[i];
-    const bool ok = e.status == EvalStatus::ok;
-    const double lag = ok ? e.metrics.at("phase_lag_fraction") : 0.0;
-    if (ok) {
-      ++oscillating;
-      if (std::fabs(lag - 0.25) <= 0.0025) ++quarter_lag;
-    }
-    landscape.row({CsvWriter::number(w1_range.min + kGridStep * static_cast<double>(i / n2)),
-                   CsvWriter::number(w2_range.min + kGridStep * static_cast<double>(i % n2)),
-                   ok ? CsvWriter::number(e.fitness) : "", ok ? CsvWriter::number(lag) : "",
-                   ok ? CsvWriter::number(e.metrics.at("amplitude_12")) : ""});
-  }
-  landscape.close();
-  section["landscape"] = {{"grid_step", kGridStep},
-                          {"points", grid.size()},
-                          {"oscillating", oscillating},
-                          {"quarter_lag_within_1_percent", quarter_lag}};
+  section["landscape"] = f1_landscape(experiment, problem);
   experiment.record(section);
 
   std::vector<std::string> arguments{"--grid", experiment.file("f1_landscape.csv").string(),
@@ -144,7 +149,9 @@ void table1(Experiment& experiment) {
   fmt::print(
       "table1: paper f1 = {:.3g}; {} QEA seeds; {} of {} oscillating grid points lag "
       "T/4 within 1 %\n",
-      section["paper"]["f1"].get<double>(), seeds.size(), quarter_lag, oscillating);
+      section["paper"]["f1"].get<double>(), seeds.size(),
+      section["landscape"]["quarter_lag_within_1_percent"].get<std::size_t>(),
+      section["landscape"]["oscillating"].get<std::size_t>());
 }
 
 }  // namespace evocpg::paper
