@@ -45,62 +45,27 @@ nlohmann::json gains_json(const std::vector<std::pair<std::string, double>>& gai
   return object;
 }
 
-}  // namespace
-
-void fig8(Experiment& experiment) {
-  const bool full = experiment.options().full;
-  const int seeds = experiment.options().seeds;
-  std::vector<config::Config> configs;
-  std::vector<std::string> names;
-  for (int seed = 1; seed <= seeds; ++seed) {
-    std::vector<std::string> overrides = optimisation_overrides(full);
-    overrides.push_back(fmt::format("seed={}", seed));
-    configs.push_back(experiment.load(kFig8Config, overrides));
-    names.push_back(fmt::format("runs/seed-{}", seed));
-  }
-  const std::vector<store::RunSummary> runs = experiment.optimize(configs, names);
+// Each seed's best and mean f2 against generations and evaluations, as fig8_convergence.csv.
+void write_convergence(Experiment& experiment, const std::vector<std::string>& runs) {
   CsvWriter convergence(experiment.file("fig8_convergence.csv"));
   convergence.row({"seed", "generation", "evaluations", "best_f2", "mean_f2"});
-  for (int seed = 1; seed <= seeds; ++seed) {
+  for (std::size_t i = 0; i < runs.size(); ++i) {
     std::size_t evaluations = 0;
-    for (const store::GenerationRecord& generation :
-         experiment.history(names[static_cast<std::size_t>(seed - 1)])) {
+    for (const store::GenerationRecord& generation : experiment.history(runs[i])) {
       evaluations += generation.evaluations.size();
-      convergence.row({std::to_string(seed), std::to_string(generation.generation),
+      convergence.row({std::to_string(i + 1), std::to_string(generation.generation),
                        std::to_string(evaluations), CsvWriter::number(generation.best_fitness),
                        CsvWriter::number(generation.mean_fitness)});
     }
   }
   convergence.close();
+}
 
-  // Walks of the paper's length: each seed's gains, and no feedback. Then the walk without
-  // feedback over the optimisation's own walk, the f2 the seeds' bests compare with.
-  const std::size_t walks = runs.size() + 2;
-  std::vector<sim::WalkResult> results(walks);
-  experiment.parallel(walks, [&](std::size_t i) {
-    if (i < runs.size()) {
-      results[i] = experiment.walk(
-          experiment.load(kFig8Config, feedback_overrides(runs[i].best_parameters)), false);
-    } else if (i == runs.size()) {
-      results[i] = experiment.walk(experiment.load(kFig8Config, {"feedback.enabled=false"}), true);
-    } else {
-      std::vector<std::string> overrides = optimisation_overrides(full);
-      overrides.push_back("feedback.enabled=false");
-      results[i] = experiment.walk(experiment.load(kFig8Config, overrides), false);
-    }
-  });
-  const sim::WalkResult& open_loop = results[runs.size()];
-  const double open_loop_f2_optimised_walk = results[runs.size() + 1].evaluation.fitness;
-
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < runs.size(); ++i) {
-    if (results[i].evaluation.fitness < results[best].evaluation.fitness) best = i;
-  }
-  const sim::WalkResult tuned = experiment.walk(
-      experiment.load(kFig8Config, feedback_overrides(runs[best].best_parameters)), true);
-  experiment.write_trace(open_loop, "fig8_no_feedback.csv", 10);
-  experiment.write_trace(tuned, "fig8_feedback.csv", 10);
-
+// Each seed's tuned gains, its f2 in the optimisation's walk and its 30 s walk, as
+// fig8_seeds.csv and as the summary's "seeds"; best_f2 and full_f2 collect the two f2s.
+nlohmann::json write_seed_table(Experiment& experiment, const std::vector<store::RunSummary>& runs,
+                                const std::vector<sim::WalkResult>& results,
+                                std::vector<double>& best_f2, std::vector<double>& full_f2) {
   CsvWriter table(experiment.file("fig8_seeds.csv"));
   std::vector<std::string> header{"seed"};
   for (const auto& [key, value] : runs.front().best_parameters) header.push_back(key);
@@ -108,8 +73,6 @@ void fig8(Experiment& experiment) {
   for (const std::string& column : walk_columns()) header.push_back(column + "_30s");
   table.row(header);
   nlohmann::json per_seed = nlohmann::json::array();
-  std::vector<double> best_f2;
-  std::vector<double> full_f2;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     std::vector<std::string> row{std::to_string(i + 1)};
     for (const auto& [key, value] : runs[i].best_parameters) {
@@ -128,6 +91,62 @@ void fig8(Experiment& experiment) {
                         {"walk_30s", walk_numbers(results[i].evaluation)}});
   }
   table.close();
+  return per_seed;
+}
+
+// Walks of the paper's length: each seed's gains, and no feedback. Then the walk without
+// feedback over the optimisation's own walk, the f2 the seeds' bests compare with.
+std::vector<sim::WalkResult> fig8_walks(Experiment& experiment,
+                                        const std::vector<store::RunSummary>& runs, bool full) {
+  const std::size_t walks = runs.size() + 2;
+  std::vector<sim::WalkResult> results(walks);
+  experiment.parallel(walks, [&](std::size_t i) {
+    if (i < runs.size()) {
+      results[i] = experiment.walk(
+          experiment.load(kFig8Config, feedback_overrides(runs[i].best_parameters)), false);
+    } else if (i == runs.size()) {
+      results[i] = experiment.walk(experiment.load(kFig8Config, {"feedback.enabled=false"}), true);
+    } else {
+      std::vector<std::string> overrides = optimisation_overrides(full);
+      overrides.push_back("feedback.enabled=false");
+      results[i] = experiment.walk(experiment.load(kFig8Config, overrides), false);
+    }
+  });
+  return results;
+}
+
+}  // namespace
+
+void fig8(Experiment& experiment) {
+  const bool full = experiment.options().full;
+  const int seeds = experiment.options().seeds;
+  std::vector<config::Config> configs;
+  std::vector<std::string> names;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    std::vector<std::string> overrides = optimisation_overrides(full);
+    overrides.push_back(fmt::format("seed={}", seed));
+    configs.push_back(experiment.load(kFig8Config, overrides));
+    names.push_back(fmt::format("runs/seed-{}", seed));
+  }
+  const std::vector<store::RunSummary> runs = experiment.optimize(configs, names);
+  write_convergence(experiment, names);
+
+  const std::vector<sim::WalkResult> results = fig8_walks(experiment, runs, full);
+  const sim::WalkResult& open_loop = results[runs.size()];
+  const double open_loop_f2_optimised_walk = results[runs.size() + 1].evaluation.fitness;
+
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < runs.size(); ++i) {
+    if (results[i].evaluation.fitness < results[best].evaluation.fitness) best = i;
+  }
+  const sim::WalkResult tuned = experiment.walk(
+      experiment.load(kFig8Config, feedback_overrides(runs[best].best_parameters)), true);
+  experiment.write_trace(open_loop, "fig8_no_feedback.csv", 10);
+  experiment.write_trace(tuned, "fig8_feedback.csv", 10);
+
+  std::vector<double> best_f2;
+  std::vector<double> full_f2;
+  const nlohmann::json per_seed = write_seed_table(experiment, runs, results, best_f2, full_f2);
 
   const Spread optimised = spread(best_f2);
   const Spread paper_length = spread(full_f2);
