@@ -98,5 +98,34 @@ TEST_F(RunDirectory, ASweepDirectoryIsNotARun) {
   EXPECT_THAT(read_text(log()), Not(HasSubstr("is a directory; a config is a YAML file")));
 }
 
+// eval --engine walks the config, or the run's best candidate, in the engine it names: the
+// walk `sim.engine=mujoco` gives, and not the config's own.
+TEST_F(RunDirectory, EvalEngineWalksInTheEngineItNames) {
+  const std::string walk = config("paper/fig7-uz04.yaml");
+  const double bullet = json_of({"eval", walk, "walk.duration=1", "--json"}).at("fitness");
+  const double mujoco =
+      json_of({"eval", walk, "walk.duration=1", "sim.engine=mujoco", "--json"}).at("fitness");
+  ASSERT_NE(bullet, mujoco);
+  EXPECT_EQ(json_of({"eval", walk, "walk.duration=1", "--engine", "mujoco", "--json"})
+                .at("fitness")
+                .get<double>(),
+            mujoco);
+  EXPECT_EQ(evocpg({"eval", walk, "--engine", "ode"}), 2);
+}
+
+// An output folder export cannot create is a request it cannot carry out: exit 2 naming it,
+// not a raw filesystem error.
+TEST_F(RunDirectory, ExportIntoAFolderItCannotCreateExitsWith2NamingIt) {
+  const fs::path run = dir_ / "f1";
+  ASSERT_EQ(evocpg({"run", config("paper/f1.yaml"), "qea.generations=1", "--out", run.string()}),
+            0);
+  std::ofstream(dir_ / "a_file") << "not a folder\n";
+  const fs::path beneath = dir_ / "a_file" / "csv";
+  EXPECT_EQ(evocpg({"export", run.string(), "--csv", beneath.string()}), 2);
+  EXPECT_THAT(read_text(log()),
+              HasSubstr("cannot create the output directory " + beneath.string()));
+  EXPECT_THAT(read_text(log()), Not(HasSubstr("filesystem error")));
+}
+
 }  // namespace
 }  // namespace evocpg::testing
