@@ -85,16 +85,23 @@ std::vector<std::string> Schema::suggestions(std::string_view path,
     return chosen;
   };
 
-  // A typo: at most two edits, and no more than a third of what was written.
-  std::size_t fewest = std::numeric_limits<std::size_t>::max();
-  for (const std::string& name : names) fewest = std::min(fewest, edit_distance(path, name));
-  if (fewest <= 2 && fewest * 3 <= path.size()) {
-    std::vector<std::string> typos;
-    for (const std::string& name : names) {
-      if (edit_distance(path, name) == fewest) typos.push_back(name);
+  // Each name's distance from what was written, once; the closest names are those at the
+  // fewest edits.
+  std::vector<std::size_t> distances;
+  for (const std::string& name : names) distances.push_back(edit_distance(path, name));
+  const std::size_t fewest = distances.empty()
+                                 ? std::numeric_limits<std::size_t>::max()
+                                 : *std::min_element(distances.begin(), distances.end());
+  const auto closest = [&] {
+    std::vector<std::string> chosen;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (distances[i] == fewest) chosen.push_back(names[i]);
     }
-    return at_most_a_few(std::move(typos));
-  }
+    return at_most_a_few(std::move(chosen));
+  };
+
+  // A typo: at most two edits, and no more than a third of what was written.
+  if (fewest <= 2 && fewest * 3 <= path.size()) return closest();
 
   // The right name in the wrong place.
   const std::string_view leaf = last_part(path);
@@ -106,11 +113,7 @@ std::vector<std::string> Schema::suggestions(std::string_view path,
 
   // A hint that needs more edits than a third of the key is noise.
   if (fewest * 3 > path.size()) return {};
-  std::vector<std::string> near;
-  for (const std::string& name : names) {
-    if (edit_distance(path, name) == fewest) near.push_back(name);
-  }
-  return at_most_a_few(std::move(near));
+  return closest();
 }
 
 }  // namespace evocpg::config
