@@ -22,18 +22,18 @@ target_compile_definitions(evocpg_sim_bench PRIVATE EVOCPG_SOURCE_DIR="${PROJECT
 # start workers as the DDS tests do, so they need the tests' support library. At scale (64
 # workers on loopback or in network namespaces, the sleep objective), scale_bench.py drives
 # the built evocpg itself and needs no target here.
-if(TARGET evocpg_dist_test_support)
-  add_executable(dist_bench dds_bench.cpp)
-  target_link_libraries(dist_bench PRIVATE evocpg_dist_test_support evocpg_warnings evocpg_fp)
-  target_compile_definitions(dist_bench PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+if(TARGET evocpg_dds_test_support)
+  add_executable(dds_bench dds_bench.cpp)
+  target_link_libraries(dds_bench PRIVATE evocpg_dds_test_support evocpg_warnings evocpg_fp)
+  target_compile_definitions(dds_bench PRIVATE EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                 EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  add_executable(dist_efficiency_bench dds_efficiency_bench.cpp)
-  target_link_libraries(dist_efficiency_bench PRIVATE evocpg_dist_test_support
+  add_executable(dds_efficiency_bench dds_efficiency_bench.cpp)
+  target_link_libraries(dds_efficiency_bench PRIVATE evocpg_dds_test_support
                                                       benchmark::benchmark evocpg_warnings
                                                       evocpg_fp)
-  target_compile_definitions(dist_efficiency_bench PRIVATE
+  target_compile_definitions(dds_efficiency_bench PRIVATE
     EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  add_dependencies(dist_efficiency_bench evocpg)
+  add_dependencies(dds_efficiency_bench evocpg)
 endif()
 
 # The run store at scale: De Jong F1 runs of any length and sweeps of many points, built as

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/config/config.hpp"
-#include "experiments/evocpg_schema.hpp"
+#include "run/evocpg_schema.hpp"
 #include "objectives/walk_spec.hpp"
 
 namespace {

@@ -7,7 +7,7 @@
 
 #include "core/config/config.hpp"
 #include "core/eval/local_evaluator.hpp"
-#include "experiments/evocpg_schema.hpp"
+#include "run/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
 #include "optimizers/optimizer_registry.hpp"
 

@@ -34,7 +34,7 @@
 
 #include "core/config/config.hpp"
 #include "core/store/store_schema.hpp"
-#include "experiments/evocpg_schema.hpp"
+#include "run/evocpg_schema.hpp"
 #include "tests/store/interrupted_run.hpp"
 
 namespace {

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/config/config.hpp"
-#include "experiments/evocpg_schema.hpp"
+#include "run/evocpg_schema.hpp"
 #include "objectives/f2_objective.hpp"
 #include "sim/mujoco_compiled_model.hpp"
 

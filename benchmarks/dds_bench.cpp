@@ -1,13 +1,13 @@
-// dist_bench: what distributed evaluation costs on this machine, with real `evocpg worker`
+// dds_bench: what distributed evaluation costs on this machine, with real `evocpg worker`
 // processes on loopback. Reports numbers; asserts nothing.
 //   throughput: a near-null objective (De Jong F1, ~0.1 us) with 1, 2 and 4 workers
 //   overhead:   one worker, one slot: the full cycle master -> worker -> master per task
 //               (`--security`: with DDS Security, a set of `evocpg security init` in /tmp)
 //   requeue:    SIGKILL of a worker holding a task until the master re-queues it
 //   verify:     what evaluator.verify costs at F = 0.05 and 0.2 against 0, in alternation
-//               (`dist_bench verify [ROUNDS]`): two workers, batches of the sleep objective
+//               (`dds_bench verify [ROUNDS]`): two workers, batches of the sleep objective
 //               (10-30 ms a task, 64 a batch) and of the null objective
-// `dist_bench overhead [REPEATS] [--security]` runs only the overhead line, REPEATS times (1),
+// `dds_bench overhead [REPEATS] [--security]` runs only the overhead line, REPEATS times (1),
 // so that two builds, or security off and on, can be compared in alternation.
 #include <signal.h>
 #include <sys/resource.h>
@@ -26,11 +26,11 @@
 #include <string>
 #include <vector>
 
-#include "core/dist/dds_evaluator.hpp"
-#include "core/dist/security_authority.hpp"
-#include "experiments/evocpg_schema.hpp"
+#include "core/dds/dds_evaluator.hpp"
+#include "core/dds/security_authority.hpp"
+#include "run/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
-#include "tests/dist/dds_test_support.hpp"
+#include "tests/dds/dds_test_support.hpp"
 
 namespace {
 
@@ -70,18 +70,18 @@ double child_cpu_s(pid_t pid) {
 fs::path security_directory(int domain) {
   const fs::path directory = fs::temp_directory_path() / "evocpg-bench-security";
   fs::remove_all(directory);
-  dist::create_security_directory(directory, domain, dist::valid_for(std::chrono::days(1)));
+  dds::create_security_directory(directory, domain, dds::valid_for(std::chrono::days(1)));
   return directory;
 }
 
 void throughput(int workers, int slots, std::size_t tasks_per_batch, bool secure = false) {
   const int domain = use_loopback_domain();
   const config::Config config = null_objective();
-  dist::DdsEvaluatorOptions options;
+  dds::DdsEvaluatorOptions options;
   options.domain = domain;
   options.min_workers = workers;
   if (secure) options.security = security_directory(domain);
-  dist::DdsEvaluator evaluator(config, make_problem(config).objective->failure_fitness(), options);
+  dds::DdsEvaluator evaluator(config, make_problem(config).objective->failure_fitness(), options);
   std::vector<ChildProcess> processes;
   for (int i = 0; i < workers; ++i) {
     processes.push_back(start_worker(domain, fs::temp_directory_path() / "evocpg-bench.log", slots,
@@ -116,23 +116,23 @@ void kill_to_requeue(double lease_s) {
   std::optional<Clock::time_point> killed;
   std::optional<Clock::time_point> requeued;
   std::size_t accepted = 0;
-  dist::DdsEvaluatorOptions options;
+  dds::DdsEvaluatorOptions options;
   options.domain = domain;
   options.min_workers = 2;
   options.lease_s = lease_s;
-  options.on_event = [&](const dist::DdsEvent& event) {
-    if (event.kind == dist::DdsEventKind::result_accepted) ++accepted;
-    if (event.kind == dist::DdsEventKind::task_sent && accepted >= 20 && !killed) {
+  options.on_event = [&](const dds::DdsEvent& event) {
+    if (event.kind == dds::DdsEventKind::result_accepted) ++accepted;
+    if (event.kind == dds::DdsEventKind::task_sent && accepted >= 20 && !killed) {
       kill(pid_of_worker(event.worker_id), SIGKILL);
       killed = Clock::now();
     }
-    const bool back_in_queue = event.kind == dist::DdsEventKind::task_requeued ||
-                               event.kind == dist::DdsEventKind::task_returned;
+    const bool back_in_queue = event.kind == dds::DdsEventKind::task_requeued ||
+                               event.kind == dds::DdsEventKind::task_returned;
     if (back_in_queue && killed && !requeued) {
       requeued = event.time;
     }
   };
-  dist::DdsEvaluator evaluator(config, make_problem(config).objective->failure_fitness(), options);
+  dds::DdsEvaluator evaluator(config, make_problem(config).objective->failure_fitness(), options);
   std::vector<ChildProcess> processes;
   for (int i = 0; i < 2; ++i) {
     processes.push_back(start_worker(domain, fs::temp_directory_path() / "evocpg-bench.log"));
@@ -159,15 +159,15 @@ VerifyCost verify_cost(const config::Config& config, double fraction, std::size_
   const int domain = use_loopback_domain();
   const Problem problem = make_problem(config);
   int verified = 0;
-  dist::DdsEvaluatorOptions options;
+  dds::DdsEvaluatorOptions options;
   options.domain = domain;
   options.min_workers = 2;
   options.verify = fraction;
   options.verifier = problem.objective.get();
-  options.on_event = [&](const dist::DdsEvent& event) {
-    if (event.kind == dist::DdsEventKind::result_verified) ++verified;
+  options.on_event = [&](const dds::DdsEvent& event) {
+    if (event.kind == dds::DdsEventKind::result_verified) ++verified;
   };
-  dist::DdsEvaluator evaluator(config, problem.objective->failure_fitness(), options);
+  dds::DdsEvaluator evaluator(config, problem.objective->failure_fitness(), options);
   std::vector<ChildProcess> processes;
   for (int i = 0; i < 2; ++i) {
     processes.push_back(start_worker(domain, fs::temp_directory_path() / "evocpg-bench.log"));

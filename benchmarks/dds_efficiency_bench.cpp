@@ -1,11 +1,11 @@
-// dist_efficiency_bench: parallel efficiency of distributed evaluation on this machine. The
+// dds_efficiency_bench: parallel efficiency of distributed evaluation on this machine. The
 // same fixed set of f2 walks (configs/paper/fig8.yaml, walk.duration shortened) evaluated
 // by one in-process LocalEvaluator on one thread, and by two `evocpg worker` processes of
 // one thread each on loopback; efficiency = T_local / (2 x T_dds). Reports; asserts nothing.
 // The walks' gains are spread over their ranges, so some fall early and the walks differ in
 // length, as in a generation; --same walks the config's own gains every time (no feedback, no
 // fall), so every walk costs the same and what is lost is the evaluator's own overhead.
-//   dist_efficiency_bench [--walk=SECONDS] [--walks=N] [--same] [google benchmark flags]
+//   dds_efficiency_bench [--walk=SECONDS] [--walks=N] [--same] [google benchmark flags]
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -19,11 +19,11 @@
 #include <string_view>
 #include <vector>
 
-#include "core/dist/dds_evaluator.hpp"
+#include "core/dds/dds_evaluator.hpp"
 #include "core/eval/local_evaluator.hpp"
-#include "experiments/evocpg_schema.hpp"
+#include "run/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
-#include "tests/dist/dds_test_support.hpp"
+#include "tests/dds/dds_test_support.hpp"
 
 namespace {
 
@@ -82,10 +82,10 @@ void f2_dds(benchmark::State& state) {
   const int domain = use_loopback_domain();
   const config::Config config = fig8();
   const std::vector<Task> tasks = bench_tasks(config, walks, 0);
-  dist::DdsEvaluatorOptions options;
+  dds::DdsEvaluatorOptions options;
   options.domain = domain;
   options.min_workers = 2;
-  dist::DdsEvaluator evaluator(config, make_problem(config).objective->failure_fitness(), options);
+  dds::DdsEvaluator evaluator(config, make_problem(config).objective->failure_fitness(), options);
   std::vector<ChildProcess> workers;
   for (int i = 0; i < 2; ++i) {
     workers.emplace_back(

@@ -1,7 +1,7 @@
 # `cmake --install build --prefix P`: the evocpg program, the robot model, configs and plotting
 # scripts under share/evocpg (where the program finds them, core/data), bash completion, and for
 # programs of one's own the libraries, their headers and a CMake package:
-#   find_package(evocpg)  ->  evocpg::cli, evocpg::experiments, evocpg::sim, evocpg::core, ...
+#   find_package(evocpg)  ->  evocpg::cli, evocpg::run, evocpg::sim, evocpg::core, ...
 # Components: `runtime` (what a worker host needs) and `development`.
 include(CMakePackageConfigHelpers)
 
@@ -9,9 +9,9 @@ set(evocpg_libraries
   evocpg_warnings evocpg_fp evocpg_eval evocpg_data evocpg_json evocpg_optimize evocpg_config
   evocpg_store
   evocpg_cpg evocpg_sim evocpg_objectives evocpg_qea
-  evocpg_optimizers evocpg_experiments evocpg_cli)
-if(TARGET evocpg_dist)
-  list(APPEND evocpg_libraries evocpg_dds_wire evocpg_dist)
+  evocpg_optimizers evocpg_run evocpg_experiments evocpg_cli)
+if(TARGET evocpg_dds)
+  list(APPEND evocpg_libraries evocpg_dds_wire evocpg_dds)
 endif()
 
 # The core layers as one target, for a program that only reads configs and run stores.
@@ -30,19 +30,19 @@ endforeach()
 install(TARGETS ${evocpg_libraries} EXPORT evocpgTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
-install(DIRECTORY core cpg sim objectives qea optimizers experiments
+install(DIRECTORY core cpg sim objectives qea optimizers run experiments
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/evocpg COMPONENT development
         FILES_MATCHING PATTERN "*.hpp" PATTERN "models" EXCLUDE PATTERN "figures" EXCLUDE)
-if(TARGET evocpg_dist)
-  # The wire types idlc generates, included by core/dist/samples.hpp.
-  install(FILES ${PROJECT_BINARY_DIR}/core/dist/evocpg.h
+if(TARGET evocpg_dds)
+  # The wire types idlc generates, included by core/dds/samples.hpp.
+  install(FILES ${PROJECT_BINARY_DIR}/core/dds/evocpg.h
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/evocpg COMPONENT development)
 endif()
 
 set(evocpg_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/evocpg)
 install(EXPORT evocpgTargets NAMESPACE evocpg:: DESTINATION ${evocpg_cmake_dir}
         COMPONENT development)
-if(TARGET evocpg_dist)
+if(TARGET evocpg_dds)
   set(EVOCPG_WITH_DDS ON)
 else()
   set(EVOCPG_WITH_DDS OFF)

@@ -3,7 +3,7 @@
 # runtime packages of the libraries it links, as dpkg-shlibdeps finds them; and
 # evocpg-dev_<version>_<arch>.deb with the libraries, headers and CMake package.
 # The version carries the source revision, and it is the version the build announces to a run's
-# other hosts (core/dist), so hosts with the same .deb always agree.
+# other hosts (core/dds), so hosts with the same .deb always agree.
 set(CPACK_PACKAGE_NAME evocpg)
 set(CPACK_PACKAGE_VENDOR evocpg)
 set(CPACK_PACKAGE_VERSION ${EVOCPG_PACKAGE_VERSION})
@@ -25,7 +25,7 @@ set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 # What find_package(evocpg) finds in turn (cmake/evocpgConfig.cmake.in).
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
     "evocpg (= ${EVOCPG_PACKAGE_VERSION}), cmake, pkg-config, libeigen3-dev, libyaml-cpp-dev, libcli11-dev, libfmt-dev, libspdlog-dev, nlohmann-json3-dev, libnlopt-cxx-dev, libpagmo-dev, libsqlite3-dev, libbullet-dev, liburdfdom-dev, libtinyxml-dev, libmujoco-dev")
-if(TARGET evocpg_dist)
+if(TARGET evocpg_dds)
   string(APPEND CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS ", cyclonedds-dev, libssl-dev")
 endif()
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "evocpg program, robot model and configs")

@@ -69,4 +69,4 @@ target_link_libraries(evocpg_store
 
 file(GLOB evocpg_readers CONFIGURE_DEPENDS config/*.cpp store/*.cpp)
 evocpg_fuzz_coverage(${evocpg_readers})
-add_subdirectory(dist)
+add_subdirectory(dds)

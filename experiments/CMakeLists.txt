@@ -1,36 +1,15 @@
+# The optimiser comparison and what the paper's experiments and the command line share.
 add_library(evocpg_experiments
   atomic_file.cpp
-  csv_reader.cpp
-  csv_writer.cpp
-  evocpg_schema.cpp
   history_tables.cpp
-  key_use.cpp
   compare/anytime_statistics.cpp
   compare/compared_run.cpp
   compare/comparison.cpp
   compare/comparison_plan.cpp
   compare/comparison_report.cpp
-  run/eta.cpp
-  run/evaluator_provider.cpp
-  run/generation_loop.cpp
-  run/optimization_run.cpp
-  run/progress.cpp
-  run/concurrent_runs.cpp
-  run/run_execution.cpp
-  run/run_status.cpp
-  run/stop_signal.cpp
-  run/stored_candidate.cpp
-  run/sweep.cpp
   script_process.cpp
-  walk_trace_files.cpp
 )
-target_link_libraries(evocpg_experiments
-  PUBLIC evocpg_config evocpg_store evocpg_eval evocpg_objectives evocpg_optimizers spdlog::spdlog fmt::fmt
-  PRIVATE evocpg_warnings evocpg_fp)
-if(TARGET evocpg_dist)
-  target_link_libraries(evocpg_experiments PRIVATE evocpg_dist)
-  target_compile_definitions(evocpg_experiments PRIVATE EVOCPG_WITH_DDS)
-endif()
+target_link_libraries(evocpg_experiments PUBLIC evocpg_run PRIVATE evocpg_warnings evocpg_fp)
 
 # The paper's experiments and the command line, as a library so that a program with
 # objectives of its own (examples/sphere_objective) is evocpg with one more registration.
@@ -65,9 +44,9 @@ add_library(evocpg_cli STATIC
 )
 target_link_libraries(evocpg_cli PUBLIC evocpg_experiments PRIVATE evocpg_data CLI11::CLI11 evocpg_warnings
                                                                    evocpg_fp)
-if(TARGET evocpg_dist)
+if(TARGET evocpg_dds)
   target_sources(evocpg_cli PRIVATE cli/worker_command.cpp cli/security_command.cpp)
-  target_link_libraries(evocpg_cli PRIVATE evocpg_dist)
+  target_link_libraries(evocpg_cli PRIVATE evocpg_dds)
   target_compile_definitions(evocpg_cli PRIVATE EVOCPG_WITH_DDS)
 endif()
 

@@ -7,8 +7,8 @@
 
 #include "core/store/run_reader.hpp"
 #include "core/store/store_schema.hpp"
-#include "experiments/csv_writer.hpp"
-#include "experiments/usage_error.hpp"
+#include "run/csv_writer.hpp"
+#include "run/usage_error.hpp"
 
 namespace evocpg {
 

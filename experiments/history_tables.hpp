@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/store/store_contents.hpp"
-#include "experiments/run/run_status.hpp"
+#include "run/run_status.hpp"
 
 namespace evocpg {
 

@@ -10,7 +10,7 @@ namespace evocpg {
 // Of the walk's sections (walk_spec_keys) and the scenarios, the keys whose value cannot
 // change an objective's result under the rest of `config`, and why: an empty string for a
 // key the objective reads. A config that optimises such a key is refused, and one that sets
-// it is warned (experiments/key_use.hpp).
+// it is warned (run/key_use.hpp).
 //
 // f1 is the free-running network alone: it reads the cpg section but its control step, the
 // band u_z and the f1 section.

@@ -11,9 +11,9 @@
 
 #include "core/config/config_error.hpp"
 #ifdef EVOCPG_WITH_DDS
-#include "core/dist/cyclone_log.hpp"
-#include "core/dist/protocol.hpp"
-#include "core/dist/security_error.hpp"
+#include "core/dds/cyclone_log.hpp"
+#include "core/dds/protocol.hpp"
+#include "core/dds/security_error.hpp"
 #endif
 #include "core/store/bad_store_error.hpp"
 #include "experiments/cli/commands.hpp"
@@ -49,7 +49,7 @@ void declare(CLI::App& app, Subcommands& s) {
   // share a run.
 #ifdef EVOCPG_WITH_DDS
   app.set_version_flag(
-      "--version", fmt::format("evocpg {}\nbuild {}", EVOCPG_PACKAGE_VERSION, dist::build_id()));
+      "--version", fmt::format("evocpg {}\nbuild {}", EVOCPG_PACKAGE_VERSION, dds::build_id()));
 #else
   app.set_version_flag("--version", fmt::format("evocpg {}", EVOCPG_PACKAGE_VERSION));
 #endif
@@ -113,7 +113,7 @@ int run_command_line(int argc, char** argv) {
   spdlog::set_pattern("%^%l%$: %v");
 #ifdef EVOCPG_WITH_DDS
   // Cyclone's warnings in the same lines as ours, for as long as any command can use DDS.
-  const dist::CycloneLog cyclone_log;
+  const dds::CycloneLog cyclone_log;
 #endif
   try {
     return dispatch(app, subcommands);
@@ -127,7 +127,7 @@ int run_command_line(int argc, char** argv) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
 #ifdef EVOCPG_WITH_DDS
-  } catch (const dist::SecurityError& e) {
+  } catch (const dds::SecurityError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
 #endif

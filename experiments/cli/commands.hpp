@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "core/config/config.hpp"
-#include "experiments/run/stored_candidate.hpp"
-#include "experiments/usage_error.hpp"
+#include "run/stored_candidate.hpp"
+#include "run/usage_error.hpp"
 
 namespace evocpg::cli {
 

@@ -8,7 +8,7 @@
 #include <algorithm>
 
 #include "experiments/cli/commands.hpp"
-#include "experiments/evocpg_schema.hpp"
+#include "run/evocpg_schema.hpp"
 
 namespace evocpg::cli {
 

@@ -1,7 +1,7 @@
 #include "core/store/store_schema.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/evocpg_schema.hpp"
-#include "experiments/run/run_status.hpp"
+#include "run/evocpg_schema.hpp"
+#include "run/run_status.hpp"
 
 namespace evocpg::cli {
 

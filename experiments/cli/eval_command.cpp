@@ -9,7 +9,7 @@
 #include "core/eval/seeding.hpp"
 #include "core/store/run_store.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/key_use.hpp"
+#include "run/key_use.hpp"
 #include "objectives/problem.hpp"
 
 namespace evocpg::cli {

@@ -4,7 +4,7 @@
 
 #include "experiments/cli/commands.hpp"
 #include "experiments/history_tables.hpp"
-#include "experiments/run/run_status.hpp"
+#include "run/run_status.hpp"
 
 namespace evocpg::cli {
 

@@ -9,7 +9,7 @@
 #include "core/data/data_directory.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/paper/paper_experiment.hpp"
-#include "experiments/run/stop_signal.hpp"
+#include "run/stop_signal.hpp"
 
 namespace evocpg::cli {
 

@@ -14,7 +14,7 @@
 #include "core/data/data_directory.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/report_data.hpp"
-#include "experiments/run/stop_signal.hpp"
+#include "run/stop_signal.hpp"
 #include "experiments/script_process.hpp"
 
 namespace evocpg::cli {

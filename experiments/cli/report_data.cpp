@@ -11,9 +11,9 @@
 #include "core/store/store_schema.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/history_tables.hpp"
-#include "experiments/run/run_status.hpp"
-#include "experiments/run/sweep.hpp"
-#include "experiments/walk_trace_files.hpp"
+#include "run/run_status.hpp"
+#include "run/sweep.hpp"
+#include "run/walk_trace_files.hpp"
 
 namespace evocpg::cli {
 

@@ -8,11 +8,11 @@
 #include "core/store/run_reader.hpp"
 #include "core/store/sqlite_run_store.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/evocpg_schema.hpp"
-#include "experiments/run/evaluator_provider.hpp"
-#include "experiments/run/run_execution.hpp"
-#include "experiments/run/stop_signal.hpp"
-#include "experiments/usage_error.hpp"
+#include "run/evocpg_schema.hpp"
+#include "run/evaluator_provider.hpp"
+#include "run/run_execution.hpp"
+#include "run/stop_signal.hpp"
+#include "run/usage_error.hpp"
 #include "optimizers/optimizer_registry.hpp"
 
 namespace evocpg::cli {

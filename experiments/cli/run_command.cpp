@@ -6,11 +6,11 @@
 #include "core/store/sqlite_run_store.hpp"
 #include "core/store/store_schema.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/evocpg_schema.hpp"
-#include "experiments/key_use.hpp"
-#include "experiments/run/evaluator_provider.hpp"
-#include "experiments/run/run_execution.hpp"
-#include "experiments/run/stop_signal.hpp"
+#include "run/evocpg_schema.hpp"
+#include "run/key_use.hpp"
+#include "run/evaluator_provider.hpp"
+#include "run/run_execution.hpp"
+#include "run/stop_signal.hpp"
 
 namespace evocpg::cli {
 

@@ -5,19 +5,19 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "core/dist/openssl_handles.hpp"
-#include "core/dist/security_authority.hpp"
-#include "core/dist/security_check.hpp"
-#include "core/dist/security_documents.hpp"
-#include "core/dist/security_layout.hpp"
+#include "core/dds/openssl_handles.hpp"
+#include "core/dds/security_authority.hpp"
+#include "core/dds/security_check.hpp"
+#include "core/dds/security_documents.hpp"
+#include "core/dds/security_layout.hpp"
 #include "experiments/cli/commands.hpp"
 
 namespace evocpg::cli {
 
 namespace {
 
-dist::SecurityRole role_named(const std::string& name) {
-  return name == "master" ? dist::SecurityRole::master : dist::SecurityRole::worker;
+dds::SecurityRole role_named(const std::string& name) {
+  return name == "master" ? dds::SecurityRole::master : dds::SecurityRole::worker;
 }
 
 void add_days(CLI::App& command, SecurityArgs& args) {
@@ -28,10 +28,10 @@ void add_days(CLI::App& command, SecurityArgs& args) {
 
 // The domain the directory's (verified) governance names first.
 int governed_domain(const std::filesystem::path& directory) {
-  const dist::SecurityFiles files = dist::security_files(directory, dist::SecurityRole::worker);
-  const dist::Certificate ca = dist::read_certificate(files.ca);
-  const std::string governance = dist::verified_document(files.governance, *ca, files.ca);
-  const auto domains = dist::element_texts(governance, "id");
+  const dds::SecurityFiles files = dds::security_files(directory, dds::SecurityRole::worker);
+  const dds::Certificate ca = dds::read_certificate(files.ca);
+  const std::string governance = dds::verified_document(files.governance, *ca, files.ca);
+  const auto domains = dds::element_texts(governance, "id");
   if (domains.empty()) {
     throw UsageError(files.governance.string() + ": names no domain; give --domain");
   }
@@ -41,14 +41,14 @@ int governed_domain(const std::filesystem::path& directory) {
 int check(const SecurityArgs& args) {
   const int domain = args.domain_given ? args.domain : governed_domain(args.directory);
   int checked = 0;
-  for (const dist::SecurityRole role : {dist::SecurityRole::master, dist::SecurityRole::worker}) {
-    const dist::SecurityFiles files = dist::security_files(args.directory, role);
+  for (const dds::SecurityRole role : {dds::SecurityRole::master, dds::SecurityRole::worker}) {
+    const dds::SecurityFiles files = dds::security_files(args.directory, role);
     if (!std::filesystem::exists(files.certificate.parent_path())) continue;
-    dist::check_security_files(files, domain);
-    const dist::Certificate certificate = dist::read_certificate(files.certificate);
+    dds::check_security_files(files, domain);
+    const dds::Certificate certificate = dds::read_certificate(files.certificate);
     fmt::print("{}: {} identity {}, valid until {}, for DDS domain {}\n",
                files.certificate.parent_path().string(), to_string(role),
-               dist::subject_of(*certificate), dist::not_after_of(*certificate), domain);
+               dds::subject_of(*certificate), dds::not_after_of(*certificate), domain);
     ++checked;
   }
   if (checked == 0) {
@@ -101,9 +101,9 @@ void add_security(CLI::App& app, SecurityArgs& args) {
 }
 
 int security_command(const SecurityArgs& args) {
-  const dist::Validity validity = dist::valid_for(std::chrono::days(args.days));
+  const dds::Validity validity = dds::valid_for(std::chrono::days(args.days));
   if (args.name == "init") {
-    dist::create_security_directory(args.directory, args.domain, validity);
+    dds::create_security_directory(args.directory, args.domain, validity);
     fmt::print(
         "{}: a CA, the governance of DDS domain {}, and the identities master/ and worker/ "
         "(valid {} days)\n"
@@ -114,7 +114,7 @@ int security_command(const SecurityArgs& args) {
   }
   if (args.name == "issue") {
     try {
-      dist::issue_identity(args.directory, role_named(args.role), args.identity, args.out,
+      dds::issue_identity(args.directory, role_named(args.role), args.identity, args.out,
                            validity);
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());

@@ -9,8 +9,8 @@
 #include "core/store/run_reader.hpp"
 #include "experiments/cli/aligned_table.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/csv_reader.hpp"
-#include "experiments/run/run_status.hpp"
+#include "run/csv_reader.hpp"
+#include "run/run_status.hpp"
 
 namespace evocpg::cli {
 

@@ -8,10 +8,10 @@
 
 #include "core/json/json_number.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/run/progress.hpp"
-#include "experiments/run/run_status.hpp"
-#include "experiments/run/stop_signal.hpp"
-#include "experiments/run/sweep.hpp"
+#include "run/progress.hpp"
+#include "run/run_status.hpp"
+#include "run/stop_signal.hpp"
+#include "run/sweep.hpp"
 
 namespace evocpg::cli {
 

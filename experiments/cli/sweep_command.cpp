@@ -2,8 +2,8 @@
 #include "core/config/config.hpp"
 #include "experiments/cli/aligned_table.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/evocpg_schema.hpp"
-#include "experiments/run/sweep.hpp"
+#include "run/evocpg_schema.hpp"
+#include "run/sweep.hpp"
 
 namespace evocpg::cli {
 

@@ -5,8 +5,8 @@
 #include "core/config/config.hpp"
 #include "cpg/cpg_trace.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/key_use.hpp"
-#include "experiments/walk_trace_files.hpp"
+#include "run/key_use.hpp"
+#include "run/walk_trace_files.hpp"
 #include "objectives/walk_spec.hpp"
 
 namespace evocpg::cli {

@@ -4,10 +4,10 @@
 #include <filesystem>
 #include <thread>
 
-#include "core/dist/cyclone_config.hpp"
-#include "core/dist/dds_worker.hpp"
+#include "core/dds/cyclone_config.hpp"
+#include "core/dds/dds_worker.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/evocpg_schema.hpp"
+#include "run/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
 
 namespace evocpg::cli {
@@ -43,7 +43,7 @@ int worker_command(const WorkerArgs& args) {
   sigaddset(&stop_signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
-  dist::DdsWorkerOptions options;
+  dds::DdsWorkerOptions options;
   options.domain = args.domain;
   options.slots = args.slots;
   options.threads = args.threads;
@@ -51,7 +51,7 @@ int worker_command(const WorkerArgs& args) {
     if (!std::filesystem::is_regular_file(args.dds_config)) {
       throw UsageError("--dds-config " + args.dds_config + ": no such file");
     }
-    options.dds_config = dist::cyclone_config_of_file(args.dds_config);
+    options.dds_config = dds::cyclone_config_of_file(args.dds_config);
   }
   if (!args.security.empty()) {
     if (!std::filesystem::is_directory(args.security)) {
@@ -59,7 +59,7 @@ int worker_command(const WorkerArgs& args) {
     }
     options.security = std::filesystem::absolute(args.security);
   }
-  dist::DdsWorker worker(options, evocpg_schema(), [](const config::Config& config) {
+  dds::DdsWorker worker(options, evocpg_schema(), [](const config::Config& config) {
     return make_problem(config).objective;
   });
   std::jthread signal_waiter([&worker, stop_signals] {

@@ -7,8 +7,8 @@
 #include "core/config/config.hpp"
 #include "core/eval/local_evaluator.hpp"
 #include "core/json/json_number.hpp"
-#include "experiments/evocpg_schema.hpp"
-#include "experiments/run/generation_loop.hpp"
+#include "run/evocpg_schema.hpp"
+#include "run/generation_loop.hpp"
 #include "objectives/problem.hpp"
 #include "optimizers/optimizer_registry.hpp"
 

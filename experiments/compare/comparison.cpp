@@ -13,7 +13,7 @@
 #include "experiments/compare/compared_run.hpp"
 #include "experiments/compare/comparison_plan.hpp"
 #include "experiments/compare/comparison_report.hpp"
-#include "experiments/usage_error.hpp"
+#include "run/usage_error.hpp"
 
 namespace evocpg::compare {
 

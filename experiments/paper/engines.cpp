@@ -5,7 +5,7 @@
 
 #include <array>
 
-#include "experiments/csv_writer.hpp"
+#include "run/csv_writer.hpp"
 #include "experiments/paper/paper_experiment.hpp"
 #include "experiments/paper/walk_summary.hpp"
 

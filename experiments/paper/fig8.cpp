@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "experiments/csv_writer.hpp"
+#include "run/csv_writer.hpp"
 #include "experiments/paper/paper_experiment.hpp"
 #include "experiments/paper/walk_summary.hpp"
 

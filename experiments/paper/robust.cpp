@@ -16,7 +16,7 @@
 #include <set>
 
 #include "experiments/atomic_file.hpp"
-#include "experiments/csv_writer.hpp"
+#include "run/csv_writer.hpp"
 #include "experiments/paper/paper_experiment.hpp"
 #include "objectives/f2_objective.hpp"
 

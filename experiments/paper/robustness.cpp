@@ -9,7 +9,7 @@
 
 #include "core/eval/random.hpp"
 #include "core/eval/seeding.hpp"
-#include "experiments/csv_writer.hpp"
+#include "run/csv_writer.hpp"
 #include "experiments/paper/paper_experiment.hpp"
 
 namespace evocpg::paper {

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "core/eval/local_evaluator.hpp"
-#include "experiments/csv_writer.hpp"
+#include "run/csv_writer.hpp"
 #include "experiments/paper/paper_experiment.hpp"
 #include "objectives/problem.hpp"
 #include "optimizers/optimizer_registry.hpp"

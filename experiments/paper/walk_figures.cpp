@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "experiments/csv_writer.hpp"
+#include "run/csv_writer.hpp"
 #include "experiments/paper/paper_experiment.hpp"
 #include "experiments/paper/walk_summary.hpp"
 

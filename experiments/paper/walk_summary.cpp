@@ -1,6 +1,6 @@
 #include "experiments/paper/walk_summary.hpp"
 
-#include "experiments/csv_writer.hpp"
+#include "run/csv_writer.hpp"
 
 namespace evocpg::paper {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/csv_reader.hpp"
+#include "run/csv_reader.hpp"
 #include "tests/cli/command_output.hpp"
 #include "tests/store/cli_fixture.hpp"
 

@@ -8,7 +8,7 @@
 
 #include "core/config/config_error.hpp"
 #include "core/config/sweep_expansion.hpp"
-#include "experiments/evocpg_schema.hpp"
+#include "run/evocpg_schema.hpp"
 
 namespace evocpg::config {
 namespace {

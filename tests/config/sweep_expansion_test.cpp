@@ -9,7 +9,7 @@
 
 #include "core/config/config.hpp"
 #include "core/config/config_error.hpp"
-#include "experiments/evocpg_schema.hpp"
+#include "run/evocpg_schema.hpp"
 
 namespace evocpg::config {
 namespace {

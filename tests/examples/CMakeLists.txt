@@ -1,5 +1,5 @@
 # The example's DDS half needs a build with Cyclone DDS, as every distributed test does.
-if(TARGET evocpg_dist)
+if(TARGET evocpg_dds)
   evocpg_add_test(sphere_objective_tests SOURCES sphere_objective_test.cpp
                   LIBS evocpg_store_test_support LABEL integration)
   add_dependencies(sphere_objective_tests evocpg evocpg-sphere)

@@ -1,5 +1,5 @@
 // The time left of a run, as the progress line of `run` and `evocpg status` show it.
-#include "experiments/run/eta.hpp"
+#include "run/eta.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/eval/local_evaluator.hpp"
-#include "experiments/run/progress.hpp"
+#include "run/progress.hpp"
 #include "objectives/dejong.hpp"
 
 namespace evocpg {

@@ -14,7 +14,7 @@
 #include "core/store/run_reader.hpp"
 #include "core/store/sqlite_run_store.hpp"
 #include "core/store/store_schema.hpp"
-#include "experiments/evocpg_schema.hpp"
+#include "run/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
 #include "optimizers/optimizer_registry.hpp"
 #include "tests/fuzz/scratch_directory.hpp"

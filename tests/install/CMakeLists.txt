@@ -1,7 +1,7 @@
 # What is installed, alone: `cmake --install` with the example built against it, and the
 # Debian package. Label `install`: they install the Release tree, so the checking builds
 # (whose programs need their sanitizer runtimes) leave them out.
-if(EVOCPG_SANITIZE OR NOT TARGET evocpg_dist OR NOT EVOCPG_EXAMPLES)
+if(EVOCPG_SANITIZE OR NOT TARGET evocpg_dds OR NOT EVOCPG_EXAMPLES)
   return()
 endif()
 foreach(mode install package)

@@ -11,7 +11,7 @@
 #include "core/config/config_error.hpp"
 #include "core/eval/local_evaluator.hpp"
 #include "core/eval/part_evaluator.hpp"
-#include "experiments/evocpg_schema.hpp"
+#include "run/evocpg_schema.hpp"
 #include "objectives/f2_objective.hpp"
 
 namespace evocpg {

@@ -10,7 +10,7 @@
 #include "core/config/config.hpp"
 #include "core/config/config_error.hpp"
 #include "core/eval/seeding.hpp"
-#include "experiments/evocpg_schema.hpp"
+#include "run/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
 
 namespace evocpg {

@@ -7,7 +7,7 @@
 
 #include "core/config/config_error.hpp"
 #include "cpg/f1.hpp"
-#include "experiments/evocpg_schema.hpp"
+#include "run/evocpg_schema.hpp"
 #include "objectives/f1_objective.hpp"
 #include "objectives/problem.hpp"
 

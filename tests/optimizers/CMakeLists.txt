@@ -11,4 +11,4 @@ evocpg_add_test(optimizers_polished_qea_test SOURCES polished_qea_test.cpp
 evocpg_add_test(optimizers_pagmo_optimizer_test SOURCES pagmo_optimizer_test.cpp
                 LIBS evocpg_optimizers evocpg_objectives Pagmo::pagmo)
 evocpg_add_test(optimizers_registry_test SOURCES optimizer_registry_test.cpp
-                LIBS evocpg_experiments)
+                LIBS evocpg_run)

@@ -7,7 +7,7 @@
 
 #include "core/config/key_declarations.hpp"
 #include "core/optimize/incumbent.hpp"
-#include "experiments/evocpg_schema.hpp"
+#include "run/evocpg_schema.hpp"
 
 namespace evocpg {
 namespace {

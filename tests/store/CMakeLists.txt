@@ -1,7 +1,7 @@
 # Helpers for tests that run evocpg and compare what its run stores hold.
 add_library(evocpg_store_test_support STATIC command.cpp interrupted_run.cpp run_history.cpp
                                              store_files.cpp)
-target_link_libraries(evocpg_store_test_support PUBLIC evocpg_experiments SQLite::SQLite3 GTest::gtest
+target_link_libraries(evocpg_store_test_support PUBLIC evocpg_run SQLite::SQLite3 GTest::gtest
                       PRIVATE evocpg_warnings evocpg_fp)
 target_compile_definitions(evocpg_store_test_support PRIVATE
   EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -15,7 +15,7 @@
 #include "core/store/sqlite_database.hpp"
 #include "core/store/sqlite_statement.hpp"
 #include "core/store/store_schema.hpp"
-#include "experiments/evocpg_schema.hpp"
+#include "run/evocpg_schema.hpp"
 #include "tests/store/cli_fixture.hpp"
 #include "tests/store/command.hpp"
 #include "tests/store/interrupted_run.hpp"

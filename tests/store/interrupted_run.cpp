@@ -2,7 +2,7 @@
 
 #include "core/eval/local_evaluator.hpp"
 #include "core/store/sqlite_run_store.hpp"
-#include "experiments/run/optimization_run.hpp"
+#include "run/optimization_run.hpp"
 #include "objectives/problem.hpp"
 #include "optimizers/optimizer_registry.hpp"
 

@@ -13,7 +13,7 @@
 #include "core/store/run_reader.hpp"
 #include "core/store/sqlite_run_store.hpp"
 #include "core/store/store_schema.hpp"
-#include "experiments/evocpg_schema.hpp"
+#include "run/evocpg_schema.hpp"
 #include "tests/store/command.hpp"
 #include "tests/store/store_files.hpp"
 

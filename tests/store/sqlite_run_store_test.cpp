@@ -19,7 +19,7 @@
 #include "core/store/bad_store_error.hpp"
 #include "core/store/run_reader.hpp"
 #include "core/store/store_schema.hpp"
-#include "experiments/evocpg_schema.hpp"
+#include "run/evocpg_schema.hpp"
 #include "tests/store/command.hpp"
 #include "tests/store/run_history.hpp"
 #include "tests/store/store_files.hpp"

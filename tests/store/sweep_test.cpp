@@ -11,7 +11,7 @@
 #include "core/config/config.hpp"
 #include "core/config/sweep_expansion.hpp"
 #include "core/store/run_reader.hpp"
-#include "experiments/evocpg_schema.hpp"
+#include "run/evocpg_schema.hpp"
 #include "tests/store/command.hpp"
 #include "tests/store/run_history.hpp"
 
