@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "core/config/config.hpp"
-#include "run/evocpg_schema.hpp"
 #include "objectives/walk_spec.hpp"
+#include "run/evocpg_schema.hpp"
 
 namespace {
 

@@ -7,9 +7,9 @@
 
 #include "core/config/config.hpp"
 #include "core/eval/local_evaluator.hpp"
-#include "run/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
 #include "optimizers/optimizer_registry.hpp"
+#include "run/evocpg_schema.hpp"
 
 namespace {
 

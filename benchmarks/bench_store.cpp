@@ -8,9 +8,9 @@
 #include "core/config/config.hpp"
 #include "core/store/sqlite_run_store.hpp"
 #include "core/store/store_schema.hpp"
-#include "run/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
 #include "optimizers/optimizer_registry.hpp"
+#include "run/evocpg_schema.hpp"
 
 namespace {
 

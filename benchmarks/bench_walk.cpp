@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "core/config/config.hpp"
-#include "run/evocpg_schema.hpp"
 #include "objectives/f2_objective.hpp"
+#include "run/evocpg_schema.hpp"
 #include "sim/mujoco_compiled_model.hpp"
 
 namespace {

@@ -28,8 +28,8 @@
 
 #include "core/dds/dds_evaluator.hpp"
 #include "core/dds/security_authority.hpp"
-#include "run/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
+#include "run/evocpg_schema.hpp"
 #include "tests/dds/dds_test_support.hpp"
 
 namespace {

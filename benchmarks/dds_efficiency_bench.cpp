@@ -21,8 +21,8 @@
 
 #include "core/dds/dds_evaluator.hpp"
 #include "core/eval/local_evaluator.hpp"
-#include "run/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
+#include "run/evocpg_schema.hpp"
 #include "tests/dds/dds_test_support.hpp"
 
 namespace {

@@ -89,10 +89,10 @@ namespace {
 void check_security(const dds::DdsEvaluatorOptions& options, int spawn) {
   if (options.security.empty()) return;
   dds::check_security_files(dds::security_files(options.security, dds::SecurityRole::master),
-                             options.domain);
+                            options.domain);
   if (spawn == 0) return;
   dds::check_security_files(dds::security_files(options.security, dds::SecurityRole::worker),
-                             options.domain);
+                            options.domain);
 }
 
 // The children find the master through the same Cyclone configuration.
@@ -178,7 +178,7 @@ std::unique_ptr<Evaluator> EvaluatorProvider::make_whole(const config::Config& c
   options.verifier = problem.objective.get();
   // A run on another domain, configuration or lease than the first has a pool of its own.
   return std::make_unique<dds::DdsEvaluator>(config, problem.objective->failure_fitness(), options,
-                                              pool_ && pool_->serves(options) ? pool_ : nullptr);
+                                             pool_ && pool_->serves(options) ? pool_ : nullptr);
 #else
   throw built_without_dds(config);
 #endif

@@ -48,7 +48,7 @@ class EvaluatorProvider {
 
   int jobs_;
   int capacity_ = 1;
-  std::shared_ptr<EvaluationThreads> threads_;           // the local evaluator's, made on first use
+  std::shared_ptr<EvaluationThreads> threads_;          // the local evaluator's, made on first use
   std::unique_ptr<dds::LocalWorkerProcesses> spawned_;  // only in a build with DDS
   std::shared_ptr<dds::DdsPool> pool_;                  // for the runs whose options it serves
 };

@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "core/config/key_declarations.hpp"
-#include "run/evaluator_provider.hpp"
-#include "run/walk_trace_files.hpp"
 #include "objectives/objective_registry.hpp"
 #include "optimizers/optimizer_registry.hpp"
+#include "run/evaluator_provider.hpp"
+#include "run/walk_trace_files.hpp"
 
 namespace evocpg {
 

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <map>
 
-#include "run/walk_trace_files.hpp"
 #include "objectives/objective_registry.hpp"
 #include "objectives/problem.hpp"
 #include "optimizers/optimizer_registry.hpp"
+#include "run/walk_trace_files.hpp"
 
 namespace evocpg {
 

@@ -7,8 +7,8 @@
 #include "core/eval/evaluator.hpp"
 #include "core/optimize/optimizer.hpp"
 #include "core/store/run_store.hpp"
-#include "run/generation_loop.hpp"
 #include "objectives/problem.hpp"
+#include "run/generation_loop.hpp"
 
 namespace evocpg {
 

@@ -5,12 +5,12 @@
 #include <cstdio>
 #include <vector>
 
-#include "run/optimization_run.hpp"
-#include "run/progress.hpp"
-#include "run/stop_signal.hpp"
 #include "objectives/objective_registry.hpp"
 #include "objectives/problem.hpp"
 #include "optimizers/optimizer_registry.hpp"
+#include "run/optimization_run.hpp"
+#include "run/progress.hpp"
+#include "run/stop_signal.hpp"
 
 namespace evocpg {
 

@@ -7,11 +7,11 @@
 #include "core/store/run_lock.hpp"
 #include "core/store/run_reader.hpp"
 #include "core/store/store_schema.hpp"
-#include "run/csv_reader.hpp"
-#include "run/evocpg_schema.hpp"
-#include "run/eta.hpp"
-#include "run/usage_error.hpp"
 #include "optimizers/optimizer_registry.hpp"
+#include "run/csv_reader.hpp"
+#include "run/eta.hpp"
+#include "run/evocpg_schema.hpp"
+#include "run/usage_error.hpp"
 
 namespace evocpg {
 

@@ -4,9 +4,9 @@
 
 #include "core/eval/seeding.hpp"
 #include "core/store/run_reader.hpp"
+#include "objectives/problem.hpp"
 #include "run/evocpg_schema.hpp"
 #include "run/usage_error.hpp"
-#include "objectives/problem.hpp"
 
 namespace evocpg {
 
@@ -38,8 +38,7 @@ StoredCandidate candidate_of(const store::EvaluationRecord& e) {
 }  // namespace
 
 StoredCandidate find_stored_candidate(const std::filesystem::path& run_directory,
-                                      const config::Config& config,
-                                      const CandidateChoice& choice) {
+                                      const config::Config& config, const CandidateChoice& choice) {
   const bool minimize = make_problem(config).minimize;
   std::optional<StoredCandidate> found;
   std::optional<StoredCandidate> best_evaluated;  // in case the run's best is no evaluation

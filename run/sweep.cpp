@@ -9,15 +9,15 @@
 #include "core/store/run_reader.hpp"
 #include "core/store/sqlite_run_store.hpp"
 #include "core/store/store_schema.hpp"
-#include "run/csv_writer.hpp"
+#include "objectives/problem.hpp"
+#include "optimizers/optimizer_registry.hpp"
 #include "run/concurrent_runs.hpp"
-#include "run/key_use.hpp"
+#include "run/csv_writer.hpp"
 #include "run/evaluator_provider.hpp"
+#include "run/key_use.hpp"
 #include "run/run_execution.hpp"
 #include "run/stop_signal.hpp"
 #include "run/usage_error.hpp"
-#include "objectives/problem.hpp"
-#include "optimizers/optimizer_registry.hpp"
 
 namespace evocpg {
 

@@ -48,8 +48,8 @@ void declare(CLI::App& app, Subcommands& s) {
   // The package version; the build id is what a worker announces, and only hosts of one build
   // share a run.
 #ifdef EVOCPG_WITH_DDS
-  app.set_version_flag(
-      "--version", fmt::format("evocpg {}\nbuild {}", EVOCPG_PACKAGE_VERSION, dds::build_id()));
+  app.set_version_flag("--version",
+                       fmt::format("evocpg {}\nbuild {}", EVOCPG_PACKAGE_VERSION, dds::build_id()));
 #else
   app.set_version_flag("--version", fmt::format("evocpg {}", EVOCPG_PACKAGE_VERSION));
 #endif

@@ -11,12 +11,12 @@
 #include "core/config/schema_reference.hpp"
 #include "core/config/sweep_expansion.hpp"
 #include "experiments/cli/commands.hpp"
-#include "run/evocpg_schema.hpp"
-#include "run/key_use.hpp"
-#include "run/evaluator_provider.hpp"
-#include "run/usage_error.hpp"
 #include "objectives/problem.hpp"
 #include "optimizers/optimizer_registry.hpp"
+#include "run/evaluator_provider.hpp"
+#include "run/evocpg_schema.hpp"
+#include "run/key_use.hpp"
+#include "run/usage_error.hpp"
 
 namespace evocpg::cli {
 

@@ -9,8 +9,8 @@
 #include "core/eval/seeding.hpp"
 #include "core/store/run_store.hpp"
 #include "experiments/cli/commands.hpp"
-#include "run/key_use.hpp"
 #include "objectives/problem.hpp"
+#include "run/key_use.hpp"
 
 namespace evocpg::cli {
 

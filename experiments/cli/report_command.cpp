@@ -14,8 +14,8 @@
 #include "core/data/data_directory.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/report_data.hpp"
-#include "run/stop_signal.hpp"
 #include "experiments/script_process.hpp"
+#include "run/stop_signal.hpp"
 
 namespace evocpg::cli {
 

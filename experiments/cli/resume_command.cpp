@@ -8,12 +8,12 @@
 #include "core/store/run_reader.hpp"
 #include "core/store/sqlite_run_store.hpp"
 #include "experiments/cli/commands.hpp"
-#include "run/evocpg_schema.hpp"
+#include "optimizers/optimizer_registry.hpp"
 #include "run/evaluator_provider.hpp"
+#include "run/evocpg_schema.hpp"
 #include "run/run_execution.hpp"
 #include "run/stop_signal.hpp"
 #include "run/usage_error.hpp"
-#include "optimizers/optimizer_registry.hpp"
 
 namespace evocpg::cli {
 

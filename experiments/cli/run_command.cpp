@@ -6,9 +6,9 @@
 #include "core/store/sqlite_run_store.hpp"
 #include "core/store/store_schema.hpp"
 #include "experiments/cli/commands.hpp"
+#include "run/evaluator_provider.hpp"
 #include "run/evocpg_schema.hpp"
 #include "run/key_use.hpp"
-#include "run/evaluator_provider.hpp"
 #include "run/run_execution.hpp"
 #include "run/stop_signal.hpp"
 

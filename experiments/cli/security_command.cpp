@@ -114,8 +114,7 @@ int security_command(const SecurityArgs& args) {
   }
   if (args.name == "issue") {
     try {
-      dds::issue_identity(args.directory, role_named(args.role), args.identity, args.out,
-                           validity);
+      dds::issue_identity(args.directory, role_named(args.role), args.identity, args.out, validity);
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }

@@ -5,9 +5,9 @@
 #include "core/config/config.hpp"
 #include "cpg/cpg_trace.hpp"
 #include "experiments/cli/commands.hpp"
+#include "objectives/walk_spec.hpp"
 #include "run/key_use.hpp"
 #include "run/walk_trace_files.hpp"
-#include "objectives/walk_spec.hpp"
 
 namespace evocpg::cli {
 

@@ -7,8 +7,8 @@
 #include "core/dds/cyclone_config.hpp"
 #include "core/dds/dds_worker.hpp"
 #include "experiments/cli/commands.hpp"
-#include "run/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
+#include "run/evocpg_schema.hpp"
 
 namespace evocpg::cli {
 

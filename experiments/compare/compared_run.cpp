@@ -7,10 +7,10 @@
 #include "core/config/config.hpp"
 #include "core/eval/local_evaluator.hpp"
 #include "core/json/json_number.hpp"
-#include "run/evocpg_schema.hpp"
-#include "run/generation_loop.hpp"
 #include "objectives/problem.hpp"
 #include "optimizers/optimizer_registry.hpp"
+#include "run/evocpg_schema.hpp"
+#include "run/generation_loop.hpp"
 
 namespace evocpg::compare {
 

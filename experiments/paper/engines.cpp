@@ -5,9 +5,9 @@
 
 #include <array>
 
-#include "run/csv_writer.hpp"
 #include "experiments/paper/paper_experiment.hpp"
 #include "experiments/paper/walk_summary.hpp"
+#include "run/csv_writer.hpp"
 
 namespace evocpg::paper {
 

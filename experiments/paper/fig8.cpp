@@ -6,9 +6,9 @@
 #include <cmath>
 #include <numeric>
 
-#include "run/csv_writer.hpp"
 #include "experiments/paper/paper_experiment.hpp"
 #include "experiments/paper/walk_summary.hpp"
+#include "run/csv_writer.hpp"
 
 namespace evocpg::paper {
 

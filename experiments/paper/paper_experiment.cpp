@@ -11,15 +11,15 @@
 #include "core/store/sqlite_run_store.hpp"
 #include "core/store/store_schema.hpp"
 #include "experiments/atomic_file.hpp"
-#include "run/evocpg_schema.hpp"
-#include "run/concurrent_runs.hpp"
-#include "run/evaluator_provider.hpp"
-#include "run/run_execution.hpp"
-#include "run/stop_signal.hpp"
 #include "experiments/script_process.hpp"
-#include "run/walk_trace_files.hpp"
 #include "objectives/f2_objective.hpp"
 #include "optimizers/optimizer_registry.hpp"
+#include "run/concurrent_runs.hpp"
+#include "run/evaluator_provider.hpp"
+#include "run/evocpg_schema.hpp"
+#include "run/run_execution.hpp"
+#include "run/stop_signal.hpp"
+#include "run/walk_trace_files.hpp"
 
 namespace evocpg::paper {
 

@@ -16,9 +16,9 @@
 #include <set>
 
 #include "experiments/atomic_file.hpp"
-#include "run/csv_writer.hpp"
 #include "experiments/paper/paper_experiment.hpp"
 #include "objectives/f2_objective.hpp"
+#include "run/csv_writer.hpp"
 
 namespace evocpg::paper {
 

@@ -9,8 +9,8 @@
 
 #include "core/eval/random.hpp"
 #include "core/eval/seeding.hpp"
-#include "run/csv_writer.hpp"
 #include "experiments/paper/paper_experiment.hpp"
+#include "run/csv_writer.hpp"
 
 namespace evocpg::paper {
 

@@ -5,10 +5,10 @@
 #include <cmath>
 
 #include "core/eval/local_evaluator.hpp"
-#include "run/csv_writer.hpp"
 #include "experiments/paper/paper_experiment.hpp"
 #include "objectives/problem.hpp"
 #include "optimizers/optimizer_registry.hpp"
+#include "run/csv_writer.hpp"
 
 namespace evocpg::paper {
 

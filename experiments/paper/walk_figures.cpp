@@ -4,9 +4,9 @@
 
 #include <algorithm>
 
-#include "run/csv_writer.hpp"
 #include "experiments/paper/paper_experiment.hpp"
 #include "experiments/paper/walk_summary.hpp"
+#include "run/csv_writer.hpp"
 
 namespace evocpg::paper {
 

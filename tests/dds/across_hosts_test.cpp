@@ -257,7 +257,7 @@ TEST_F(AcrossHosts, CuttingAWorkersLinkRequeuesItsTasksAndLeavesTheResultUnchang
         }
       };
       dds::DdsEvaluator evaluator(config, make_problem(config).objective->failure_fitness(),
-                                   options);
+                                  options);
       for (const std::vector<Task>& batch : batches)
         results.push_back(evaluator.evaluate(batch, Cancellation::never()));
     } catch (const std::exception& e) {

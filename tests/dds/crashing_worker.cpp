@@ -13,8 +13,8 @@
 #include <thread>
 
 #include "core/dds/dds_worker.hpp"
-#include "run/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
+#include "run/evocpg_schema.hpp"
 #include "tests/dds/crash_marker.hpp"
 #include "tests/dds/sigterm.hpp"
 
@@ -58,10 +58,10 @@ int main(int argc, char** argv) {
     if (flag == "--corrupt") corrupt = std::string(argv[i + 1]) == "1";
   }
   evocpg::dds::DdsWorker worker(options, evocpg::evocpg_schema(),
-                                 [slowness, corrupt](const evocpg::config::Config& config) {
-                                   return std::make_unique<CrashingObjective>(
-                                       evocpg::make_problem(config).objective, slowness, corrupt);
-                                 });
+                                [slowness, corrupt](const evocpg::config::Config& config) {
+                                  return std::make_unique<CrashingObjective>(
+                                      evocpg::make_problem(config).objective, slowness, corrupt);
+                                });
   std::jthread waiter([&worker, stop_signals] {
     int signal = 0;
     sigwait(&stop_signals, &signal);

@@ -21,8 +21,8 @@
 
 #include "core/eval/local_evaluator.hpp"
 #include "core/eval/seeding.hpp"
-#include "run/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
+#include "run/evocpg_schema.hpp"
 
 extern char** environ;
 

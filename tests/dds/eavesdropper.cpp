@@ -60,8 +60,7 @@ int main(int argc, char** argv) {
   const dds::Entity task_reader = dds::create_queue_reader(workers.get(), topics.task.get());
   const dds::Entity run_reader =
       dds::create_state_reader(announcements.get(), topics.announcement.get());
-  const dds::Entity pool_reader =
-      dds::create_state_reader(announcements.get(), topics.pool.get());
+  const dds::Entity pool_reader = dds::create_state_reader(announcements.get(), topics.pool.get());
   // A worker's permissions do not let it read results; without a certificate it may try.
   dds::Entity pools;
   dds::Entity result_reader;
@@ -91,24 +90,24 @@ int main(int argc, char** argv) {
           forged_publisher = dds::create_publisher(me, dds::pool_partition(pool.pool_id));
           forged_writer = dds::create_queue_writer(forged_publisher.get(), topics.result.get());
         });
-    dds::take_all<evocpg_dds_Task>(
-        task_reader.get(), [&](const evocpg_dds_Task& task, const dds_sample_info_t& info) {
-          if (!info.valid_data) return;
-          ++tasks;
-          if (forged_writer) {
-            forge(forged_writer.get(), task);
-            ++forged;
-          }
-        });
+    dds::take_all<evocpg_dds_Task>(task_reader.get(),
+                                   [&](const evocpg_dds_Task& task, const dds_sample_info_t& info) {
+                                     if (!info.valid_data) return;
+                                     ++tasks;
+                                     if (forged_writer) {
+                                       forge(forged_writer.get(), task);
+                                       ++forged;
+                                     }
+                                   });
     dds::take_all<evocpg_dds_RunAnnouncement>(run_reader.get(),
-                                               [&](const auto&, const dds_sample_info_t& info) {
-                                                 if (info.valid_data) ++runs;
-                                               });
+                                              [&](const auto&, const dds_sample_info_t& info) {
+                                                if (info.valid_data) ++runs;
+                                              });
     if (result_reader) {
       dds::take_all<evocpg_dds_Result>(result_reader.get(),
-                                        [&](const auto&, const dds_sample_info_t& info) {
-                                          if (info.valid_data) ++results;
-                                        });
+                                       [&](const auto&, const dds_sample_info_t& info) {
+                                         if (info.valid_data) ++results;
+                                       });
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }

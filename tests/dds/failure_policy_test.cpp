@@ -349,9 +349,9 @@ TEST_F(FailurePolicy, WorkerJoiningMidGenerationGetsWorkWithinOneSecond) {
   const Clock::time_point give_up = Clock::now() + std::chrono::minutes(2);
   for (int generation = 0; !first_task_of_late && Clock::now() < give_up; ++generation) {
     const std::vector<Task> tasks = spread_tasks(config, 200, generation);
-    EXPECT_EQ(differences(local_results(config, tasks),
-                          evaluator.evaluate(tasks, Cancellation::never())),
-              "");
+    EXPECT_EQ(
+        differences(local_results(config, tasks), evaluator.evaluate(tasks, Cancellation::never())),
+        "");
   }
   ASSERT_TRUE(first_task_of_late.has_value()) << "the late worker never got a task";
   ASSERT_TRUE(late_joined.has_value());

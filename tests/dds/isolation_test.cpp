@@ -71,8 +71,7 @@ TEST_F(Isolation, RunsOfOnePoolShareItsWorkersAndStayApart) {
   options.min_workers = 2;
   const auto pool = std::make_shared<dds::DdsPool>(options);
   dds::DdsEvaluator run_a(f1, make_problem(f1).objective->failure_fitness(), options, pool);
-  dds::DdsEvaluator run_b(dejong, make_problem(dejong).objective->failure_fitness(), options,
-                           pool);
+  dds::DdsEvaluator run_b(dejong, make_problem(dejong).objective->failure_fitness(), options, pool);
   ASSERT_NE(run_a.run_id(), run_b.run_id());
   ASSERT_EQ(run_a.pool_id(), run_b.pool_id());
   ChildProcess w1 = start_worker(domain_, log("w1"));
@@ -110,9 +109,9 @@ TEST_F(Isolation, WorkerOfAnotherBuildOrProtocolIsRefusedAndNeverFed) {
 
   Impostor impostor(domain_);
   dds::Entity publisher = dds::create_publisher(impostor.participant.participant.get(),
-                                                  dds::pool_partition(evaluator.pool_id()));
-  dds::Entity writer = dds::create_state_writer(
-      publisher.get(), impostor.topics.worker_state.get(), std::chrono::seconds(1), false);
+                                                dds::pool_partition(evaluator.pool_id()));
+  dds::Entity writer = dds::create_state_writer(publisher.get(), impostor.topics.worker_state.get(),
+                                                std::chrono::seconds(1), false);
   std::string other_build = "evocpg-0.0.0-another-build";
   std::string host = "impostor-host";
   std::string build_id(dds::build_id());
@@ -168,9 +167,9 @@ TEST_F(Isolation, WorkerRefusesAPoolOfAnotherBuildAndARunWhoseConfigHashItCannot
   dds::Entity publisher =
       dds::create_publisher(master.participant.participant.get(), dds::discovery_partition());
   dds::Entity writer = dds::create_state_writer(publisher.get(), master.topics.announcement.get(),
-                                                  std::chrono::nanoseconds(0), true);
+                                                std::chrono::nanoseconds(0), true);
   dds::Entity pool_writer = dds::create_state_writer(publisher.get(), master.topics.pool.get(),
-                                                       std::chrono::nanoseconds(0), true);
+                                                     std::chrono::nanoseconds(0), true);
   std::string pool_id = "impostor-pool";
   std::string build_id(dds::build_id());
   evocpg_dds_PoolAnnouncement pool{};

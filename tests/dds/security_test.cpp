@@ -257,7 +257,7 @@ TEST_F(Security, UnusableFilesAreNamedAndRefusedWithExit2) {
          }
          const auto now = std::chrono::system_clock::now();
          dds::issue_identity(set, SecurityRole::worker, "late", copy,
-                              {now - std::chrono::hours(72), now - std::chrono::hours(48)});
+                             {now - std::chrono::hours(72), now - std::chrono::hours(48)});
        },
        "worker/cert.pem", "expired", domain_},
       {"key-of-another-certificate",

@@ -17,8 +17,8 @@
 #include "core/eval/local_evaluator.hpp"
 #include "core/store/run_reader.hpp"
 #include "core/store/store_schema.hpp"
-#include "run/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
+#include "run/evocpg_schema.hpp"
 #include "tests/dds/dds_test_support.hpp"
 #include "tests/store/run_history.hpp"
 

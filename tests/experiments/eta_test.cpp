@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "core/eval/local_evaluator.hpp"
-#include "run/progress.hpp"
 #include "objectives/dejong.hpp"
+#include "run/progress.hpp"
 
 namespace evocpg {
 namespace {

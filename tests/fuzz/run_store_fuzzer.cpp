@@ -14,9 +14,9 @@
 #include "core/store/run_reader.hpp"
 #include "core/store/sqlite_run_store.hpp"
 #include "core/store/store_schema.hpp"
-#include "run/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
 #include "optimizers/optimizer_registry.hpp"
+#include "run/evocpg_schema.hpp"
 #include "tests/fuzz/scratch_directory.hpp"
 
 namespace {

@@ -11,8 +11,8 @@
 #include "core/config/config_error.hpp"
 #include "core/eval/local_evaluator.hpp"
 #include "core/eval/part_evaluator.hpp"
-#include "run/evocpg_schema.hpp"
 #include "objectives/f2_objective.hpp"
+#include "run/evocpg_schema.hpp"
 
 namespace evocpg {
 namespace {

@@ -10,8 +10,8 @@
 #include "core/config/config.hpp"
 #include "core/config/config_error.hpp"
 #include "core/eval/seeding.hpp"
-#include "run/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
+#include "run/evocpg_schema.hpp"
 
 namespace evocpg {
 namespace {

@@ -7,9 +7,9 @@
 
 #include "core/config/config_error.hpp"
 #include "cpg/f1.hpp"
-#include "run/evocpg_schema.hpp"
 #include "objectives/f1_objective.hpp"
 #include "objectives/problem.hpp"
+#include "run/evocpg_schema.hpp"
 
 namespace evocpg {
 namespace {

@@ -2,9 +2,9 @@
 
 #include "core/eval/local_evaluator.hpp"
 #include "core/store/sqlite_run_store.hpp"
-#include "run/optimization_run.hpp"
 #include "objectives/problem.hpp"
 #include "optimizers/optimizer_registry.hpp"
+#include "run/optimization_run.hpp"
 
 namespace evocpg::testing {
 

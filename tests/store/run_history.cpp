@@ -10,9 +10,9 @@
 #include "core/json/json_number.hpp"
 #include "core/store/run_reader.hpp"
 #include "core/store/store_schema.hpp"
-#include "run/evocpg_schema.hpp"
 #include "objectives/problem.hpp"
 #include "optimizers/optimizer_registry.hpp"
+#include "run/evocpg_schema.hpp"
 
 namespace evocpg::testing {
 
