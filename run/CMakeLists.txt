@@ -6,6 +6,7 @@ add_library(evocpg_run
   csv_writer.cpp
   eta.cpp
   evaluator_provider.cpp
+  evaluator_settings.cpp
   evocpg_schema.cpp
   generation_loop.cpp
   key_use.cpp

@@ -16,10 +16,6 @@ class DdsPool;
 class LocalWorkerProcesses;
 }  // namespace dds
 
-// The config keys of the evaluators (evaluator.*): where candidates are evaluated, never
-// what they evaluate to.
-std::vector<config::FieldSpec> evaluator_keys();
-
 // Makes the evaluator each run of a command uses, as evaluator.kind says, and owns what the
 // runs share, so that the runs of a sweep or an experiment, one after another or at once,
 // use one pool: the local evaluator's threads, or one DDS pool (its workers join once for all
@@ -46,7 +42,7 @@ class EvaluatorProvider {
   // One task a candidate; make() splits the candidates of an objective of several parts.
   std::unique_ptr<Evaluator> make_whole(const config::Config& config, const Problem& problem) const;
 
-  int jobs_;
+  int jobs_ = 0;
   int capacity_ = 1;
   std::shared_ptr<EvaluationThreads> threads_;          // the local evaluator's, made on first use
   std::unique_ptr<dds::LocalWorkerProcesses> spawned_;  // only in a build with DDS

@@ -8,7 +8,7 @@
 #include "core/config/key_declarations.hpp"
 #include "objectives/objective_registry.hpp"
 #include "optimizers/optimizer_registry.hpp"
-#include "run/evaluator_provider.hpp"
+#include "run/evaluator_settings.hpp"
 #include "run/walk_trace_files.hpp"
 
 namespace evocpg {

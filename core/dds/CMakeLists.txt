@@ -36,7 +36,6 @@ add_library(evocpg_dds
   cyclone_config.cpp
   cyclone_log.cpp
   dds_evaluator.cpp
-  dds_evaluator_options.cpp
   dds_event.cpp
   dds_pool.cpp
   discovery_report.cpp

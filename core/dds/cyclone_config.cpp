@@ -5,10 +5,6 @@
 
 namespace evocpg::dds {
 
-std::string cyclone_config_of_file(const std::filesystem::path& file) {
-  return "file://" + std::filesystem::absolute(file).string();
-}
-
 std::string describe_cyclone_config(const std::string& dds_config) {
   constexpr std::string_view file_scheme = "file://";
   if (dds_config.starts_with(file_scheme)) {

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "core/config/config.hpp"
-#include "core/dds/dds_evaluator_options.hpp"
 #include "core/dds/samples.hpp"
+#include "run/evaluator_settings.hpp"
 #include "run/evocpg_schema.hpp"
 
 namespace evocpg::dds {
@@ -52,17 +52,18 @@ TEST(Protocol, BuildIdNamesRevisionCompilerAndArchitecture) {
 }
 
 TEST(Protocol, OptionsComeFromEvaluatorKeys) {
-  const DdsEvaluatorOptions defaults =
-      DdsEvaluatorOptions::from_config(load("configs/paper/f1.yaml"));
+  const DdsPoolSettings defaults = evaluator_settings(load("configs/paper/f1.yaml")).dds;
   EXPECT_EQ(defaults.lease_s, 1.0);
   EXPECT_EQ(defaults.max_attempts, 3);
   EXPECT_EQ(defaults.min_workers, 1);
   EXPECT_TRUE(defaults.dds_config.empty());
-  const DdsEvaluatorOptions set = DdsEvaluatorOptions::from_config(load(
-      "configs/paper/f1.yaml",
-      {"evaluator.lease=0.25", "evaluator.max_attempts=5", "evaluator.min_workers=4",
-       "evaluator.domain=12",
-       "evaluator.dds_config=" + std::string(EVOCPG_SOURCE_DIR) + "/configs/dds/loopback.xml"}));
+  const DdsPoolSettings set =
+      evaluator_settings(
+          load("configs/paper/f1.yaml", {"evaluator.lease=0.25", "evaluator.max_attempts=5",
+                                         "evaluator.min_workers=4", "evaluator.domain=12",
+                                         "evaluator.dds_config=" + std::string(EVOCPG_SOURCE_DIR) +
+                                             "/configs/dds/loopback.xml"}))
+          .dds;
   EXPECT_EQ(set.lease_s, 0.25);
   EXPECT_EQ(set.max_attempts, 5);
   EXPECT_EQ(set.min_workers, 4);
