@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string_view>
 #include <vector>
 
@@ -38,9 +39,9 @@ std::vector<config::FieldSpec> walk_spec_keys();
 std::vector<config::CountLimit> walk_spec_count_limits();
 
 // Writes one optimised value into a spec: what a `parameters:` key becomes once, at load.
-using SpecSetter = void (*)(WalkSpec& spec, double value);
+using SpecSetter = std::function<void(WalkSpec& spec, double value)>;
 
-// The setter of a real-valued key of the spec's sections; nullptr for any other key.
+// The setter of a real-valued key of the spec's sections; empty for any other key.
 SpecSetter walk_spec_setter(std::string_view path);
 
 // The setters of the config's `parameters:`, in their order. Throws config::ConfigError at

@@ -29,12 +29,14 @@ class SectionTable {
   // direct one.
   template <class T>
   using Member = T& (*)(Section&);
+  // Writes an optimised value into the section: what a `parameters:` key becomes.
+  using Setter = std::function<void(Section&, double)>;
 
   SectionTable& real(std::string path, Member<double> member, std::optional<Bound> lo,
                      std::optional<Bound> hi, std::string unit, std::string doc) {
     add(declare::real(std::move(path), member(defaults_), lo, hi, std::move(unit), std::move(doc)),
         [member](const Config& c, const std::string& p, Section& s) { member(s) = c.real(p); });
-    entries_.back().real = member;
+    entries_.back().set = [member](Section& s, double value) { member(s) = value; };
     return *this;
   }
   // A real key that may be null (std::nullopt), its default.
@@ -46,11 +48,12 @@ class SectionTable {
         [member](const Config& c, const std::string& p, Section& s) {
           member(s) = c.optional_real(p);
         });
+    entries_.back().set = [member](Section& s, double value) { member(s) = value; };
     return *this;
   }
   template <class Int = int>
-  SectionTable& integer(std::string path, std::type_identity_t<Member<Int>> member, std::optional<Bound> lo,
-                        std::optional<Bound> hi, std::string doc) {
+  SectionTable& integer(std::string path, std::type_identity_t<Member<Int>> member,
+                        std::optional<Bound> lo, std::optional<Bound> hi, std::string doc) {
     add(declare::integer(std::move(path), static_cast<std::int64_t>(member(defaults_)), lo, hi,
                          std::move(doc)),
         [member](const Config& c, const std::string& p, Section& s) {
@@ -141,13 +144,13 @@ class SectionTable {
     }
     return start;
   }
-  // Where a real key's value goes, for `parameters:` (the optimiser sets it); nullptr for a key
-  // that is not a real key of this section.
-  Member<double> real_member(std::string_view path) const {
+  // The setter of a real key (nullable or not), for `parameters:`; empty for a key that is not
+  // a real key of this section.
+  Setter setter(std::string_view path) const {
     for (const Entry& entry : entries_) {
-      if (entry.real && entry.field.path == path) return entry.real;
+      if (entry.set && entry.field.path == path) return entry.set;
     }
-    return nullptr;
+    return {};
   }
 
  private:
@@ -155,11 +158,11 @@ class SectionTable {
   struct Entry {
     FieldSpec field;
     Reader read;
-    Member<double> real = nullptr;
+    Setter set;
   };
 
   void add(FieldSpec field, Reader read) {
-    entries_.push_back({std::move(field), std::move(read), nullptr});
+    entries_.push_back({std::move(field), std::move(read), {}});
   }
   Entry& last() {
     if (entries_.empty()) throw std::logic_error("a modifier before any key");

@@ -101,13 +101,16 @@ TEST(SectionTable, DecodesEveryMemberFromTheConfig) {
 TEST(SectionTable, TheRealKeysAreTheParameterSetters) {
   const SectionTable<Section> t = table();
   Section s;
-  const auto depth = t.real_member("s.inner.depth");
-  ASSERT_NE(depth, nullptr);
-  depth(s) = 4.0;
+  const auto depth = t.setter("s.inner.depth");
+  ASSERT_TRUE(depth);
+  depth(s, 4.0);
   EXPECT_EQ(s.inner.depth, 4.0);
-  EXPECT_EQ(t.real_member("s.count"), nullptr);  // an integer is not optimised
-  EXPECT_EQ(t.real_member("s.band"), nullptr);   // nor a nullable real
-  EXPECT_EQ(t.real_member("s.nothing"), nullptr);
+  const auto band = t.setter("s.band");
+  ASSERT_TRUE(band);
+  band(s, 0.5);
+  EXPECT_EQ(s.band, 0.5);
+  EXPECT_FALSE(t.setter("s.count"));  // an integer is not optimised
+  EXPECT_FALSE(t.setter("s.nothing"));
 }
 
 TEST(SectionTable, ADeclarationThatCannotHoldIsRefused) {
