@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,15 +29,16 @@ struct ScenarioDistribution {
   // generation faces the same set); 0: one set for the whole run.
   int redraw_every = 1;
 
-  int pushes = 1;        // per walk
-  Range push_impulse;    // N s; 0 to 0: no push
-  Range push_direction;  // rad in the start frame, from ahead towards the robot's left
-  Range push_time;       // s after the CPG starts
+  int pushes = 1;      // per walk
+  Range push_impulse;  // N s; 0 to 0: no push
+  // rad in the start frame, from ahead towards the robot's left: any direction.
+  Range push_direction{0.0, 2.0 * std::numbers::pi};
+  Range push_time;  // s after the CPG starts
   double push_duration = 0.1;
-  Range slope;                    // rad; positive rises along the slope direction
-  Range slope_direction;          // rad, as sim.ground_slope_direction
-  std::optional<Range> friction;  // nullopt: the config's sim.friction
-  Range mass_scale{1.0, 1.0};     // each link's mass (and inertia), independently
+  Range slope;  // rad; positive rises along the slope direction
+  Range slope_direction{0.0, 2.0 * std::numbers::pi};  // rad, as sim.ground_slope_direction
+  std::optional<Range> friction;                       // nullopt: the config's sim.friction
+  Range mass_scale{1.0, 1.0};  // each link's mass (and inertia), independently
   Range servo_gain_scale{1.0, 1.0};
   Range effort_scale{1.0, 1.0};
   int control_delay_min = 0;  // control periods, uniform over the integers between
