@@ -32,9 +32,9 @@ void BM_Step(benchmark::State& state) {
   const RobotModel& model = *hsr_ix();
   WorldSettings settings;
   settings.engine = state.range(0) == 0 ? Engine::bullet : Engine::mujoco;
-  settings.solver.iterations = static_cast<int>(state.range(1));
+  settings.bullet.iterations = static_cast<int>(state.range(1));
   if (state.range(2) != 0) settings.frozen_joints = still_upper_body_joints(model);
-  if (state.range(3) == 0) settings.foot_contact.reset();
+  if (state.range(3) == 0) settings.bullet.foot_contact.reset();
   InitialState initial;
   initial.joint_positions = walking_ready_pose(model, 0.2395);
 
@@ -44,7 +44,7 @@ void BM_Step(benchmark::State& state) {
   const int r_shoulder = model.joint_index("r_shoulder_pitch");
   const int l_hip_roll = model.joint_index("l_hip_roll");
   const int r_hip_roll = model.joint_index("r_hip_roll");
-  const double dt = settings.solver.time_step;
+  const double dt = settings.time_step;
   for (int i = 0; i < 200; ++i) world.step();  // settle onto the pads
 
   std::int64_t steps = 0;

@@ -45,7 +45,7 @@ constexpr std::array kRealKeys{
     RealKey{"f1.transient", [](WalkSpec& s, double v) { s.f1.transient = v; }},
     RealKey{"f1.dt", [](WalkSpec& s, double v) { s.f1.dt = v; }},
     RealKey{"f1.penalty", [](WalkSpec& s, double v) { s.f1.penalty = v; }},
-    RealKey{"sim.dt", [](WalkSpec& s, double v) { s.walk.world.solver.time_step = v; }},
+    RealKey{"sim.dt", [](WalkSpec& s, double v) { s.walk.world.time_step = v; }},
     RealKey{"sim.contact_stiffness", [](WalkSpec& s, double v) { s.contact.stiffness = v; }},
     RealKey{"sim.contact_damping", [](WalkSpec& s, double v) { s.contact.damping = v; }},
     RealKey{"sim.friction", [](WalkSpec& s, double v) { s.walk.world.ground_friction = v; }},
@@ -265,9 +265,9 @@ std::vector<config::CountLimit> walk_spec_count_limits() {
 sim::WalkSettings WalkSpec::settings() const {
   sim::WalkSettings settings = walk;
   if (soft_contact) {
-    settings.world.foot_contact = contact;
+    settings.world.bullet.foot_contact = contact;
   } else {
-    settings.world.foot_contact.reset();
+    settings.world.bullet.foot_contact.reset();
   }
   if (push.impulse != 0.0) settings.pushes.push_back(push);
   return settings;
@@ -285,10 +285,10 @@ WalkSpec compile_walk_spec(const config::Config& config) {
   spec.f1.mirrored_half = config.boolean("f1.mirrored_half");
   spec.walk.feedback_enabled = config.boolean("feedback.enabled");
   spec.walk.freeze_upper_body = config.boolean("sim.freeze_upper_body");
-  spec.walk.world.solver.iterations = static_cast<int>(config.integer("sim.iterations"));
-  spec.walk.world.solver.articulated_warmstarting = config.boolean("sim.articulated_warmstarting");
-  spec.walk.world.solver.implicit_cone_friction = config.boolean("sim.implicit_cone_friction");
-  spec.walk.world.merge_rigid_links = config.boolean("sim.merge_rigid_links");
+  spec.walk.world.bullet.iterations = static_cast<int>(config.integer("sim.iterations"));
+  spec.walk.world.bullet.articulated_warmstarting = config.boolean("sim.articulated_warmstarting");
+  spec.walk.world.bullet.implicit_cone_friction = config.boolean("sim.implicit_cone_friction");
+  spec.walk.world.bullet.merge_rigid_links = config.boolean("sim.merge_rigid_links");
   spec.walk.world.body_contact = config.boolean("sim.body_contact");
   spec.soft_contact = config.boolean("sim.soft_contact");
   sim::WorldSettings& world = spec.walk.world;

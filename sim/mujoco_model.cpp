@@ -111,8 +111,8 @@ class MjcfBuilder {
   void add_options(TiXmlElement* root) const {
     const MujocoSettings& mj = settings_.mujoco;
     TiXmlElement* option = add(root, "option");
-    option->SetAttribute("timestep", number(settings_.solver.time_step));
-    option->SetAttribute("gravity", numbers({0.0, 0.0, -settings_.solver.gravity}));
+    option->SetAttribute("timestep", number(settings_.time_step));
+    option->SetAttribute("gravity", numbers({0.0, 0.0, -settings_.gravity}));
     option->SetAttribute(
         "integrator", mj.integrator == MujocoSettings::Integrator::implicit ? "implicit" : "Euler");
     option->SetAttribute("cone", mj.elliptic_cone ? "elliptic" : "pyramidal");

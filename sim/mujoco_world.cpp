@@ -63,23 +63,16 @@ constexpr std::array<std::pair<int, const char*>, 6> kFatalWarnings{{
 
 // The MuJoCo engine. The model is compiled from the generated MJCF, once for every World of
 // the same document (see mujoco_compiled_model.hpp); each World steps its own mjData, so a
-// World is a function of its arguments alone, as a Bullet one is.
+// World is a function of its arguments alone, as a Bullet one is. A plain class, as
+// BulletWorld is: private to this file, so MuJoCo's types never reach a header.
 class MujocoWorld final : public World {
  public:
   MujocoWorld(std::shared_ptr<const RobotModel> model, const WorldSettings& settings,
               const InitialState& initial)
-      : model_(std::move(model)), settings_(settings) {
+      : World(std::move(model), settings, initial) {
     install_mujoco_handlers();
-    const RobotModel& m = *model_;
-    locked_.assign(static_cast<std::size_t>(m.joint_count()), std::nullopt);
-    for (int joint : settings_.frozen_joints) {
-      if (joint < 0 || joint >= m.joint_count()) throw std::out_of_range("frozen joint index");
-      if (m.joint(joint).movable()) {
-        locked_[static_cast<std::size_t>(joint)] =
-            initial.joint_positions[static_cast<std::size_t>(joint)];
-      }
-    }
-    mj_model_ = compiled_mujoco_model(mujoco_model_xml(m, settings_, locked_));
+    mj_model_ =
+        compiled_mujoco_model(mujoco_model_xml(this->model(), this->settings(), locked_angles()));
     data_.reset(mj_makeData(mj_model_.get()));
     if (!data_) throw std::runtime_error("MuJoCo: cannot allocate the simulation data");
     index_model(initial);
@@ -88,45 +81,10 @@ class MujocoWorld final : public World {
     mj_step1(mj_model_.get(), data_.get());
   }
 
-  const RobotModel& model() const override { return *model_; }
-  const WorldSettings& settings() const override { return settings_; }
-
-  void set_joint_target(int joint, double position) override {
-    if (!std::isfinite(position)) {
-      throw std::invalid_argument("joint '" + model_->joint(joint).name +
-                                  "': target is not finite");
-    }
-    const auto index = static_cast<std::size_t>(joint);
-    if (actuator_.at(index) < 0) return;
-    const Joint& model_joint = model_->joint(joint);
-    targets_[index] = std::clamp(position, model_joint.lower, model_joint.upper);
-  }
-
-  // mj_step split in two so that after step() the positions, link poses and contacts are
-  // those of the new state (mj_step leaves them at the state before it): mj_step2 completes
-  // the step whose positions mj_step1 evaluated, the pad forces are read from its contacts,
-  // and mj_step1 then evaluates the new state.
-  void step() override {
-    const mjModel* m = mj_model_.get();
-    mjData* d = data_.get();
-    for (int j = 0; j < model_->joint_count(); ++j) {
-      const int actuator = actuator_[static_cast<std::size_t>(j)];
-      if (actuator < 0) continue;
-      d->ctrl[actuator] = servo_control(j);
-    }
-    mj_step2(m, d);
-    collect_pad_forces();
-    std::fill(d->xfrc_applied + 6 * pelvis_, d->xfrc_applied + 6 * pelvis_ + 3, 0.0);
-    mj_step1(m, d);
-    ++steps_;
-  }
-
   void push_base(const Eigen::Vector3d& force) override {
     mjtNum* applied = data_->xfrc_applied + 6 * pelvis_;
     for (int i = 0; i < 3; ++i) applied[i] += force[i];
   }
-
-  std::int64_t step_count() const override { return steps_; }
 
   BaseState base_state() const override {
     const mjtNum* qpos = data_->qpos;
@@ -158,22 +116,37 @@ class MujocoWorld final : public World {
     return pose;
   }
 
-  double joint_position(int joint) const override {
-    const auto index = static_cast<std::size_t>(joint);
-    if (const std::optional<double>& locked = locked_.at(index)) return *locked;
-    const int id = joint_.at(index);
-    return id < 0 ? 0.0 : data_->qpos[mj_model_->jnt_qposadr[id]];
+ private:
+  void set_servo_target(int joint, double target) override {
+    targets_[static_cast<std::size_t>(joint)] = target;
   }
 
-  double joint_velocity(int joint) const override {
-    const int id = joint_.at(static_cast<std::size_t>(joint));
-    return id < 0 ? 0.0 : data_->qvel[mj_model_->jnt_dofadr[id]];
+  double driven_joint_position(int joint) const override {
+    return data_->qpos[mj_model_->jnt_qposadr[joint_[static_cast<std::size_t>(joint)]]];
   }
 
-  const PadForces& pad_forces() const override { return pad_forces_; }
-  const PadForces& filtered_pad_forces() const override { return filtered_pad_forces_; }
+  double driven_joint_velocity(int joint) const override {
+    return data_->qvel[mj_model_->jnt_dofadr[joint_[static_cast<std::size_t>(joint)]]];
+  }
 
- protected:
+  // mj_step split in two so that after step() the positions, link poses and contacts are
+  // those of the new state (mj_step leaves them at the state before it): mj_step2 completes
+  // the step whose positions mj_step1 evaluated, the pad forces are read from its contacts,
+  // and mj_step1 then evaluates the new state.
+  void step_engine(PadForces& pads) override {
+    const mjModel* m = mj_model_.get();
+    mjData* d = data_.get();
+    for (int j = 0; j < model().joint_count(); ++j) {
+      const int actuator = actuator_[static_cast<std::size_t>(j)];
+      if (actuator < 0) continue;
+      d->ctrl[actuator] = servo_control(j);
+    }
+    mj_step2(m, d);
+    collect_pad_forces(pads);
+    std::fill(d->xfrc_applied + 6 * pelvis_, d->xfrc_applied + 6 * pelvis_ + 3, 0.0);
+    mj_step1(m, d);
+  }
+
   std::optional<std::string> engine_divergence() const override {
     for (const auto& [warning, what] : kFatalWarnings) {
       if (data_->warning[warning].number > 0) return std::string("MuJoCo: ") + what;
@@ -181,9 +154,8 @@ class MujocoWorld final : public World {
     return std::nullopt;
   }
 
- private:
   void index_model(const InitialState& initial) {
-    const RobotModel& m = *model_;
+    const RobotModel& m = model();
     const mjModel* mj = mj_model_.get();
     pelvis_ = id_of(mj, mjOBJ_BODY, m.link(0).name);
     for (const Link& link : m.links()) body_.push_back(id_of(mj, mjOBJ_BODY, link.name));
@@ -193,7 +165,7 @@ class MujocoWorld final : public World {
     targets_.assign(joint_count, 0.0);
     for (int j = 0; j < m.joint_count(); ++j) {
       const auto index = static_cast<std::size_t>(j);
-      if (!m.joint(j).movable() || locked_[index]) continue;
+      if (!driven(j)) continue;
       joint_[index] = id_of(mj, mjOBJ_JOINT, m.joint(j).name);
       actuator_[index] = id_of(mj, mjOBJ_ACTUATOR, m.joint(j).name);
       targets_[index] = initial.joint_positions[index];
@@ -208,7 +180,7 @@ class MujocoWorld final : public World {
   }
 
   void place(const InitialState& initial) {
-    const Eigen::Isometry3d pelvis = initial_pelvis_pose(*model_, settings_, initial);
+    const Eigen::Isometry3d pelvis = initial_pelvis_pose(model(), settings(), initial);
     const Eigen::Quaterniond q(pelvis.linear());
     mjtNum* qpos = data_->qpos;
     const Eigen::Vector3d& p = pelvis.translation();
@@ -227,9 +199,7 @@ class MujocoWorld final : public World {
   // The velocity Bullet's btMultiBodyJointMotor asks of a joint (see ServoGains):
   // bandwidth (target - q) + (1 - velocity_gain) qdot; MuJoCo clamps it to the velocity limit.
   double commanded_velocity(int joint) const {
-    const Joint& model_joint = model_->joint(joint);
-    const ServoGains& gains =
-        model_joint.group == JointGroup::leg ? settings_.leg_servo : settings_.upper_body_servo;
+    const ServoGains& gains = servo_gains(settings(), model().joint(joint));
     const auto index = static_cast<std::size_t>(joint);
     const double q = data_->qpos[mj_model_->jnt_qposadr[joint_[index]]];
     const double qdot = data_->qvel[mj_model_->jnt_dofadr[joint_[index]]];
@@ -241,9 +211,9 @@ class MujocoWorld final : public World {
   // damping -kv qdot gives the servo force, clamped so that the sum at the current velocity
   // stays within the effort limit.
   double servo_control(int joint) const {
-    const Joint& model_joint = model_->joint(joint);
-    if (!mujoco_servo_damping_on_joint(settings_.mujoco)) return commanded_velocity(joint);
-    const double kv = mujoco_servo_damping(settings_.mujoco, model_joint);
+    const Joint& model_joint = model().joint(joint);
+    if (!mujoco_servo_damping_on_joint(settings().mujoco)) return commanded_velocity(joint);
+    const double kv = mujoco_servo_damping(settings().mujoco, model_joint);
     const double velocity =
         std::clamp(commanded_velocity(joint), -model_joint.velocity, model_joint.velocity);
     const double qdot = data_->qvel[mj_model_->jnt_dofadr[joint_[static_cast<std::size_t>(joint)]]];
@@ -251,8 +221,7 @@ class MujocoWorld final : public World {
                       kv * qdot + model_joint.effort);
   }
 
-  void collect_pad_forces() {
-    for (auto& foot : pad_forces_) foot.fill(0.0);
+  void collect_pad_forces(PadForces& pads) const {
     const mjModel* m = mj_model_.get();
     const mjData* d = data_.get();
     for (int c = 0; c < d->ncon; ++c) {
@@ -262,17 +231,12 @@ class MujocoWorld final : public World {
         if (pad < 0) continue;
         std::array<mjtNum, 6> wrench{};
         mj_contactForce(m, d, c, wrench.data());
-        pad_forces_[static_cast<std::size_t>(pad / kPadCount)]
-                   [static_cast<std::size_t>(pad % kPadCount)] += wrench[0];
+        pads[static_cast<std::size_t>(pad / kPadCount)]
+            [static_cast<std::size_t>(pad % kPadCount)] += wrench[0];
       }
     }
-    low_pass_pad_forces(pad_forces_, settings_.fsr_filter_time_constant, settings_.solver.time_step,
-                        filtered_pad_forces_);
   }
 
-  std::shared_ptr<const RobotModel> model_;
-  WorldSettings settings_;
-  std::vector<std::optional<double>> locked_;  // per model joint; set if frozen
   std::shared_ptr<const mjModel> mj_model_;
   std::unique_ptr<mjData, DataDeleter> data_;
   int pelvis_ = -1;
@@ -281,9 +245,6 @@ class MujocoWorld final : public World {
   std::vector<int> actuator_;     // per model joint; -1 if not driven
   std::vector<double> targets_;   // per model joint
   std::vector<int> pad_of_geom_;  // per MuJoCo geom: side * kPadCount + pad, or -1
-  PadForces pad_forces_{};
-  PadForces filtered_pad_forces_{};
-  std::int64_t steps_ = 0;
 };
 
 std::unique_ptr<World> make_mujoco_world(std::shared_ptr<const RobotModel> model,

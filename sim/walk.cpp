@@ -149,7 +149,7 @@ namespace {
 // The physics steps of one control period, or nothing if the period is not a whole number of
 // them.
 std::optional<long> physics_steps_per_control(const WalkSettings& s) {
-  const double physics_dt = s.world.solver.time_step;
+  const double physics_dt = s.world.time_step;
   const long steps = std::lround(s.control_period / physics_dt);
   if (steps < 1 || std::fabs(static_cast<double>(steps) * physics_dt - s.control_period) >
                        1e-9 * s.control_period) {

@@ -1,5 +1,6 @@
 #include "sim/world.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -14,7 +15,7 @@ std::unique_ptr<World> make_world(std::shared_ptr<const RobotModel> model,
   if (initial.joint_positions.size() != model->joints().size()) {
     throw std::invalid_argument("World: one initial position per joint expected");
   }
-  if (!(settings.solver.time_step > 0.0)) {
+  if (!(settings.time_step > 0.0)) {
     throw std::invalid_argument("World: the time step must be positive");
   }
   switch (settings.engine) {
@@ -58,6 +59,9 @@ Eigen::Vector3d ground_normal(const WorldSettings& settings) {
           std::cos(slope)};
 }
 
+namespace {
+
+// One step of the FSR's first-order low-pass: filtered += dt / (tau + dt) * (raw - filtered).
 void low_pass_pad_forces(const PadForces& raw, double time_constant, double dt,
                          PadForces& filtered) {
   const double blend = time_constant > 0.0 ? dt / (time_constant + dt) : 1.0;
@@ -66,6 +70,43 @@ void low_pass_pad_forces(const PadForces& raw, double time_constant, double dt,
       filtered[s][pad] += blend * (raw[s][pad] - filtered[s][pad]);
     }
   }
+}
+
+// The frozen joints' angles, from the initial pose; a frozen fixed joint stays as it is.
+std::vector<std::optional<double>> locked_joint_angles(const RobotModel& model,
+                                                       const std::vector<int>& frozen_joints,
+                                                       const InitialState& initial) {
+  std::vector<std::optional<double>> locked(static_cast<std::size_t>(model.joint_count()));
+  for (int joint : frozen_joints) {
+    if (joint < 0 || joint >= model.joint_count()) throw std::out_of_range("frozen joint index");
+    if (model.joint(joint).movable()) {
+      locked[static_cast<std::size_t>(joint)] =
+          initial.joint_positions[static_cast<std::size_t>(joint)];
+    }
+  }
+  return locked;
+}
+
+}  // namespace
+
+World::World(std::shared_ptr<const RobotModel> model, const WorldSettings& settings,
+             const InitialState& initial)
+    : model_(std::move(model)),
+      settings_(settings),
+      locked_angles_(locked_joint_angles(*model_, settings_.frozen_joints, initial)) {}
+
+bool World::driven(int joint) const {
+  return model().joint(joint).movable() && !locked_angles_.at(static_cast<std::size_t>(joint));
+}
+
+void World::set_joint_target(int joint, double position) {
+  const Joint& model_joint = model().joint(joint);
+  if (!std::isfinite(position)) {
+    throw std::invalid_argument("joint '" + model_joint.name + "': target is not finite");
+  }
+  if (!driven(joint)) return;
+  // A target beyond a limit would only make the servo push against the limit.
+  set_servo_target(joint, std::clamp(position, model_joint.lower, model_joint.upper));
 }
 
 void World::set_joint_targets(std::span<const double> positions) {
@@ -77,8 +118,27 @@ void World::set_joint_targets(std::span<const double> positions) {
   }
 }
 
+void World::step() {
+  for (auto& foot : pad_forces_) foot.fill(0.0);
+  step_engine(pad_forces_);
+  ++steps_;
+  low_pass_pad_forces(pad_forces_, settings_.fsr_filter_time_constant, settings_.time_step,
+                      filtered_pad_forces_);
+}
+
 double World::time() const {
-  return static_cast<double>(step_count()) * settings().solver.time_step;
+  return static_cast<double>(steps_) * settings_.time_step;
+}
+
+double World::joint_position(int joint) const {
+  if (const std::optional<double>& locked = locked_angles_.at(static_cast<std::size_t>(joint))) {
+    return *locked;
+  }
+  return model().joint(joint).movable() ? driven_joint_position(joint) : 0.0;
+}
+
+double World::joint_velocity(int joint) const {
+  return driven(joint) ? driven_joint_velocity(joint) : 0.0;
 }
 
 std::vector<double> World::joint_positions() const {

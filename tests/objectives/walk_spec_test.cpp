@@ -65,7 +65,7 @@ TEST(WalkSpec, AValueSetThroughItsSetterEqualsTheSameValueInTheConfig) {
 TEST(WalkSpec, PushAndSoftContactAreAddedOnlyWhenTheConfigAsksForThem) {
   const WalkSpec plain = compile_walk_spec(config::Config::defaults(evocpg::evocpg_schema()));
   EXPECT_TRUE(plain.settings().pushes.empty());
-  ASSERT_TRUE(plain.settings().world.foot_contact.has_value());
+  ASSERT_TRUE(plain.settings().world.bullet.foot_contact.has_value());
   const WalkSpec pushed = compile_walk_spec(
       config::Config::parse("walk: {push_impulse: 0.5, push_time: 2}\nsim: {soft_contact: false}\n",
                             "t.yaml", {}, evocpg::evocpg_schema()));
@@ -73,7 +73,7 @@ TEST(WalkSpec, PushAndSoftContactAreAddedOnlyWhenTheConfigAsksForThem) {
   EXPECT_EQ(pushed.settings().pushes[0].impulse, 0.5);
   EXPECT_EQ(pushed.settings().pushes[0].time, 2.0);
   EXPECT_EQ(pushed.settings().pushes[0].direction, Eigen::Vector2d(0.0, 1.0));  // lateral
-  EXPECT_FALSE(pushed.settings().world.foot_contact.has_value());
+  EXPECT_FALSE(pushed.settings().world.bullet.foot_contact.has_value());
 }
 
 // Optimising a key the objective never reads would be a run that changes nothing: refused

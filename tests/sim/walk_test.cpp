@@ -30,7 +30,7 @@ cpg::CpgModel fig7_cpg(double uz) {
 WalkSettings short_walk(double seconds, Engine engine) {
   WalkSettings s;
   s.world.engine = engine;
-  s.world.solver.iterations = 50;
+  s.world.bullet.iterations = 50;
   s.duration = seconds;
   return s;
 }

@@ -52,7 +52,7 @@ double foot_force(const PadForces& forces, Side side) {
 
 // Steps `seconds` of simulated time, failing the test at the first diverged state.
 void run(World& world, double seconds) {
-  const auto steps = static_cast<int>(std::lround(seconds / world.settings().solver.time_step));
+  const auto steps = static_cast<int>(std::lround(seconds / world.settings().time_step));
   for (int i = 0; i < steps; ++i) {
     world.step();
     const std::optional<std::string> reason = world.divergence();
@@ -193,7 +193,7 @@ TEST_P(EveryEngine, StandsThreeSecondsWithEvenPadForces) {
 
 TEST(World, StandsOnRigidPadsToo) {
   WorldSettings settings;
-  settings.foot_contact.reset();
+  settings.bullet.foot_contact.reset();
   const StandingResult result = stand_for_3s(settings);
   expect_stood_still(result);
   const double weight = hsr_ix()->total_mass() * kGravity;
@@ -239,7 +239,7 @@ TEST(World, MergedRigidLinksAreTheSameRobot) {
   WorldSettings separate;
   separate.frozen_joints = still_upper_body_joints(model);
   WorldSettings merged = separate;
-  merged.merge_rigid_links = true;
+  merged.bullet.merge_rigid_links = true;
   InitialState initial = walking_ready();
   const int elbow = model.joint_index("l_elbow_pitch");
   const int shoulder = model.joint_index("l_shoulder_pitch");
@@ -291,9 +291,9 @@ TEST_P(EveryEngine, WithoutBodyContactOnlyTheFeetMeetTheGround) {
 // The two solver options reach Bullet: each changes the steps, and the robot still stands.
 TEST(World, SolverOptionsChangeTheStepsAndTheRobotStillStands) {
   WorldSettings warm;
-  warm.solver.articulated_warmstarting = true;
+  warm.bullet.articulated_warmstarting = true;
   WorldSettings two_rows;
-  two_rows.solver.implicit_cone_friction = false;
+  two_rows.bullet.implicit_cone_friction = false;
   const StandingResult base = stand_for_3s(WorldSettings{});
   for (const WorldSettings& settings : {warm, two_rows}) {
     const StandingResult result = stand_for_3s(settings);
@@ -456,10 +456,10 @@ TEST_P(EveryEngine, RejectsInconsistentArguments) {
   short_pose.joint_positions = {0.0};
   EXPECT_THROW(build(short_pose), std::invalid_argument);
   WorldSettings no_steps = settings();
-  no_steps.solver.time_step = 0.0;
+  no_steps.time_step = 0.0;
   EXPECT_THROW(build(no_steps, walking_ready()), std::invalid_argument);
   EXPECT_THROW(make_world(nullptr, settings(), walking_ready()), std::invalid_argument);
-  // Thrown halfway through building: the partly built world must come apart cleanly.
+  // Refused before the engine builds anything, by the part of World both engines share.
   WorldSettings bad_frozen = settings();
   bad_frozen.frozen_joints = {99};
   EXPECT_THROW(build(bad_frozen, walking_ready()), std::out_of_range);
