@@ -125,28 +125,29 @@ void declare_physics(Table& t) {
   t.declared(
       text("sim.model", "", "URDF of the robot; empty is the built-in HSR-IX (sim/models)."));
   t.real(
-      "sim.dt", [](auto& s) -> auto& { return s.walk.world.solver.time_step; }, at_least(kMinStep),
+      "sim.dt", [](auto& s) -> auto& { return s.walk.world.time_step; }, at_least(kMinStep),
       at_most(0.01), "s", "Physics step.");
   t.integer(
-      "sim.iterations", [](auto& s) -> auto& { return s.walk.world.solver.iterations; },
+      "sim.iterations", [](auto& s) -> auto& { return s.walk.world.bullet.iterations; },
       at_least(1), at_most(10000),
       "Bullet: constraint-solver iterations per step (see experiments/README.md for the "
       "convergence study behind 20).");
   t.boolean(
        "sim.articulated_warmstarting",
-       [](auto& s) -> auto& { return s.walk.world.solver.articulated_warmstarting; },
+       [](auto& s) -> auto& { return s.walk.world.bullet.articulated_warmstarting; },
        "Bullet: start the solver's motor, limit and contact rows of the robot from last step's "
        "impulses (Bullet's SOLVER_USE_ARTICULATED_WARMSTARTING).")
       .config_default(true,
                       "a bare World keeps Bullet's own default; the walk was measured with it on");
   t.boolean(
        "sim.implicit_cone_friction",
-       [](auto& s) -> auto& { return s.walk.world.solver.implicit_cone_friction; },
+       [](auto& s) -> auto& { return s.walk.world.bullet.implicit_cone_friction; },
        "Bullet: solve each contact's two friction directions as one cone row (its default) "
        "instead of two independent rows.")
       .config_default(false, "a bare World keeps Bullet's own default; the walk solves two rows");
   t.boolean(
-       "sim.merge_rigid_links", [](auto& s) -> auto& { return s.walk.world.merge_rigid_links; },
+       "sim.merge_rigid_links",
+       [](auto& s) -> auto& { return s.walk.world.bullet.merge_rigid_links; },
        "Bullet: build links behind frozen and fixed joints into their parent's body (one mass, "
        "one compound collider).")
       .config_default(true, "a bare World builds every URDF link, as the URDF has it");
@@ -373,9 +374,9 @@ std::vector<config::CountLimit> walk_spec_count_limits() {
 sim::WalkSettings WalkSpec::settings() const {
   sim::WalkSettings settings = walk;
   if (soft_contact) {
-    settings.world.foot_contact = contact;
+    settings.world.bullet.foot_contact = contact;
   } else {
-    settings.world.foot_contact.reset();
+    settings.world.bullet.foot_contact.reset();
   }
   if (push.impulse != 0.0) settings.pushes.push_back(push);
   return settings;
