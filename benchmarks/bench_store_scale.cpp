@@ -35,7 +35,7 @@
 #include "core/config/config.hpp"
 #include "core/store/store_schema.hpp"
 #include "run/evocpg_schema.hpp"
-#include "tests/store/interrupted_run.hpp"
+#include "tests/core/store/interrupted_run.hpp"
 
 namespace {
 

@@ -30,7 +30,7 @@
 #include "core/dds/security_authority.hpp"
 #include "objectives/problem.hpp"
 #include "run/evocpg_schema.hpp"
-#include "tests/dds/dds_test_support.hpp"
+#include "tests/core/dds/dds_test_support.hpp"
 
 namespace {
 

@@ -23,7 +23,7 @@
 #include "core/eval/local_evaluator.hpp"
 #include "objectives/problem.hpp"
 #include "run/evocpg_schema.hpp"
-#include "tests/dds/dds_test_support.hpp"
+#include "tests/core/dds/dds_test_support.hpp"
 
 namespace {
 

@@ -11,8 +11,8 @@
 #include <thread>
 
 #include "core/store/store_schema.hpp"
-#include "tests/store/command.hpp"
-#include "tests/store/run_history.hpp"
+#include "tests/core/store/command.hpp"
+#include "tests/core/store/run_history.hpp"
 
 namespace evocpg::testing {
 namespace {

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <string>
 
-#include "tests/store/command.hpp"
-#include "tests/store/run_history.hpp"
+#include "tests/core/store/command.hpp"
+#include "tests/core/store/run_history.hpp"
 
 namespace evocpg::testing {
 namespace {

@@ -1,3 +1,3 @@
-# tests of experiments/ that need no run: the comparison's statistics, the ETA
-evocpg_add_test(experiments_unit_tests SOURCES anytime_statistics_test.cpp eta_test.cpp
-                LIBS evocpg_experiments)
+# tests of experiments/: the command line (cli/) and the optimiser comparison (compare/)
+add_subdirectory(cli)
+add_subdirectory(compare)

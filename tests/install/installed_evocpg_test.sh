@@ -88,11 +88,11 @@ case "$mode" in
   *) fail "mode $mode" ;;
 esac
 
-# The smoke optimisation's best as the build tree computed it (tests/cli/recorded): an
+# The smoke optimisation's best as the build tree computed it (tests/experiments/cli/recorded): an
 # installed evocpg must find the same.
 smoke_best="$(python3 -c 'import json, sys
 print("%.10g" % json.load(open(sys.argv[1]))["summary"]["best"]["fitness"])' \
-  "$source_tree/tests/cli/recorded/smoke.json")"
+  "$source_tree/tests/experiments/cli/recorded/smoke.json")"
 
 # The checks, run where neither tree can be seen.
 cat >"$work/installed.sh" <<CHECKS
