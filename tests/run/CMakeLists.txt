@@ -1,2 +1,12 @@
-# tests of run/ that need no run of evocpg: the ETA
-evocpg_add_test(run_unit_tests SOURCES eta_test.cpp LIBS evocpg_run)
+# tests of run/ that need no run of evocpg: the ETA, the generation loop with a scripted
+# optimiser, and the evaluators the provider makes
+evocpg_add_test(run_unit_tests SOURCES eta_test.cpp generation_loop_test.cpp
+                                        evaluator_provider_test.cpp
+                LIBS evocpg_run)
+if(TARGET evocpg_dds)
+  # The provider's refusals of DDS differ in a build without it.
+  target_compile_definitions(run_unit_tests PRIVATE EVOCPG_TEST_WITH_DDS)
+endif()
+
+# Runs side by side on one pool of threads, and the driver that starts and halts them.
+evocpg_add_test(run_concurrency_tests SOURCES concurrent_runs_test.cpp LIBS evocpg_run THREADED)
