@@ -1,13 +1,14 @@
 # Helpers for tests that run evocpg and compare what its run stores hold.
-add_library(evocpg_store_test_support STATIC command.cpp interrupted_run.cpp run_history.cpp
-                                             store_files.cpp)
+add_library(evocpg_store_test_support STATIC command.cpp committed_run.cpp interrupted_run.cpp
+                                             run_history.cpp store_files.cpp)
 target_link_libraries(evocpg_store_test_support PUBLIC evocpg_run SQLite::SQLite3 GTest::gtest
                       PRIVATE evocpg_warnings evocpg_fp)
 target_compile_definitions(evocpg_store_test_support PRIVATE
   EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
-evocpg_add_test(store_tests SOURCES sqlite_run_store_test.cpp
-                                     run_lock_test.cpp quarantine_records_test.cpp
+evocpg_add_test(store_tests SOURCES sqlite_run_store_test.cpp store_contents_test.cpp
+                                     read_only_store_test.cpp run_lock_test.cpp
+                                     quarantine_records_test.cpp
                 LIBS evocpg_store_test_support SQLite::SQLite3)
 
 evocpg_add_test(store_cli_tests SOURCES kill_resume_test.cpp store_cli_test.cpp sweep_test.cpp
