@@ -137,6 +137,7 @@ std::vector<config::FieldSpec> evaluator_keys() {
 
 EvaluatorSettings evaluator_settings(const config::Config& config) {
   EvaluatorSettings settings = evaluator_table().decode(config);
+  if (settings.kind != "dds") return settings;  // a local run reads neither file
   if (!config.text("evaluator.dds_config").empty()) {
     settings.dds.dds_config =
         dds::cyclone_config_of_file(config.existing_file("evaluator.dds_config"));

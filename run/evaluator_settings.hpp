@@ -22,9 +22,9 @@ struct EvaluatorSettings {
 // The config keys of the section, each bound once to its member.
 std::vector<config::FieldSpec> evaluator_keys();
 
-// The section as `config` sets it. The DDS configuration file and security directory are
-// resolved against the file that named them (a file:// URI and an absolute directory), and
-// refused, naming the key, when they do not exist.
+// The section as `config` sets it. For evaluator.kind dds, the DDS configuration file and
+// security directory are resolved against the file that named them (a file:// URI and an
+// absolute directory), and refused, naming the key, when they do not exist.
 EvaluatorSettings evaluator_settings(const config::Config& config);
 
 }  // namespace evocpg

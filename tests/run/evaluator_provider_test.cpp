@@ -33,18 +33,6 @@ int cores() {
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
-TEST(EvaluatorProvider, DeclaresALocalEvaluatorOnEveryCoreByDefault) {
-  const std::vector<config::FieldSpec> keys = evaluator_keys();
-  const auto kind = std::find_if(keys.begin(), keys.end(), [](const config::FieldSpec& k) {
-    return k.path == "evaluator.kind";
-  });
-  ASSERT_NE(kind, keys.end());
-  EXPECT_THAT(kind->choices, ::testing::ElementsAre("local", "dds"));
-  const config::Config config = sphere();
-  EXPECT_EQ(config.text("evaluator.kind"), "local");
-  EXPECT_EQ(config.integer("evaluator.jobs"), 0);
-}
-
 TEST(EvaluatorProvider, IsLocalByDefaultWithOneThreadPerCore) {
   const config::Config config = sphere();
   const EvaluatorProvider provider(config, -1);

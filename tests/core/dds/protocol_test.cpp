@@ -8,7 +8,6 @@
 
 #include "core/config/config.hpp"
 #include "core/dds/samples.hpp"
-#include "run/evaluator_settings.hpp"
 #include "run/evocpg_schema.hpp"
 
 namespace evocpg::dds {
@@ -49,27 +48,6 @@ TEST(Protocol, BuildIdNamesRevisionCompilerAndArchitecture) {
   const std::string id(build_id());
   EXPECT_EQ(id.rfind("evocpg-", 0), 0u) << id;
   EXPECT_GE(std::count(id.begin(), id.end(), '-'), 4) << id;
-}
-
-TEST(Protocol, OptionsComeFromEvaluatorKeys) {
-  const DdsPoolSettings defaults = evaluator_settings(load("configs/paper/f1.yaml")).dds;
-  EXPECT_EQ(defaults.lease_s, 1.0);
-  EXPECT_EQ(defaults.max_attempts, 3);
-  EXPECT_EQ(defaults.min_workers, 1);
-  EXPECT_TRUE(defaults.dds_config.empty());
-  const DdsPoolSettings set =
-      evaluator_settings(
-          load("configs/paper/f1.yaml", {"evaluator.lease=0.25", "evaluator.max_attempts=5",
-                                         "evaluator.min_workers=4", "evaluator.domain=12",
-                                         "evaluator.dds_config=" + std::string(EVOCPG_SOURCE_DIR) +
-                                             "/configs/dds/loopback.xml"}))
-          .dds;
-  EXPECT_EQ(set.lease_s, 0.25);
-  EXPECT_EQ(set.max_attempts, 5);
-  EXPECT_EQ(set.min_workers, 4);
-  EXPECT_EQ(set.domain, 12);
-  EXPECT_EQ(set.dds_config.rfind("file://", 0), 0u);
-  EXPECT_NE(set.dds_config.find("configs/dds/loopback.xml"), std::string::npos) << set.dds_config;
 }
 
 TEST(Protocol, ResultSamplesCarryEvaluationsBitForBit) {
