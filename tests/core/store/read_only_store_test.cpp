@@ -42,13 +42,7 @@ int generations_in(const store::ReadOnlyStore& opened) {
 
 class ReadOnlyStore : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("evocpg-read-only-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = fresh_test_directory("evocpg-read-only"); }
   void TearDown() override {
     fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add);
     for (const auto& entry : fs::recursive_directory_iterator(dir_)) {

@@ -14,6 +14,7 @@
 #include "core/store/bad_store_error.hpp"
 #include "core/store/run_reader.hpp"
 #include "core/store/store_schema.hpp"
+#include "tests/core/store/command.hpp"
 #include "tests/core/store/committed_run.hpp"
 #include "tests/core/store/store_files.hpp"
 
@@ -27,12 +28,7 @@ constexpr std::size_t kCandidates = 4;
 
 class StoreContents : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("evocpg-contents-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-  }
+  void SetUp() override { dir_ = fresh_test_directory("evocpg-contents"); }
   void TearDown() override { fs::remove_all(dir_); }
 
   store::StoreContents contents(store::FileCheck check = store::FileCheck::full) const {
