@@ -28,6 +28,8 @@ struct GaitParams {
   std::optional<double> ux;  // band of eqs 15-16; the same as uz when not set
 
   double effective_ux() const { return ux.value_or(uz); }
+
+  friend bool operator==(const GaitParams&, const GaitParams&) = default;
 };
 
 // The immutable part of the gait: the parameters plus everything derived from the

@@ -31,6 +31,8 @@ struct MatsuokaParams {
   double u0 = 1.7886;
   double w1 = 4.718;
   double w2 = -3.907;
+
+  friend bool operator==(const MatsuokaParams&, const MatsuokaParams&) = default;
 };
 
 template <int N>

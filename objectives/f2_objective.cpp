@@ -11,8 +11,16 @@ namespace evocpg {
 
 namespace {
 
-bool changes_cpg(const config::OptimizedParameter& parameter) {
-  return parameter.path.rfind("cpg.", 0) == 0 || parameter.path.rfind("gait.", 0) == 0;
+// Whether a `parameters:` setter writes into the network or the gait, whose model is then
+// built for each candidate rather than once for the run. Probed with two values, one of which
+// differs from what the spec holds, so the rule is where the setter writes, not its key's name.
+bool changes_cpg(const SpecSetter& set, const WalkSpec& spec) {
+  for (const double value : {0.0, 1.0}) {
+    WalkSpec probe = spec;
+    set(probe, value);
+    if (probe.cpg != spec.cpg || probe.gait != spec.gait) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -33,7 +41,8 @@ F2Objective::F2Objective(const config::Config& config)
       scenarios_(compile_scenarios(config)),
       setters_(bind_walk_parameters(config)),
       robot_(load_robot(config)) {
-  if (std::none_of(config.parameters().begin(), config.parameters().end(), changes_cpg)) {
+  if (std::none_of(setters_.begin(), setters_.end(),
+                   [this](const SpecSetter& set) { return changes_cpg(set, spec_); })) {
     shared_cpg_ = cpg::make_cpg_model(spec_.cpg, spec_.gait);
   }
 }
