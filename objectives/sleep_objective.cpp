@@ -9,6 +9,7 @@
 
 #include "core/config/config_error.hpp"
 #include "core/config/key_declarations.hpp"
+#include "core/config/section_table.hpp"
 #include "core/eval/random.hpp"
 #include "core/eval/seeding.hpp"
 #include "objectives/dejong.hpp"
@@ -19,34 +20,44 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::vector<config::FieldSpec> sleep_keys() {
+// The sleep objective's keys, bound once to SleepSettings, whose initialisers are their
+// defaults.
+const config::SectionTable<SleepSettings>& sleep_table() {
   using namespace config::declare;
-  return {
-      real("sleep.min_ms", 20.0, at_least(0), at_most(3.6e6), "ms",
-           "Shortest evaluation of the sleep benchmark objective."),
-      real("sleep.max_ms", 200.0, at_least(0), at_most(3.6e6), "ms",
-           "Longest evaluation of the sleep benchmark objective (at least sleep.min_ms)."),
-      choice("sleep.spread", "uniform", {"uniform", "log_uniform"},
-             "How the durations are spread over [sleep.min_ms, sleep.max_ms], drawn from each "
-             "task's seed; log_uniform needs sleep.min_ms > 0."),
-      integer("sleep.dimensions", 3, at_least(1), at_most(1000),
-              "Variables of the sphere function the sleep objective returns, each in "
-              "[-5.12, 5.12] with 18 bits."),
-      added_later(integer("sleep.parts", 1, at_least(1), at_most(1000),
-                          "Parts of an evaluation, each a sleep of its own (as an f2 "
-                          "evaluation's scenario walks are): the master hands each out as a "
-                          "task.")),
-  };
+  static const auto table = [] {
+    config::SectionTable<SleepSettings> t;
+    t.real(
+        "sleep.min_ms", [](auto& s) -> auto& { return s.min_ms; }, at_least(0), at_most(3.6e6),
+        "ms", "Shortest evaluation of the sleep benchmark objective.");
+    t.real(
+        "sleep.max_ms", [](auto& s) -> auto& { return s.max_ms; }, at_least(0), at_most(3.6e6),
+        "ms", "Longest evaluation of the sleep benchmark objective (at least sleep.min_ms).");
+    t.choice<SleepSpread>(
+        "sleep.spread", [](auto& s) -> auto& { return s.spread; },
+        {{"uniform", SleepSpread::kUniform}, {"log_uniform", SleepSpread::kLogUniform}},
+        "How the durations are spread over [sleep.min_ms, sleep.max_ms], drawn "
+        "from each task's seed; log_uniform needs sleep.min_ms > 0.");
+    t.integer(
+        "sleep.dimensions", [](auto& s) -> auto& { return s.dimensions; }, at_least(1),
+        at_most(1000),
+        "Variables of the sphere function the sleep objective returns, each in [-5.12, "
+        "5.12] with 18 bits.");
+    t.integer(
+         "sleep.parts", [](auto& s) -> auto& { return s.parts; }, at_least(1), at_most(1000),
+         "Parts of an evaluation, each a sleep of its own (as an f2 evaluation's scenario "
+         "walks are): the master hands each out as a task.")
+        .added_later();
+    return t;
+  }();
+  return table;
+}
+
+std::vector<config::FieldSpec> sleep_keys() {
+  return sleep_table().keys();
 }
 
 SleepSettings sleep_settings(const config::Config& config) {
-  SleepSettings settings;
-  settings.min_ms = config.real("sleep.min_ms");
-  settings.max_ms = config.real("sleep.max_ms");
-  settings.spread = config.text("sleep.spread") == "log_uniform" ? SleepSpread::kLogUniform
-                                                                 : SleepSpread::kUniform;
-  settings.dimensions = static_cast<int>(config.integer("sleep.dimensions"));
-  settings.parts = static_cast<int>(config.integer("sleep.parts"));
+  const SleepSettings settings = sleep_table().decode(config);
   if (settings.max_ms < settings.min_ms) {
     throw config::ConfigError(config.where("sleep.max_ms"), "sleep.max_ms",
                               "less than sleep.min_ms");
