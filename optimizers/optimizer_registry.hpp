@@ -25,7 +25,7 @@ struct OptimizerPlan {
 
 // One kind of optimiser a config may name (`optimizer.kind: NAME`), the same shape as an
 // objective type: adding an optimiser to evocpg is adding one of these, from a program's
-// main() before its first config is read (examples/one_plus_one_es). The schema, the
+// main() before its first config is read (examples/one_plus_lambda_es). The schema, the
 // command line, the run store and the evaluators need no change.
 struct OptimizerType {
   std::string name;
