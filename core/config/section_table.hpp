@@ -114,6 +114,9 @@ class SectionTable {
   // reason `why` gives (kept here, beside the exception, for a reader of the table).
   SectionTable& config_default(Value value, std::string_view why) {
     if (why.empty()) throw std::logic_error(last().field.path + ": say why the defaults differ");
+    if (value.index() != last().field.default_value.index()) {
+      throw std::logic_error(last().field.path + ": a config default of another type");
+    }
     last().field.default_value = std::move(value);
     return *this;
   }

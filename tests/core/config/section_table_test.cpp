@@ -131,6 +131,7 @@ TEST(SectionTable, ADeclarationThatCannotHoldIsRefused) {
   u.real(
       "s.width", [](auto& s) -> auto& { return s.width; }, {}, {}, "", "Width.");
   EXPECT_THROW(u.config_default(1.0, ""), std::logic_error);
+  EXPECT_THROW(u.config_default(true, "a flag is no width"), std::logic_error);
 }
 
 }  // namespace
