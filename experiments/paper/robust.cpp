@@ -294,6 +294,230 @@ int survivors(const std::vector<Outcome>& outcomes) {
       std::count_if(outcomes.begin(), outcomes.end(), [](const Outcome& o) { return !o.fell; }));
 }
 
+// Every training run of every way and seed: its config, its store's name and what it is.
+struct TrainingRuns {
+  std::vector<config::Config> configs;
+  std::vector<std::string> names;
+  std::vector<std::pair<const Training*, int>> of_run;  // way and seed
+};
+
+TrainingRuns training_runs(Experiment& experiment, const std::vector<Training>& ways,
+                           const std::string& config_file) {
+  TrainingRuns runs;
+  for (const Training& training : ways) {
+    const int seeds = training.main ? experiment.options().seeds
+                                    : std::min(kCrnSeeds, experiment.options().seeds);
+    for (int seed = 1; seed <= seeds; ++seed) {
+      std::vector<std::string> overrides = training.overrides;
+      overrides.push_back(fmt::format("seed={}", seed));
+      runs.configs.push_back(experiment.load(config_file, overrides));
+      runs.names.push_back(run_name(training, seed));
+      runs.of_run.emplace_back(&training, seed);
+    }
+  }
+  return runs;
+}
+
+// Each run's best and mean training score against generations and walks, as
+// robust_training.csv.
+void write_training_curves(Experiment& experiment, const TrainingRuns& runs,
+                           int walks_per_candidate) {
+  CsvWriter curves(experiment.file("robust_training.csv"));
+  curves.row({"training", "seed", "generation", "walks", "best", "mean"});
+  for (std::size_t r = 0; r < runs.names.size(); ++r) {
+    long walks = 0;
+    for (const store::GenerationRecord& g : experiment.history(runs.names[r])) {
+      walks += static_cast<long>(g.evaluations.size()) * walks_per_candidate;
+      curves.row({runs.of_run[r].first->name, std::to_string(runs.of_run[r].second),
+                  std::to_string(g.generation), std::to_string(walks),
+                  CsvWriter::number(g.best_fitness), CsvWriter::number(g.mean_fitness)});
+    }
+  }
+  curves.close();
+}
+
+// Each run's shortlist walked on the validation set, as robust_validation.csv; the lowest mean
+// f2 of a way's runs is its controller, keyed by the way's name.
+std::map<std::string, Controller> validated_controllers(Experiment& experiment,
+                                                        const TrainingRuns& runs,
+                                                        const std::vector<Trial>& validation,
+                                                        const std::string& config_file,
+                                                        const std::string& engine) {
+  CsvWriter validated(experiment.file("robust_validation.csv"));
+  validated.row({"training", "seed", "rank", "validation_mean_f2", "validation_survival"});
+  std::map<std::string, std::pair<double, Controller>> chosen;
+  for (std::size_t r = 0; r < runs.names.size(); ++r) {
+    const std::string& way = runs.of_run[r].first->name;
+    const int seed = runs.of_run[r].second;
+    const std::vector<std::vector<double>> candidates =
+        shortlist(experiment.history(runs.names[r]));
+    for (std::size_t rank = 0; rank < candidates.size(); ++rank) {
+      const Controller controller{fmt::format("{} seed {} rank {}", way, seed, rank),
+                                  config_file,
+                                  {},
+                                  candidates[rank],
+                                  engine};
+      const std::vector<Outcome> outcomes =
+          walk_trials(experiment, controller, engine, "validation", validation, {});
+      const double score = mean_f2(outcomes);
+      validated.row({way, std::to_string(seed), std::to_string(rank), CsvWriter::number(score),
+                     CsvWriter::number(double(survivors(outcomes)) / double(outcomes.size()))});
+      auto& [best_score, best] = chosen[way];
+      if (best.values.empty() || score < best_score) {
+        best_score = score;
+        best = controller;
+        best.name = way;
+      }
+    }
+  }
+  validated.close();
+  std::map<std::string, Controller> controllers;
+  for (const auto& [way, scored] : chosen) controllers.emplace(way, scored.second);
+  return controllers;
+}
+
+// Each way's controller, then the paper's gait without feedback and with the Fig. 8 gains,
+// the latter two at the training's walk duration.
+std::vector<Controller> measured_controllers(Experiment& experiment,
+                                             const std::vector<Training>& ways,
+                                             const std::map<std::string, Controller>& chosen,
+                                             const std::string& walk_duration) {
+  std::vector<Controller> controllers;
+  for (const Training& training : ways) controllers.push_back(chosen.at(training.name));
+  const auto gains = tuned_gains(experiment);
+  controllers.push_back(
+      {"paper gait", kFig8Config, {"feedback.enabled=false", walk_duration}, {}, ""});
+  std::vector<std::string> fig8 = feedback_overrides(gains);
+  fig8.push_back(walk_duration);
+  controllers.push_back({"fig8 gains", kFig8Config, fig8, {}, ""});
+  return controllers;
+}
+
+// The disturbance sets every controller is measured on.
+struct MeasurementSets {
+  std::vector<Trial> held_out;
+  std::vector<Trial> edges;
+  // The nominal walk: flat ground, nothing wrong, long enough to read its distance.
+  std::vector<Trial> nominal = {{"nominal", 0.0, 0.0, 0.0, {}}};
+  std::vector<std::string> nominal_walk = {"walk.duration=" + std::to_string(kNominalWalk)};
+};
+
+// The summary's numbers of the held-out set: its survival and mean f2, with the survival as a
+// row of robust_survival.csv.
+nlohmann::json held_out_numbers(const std::vector<Outcome>& held, const std::string& name,
+                                const std::string& walked_in, CsvWriter& survival) {
+  const nlohmann::json numbers = {
+      {"heldout_survival", double(survivors(held)) / double(held.size())},
+      {"heldout_mean_f2", mean_f2(held)}};
+  const auto [low, high] = wilson(survivors(held), static_cast<int>(held.size()));
+  survival.row({name, walked_in, "heldout", "", std::to_string(survivors(held)),
+                std::to_string(held.size()),
+                CsvWriter::number(double(survivors(held)) / double(held.size())),
+                CsvWriter::number(low), CsvWriter::number(high)});
+  return numbers;
+}
+
+// Adds to `numbers` each edge curve's points, the push survived by half and the slope
+// survived at 90 %, with every point as a row of robust_survival.csv.
+void add_edge_curves(nlohmann::json& numbers, const std::vector<Trial>& edges,
+                     const std::vector<Outcome>& edge, const std::string& name,
+                     const std::string& walked_in, CsvWriter& survival) {
+  for (const std::string group : {"push", "slope", "friction", "mass"}) {
+    const Curve curve = curve_of(edges, edge, group);
+    nlohmann::json points = nlohmann::json::array();
+    for (std::size_t i = 0; i < curve.levels.size(); ++i) {
+      const auto [lo, hi] = wilson(curve.survived[i], curve.trials[i]);
+      survival.row({name, walked_in, group, CsvWriter::number(curve.levels[i]),
+                    std::to_string(curve.survived[i]), std::to_string(curve.trials[i]),
+                    CsvWriter::number(curve.rate(i)), CsvWriter::number(lo),
+                    CsvWriter::number(hi)});
+      points.push_back({curve.levels[i], curve.rate(i)});
+    }
+    numbers[group] = points;
+    if (group == "push") numbers["push_impulse_at_50"] = half_survival_impulse(curve);
+    if (group == "slope") numbers["slope_deg_at_90"] = slope_at_90(curve) / kDegree;
+  }
+}
+
+void print_measurement(const std::string& name, const std::string& walked_in,
+                       const nlohmann::json& numbers) {
+  fmt::print("robust: {:<16} in {:<6} held-out survival {:.3f}", name, walked_in,
+             numbers["heldout_survival"].get<double>());
+  if (numbers.contains("push_impulse_at_50")) {
+    fmt::print("  push at 50 % {}  slope at 90 % {:.0f} deg",
+               numbers["push_impulse_at_50"].is_null()
+                   ? std::string("> 6 N s")
+                   : fmt::format("{:.2f} N s", numbers["push_impulse_at_50"].get<double>()),
+               numbers["slope_deg_at_90"].get<double>());
+  }
+  fmt::print("\n");
+}
+
+// One controller walked in one engine: the held-out set, and with `edges` also the edge
+// curves and the nominal walk.
+nlohmann::json measure(Experiment& experiment, const Controller& controller,
+                       const std::string& walked_in, const MeasurementSets& sets, bool edges,
+                       CsvWriter& survival) {
+  const std::vector<Outcome> held =
+      walk_trials(experiment, controller, walked_in, "heldout", sets.held_out, {});
+  const std::vector<Outcome> edge =
+      edges ? walk_trials(experiment, controller, walked_in, "edges", sets.edges, {})
+            : std::vector<Outcome>{};
+  nlohmann::json numbers = held_out_numbers(held, controller.name, walked_in, survival);
+  if (!edge.empty()) {
+    add_edge_curves(numbers, sets.edges, edge, controller.name, walked_in, survival);
+    const Outcome flat =
+        walk_trials(experiment, controller, walked_in, "nominal", sets.nominal, sets.nominal_walk)
+            .front();
+    numbers["nominal"] = {{"fell", flat.fell},
+                          {"distance_ratio", flat.distance_ratio},
+                          {"ds_fraction", flat.ds_fraction},
+                          {"f2", flat.f2}};
+  }
+  print_measurement(controller.name, walked_in, numbers);
+  return numbers;
+}
+
+// A trained controller's values under its parameters' names.
+nlohmann::json parameters_json(Experiment& experiment, const std::string& config_file,
+                               const Controller& controller) {
+  const config::Config config = experiment.load(config_file);
+  nlohmann::json parameters = nlohmann::json::object();
+  for (std::size_t i = 0; i < config.parameters().size(); ++i) {
+    parameters[config.parameters()[i].path] = controller.values[i];
+  }
+  return parameters;
+}
+
+// Every controller in its own engine and the other one, as robust_survival.csv and the
+// summary's "controllers" of `section`. The redraw variants are compared in their own
+// engine only and on the held-out set only.
+void measure_controllers(Experiment& experiment, const std::vector<Training>& ways,
+                         const std::vector<Controller>& controllers, const MeasurementSets& sets,
+                         const std::string& engine, const std::string& config_file,
+                         nlohmann::json& section) {
+  CsvWriter survival(experiment.file("robust_survival.csv"));
+  survival.row({"controller", "engine", "disturbance", "level", "survived", "trials", "rate",
+                "ci_low", "ci_high"});
+  for (const Controller& controller : controllers) {
+    const bool main_way = std::any_of(ways.begin(), ways.end(), [&](const Training& t) {
+      return t.name == controller.name && t.main;
+    });
+    const bool baseline = controller.trained_in.empty();
+    nlohmann::json result = nlohmann::json::object();
+    for (const std::string& walked_in : {engine, std::string(other_engine(engine))}) {
+      if (!main_way && !baseline && walked_in != engine) continue;
+      result[walked_in] =
+          measure(experiment, controller, walked_in, sets, main_way || baseline, survival);
+    }
+    if (!controller.values.empty()) {
+      result["parameters"] = parameters_json(experiment, config_file, controller);
+    }
+    section["controllers"][controller.name] = result;
+  }
+  survival.close();
+}
+
 }  // namespace
 
 void robust(Experiment& experiment) {
@@ -304,93 +528,29 @@ void robust(Experiment& experiment) {
   const config::Config base = experiment.load(config_file);
   const int links = F2Objective(base).robot().link_count();
   const std::string walk_duration = "walk.duration=" + config::to_text(base.value("walk.duration"));
+  const int walks_per_candidate = static_cast<int>(base.integer("scenarios.count"));
 
   // 1. Training: every way of training from every seed, kept in run stores.
   const std::vector<Training> ways = trainings(base);
-  std::vector<config::Config> configs;
-  std::vector<std::string> runs;
-  std::vector<std::pair<const Training*, int>> of_run;
-  for (const Training& training : ways) {
-    const int seeds = training.main ? experiment.options().seeds
-                                    : std::min(kCrnSeeds, experiment.options().seeds);
-    for (int seed = 1; seed <= seeds; ++seed) {
-      std::vector<std::string> overrides = training.overrides;
-      overrides.push_back(fmt::format("seed={}", seed));
-      configs.push_back(experiment.load(config_file, overrides));
-      runs.push_back(run_name(training, seed));
-      of_run.emplace_back(&training, seed);
-    }
-  }
-  fmt::print("robust: {} training runs in {} ({} walks a candidate)\n", runs.size(), engine,
-             base.integer("scenarios.count"));
-  (void)experiment.optimize(configs, runs);
+  const TrainingRuns runs = training_runs(experiment, ways, config_file);
+  fmt::print("robust: {} training runs in {} ({} walks a candidate)\n", runs.names.size(), engine,
+             walks_per_candidate);
+  (void)experiment.optimize(runs.configs, runs.names);
+  write_training_curves(experiment, runs, walks_per_candidate);
 
-  CsvWriter curves(experiment.file("robust_training.csv"));
-  curves.row({"training", "seed", "generation", "walks", "best", "mean"});
-  const int walks_per_candidate = static_cast<int>(base.integer("scenarios.count"));
-  for (std::size_t r = 0; r < runs.size(); ++r) {
-    long walks = 0;
-    for (const store::GenerationRecord& g : experiment.history(runs[r])) {
-      walks += static_cast<long>(g.evaluations.size()) * walks_per_candidate;
-      curves.row({of_run[r].first->name, std::to_string(of_run[r].second),
-                  std::to_string(g.generation), std::to_string(walks),
-                  CsvWriter::number(g.best_fitness), CsvWriter::number(g.mean_fitness)});
-    }
-  }
-  curves.close();
-
-  // 2. Validation: each run's shortlist on scenarios of another seed; its best is the run's
-  // controller, and each way's best seed its controller.
+  // 2. Validation: each run's shortlist on scenarios of another seed.
   const std::vector<Trial> validation =
       drawn_trials(base, kValidationSeed, kValidationScenarios, "validation", links);
-  CsvWriter validated(experiment.file("robust_validation.csv"));
-  validated.row({"training", "seed", "rank", "validation_mean_f2", "validation_survival"});
-  std::map<std::string, std::pair<double, Controller>> chosen;  // by training way
-  for (std::size_t r = 0; r < runs.size(); ++r) {
-    const std::vector<std::vector<double>> candidates = shortlist(experiment.history(runs[r]));
-    for (std::size_t rank = 0; rank < candidates.size(); ++rank) {
-      const Controller controller{
-          fmt::format("{} seed {} rank {}", of_run[r].first->name, of_run[r].second, rank),
-          config_file,
-          {},
-          candidates[rank],
-          engine};
-      const std::vector<Outcome> outcomes =
-          walk_trials(experiment, controller, engine, "validation", validation, {});
-      const double score = mean_f2(outcomes);
-      validated.row({of_run[r].first->name, std::to_string(of_run[r].second), std::to_string(rank),
-                     CsvWriter::number(score),
-                     CsvWriter::number(double(survivors(outcomes)) / double(outcomes.size()))});
-      auto& [best_score, best] = chosen[of_run[r].first->name];
-      if (best.values.empty() || score < best_score) {
-        best_score = score;
-        best = controller;
-        best.name = of_run[r].first->name;
-      }
-    }
-  }
-  validated.close();
+  const std::map<std::string, Controller> chosen =
+      validated_controllers(experiment, runs, validation, config_file, engine);
 
   // 3. The held-out set and the edge curves, in both engines, for each way's controller and
   // the paper's gait without feedback and with the Fig. 8 gains.
-  std::vector<Controller> controllers;
-  for (const Training& training : ways) controllers.push_back(chosen.at(training.name).second);
-  const auto gains = tuned_gains(experiment);
-  controllers.push_back(
-      {"paper gait", kFig8Config, {"feedback.enabled=false", walk_duration}, {}, ""});
-  std::vector<std::string> fig8 = feedback_overrides(gains);
-  fig8.push_back(walk_duration);
-  controllers.push_back({"fig8 gains", kFig8Config, fig8, {}, ""});
-
-  const std::vector<Trial> held_out =
-      drawn_trials(base, kHeldOutSeed, kHeldOutScenarios, "heldout", links);
-  const std::vector<Trial> edges = edge_trials(links);
-  // The nominal walk: flat ground, nothing wrong, long enough to read its distance.
-  const std::vector<Trial> nominal = {{"nominal", 0.0, 0.0, 0.0, {}}};
-  const std::vector<std::string> nominal_walk = {"walk.duration=" + std::to_string(kNominalWalk)};
-  CsvWriter survival(experiment.file("robust_survival.csv"));
-  survival.row({"controller", "engine", "disturbance", "level", "survived", "trials", "rate",
-                "ci_low", "ci_high"});
+  const std::vector<Controller> controllers =
+      measured_controllers(experiment, ways, chosen, walk_duration);
+  MeasurementSets sets;
+  sets.held_out = drawn_trials(base, kHeldOutSeed, kHeldOutScenarios, "heldout", links);
+  sets.edges = edge_trials(links);
   nlohmann::json section = {
       {"engine", engine},
       {"config", config_file},
@@ -400,75 +560,7 @@ void robust(Experiment& experiment) {
                                  (base.integer("qea.generations") + 1)},
       {"validation_scenarios", kValidationScenarios},
       {"heldout_scenarios", kHeldOutScenarios}};
-  for (const Controller& controller : controllers) {
-    const bool main_way = std::any_of(ways.begin(), ways.end(), [&](const Training& t) {
-      return t.name == controller.name && t.main;
-    });
-    const bool baseline = controller.trained_in.empty();
-    nlohmann::json result = nlohmann::json::object();
-    for (const std::string& walked_in : {engine, std::string(other_engine(engine))}) {
-      // The redraw variants are compared in their own engine only.
-      if (!main_way && !baseline && walked_in != engine) continue;
-      const std::vector<Outcome> held =
-          walk_trials(experiment, controller, walked_in, "heldout", held_out, {});
-      const std::vector<Outcome> edge =
-          (main_way || baseline)
-              ? walk_trials(experiment, controller, walked_in, "edges", edges, {})
-              : std::vector<Outcome>{};
-      nlohmann::json numbers = {{"heldout_survival", double(survivors(held)) / double(held.size())},
-                                {"heldout_mean_f2", mean_f2(held)}};
-      const auto [low, high] = wilson(survivors(held), static_cast<int>(held.size()));
-      survival.row({controller.name, walked_in, "heldout", "", std::to_string(survivors(held)),
-                    std::to_string(held.size()),
-                    CsvWriter::number(double(survivors(held)) / double(held.size())),
-                    CsvWriter::number(low), CsvWriter::number(high)});
-      if (!edge.empty()) {
-        for (const std::string group : {"push", "slope", "friction", "mass"}) {
-          const Curve curve = curve_of(edges, edge, group);
-          nlohmann::json points = nlohmann::json::array();
-          for (std::size_t i = 0; i < curve.levels.size(); ++i) {
-            const auto [lo, hi] = wilson(curve.survived[i], curve.trials[i]);
-            survival.row({controller.name, walked_in, group, CsvWriter::number(curve.levels[i]),
-                          std::to_string(curve.survived[i]), std::to_string(curve.trials[i]),
-                          CsvWriter::number(curve.rate(i)), CsvWriter::number(lo),
-                          CsvWriter::number(hi)});
-            points.push_back({curve.levels[i], curve.rate(i)});
-          }
-          numbers[group] = points;
-          if (group == "push") numbers["push_impulse_at_50"] = half_survival_impulse(curve);
-          if (group == "slope") numbers["slope_deg_at_90"] = slope_at_90(curve) / kDegree;
-        }
-        const Outcome flat =
-            walk_trials(experiment, controller, walked_in, "nominal", nominal, nominal_walk)
-                .front();
-        numbers["nominal"] = {{"fell", flat.fell},
-                              {"distance_ratio", flat.distance_ratio},
-                              {"ds_fraction", flat.ds_fraction},
-                              {"f2", flat.f2}};
-      }
-      result[walked_in] = numbers;
-      fmt::print("robust: {:<16} in {:<6} held-out survival {:.3f}", controller.name, walked_in,
-                 numbers["heldout_survival"].get<double>());
-      if (numbers.contains("push_impulse_at_50")) {
-        fmt::print("  push at 50 % {}  slope at 90 % {:.0f} deg",
-                   numbers["push_impulse_at_50"].is_null()
-                       ? std::string("> 6 N s")
-                       : fmt::format("{:.2f} N s", numbers["push_impulse_at_50"].get<double>()),
-                   numbers["slope_deg_at_90"].get<double>());
-      }
-      fmt::print("\n");
-    }
-    if (!controller.values.empty()) {
-      const config::Config config = experiment.load(config_file);
-      nlohmann::json parameters = nlohmann::json::object();
-      for (std::size_t i = 0; i < config.parameters().size(); ++i) {
-        parameters[config.parameters()[i].path] = controller.values[i];
-      }
-      result["parameters"] = parameters;
-    }
-    section["controllers"][controller.name] = result;
-  }
-  survival.close();
+  measure_controllers(experiment, ways, controllers, sets, engine, config_file, section);
   experiment.record(section);
   experiment.plot("plot_robust.py", {experiment.file("robust_training.csv").string(),
                                      experiment.file("robust_survival.csv").string(), engine,
