@@ -38,12 +38,18 @@ add_library(evocpg_config
   config/config_difference.cpp
   config/config_error.cpp
   config/count_limit.cpp
+  config/field_values.cpp
+  config/parameters.cpp
   config/schema.cpp
   config/schema_reference.cpp
   config/sweep_expansion.cpp
+  config/sweep_section.cpp
+  config/unknown_key.cpp
   config/value.cpp
+  config/written_keys.cpp
   config/yaml_documents.cpp
   config/yaml_key_path.cpp
+  config/yaml_nodes.cpp
 )
 target_include_directories(evocpg_config PUBLIC ${EVOCPG_INCLUDE_ROOT})
 target_link_libraries(evocpg_config PUBLIC yaml-cpp PRIVATE fmt::fmt nlohmann_json::nlohmann_json

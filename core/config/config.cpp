@@ -4,11 +4,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cmath>
 #include <fstream>
 #include <map>
 #include <optional>
-#include <set>
 #include <sstream>
 #include <string_view>
 #include <utility>
@@ -16,8 +14,14 @@
 
 #include "core/config/config_error.hpp"
 #include "core/config/count_limit.hpp"
+#include "core/config/field_values.hpp"
+#include "core/config/parameters.hpp"
+#include "core/config/sweep_section.hpp"
+#include "core/config/unknown_key.hpp"
+#include "core/config/written_keys.hpp"
 #include "core/config/yaml_documents.hpp"
 #include "core/config/yaml_key_path.hpp"
+#include "core/config/yaml_nodes.hpp"
 
 namespace evocpg::config {
 
@@ -25,139 +29,6 @@ namespace {
 
 // A config is a page of keys; anything larger is not one (and /dev/zero never ends).
 constexpr std::uintmax_t kMaxConfigBytes = 1 << 20;
-
-Location location_of(const YAML::Node& node, const std::string& source) {
-  const YAML::Mark mark = node.Mark();
-  return {source, mark.line + 1, mark.column + 1};
-}
-
-// A quoted scalar, or one tagged a string: yaml-cpp resolves neither to a number for us.
-bool is_quoted(const YAML::Node& node) {
-  return node.Tag() == "!" || node.Tag() == "tag:yaml.org,2002:str";
-}
-
-std::string kind_name(const FieldSpec& field) {
-  switch (field.kind) {
-    case Kind::boolean:
-      return "true or false";
-    case Kind::integer:
-      return "an integer";
-    case Kind::real:
-      return "a number";
-    case Kind::text:
-      return "a string";
-    case Kind::choice: {
-      std::string list;
-      for (const auto& c : field.choices) list += (list.empty() ? "" : ", ") + c;
-      return "one of " + list;
-    }
-  }
-  return "a value";
-}
-
-void check_bounds(const FieldSpec& field, double v, const Location& where) {
-  if (field.min && (v < field.min->value || (!field.min->inclusive && v == field.min->value))) {
-    throw ConfigError(where, field.path,
-                      "out of range: " + to_text(Value{v}) + " must be " +
-                          (field.min->inclusive ? ">= " : "> ") + to_text(Value{field.min->value}));
-  }
-  if (field.max && (v > field.max->value || (!field.max->inclusive && v == field.max->value))) {
-    throw ConfigError(where, field.path,
-                      "out of range: " + to_text(Value{v}) + " must be " +
-                          (field.max->inclusive ? "<= " : "< ") + to_text(Value{field.max->value}));
-  }
-}
-
-// Checks a value already of a C++ type against its field (type, range, choices); used for
-// values from YAML and for values set by the optimiser alike.
-Value validated(const FieldSpec& field, const Value& value, const Location& where) {
-  if (std::holds_alternative<std::monostate>(value)) {
-    if (!std::holds_alternative<std::monostate>(field.default_value)) {
-      throw ConfigError(where, field.path, "must not be null; expected " + kind_name(field));
-    }
-    return value;
-  }
-  switch (field.kind) {
-    case Kind::boolean:
-      if (!std::holds_alternative<bool>(value)) break;
-      return value;
-    case Kind::integer: {
-      std::int64_t v = 0;
-      if (const auto* i = std::get_if<std::int64_t>(&value)) {
-        v = *i;
-      } else if (const auto* d = std::get_if<double>(&value);
-                 d && std::isfinite(*d) && std::floor(*d) == *d && std::fabs(*d) < 9e15) {
-        v = static_cast<std::int64_t>(*d);
-      } else {
-        break;
-      }
-      check_bounds(field, static_cast<double>(v), where);
-      return Value{v};
-    }
-    case Kind::real: {
-      double v = 0.0;
-      if (const auto* d = std::get_if<double>(&value)) {
-        v = *d;
-      } else if (const auto* i = std::get_if<std::int64_t>(&value)) {
-        v = static_cast<double>(*i);
-      } else {
-        break;
-      }
-      if (!std::isfinite(v)) throw ConfigError(where, field.path, "must be a finite number");
-      check_bounds(field, v, where);
-      return Value{v};
-    }
-    case Kind::text: {
-      const auto* s = std::get_if<std::string>(&value);
-      if (!s) break;
-      if (const auto problem = utf8_error(*s)) {
-        throw ConfigError(where, field.path, "not valid UTF-8 text: " + *problem);
-      }
-      return value;
-    }
-    case Kind::choice: {
-      const auto* s = std::get_if<std::string>(&value);
-      if (!s) break;
-      for (const auto& c : field.choices) {
-        if (c == *s) return value;
-      }
-      throw ConfigError(where, field.path, shown(value) + " is not " + kind_name(field));
-    }
-  }
-  throw ConfigError(where, field.path,
-                    "wrong type: expected " + kind_name(field) + ", got " + shown(value));
-}
-
-// The C++ value a YAML scalar spells, typed by what the field expects so that, e.g., a
-// quoted "1.5" is a string and not a number.
-Value value_from_yaml(const FieldSpec& field, const YAML::Node& node, const Location& where) {
-  if (node.IsNull()) return std::monostate{};
-  if (!node.IsScalar()) {
-    throw ConfigError(
-        where, field.path,
-        "wrong type: expected " + kind_name(field) + ", got a " + (node.IsMap() ? "map" : "list"));
-  }
-  const std::string& scalar = node.Scalar();
-  if (is_quoted(node) || field.kind == Kind::text || field.kind == Kind::choice) {
-    return scalar;
-  }
-  if (field.kind == Kind::boolean) {
-    if (scalar == "true" || scalar == "True" || scalar == "TRUE") return true;
-    if (scalar == "false" || scalar == "False" || scalar == "FALSE") return false;
-    return scalar;
-  }
-  try {
-    std::size_t used = 0;
-    const long long i = std::stoll(scalar, &used);
-    if (used == scalar.size()) return static_cast<std::int64_t>(i);
-  } catch (const std::exception&) {
-  }
-  try {
-    return node.as<double>();
-  } catch (const YAML::Exception&) {
-    return scalar;
-  }
-}
 
 std::string join(const std::string& prefix, const std::string& key) {
   return prefix.empty() ? key : prefix + "." + key;
@@ -183,7 +54,8 @@ std::optional<std::pair<int, int>> indenting_tab(const std::string& text, int la
 
 class ConfigLoader {
  public:
-  explicit ConfigLoader(Config& config) : config_(config) {}
+  explicit ConfigLoader(Config& config)
+      : config_(config), parameters_(*config.schema_, config.parameters_) {}
 
   void load_document(const std::string& text, const std::string& source) {
     YAML::Node root;
@@ -262,47 +134,21 @@ class ConfigLoader {
     }
     const std::string prefix = "parameters.";
     if (key.compare(0, prefix.size(), prefix) == 0) {
-      override_parameter(key.substr(prefix.size()), node, where);
+      parameters_.apply_override(key.substr(prefix.size()), node, where);
       return;
     }
     const FieldSpec* field = config_.schema_->find(key);
-    if (!field) throw unknown_key(key, where);
+    if (!field) throw unknown_key(*config_.schema_, key, where);
     set(*field, value_from_yaml(*field, node, where), where);
   }
 
- private:
-  // `path` less `prefix` is what the schema is asked about: an entry of `parameters:` names a
-  // key of the schema.
-  ConfigError unknown_key(const std::string& path, const Location& where,
-                          const std::string& prefix = "") const {
-    const std::vector<std::string> hints =
-        prefix.empty() ? config_.schema_->suggestions(path, {"parameters", "sweep"})
-                       : config_.schema_->suggestions(path.substr(prefix.size()));
-    std::string hint;
-    for (std::size_t i = 0; i < hints.size(); ++i) {
-      hint += (i == 0                  ? ""
-               : i + 1 == hints.size() ? " or "
-                                       : ", ") +
-              ("'" + prefix + hints[i] + "'");
-    }
-    return ConfigError(where, path,
-                       "unknown key" + (hint.empty() ? "" : " (did you mean " + hint + "?)"));
-  }
+  // After the last override: an entry the overrides began must have both bounds, as in a file.
+  void refuse_unfinished_parameters() const { parameters_.refuse_unfinished(); }
 
+ private:
   void set(const FieldSpec& field, const Value& value, const Location& where) {
     config_.values_[field.path] = {validated(field, value, where), where};
   }
-
-  // yaml-cpp keeps every entry of a mapping, a repeated key too, and `cpg.tau` beside
-  // `cpg: {tau}` is the same key twice: each key path may be written once per document.
-  void note_written(const std::string& path, const Location& where) {
-    const auto [first, inserted] = written_.emplace(path, where);
-    if (!inserted) {
-      throw ConfigError(where, path, "duplicate key (also at " + describe(first->second) + ")");
-    }
-  }
-
-  static std::string key_text(const YAML::Node& key) { return key.IsScalar() ? key.Scalar() : ""; }
 
   void visit_map(const YAML::Node& map, const std::string& prefix, const std::string& source) {
     for (const auto& item : map) {
@@ -310,13 +156,13 @@ class ConfigLoader {
       if (!item.first.IsScalar()) throw ConfigError(where, prefix, "keys must be plain names");
       const std::string key = item.first.Scalar();
       const std::string path = join(prefix, key);
-      note_written(path, where);
+      written_.note(path, where);
       if (prefix.empty() && key == "parameters") {
-        parse_parameters(item.second, source);
+        parameters_.parse_section(item.second, source, written_);
         continue;
       }
       if (prefix.empty() && key == "sweep") {
-        parse_sweep(item.second, source);
+        config_.sweep_ = parse_sweep_section(item.second, source, written_);
         continue;
       }
       if (const FieldSpec* field = config_.schema_->find(path)) {
@@ -327,204 +173,15 @@ class ConfigLoader {
         }
         visit_map(item.second, path, source);
       } else {
-        throw unknown_key(path, where);
+        throw unknown_key(*config_.schema_, path, where);
       }
-    }
-  }
-
-  // Values stay YAML text here; each is validated when the sweep is expanded, as an
-  // assignment located at its own line.
-  std::vector<SweepAxis> parse_sweep_axes(const YAML::Node& section, const std::string& key,
-                                          const std::string& source) {
-    if (!section.IsMap()) {
-      throw ConfigError(location_of(section, source), key,
-                        "expected a map from config keys to lists of values");
-    }
-    std::vector<SweepAxis> axes;
-    for (const auto& item : section) {
-      const Location where = location_of(item.first, source);
-      SweepAxis axis{key_text(item.first), {}, where};
-      note_written(key + "." + axis.path, where);
-      if (!item.second.IsSequence() || item.second.size() == 0) {
-        throw ConfigError(where, key + "." + axis.path, "expected a non-empty list of values");
-      }
-      for (const auto& value : item.second) {
-        if (!value.IsScalar()) {
-          throw ConfigError(location_of(value, source), key + "." + axis.path,
-                            "each value must be a single value, not a list or map");
-        }
-        YAML::Emitter out;
-        out << value;
-        axis.values.push_back({out.c_str(), value.Scalar(), location_of(value, source)});
-      }
-      axes.push_back(std::move(axis));
-    }
-    return axes;
-  }
-
-  void parse_sweep(const YAML::Node& section, const std::string& source) {
-    const Location at = location_of(section, source);
-    if (!section.IsMap()) throw ConfigError(at, "sweep", "expected a map with grid and/or zip");
-    std::map<std::string, Location> swept;
-    for (const auto& item : section) {
-      const std::string kind = key_text(item.first);
-      const Location where = location_of(item.first, source);
-      if (kind != "grid" && kind != "zip") {
-        throw ConfigError(where, "sweep." + kind, "unknown key (expected grid or zip)");
-      }
-      note_written("sweep." + kind, where);
-      std::vector<SweepAxis> axes = parse_sweep_axes(item.second, "sweep." + kind, source);
-      for (const auto& axis : axes) {
-        if (const auto [first, inserted] = swept.emplace(axis.path, axis.where); !inserted) {
-          throw ConfigError(
-              axis.where, "sweep." + kind + "." + axis.path,
-              "swept twice, in grid and zip (also at " + describe(first->second) + ")");
-        }
-        if (kind == "zip" && axis.values.size() != axes.front().values.size()) {
-          throw ConfigError(
-              axis.where, "sweep.zip." + axis.path,
-              "zipped lists must have one length: " + std::to_string(axis.values.size()) +
-                  " values here, " + std::to_string(axes.front().values.size()) + " in " +
-                  axes.front().path);
-        }
-      }
-      (kind == "grid" ? config_.sweep_.grid : config_.sweep_.zip) = std::move(axes);
-    }
-    if (config_.sweep_.empty()) throw ConfigError(at, "sweep", "sweeps nothing");
-  }
-
-  const FieldSpec& optimizable_field(const std::string& path, const Location& where) const {
-    const FieldSpec* field = config_.schema_->find(path);
-    if (!field) throw unknown_key("parameters." + path, where, "parameters.");
-    if (field->kind != Kind::real) {
-      throw ConfigError(
-          where, "parameters." + path,
-          "only real-valued keys can be optimised, and " + path + " is " + kind_name(*field));
-    }
-    return *field;
-  }
-
-  void parse_parameters(const YAML::Node& section, const std::string& source) {
-    if (section.IsNull()) return;
-    if (!section.IsMap()) {
-      throw ConfigError(location_of(section, source), "parameters",
-                        "expected a map from config keys to {min, max, bits}");
-    }
-    for (const auto& item : section) {
-      const Location where = location_of(item.first, source);
-      const std::string path = key_text(item.first);
-      optimizable_field(path, where);
-      note_written("parameters." + path, where);
-      if (!item.second.IsMap()) {
-        throw ConfigError(where, "parameters." + path, "expected a map with min, max and bits");
-      }
-      OptimizedParameter parameter{path, 0.0, 0.0, 16, where};
-      bool has_min = false;
-      bool has_max = false;
-      for (const auto& attribute : item.second) {
-        const Location at = location_of(attribute.first, source);
-        const std::string name = key_text(attribute.first);
-        set_parameter_attribute(parameter, name, attribute.second, at);
-        note_written("parameters." + path + "." + name, at);
-        has_min |= name == "min";
-        has_max |= name == "max";
-      }
-      if (!has_min || !has_max) {
-        throw ConfigError(where, "parameters." + path, "needs both min and max");
-      }
-      add_parameter(parameter);
-    }
-  }
-
-  void set_parameter_attribute(OptimizedParameter& parameter, const std::string& attribute,
-                               const YAML::Node& node, const Location& where) {
-    const std::string key = "parameters." + parameter.path + "." + attribute;
-    if (attribute == "min" || attribute == "max") {
-      const FieldSpec as_number{key, Kind::real, 0.0, {}, {}, {}, "", ""};
-      const double v =
-          std::get<double>(validated(as_number, value_from_yaml(as_number, node, where), where));
-      (attribute == "min" ? parameter.min : parameter.max) = v;
-    } else if (attribute == "bits") {
-      const FieldSpec as_bits{key, Kind::integer, std::int64_t{16}, Bound{1}, Bound{32}, {}, "",
-                              ""};
-      parameter.bits = static_cast<int>(
-          std::get<std::int64_t>(validated(as_bits, value_from_yaml(as_bits, node, where), where)));
-    } else {
-      throw ConfigError(where, key, "unknown key (expected min, max or bits)");
-    }
-  }
-
-  void add_parameter(const OptimizedParameter& parameter) {
-    if (!(parameter.min < parameter.max)) {
-      throw ConfigError(parameter.where, "parameters." + parameter.path, "min must be below max");
-    }
-    const FieldSpec& field = *config_.schema_->find(parameter.path);
-    // The whole interval must be values the key accepts, or a candidate could be invalid.
-    check_bounds(field, parameter.min, parameter.where);
-    check_bounds(field, parameter.max, parameter.where);
-    for (auto& existing : config_.parameters_) {
-      if (existing.path == parameter.path) {
-        existing = parameter;
-        return;
-      }
-    }
-    config_.parameters_.push_back(parameter);
-  }
-
-  void override_parameter(const std::string& rest, const YAML::Node& node, const Location& where) {
-    const auto dot = rest.rfind('.');
-    if (dot == std::string::npos) {
-      throw ConfigError(where, "parameters." + rest,
-                        "override a parameter as parameters.<key>.min|max|bits=value");
-    }
-    const std::string path = rest.substr(0, dot);
-    optimizable_field(path, where);
-    OptimizedParameter parameter{path, 0.0, 1.0, 16, where};
-    bool existed = false;
-    for (const auto& existing : config_.parameters_) {
-      if (existing.path == path) {
-        parameter = existing;
-        parameter.where = where;
-        existed = true;
-      }
-    }
-    const std::string attribute = rest.substr(dot + 1);
-    if (!existed) {
-      // A new entry, as in a file, needs both bounds: it waits for the other overrides.
-      OptimizedParameter& pending = pending_[path];
-      pending.path = path;
-      pending.where = where;
-      set_parameter_attribute(pending, attribute, node, where);
-      pending_bounds_[path].insert(attribute);
-      if (pending_bounds_[path].count("min") == 1 && pending_bounds_[path].count("max") == 1) {
-        add_parameter(pending);
-        pending_.erase(path);
-        pending_bounds_.erase(path);
-      }
-      return;
-    }
-    set_parameter_attribute(parameter, attribute, node, where);
-    add_parameter(parameter);
-  }
-
- public:
-  // After the last override: an entry the overrides began must have both bounds, as in a file.
-  void refuse_unfinished_parameters() const {
-    for (const auto& [path, parameter] : pending_) {
-      const bool has_min = pending_bounds_.at(path).count("min") == 1;
-      throw ConfigError(parameter.where, "parameters." + path,
-                        "needs both min and max, as an entry of the parameters section does "
-                        "(add parameters." +
-                            path + (has_min ? ".max" : ".min") + "=...)");
     }
   }
 
  private:
   Config& config_;
-  std::map<std::string, Location> written_;  // key paths of the document, where first written
-  // Entries begun by overrides, not yet with both bounds, and the attributes they were given.
-  std::map<std::string, OptimizedParameter> pending_;
-  std::map<std::string, std::set<std::string>> pending_bounds_;
+  WrittenKeys written_;
+  ParametersParser parameters_;
 };
 
 Config::Config(const Schema& schema) : schema_(&schema) {

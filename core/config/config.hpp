@@ -9,20 +9,12 @@
 #include <string_view>
 #include <vector>
 
+#include "core/config/optimized_parameter.hpp"
 #include "core/config/schema.hpp"
 #include "core/config/sweep.hpp"
 #include "core/config/value.hpp"
 
 namespace evocpg::config {
-
-// An entry of the `parameters:` section: a config key the optimiser sets, binary-coded.
-struct OptimizedParameter {
-  std::string path;
-  double min = 0.0;
-  double max = 1.0;
-  int bits = 16;
-  Location where;
-};
 
 // The effective configuration: the schema's defaults, overlaid by a YAML file, overlaid by
 // `key=value` overrides, every value validated against the schema. Immutable once built;

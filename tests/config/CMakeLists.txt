@@ -1,2 +1,2 @@
-evocpg_add_test(config_tests SOURCES config_test.cpp schema_bounds_test.cpp
-                                      sweep_expansion_test.cpp LIBS evocpg_run)
+evocpg_add_test(config_tests SOURCES config_test.cpp parameters_test.cpp schema_bounds_test.cpp
+                                      sweep_expansion_test.cpp sweep_section_test.cpp LIBS evocpg_run)
