@@ -28,7 +28,7 @@ void BM_F2CandidateSettings(benchmark::State& state) {
     } else {
       evocpg::config::Config copy = config;
       for (std::size_t i = 0; i < values.size(); ++i) {
-        copy = copy.with_value(config.parameters()[i].path, values[i]);
+        copy = copy.with_value(config.parameters()[i].spec.name, values[i]);
       }
       benchmark::DoNotOptimize(evocpg::compile_walk_spec(copy).settings());
     }

@@ -52,7 +52,7 @@ add_library(evocpg_config
   config/yaml_nodes.cpp
 )
 target_include_directories(evocpg_config PUBLIC ${EVOCPG_INCLUDE_ROOT})
-target_link_libraries(evocpg_config PUBLIC yaml-cpp PRIVATE fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(evocpg_config PUBLIC evocpg_eval yaml-cpp PRIVATE fmt::fmt nlohmann_json::nlohmann_json
                                                            evocpg_warnings evocpg_fp)
 
 add_library(evocpg_store

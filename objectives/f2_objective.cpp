@@ -12,7 +12,7 @@ namespace evocpg {
 namespace {
 
 bool changes_cpg(const config::OptimizedParameter& parameter) {
-  return parameter.path.rfind("cpg.", 0) == 0 || parameter.path.rfind("gait.", 0) == 0;
+  return parameter.spec.name.rfind("cpg.", 0) == 0 || parameter.spec.name.rfind("gait.", 0) == 0;
 }
 
 }  // namespace

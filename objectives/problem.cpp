@@ -16,9 +16,9 @@ Problem make_problem(const config::Config& config) {
 
 void refuse_parameters_changing_nothing(const config::Config& config) {
   for (const config::OptimizedParameter& parameter : config.parameters()) {
-    const std::string ignored = objective_ignores(parameter.path, config);
+    const std::string ignored = objective_ignores(parameter.spec.name, config);
     if (ignored.empty()) continue;
-    throw config::ConfigError(parameter.where, "parameters." + parameter.path,
+    throw config::ConfigError(parameter.where, "parameters." + parameter.spec.name,
                               "optimising it would change nothing: " + ignored);
   }
 }
@@ -31,9 +31,8 @@ std::vector<double> current_values(const config::Config& config, const Problem& 
 
 void use_config_parameters(const config::Config& config, Problem& problem) {
   for (const auto& parameter : config.parameters()) {
-    problem.space.parameters.push_back(
-        {parameter.path, parameter.min, parameter.max, parameter.bits});
-    problem.config_paths.push_back(parameter.path);
+    problem.space.parameters.push_back(parameter.spec);
+    problem.config_paths.push_back(parameter.spec.name);
   }
 }
 

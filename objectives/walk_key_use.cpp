@@ -33,7 +33,7 @@ bool bullet_only(std::string_view key) {
 
 bool optimised(const config::Config& config, std::string_view key) {
   for (const config::OptimizedParameter& parameter : config.parameters()) {
-    if (parameter.path == key) return true;
+    if (parameter.spec.name == key) return true;
   }
   return false;
 }

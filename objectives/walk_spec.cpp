@@ -321,11 +321,12 @@ SpecSetter walk_spec_setter(std::string_view path) {
 std::vector<SpecSetter> bind_walk_parameters(const config::Config& config) {
   std::vector<SpecSetter> setters;
   for (const config::OptimizedParameter& parameter : config.parameters()) {
-    const SpecSetter set = walk_spec_setter(parameter.path);
+    const SpecSetter set = walk_spec_setter(parameter.spec.name);
     if (!set) {
-      throw config::ConfigError(parameter.where, "parameters." + parameter.path,
+      throw config::ConfigError(parameter.where, "parameters." + parameter.spec.name,
                                 "objective " + config.text("objective") + " does not read " +
-                                    parameter.path + ", so optimising it would change nothing");
+                                    parameter.spec.name +
+                                    ", so optimising it would change nothing");
     }
     setters.push_back(set);
   }

@@ -88,7 +88,7 @@ std::vector<std::string> unread_sections(const config::Config& config) {
                     why_nothing_reads(field.path, config).empty();
   }
   for (const config::OptimizedParameter& parameter : config.parameters()) {
-    read[section_of(parameter.path)] = true;
+    read[section_of(parameter.spec.name)] = true;
   }
   std::vector<std::string> unread;
   for (const std::string& section : order) {

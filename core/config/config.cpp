@@ -347,8 +347,8 @@ std::string Config::canonical() const {
     out << path << ": " << to_text(entry.value) << '\n';
   }
   for (const auto& p : parameters_) {
-    out << "parameters." << p.path << ": [" << to_text(Value{p.min}) << ", "
-        << to_text(Value{p.max}) << ", " << p.bits << "]\n";
+    out << "parameters." << p.spec.name << ": [" << to_text(Value{p.spec.min}) << ", "
+        << to_text(Value{p.spec.max}) << ", " << p.spec.bits << "]\n";
   }
   return out.str();
 }
@@ -433,10 +433,10 @@ std::string Config::shown_keys_yaml(const std::function<bool(std::string_view pa
   if (!parameters_.empty()) {
     out << YAML::Key << "parameters" << YAML::Value << YAML::BeginMap;
     for (const auto& p : parameters_) {
-      out << YAML::Key << p.path << YAML::Value << YAML::Flow << YAML::BeginMap;
-      out << YAML::Key << "min" << YAML::Value << to_text(Value{p.min});
-      out << YAML::Key << "max" << YAML::Value << to_text(Value{p.max});
-      out << YAML::Key << "bits" << YAML::Value << p.bits;
+      out << YAML::Key << p.spec.name << YAML::Value << YAML::Flow << YAML::BeginMap;
+      out << YAML::Key << "min" << YAML::Value << to_text(Value{p.spec.min});
+      out << YAML::Key << "max" << YAML::Value << to_text(Value{p.spec.max});
+      out << YAML::Key << "bits" << YAML::Value << p.spec.bits;
       out << YAML::EndMap;
     }
     out << YAML::EndMap;

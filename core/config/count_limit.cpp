@@ -19,8 +19,8 @@ struct KeyValue {
 // for a key in a numerator when the maximum is checked, and so on.
 KeyValue extreme(const Config& config, const std::string& path, bool largest) {
   for (const OptimizedParameter& parameter : config.parameters()) {
-    if (parameter.path != path) continue;
-    const double v = largest ? parameter.max : parameter.min;
+    if (parameter.spec.name != path) continue;
+    const double v = largest ? parameter.spec.max : parameter.spec.min;
     return {v, path + " " + to_text(Value{v}) + (largest ? " (parameter max)" : " (parameter min)"),
             parameter.where};
   }

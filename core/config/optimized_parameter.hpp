@@ -1,17 +1,15 @@
 #pragma once
 
-#include <string>
-
 #include "core/config/value.hpp"
+#include "core/eval/search_space.hpp"
 
 namespace evocpg::config {
 
-// An entry of the `parameters:` section: a config key the optimiser sets, binary-coded.
+// An entry of the `parameters:` section: the config key the optimiser sets (spec.name is its
+// path), binary-coded as the search space codes it, and where the entry was written, for
+// errors about it.
 struct OptimizedParameter {
-  std::string path;
-  double min = 0.0;
-  double max = 1.0;
-  int bits = 16;
+  ParameterSpec spec;
   Location where;
 };
 

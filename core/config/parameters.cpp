@@ -39,7 +39,7 @@ void ParametersParser::parse_section(const YAML::Node& section, const std::strin
     if (!item.second.IsMap()) {
       throw ConfigError(where, "parameters." + path, "expected a map with min, max and bits");
     }
-    OptimizedParameter parameter{path, 0.0, 0.0, 16, where};
+    OptimizedParameter parameter{ParameterSpec{path, 0.0, 0.0, 16}, where};
     bool has_min = false;
     bool has_max = false;
     for (const auto& attribute : item.second) {
@@ -59,15 +59,15 @@ void ParametersParser::parse_section(const YAML::Node& section, const std::strin
 
 void ParametersParser::set_attribute(OptimizedParameter& parameter, const std::string& attribute,
                                      const YAML::Node& node, const Location& where) const {
-  const std::string key = "parameters." + parameter.path + "." + attribute;
+  const std::string key = "parameters." + parameter.spec.name + "." + attribute;
   if (attribute == "min" || attribute == "max") {
     const FieldSpec as_number{key, Kind::real, 0.0, {}, {}, {}, "", ""};
     const double v =
         std::get<double>(validated(as_number, value_from_yaml(as_number, node, where), where));
-    (attribute == "min" ? parameter.min : parameter.max) = v;
+    (attribute == "min" ? parameter.spec.min : parameter.spec.max) = v;
   } else if (attribute == "bits") {
     const FieldSpec as_bits{key, Kind::integer, std::int64_t{16}, Bound{1}, Bound{32}, {}, "", ""};
-    parameter.bits = static_cast<int>(
+    parameter.spec.bits = static_cast<int>(
         std::get<std::int64_t>(validated(as_bits, value_from_yaml(as_bits, node, where), where)));
   } else {
     throw ConfigError(where, key, "unknown key (expected min, max or bits)");
@@ -75,15 +75,16 @@ void ParametersParser::set_attribute(OptimizedParameter& parameter, const std::s
 }
 
 void ParametersParser::add(const OptimizedParameter& parameter) {
-  if (!(parameter.min < parameter.max)) {
-    throw ConfigError(parameter.where, "parameters." + parameter.path, "min must be below max");
+  if (!(parameter.spec.min < parameter.spec.max)) {
+    throw ConfigError(parameter.where, "parameters." + parameter.spec.name,
+                      "min must be below max");
   }
-  const FieldSpec& field = *schema_.find(parameter.path);
+  const FieldSpec& field = *schema_.find(parameter.spec.name);
   // The whole interval must be values the key accepts, or a candidate could be invalid.
-  check_bounds(field, parameter.min, parameter.where);
-  check_bounds(field, parameter.max, parameter.where);
+  check_bounds(field, parameter.spec.min, parameter.where);
+  check_bounds(field, parameter.spec.max, parameter.where);
   for (auto& existing : parameters_) {
-    if (existing.path == parameter.path) {
+    if (existing.spec.name == parameter.spec.name) {
       existing = parameter;
       return;
     }
@@ -100,10 +101,10 @@ void ParametersParser::apply_override(const std::string& rest, const YAML::Node&
   }
   const std::string path = rest.substr(0, dot);
   optimizable_field(path, where);
-  OptimizedParameter parameter{path, 0.0, 1.0, 16, where};
+  OptimizedParameter parameter{ParameterSpec{path, 0.0, 1.0, 16}, where};
   bool existed = false;
   for (const auto& existing : parameters_) {
-    if (existing.path == path) {
+    if (existing.spec.name == path) {
       parameter = existing;
       parameter.where = where;
       existed = true;
@@ -113,7 +114,7 @@ void ParametersParser::apply_override(const std::string& rest, const YAML::Node&
   if (!existed) {
     // A new entry, as in a file, needs both bounds: it waits for the other overrides.
     OptimizedParameter& pending = pending_[path];
-    pending.path = path;
+    pending.spec.name = path;
     pending.where = where;
     set_attribute(pending, attribute, node, where);
     pending_bounds_[path].insert(attribute);

@@ -113,7 +113,7 @@ std::optional<ResumePoint> SqliteRunStore::create_run(const config::Config& conf
     sqlite::Database database(building, sqlite::Database::Mode::create);
     use_wal(database);
     nlohmann::json names = nlohmann::json::array();
-    for (const auto& parameter : config.parameters()) names.push_back(parameter.path);
+    for (const auto& parameter : config.parameters()) names.push_back(parameter.spec.name);
     sqlite::Transaction transaction(database);
     create_store_schema(database);
     sqlite::Statement insert(database,

@@ -54,13 +54,13 @@ int eval_command(const EvalArgs& args) {
     if (args.values.empty()) {
       // The config's own value: the file is what to change, at its `parameters:` entry.
       for (const config::OptimizedParameter& entry : config.parameters()) {
-        if (entry.path != parameter.name) continue;
+        if (entry.spec.name != parameter.name) continue;
         throw config::ConfigError(
-            entry.where, "parameters." + entry.path,
+            entry.where, "parameters." + entry.spec.name,
             fmt::format("the range [{}, {}] leaves out the config's own {} = {} ({}), which "
                         "eval evaluates; widen it, or give --values inside it",
-                        parameter.min, parameter.max, entry.path, values[i],
-                        config::describe(config.where(entry.path))));
+                        parameter.min, parameter.max, entry.spec.name, values[i],
+                        config::describe(config.where(entry.spec.name))));
       }
     }
     throw UsageError(fmt::format("--values: value {} of {} is {}, outside its range [{}, {}]",

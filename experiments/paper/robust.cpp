@@ -182,7 +182,8 @@ std::vector<Outcome> walk_trials(Experiment& experiment, const Controller& contr
   // A hand-set gait walks at its config's own values of the parameters it declares.
   std::vector<double> values = controller.values;
   if (values.empty()) {
-    for (const auto& parameter : config.parameters()) values.push_back(config.real(parameter.path));
+    for (const auto& parameter : config.parameters())
+      values.push_back(config.real(parameter.spec.name));
   }
   const F2Objective objective(config);
   experiment.parallel(trials.size(), [&](std::size_t i) {
@@ -484,7 +485,7 @@ nlohmann::json parameters_json(Experiment& experiment, const std::string& config
   const config::Config config = experiment.load(config_file);
   nlohmann::json parameters = nlohmann::json::object();
   for (std::size_t i = 0; i < config.parameters().size(); ++i) {
-    parameters[config.parameters()[i].path] = controller.values[i];
+    parameters[config.parameters()[i].spec.name] = controller.values[i];
   }
   return parameters;
 }

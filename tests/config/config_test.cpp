@@ -139,10 +139,10 @@ TEST(Config, ParametersSectionMapsConfigKeys) {
       "parameters:\n  cpg.w1: {min: 0, max: 8, bits: 12}\n  cpg.w2: {min: -8, max: 0}\n", "t",
       {"parameters.cpg.w2.bits=10"}, evocpg::evocpg_schema());
   ASSERT_EQ(c.parameters().size(), 2u);
-  EXPECT_EQ(c.parameters()[0].path, "cpg.w1");
-  EXPECT_EQ(c.parameters()[0].bits, 12);
-  EXPECT_DOUBLE_EQ(c.parameters()[1].min, -8.0);
-  EXPECT_EQ(c.parameters()[1].bits, 10);
+  EXPECT_EQ(c.parameters()[0].spec.name, "cpg.w1");
+  EXPECT_EQ(c.parameters()[0].spec.bits, 12);
+  EXPECT_DOUBLE_EQ(c.parameters()[1].spec.min, -8.0);
+  EXPECT_EQ(c.parameters()[1].spec.bits, 10);
 }
 
 TEST(Config, ParametersSectionErrors) {

@@ -50,15 +50,15 @@ TEST(ParametersParser, ReadsEachEntryInOrderWithItsPlaceAndDefaultBits) {
       "    min: 0.25\n"
       "    max: 7\n");
   ASSERT_EQ(parameters.size(), 2u);
-  EXPECT_EQ(parameters[0].path, "cpg.w2");
-  EXPECT_EQ(parameters[0].min, -6.0);
-  EXPECT_EQ(parameters[0].max, -0.5);
-  EXPECT_EQ(parameters[0].bits, 12);
+  EXPECT_EQ(parameters[0].spec.name, "cpg.w2");
+  EXPECT_EQ(parameters[0].spec.min, -6.0);
+  EXPECT_EQ(parameters[0].spec.max, -0.5);
+  EXPECT_EQ(parameters[0].spec.bits, 12);
   EXPECT_EQ(describe(parameters[0].where), "p.yaml:2:3");
-  EXPECT_EQ(parameters[1].path, "cpg.w1");
-  EXPECT_EQ(parameters[1].min, 0.25);
-  EXPECT_EQ(parameters[1].max, 7.0);
-  EXPECT_EQ(parameters[1].bits, 16);
+  EXPECT_EQ(parameters[1].spec.name, "cpg.w1");
+  EXPECT_EQ(parameters[1].spec.min, 0.25);
+  EXPECT_EQ(parameters[1].spec.max, 7.0);
+  EXPECT_EQ(parameters[1].spec.bits, 16);
   EXPECT_EQ(describe(parameters[1].where), "p.yaml:3:3");
 }
 
@@ -158,12 +158,12 @@ TEST(ParametersParser, OverridesBeginAnEntryOnceBothBoundsAreGiven) {
   parser.apply_override("cpg.w1.max", YAML::Load("2.5"), where);
   parser.refuse_unfinished();
   ASSERT_EQ(parameters.size(), 1u);
-  EXPECT_EQ(parameters[0].min, -2.0);
-  EXPECT_EQ(parameters[0].max, 2.5);
-  EXPECT_EQ(parameters[0].bits, 16);
+  EXPECT_EQ(parameters[0].spec.min, -2.0);
+  EXPECT_EQ(parameters[0].spec.max, 2.5);
+  EXPECT_EQ(parameters[0].spec.bits, 16);
   parser.apply_override("cpg.w1.bits", YAML::Load("6"), where);
   ASSERT_EQ(parameters.size(), 1u);
-  EXPECT_EQ(parameters[0].bits, 6);
+  EXPECT_EQ(parameters[0].spec.bits, 6);
 }
 
 TEST(ParametersParser, RefusesAnOverriddenEntryLeftWithoutItsOtherBound) {

@@ -48,7 +48,7 @@ TEST(Sweep, GridIsACartesianProductAndZipAdvancesTogether) {
     hashes.insert(point.config.hash());
     EXPECT_TRUE(point.config.sweep().empty());
     const double tau = point.config.real("cpg.tau");
-    EXPECT_EQ(point.config.parameters().front().bits, tau == 1.0 ? 8 : 12);
+    EXPECT_EQ(point.config.parameters().front().spec.bits, tau == 1.0 ? 8 : 12);
   }
   EXPECT_EQ(hashes.size(), points.size());
   // First grid axis outermost, the zipped axis innermost.
