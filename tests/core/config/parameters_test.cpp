@@ -66,88 +66,85 @@ TEST(ParametersParser, AnEmptySectionDeclaresNothing) {
   EXPECT_TRUE(parsed("parameters:\n").empty());
 }
 
-TEST(ParametersParser, RefusesAnEntryWithoutMaxAtItsLine) {
-  const ConfigError e = refusal(
-      "parameters:\n"
-      "  cpg.w1: {min: 0, max: 1}\n"
-      "  cpg.w2: {min: -1}\n");
-  EXPECT_EQ(describe(e.where()), "p.yaml:3:3");
-  EXPECT_EQ(e.key(), "parameters.cpg.w2");
-  EXPECT_THAT(e.what(), HasSubstr("needs both min and max"));
+struct Refusal {
+  const char* name;  // the test's: Refuses<name>
+  std::string yaml;
+  std::string where;  // what describe() begins with: file:line:, or file:line:column
+  std::string key;
+  std::vector<std::string> says;
+};
+
+class ParametersParserRefusal : public ::testing::TestWithParam<Refusal> {};
+
+// Each refusal names the file and line (or column), the key, and what is wrong.
+TEST_P(ParametersParserRefusal, NamesItsPlaceItsKeyAndWhy) {
+  const Refusal& expected = GetParam();
+  const ConfigError e = refusal(expected.yaml);
+  EXPECT_EQ(describe(e.where()).rfind(expected.where, 0), 0u) << describe(e.where());
+  EXPECT_EQ(e.key(), expected.key);
+  for (const std::string& text : expected.says) EXPECT_THAT(e.what(), HasSubstr(text));
 }
 
-TEST(ParametersParser, RefusesAnUnknownAttributeAtItsOwnColumn) {
-  const ConfigError e = refusal(
-      "parameters:\n"
-      "  cpg.w1: {min: 0, max: 1, step: 2}\n");
-  EXPECT_EQ(describe(e.where()), "p.yaml:2:28");
-  EXPECT_EQ(e.key(), "parameters.cpg.w1.step");
-  EXPECT_THAT(e.what(), HasSubstr("unknown key (expected min, max or bits)"));
-}
-
-TEST(ParametersParser, RefusesAnAttributeWrittenTwice) {
-  const ConfigError e = refusal(
-      "parameters:\n"
-      "  cpg.w1:\n"
-      "    min: 0\n"
-      "    max: 1\n"
-      "    min: 0.5\n");
-  EXPECT_EQ(describe(e.where()), "p.yaml:5:5");
-  EXPECT_EQ(e.key(), "parameters.cpg.w1.min");
-  EXPECT_THAT(e.what(), HasSubstr("duplicate key (also at p.yaml:3:5)"));
-}
-
-TEST(ParametersParser, RefusesBitsOutsideOneToThirtyTwo) {
-  const ConfigError e = refusal(
-      "parameters:\n"
-      "  cpg.w1: {min: 0, max: 1, bits: 33}\n");
-  EXPECT_EQ(e.where().line, 2);
-  EXPECT_EQ(e.key(), "parameters.cpg.w1.bits");
-  EXPECT_THAT(e.what(), HasSubstr("out of range: 33.0 must be <= 32.0"));
-}
-
-TEST(ParametersParser, RefusesAnIntervalTheKeyDoesNotAccept) {
-  const ConfigError e = refusal(
-      "parameters:\n"
-      "  cpg.w1: {min: 0, max: 9}\n");
-  EXPECT_EQ(describe(e.where()), "p.yaml:2:3");
-  EXPECT_EQ(e.key(), "cpg.w1");
-  EXPECT_THAT(e.what(), HasSubstr("out of range: 9.0 must be <= 8.0"));
-}
-
-TEST(ParametersParser, RefusesAnEmptyInterval) {
-  const ConfigError e = refusal(
-      "parameters:\n"
-      "  cpg.w1: {min: 1, max: 1}\n");
-  EXPECT_EQ(e.where().line, 2);
-  EXPECT_EQ(e.key(), "parameters.cpg.w1");
-  EXPECT_THAT(e.what(), HasSubstr("min must be below max"));
-}
-
-TEST(ParametersParser, RefusesAKeyThatIsNotRealValued) {
-  const ConfigError e = refusal(
-      "parameters:\n"
-      "  qea.population: {min: 2, max: 20}\n");
-  EXPECT_EQ(e.where().line, 2);
-  EXPECT_EQ(e.key(), "parameters.qea.population");
-  EXPECT_THAT(e.what(), HasSubstr("only real-valued keys can be optimised"));
-}
-
-TEST(ParametersParser, RefusesAnUnknownKeyWithTheClosestAsHint) {
-  const ConfigError e = refusal(
-      "parameters:\n"
-      "  cpg.w3: {min: 0, max: 1}\n");
-  EXPECT_EQ(e.where().line, 2);
-  EXPECT_EQ(e.key(), "parameters.cpg.w3");
-  EXPECT_THAT(e.what(), HasSubstr("unknown key (did you mean 'parameters.cpg.w"));
-}
-
-TEST(ParametersParser, RefusesASectionThatIsNotAMap) {
-  const ConfigError e = refusal("parameters: [cpg.w1]\n");
-  EXPECT_EQ(describe(e.where()), "p.yaml:1:13");
-  EXPECT_EQ(e.key(), "parameters");
-  EXPECT_THAT(e.what(), HasSubstr("expected a map from config keys to {min, max, bits}"));
-}
+INSTANTIATE_TEST_SUITE_P(
+    Refuses, ParametersParserRefusal,
+    ::testing::Values(Refusal{"AnEntryWithoutMaxAtItsLine",
+                              "parameters:\n"
+                              "  cpg.w1: {min: 0, max: 1}\n"
+                              "  cpg.w2: {min: -1}\n",
+                              "p.yaml:3:3",
+                              "parameters.cpg.w2",
+                              {"needs both min and max"}},
+                      Refusal{"AnUnknownAttributeAtItsOwnColumn",
+                              "parameters:\n"
+                              "  cpg.w1: {min: 0, max: 1, step: 2}\n",
+                              "p.yaml:2:28",
+                              "parameters.cpg.w1.step",
+                              {"unknown key (expected min, max or bits)"}},
+                      Refusal{"AnAttributeWrittenTwice",
+                              "parameters:\n"
+                              "  cpg.w1:\n"
+                              "    min: 0\n"
+                              "    max: 1\n"
+                              "    min: 0.5\n",
+                              "p.yaml:5:5",
+                              "parameters.cpg.w1.min",
+                              {"duplicate key (also at p.yaml:3:5)"}},
+                      Refusal{"BitsOutsideOneToThirtyTwo",
+                              "parameters:\n"
+                              "  cpg.w1: {min: 0, max: 1, bits: 33}\n",
+                              "p.yaml:2:",
+                              "parameters.cpg.w1.bits",
+                              {"out of range: 33.0 must be <= 32.0"}},
+                      Refusal{"AnIntervalTheKeyDoesNotAccept",
+                              "parameters:\n"
+                              "  cpg.w1: {min: 0, max: 9}\n",
+                              "p.yaml:2:3",
+                              "cpg.w1",
+                              {"out of range: 9.0 must be <= 8.0"}},
+                      Refusal{"AnEmptyInterval",
+                              "parameters:\n"
+                              "  cpg.w1: {min: 1, max: 1}\n",
+                              "p.yaml:2:",
+                              "parameters.cpg.w1",
+                              {"min must be below max"}},
+                      Refusal{"AKeyThatIsNotRealValued",
+                              "parameters:\n"
+                              "  qea.population: {min: 2, max: 20}\n",
+                              "p.yaml:2:",
+                              "parameters.qea.population",
+                              {"only real-valued keys can be optimised"}},
+                      Refusal{"AnUnknownKeyWithTheClosestAsHint",
+                              "parameters:\n"
+                              "  cpg.w3: {min: 0, max: 1}\n",
+                              "p.yaml:2:",
+                              "parameters.cpg.w3",
+                              {"unknown key (did you mean 'parameters.cpg.w"}},
+                      Refusal{"ASectionThatIsNotAMap",
+                              "parameters: [cpg.w1]\n",
+                              "p.yaml:1:13",
+                              "parameters",
+                              {"expected a map from config keys to {min, max, bits}"}}),
+    [](const ::testing::TestParamInfo<Refusal>& info) { return std::string(info.param.name); });
 
 TEST(ParametersParser, OverridesBeginAnEntryOnceBothBoundsAreGiven) {
   std::vector<OptimizedParameter> parameters;

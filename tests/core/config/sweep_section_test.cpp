@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <string>
+#include <vector>
 
 #include "core/config/config_error.hpp"
 
@@ -52,76 +53,76 @@ TEST(SweepSection, ReadsGridAndZipAxesWithTheirValuesAsWritten) {
   EXPECT_EQ(sweep.zip[1].values[2].text, "2.0");
 }
 
-TEST(SweepSection, RefusesZippedListsOfDifferentLengths) {
-  const ConfigError e = refusal(
-      "sweep:\n"
-      "  zip:\n"
-      "    seed: [1, 2, 3]\n"
-      "    cpg.tau: [1.0, 1.5]\n");
-  EXPECT_EQ(describe(e.where()), "s.yaml:4:5");
-  EXPECT_EQ(e.key(), "sweep.zip.cpg.tau");
-  EXPECT_THAT(e.what(), HasSubstr("zipped lists must have one length: 2 values here, 3 in seed"));
+struct Refusal {
+  const char* name;  // the test's: Refuses<name>
+  std::string yaml;
+  std::string where;  // what describe() begins with: file:line:, or file:line:column
+  std::string key;
+  std::vector<std::string> says;
+};
+
+class SweepSectionRefusal : public ::testing::TestWithParam<Refusal> {};
+
+// Each refusal names the file and line (or column), the key, and what is wrong.
+TEST_P(SweepSectionRefusal, NamesItsPlaceItsKeyAndWhy) {
+  const Refusal& expected = GetParam();
+  const ConfigError e = refusal(expected.yaml);
+  EXPECT_EQ(describe(e.where()).rfind(expected.where, 0), 0u) << describe(e.where());
+  EXPECT_EQ(e.key(), expected.key);
+  for (const std::string& text : expected.says) EXPECT_THAT(e.what(), HasSubstr(text));
 }
 
-TEST(SweepSection, RefusesAKeySweptInGridAndZip) {
-  const ConfigError e = refusal(
-      "sweep:\n"
-      "  grid:\n"
-      "    seed: [1, 2]\n"
-      "  zip:\n"
-      "    seed: [3, 4]\n");
-  EXPECT_EQ(describe(e.where()), "s.yaml:5:5");
-  EXPECT_EQ(e.key(), "sweep.zip.seed");
-  EXPECT_THAT(e.what(), HasSubstr("swept twice, in grid and zip (also at s.yaml:3:5)"));
-}
-
-TEST(SweepSection, RefusesAKindOtherThanGridOrZip) {
-  const ConfigError e = refusal(
-      "sweep:\n"
-      "  grdi:\n"
-      "    seed: [1, 2]\n");
-  EXPECT_EQ(describe(e.where()), "s.yaml:2:3");
-  EXPECT_EQ(e.key(), "sweep.grdi");
-  EXPECT_THAT(e.what(), HasSubstr("unknown key (expected grid or zip)"));
-}
-
-TEST(SweepSection, RefusesAnAxisThatIsNotANonEmptyList) {
-  const ConfigError e = refusal(
-      "sweep:\n"
-      "  grid:\n"
-      "    seed: []\n");
-  EXPECT_EQ(describe(e.where()), "s.yaml:3:5");
-  EXPECT_EQ(e.key(), "sweep.grid.seed");
-  EXPECT_THAT(e.what(), HasSubstr("expected a non-empty list of values"));
-}
-
-TEST(SweepSection, RefusesAValueThatIsAList) {
-  const ConfigError e = refusal(
-      "sweep:\n"
-      "  grid:\n"
-      "    seed: [1, [2, 3]]\n");
-  EXPECT_EQ(e.where().line, 3);
-  EXPECT_EQ(e.key(), "sweep.grid.seed");
-  EXPECT_THAT(e.what(), HasSubstr("each value must be a single value"));
-}
-
-TEST(SweepSection, RefusesAnAxisWrittenTwice) {
-  const ConfigError e = refusal(
-      "sweep:\n"
-      "  grid:\n"
-      "    seed: [1, 2]\n"
-      "    seed: [3]\n");
-  EXPECT_EQ(describe(e.where()), "s.yaml:4:5");
-  EXPECT_EQ(e.key(), "sweep.grid.seed");
-  EXPECT_THAT(e.what(), HasSubstr("duplicate key (also at s.yaml:3:5)"));
-}
-
-TEST(SweepSection, RefusesASweepOfNothing) {
-  const ConfigError e = refusal("sweep: {}\n");
-  EXPECT_EQ(describe(e.where()), "s.yaml:1:8");
-  EXPECT_EQ(e.key(), "sweep");
-  EXPECT_THAT(e.what(), HasSubstr("sweeps nothing"));
-}
+INSTANTIATE_TEST_SUITE_P(
+    Refuses, SweepSectionRefusal,
+    ::testing::Values(
+        Refusal{"ZippedListsOfDifferentLengths",
+                "sweep:\n"
+                "  zip:\n"
+                "    seed: [1, 2, 3]\n"
+                "    cpg.tau: [1.0, 1.5]\n",
+                "s.yaml:4:5",
+                "sweep.zip.cpg.tau",
+                {"zipped lists must have one length: 2 values here, 3 in seed"}},
+        Refusal{"AKeySweptInGridAndZip",
+                "sweep:\n"
+                "  grid:\n"
+                "    seed: [1, 2]\n"
+                "  zip:\n"
+                "    seed: [3, 4]\n",
+                "s.yaml:5:5",
+                "sweep.zip.seed",
+                {"swept twice, in grid and zip (also at s.yaml:3:5)"}},
+        Refusal{"AKindOtherThanGridOrZip",
+                "sweep:\n"
+                "  grdi:\n"
+                "    seed: [1, 2]\n",
+                "s.yaml:2:3",
+                "sweep.grdi",
+                {"unknown key (expected grid or zip)"}},
+        Refusal{"AnAxisThatIsNotANonEmptyList",
+                "sweep:\n"
+                "  grid:\n"
+                "    seed: []\n",
+                "s.yaml:3:5",
+                "sweep.grid.seed",
+                {"expected a non-empty list of values"}},
+        Refusal{"AValueThatIsAList",
+                "sweep:\n"
+                "  grid:\n"
+                "    seed: [1, [2, 3]]\n",
+                "s.yaml:3:",
+                "sweep.grid.seed",
+                {"each value must be a single value"}},
+        Refusal{"AnAxisWrittenTwice",
+                "sweep:\n"
+                "  grid:\n"
+                "    seed: [1, 2]\n"
+                "    seed: [3]\n",
+                "s.yaml:4:5",
+                "sweep.grid.seed",
+                {"duplicate key (also at s.yaml:3:5)"}},
+        Refusal{"ASweepOfNothing", "sweep: {}\n", "s.yaml:1:8", "sweep", {"sweeps nothing"}}),
+    [](const ::testing::TestParamInfo<Refusal>& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace evocpg::config
