@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/config/config_error.hpp"
+#include "tests/core/config/refusal_case.hpp"
 
 namespace evocpg::config {
 namespace {
@@ -66,85 +67,75 @@ TEST(ParametersParser, AnEmptySectionDeclaresNothing) {
   EXPECT_TRUE(parsed("parameters:\n").empty());
 }
 
-struct Refusal {
-  const char* name;  // the test's: Refuses<name>
-  std::string yaml;
-  std::string where;  // what describe() begins with: file:line:, or file:line:column
-  std::string key;
-  std::vector<std::string> says;
-};
+using testing::RefusalCase;
 
-class ParametersParserRefusal : public ::testing::TestWithParam<Refusal> {};
+class ParametersParserRefusal : public ::testing::TestWithParam<RefusalCase> {};
 
 // Each refusal names the file and line (or column), the key, and what is wrong.
 TEST_P(ParametersParserRefusal, NamesItsPlaceItsKeyAndWhy) {
-  const Refusal& expected = GetParam();
-  const ConfigError e = refusal(expected.yaml);
-  EXPECT_EQ(describe(e.where()).rfind(expected.where, 0), 0u) << describe(e.where());
-  EXPECT_EQ(e.key(), expected.key);
-  for (const std::string& text : expected.says) EXPECT_THAT(e.what(), HasSubstr(text));
+  testing::expect_refused_as(refusal(GetParam().yaml), GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Refuses, ParametersParserRefusal,
-    ::testing::Values(Refusal{"AnEntryWithoutMaxAtItsLine",
-                              "parameters:\n"
-                              "  cpg.w1: {min: 0, max: 1}\n"
-                              "  cpg.w2: {min: -1}\n",
-                              "p.yaml:3:3",
-                              "parameters.cpg.w2",
-                              {"needs both min and max"}},
-                      Refusal{"AnUnknownAttributeAtItsOwnColumn",
-                              "parameters:\n"
-                              "  cpg.w1: {min: 0, max: 1, step: 2}\n",
-                              "p.yaml:2:28",
-                              "parameters.cpg.w1.step",
-                              {"unknown key (expected min, max or bits)"}},
-                      Refusal{"AnAttributeWrittenTwice",
-                              "parameters:\n"
-                              "  cpg.w1:\n"
-                              "    min: 0\n"
-                              "    max: 1\n"
-                              "    min: 0.5\n",
-                              "p.yaml:5:5",
-                              "parameters.cpg.w1.min",
-                              {"duplicate key (also at p.yaml:3:5)"}},
-                      Refusal{"BitsOutsideOneToThirtyTwo",
-                              "parameters:\n"
-                              "  cpg.w1: {min: 0, max: 1, bits: 33}\n",
-                              "p.yaml:2:",
-                              "parameters.cpg.w1.bits",
-                              {"out of range: 33.0 must be <= 32.0"}},
-                      Refusal{"AnIntervalTheKeyDoesNotAccept",
-                              "parameters:\n"
-                              "  cpg.w1: {min: 0, max: 9}\n",
-                              "p.yaml:2:3",
-                              "cpg.w1",
-                              {"out of range: 9.0 must be <= 8.0"}},
-                      Refusal{"AnEmptyInterval",
-                              "parameters:\n"
-                              "  cpg.w1: {min: 1, max: 1}\n",
-                              "p.yaml:2:",
-                              "parameters.cpg.w1",
-                              {"min must be below max"}},
-                      Refusal{"AKeyThatIsNotRealValued",
-                              "parameters:\n"
-                              "  qea.population: {min: 2, max: 20}\n",
-                              "p.yaml:2:",
-                              "parameters.qea.population",
-                              {"only real-valued keys can be optimised"}},
-                      Refusal{"AnUnknownKeyWithTheClosestAsHint",
-                              "parameters:\n"
-                              "  cpg.w3: {min: 0, max: 1}\n",
-                              "p.yaml:2:",
-                              "parameters.cpg.w3",
-                              {"unknown key (did you mean 'parameters.cpg.w"}},
-                      Refusal{"ASectionThatIsNotAMap",
-                              "parameters: [cpg.w1]\n",
-                              "p.yaml:1:13",
-                              "parameters",
-                              {"expected a map from config keys to {min, max, bits}"}}),
-    [](const ::testing::TestParamInfo<Refusal>& info) { return std::string(info.param.name); });
+    ::testing::Values(RefusalCase{"AnEntryWithoutMaxAtItsLine",
+                                  "parameters:\n"
+                                  "  cpg.w1: {min: 0, max: 1}\n"
+                                  "  cpg.w2: {min: -1}\n",
+                                  "p.yaml:3:3",
+                                  "parameters.cpg.w2",
+                                  {"needs both min and max"}},
+                      RefusalCase{"AnUnknownAttributeAtItsOwnColumn",
+                                  "parameters:\n"
+                                  "  cpg.w1: {min: 0, max: 1, step: 2}\n",
+                                  "p.yaml:2:28",
+                                  "parameters.cpg.w1.step",
+                                  {"unknown key (expected min, max or bits)"}},
+                      RefusalCase{"AnAttributeWrittenTwice",
+                                  "parameters:\n"
+                                  "  cpg.w1:\n"
+                                  "    min: 0\n"
+                                  "    max: 1\n"
+                                  "    min: 0.5\n",
+                                  "p.yaml:5:5",
+                                  "parameters.cpg.w1.min",
+                                  {"duplicate key (also at p.yaml:3:5)"}},
+                      RefusalCase{"BitsOutsideOneToThirtyTwo",
+                                  "parameters:\n"
+                                  "  cpg.w1: {min: 0, max: 1, bits: 33}\n",
+                                  "p.yaml:2:",
+                                  "parameters.cpg.w1.bits",
+                                  {"out of range: 33.0 must be <= 32.0"}},
+                      RefusalCase{"AnIntervalTheKeyDoesNotAccept",
+                                  "parameters:\n"
+                                  "  cpg.w1: {min: 0, max: 9}\n",
+                                  "p.yaml:2:3",
+                                  "cpg.w1",
+                                  {"out of range: 9.0 must be <= 8.0"}},
+                      RefusalCase{"AnEmptyInterval",
+                                  "parameters:\n"
+                                  "  cpg.w1: {min: 1, max: 1}\n",
+                                  "p.yaml:2:",
+                                  "parameters.cpg.w1",
+                                  {"min must be below max"}},
+                      RefusalCase{"AKeyThatIsNotRealValued",
+                                  "parameters:\n"
+                                  "  qea.population: {min: 2, max: 20}\n",
+                                  "p.yaml:2:",
+                                  "parameters.qea.population",
+                                  {"only real-valued keys can be optimised"}},
+                      RefusalCase{"AnUnknownKeyWithTheClosestAsHint",
+                                  "parameters:\n"
+                                  "  cpg.w3: {min: 0, max: 1}\n",
+                                  "p.yaml:2:",
+                                  "parameters.cpg.w3",
+                                  {"unknown key (did you mean 'parameters.cpg.w"}},
+                      RefusalCase{"ASectionThatIsNotAMap",
+                                  "parameters: [cpg.w1]\n",
+                                  "p.yaml:1:13",
+                                  "parameters",
+                                  {"expected a map from config keys to {min, max, bits}"}}),
+    testing::refusal_case_name);
 
 TEST(ParametersParser, OverridesBeginAnEntryOnceBothBoundsAreGiven) {
   std::vector<OptimizedParameter> parameters;

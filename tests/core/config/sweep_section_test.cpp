@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/config/config_error.hpp"
+#include "tests/core/config/refusal_case.hpp"
 
 namespace evocpg::config {
 namespace {
@@ -53,76 +54,66 @@ TEST(SweepSection, ReadsGridAndZipAxesWithTheirValuesAsWritten) {
   EXPECT_EQ(sweep.zip[1].values[2].text, "2.0");
 }
 
-struct Refusal {
-  const char* name;  // the test's: Refuses<name>
-  std::string yaml;
-  std::string where;  // what describe() begins with: file:line:, or file:line:column
-  std::string key;
-  std::vector<std::string> says;
-};
+using testing::RefusalCase;
 
-class SweepSectionRefusal : public ::testing::TestWithParam<Refusal> {};
+class SweepSectionRefusal : public ::testing::TestWithParam<RefusalCase> {};
 
 // Each refusal names the file and line (or column), the key, and what is wrong.
 TEST_P(SweepSectionRefusal, NamesItsPlaceItsKeyAndWhy) {
-  const Refusal& expected = GetParam();
-  const ConfigError e = refusal(expected.yaml);
-  EXPECT_EQ(describe(e.where()).rfind(expected.where, 0), 0u) << describe(e.where());
-  EXPECT_EQ(e.key(), expected.key);
-  for (const std::string& text : expected.says) EXPECT_THAT(e.what(), HasSubstr(text));
+  testing::expect_refused_as(refusal(GetParam().yaml), GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Refuses, SweepSectionRefusal,
     ::testing::Values(
-        Refusal{"ZippedListsOfDifferentLengths",
-                "sweep:\n"
-                "  zip:\n"
-                "    seed: [1, 2, 3]\n"
-                "    cpg.tau: [1.0, 1.5]\n",
-                "s.yaml:4:5",
-                "sweep.zip.cpg.tau",
-                {"zipped lists must have one length: 2 values here, 3 in seed"}},
-        Refusal{"AKeySweptInGridAndZip",
-                "sweep:\n"
-                "  grid:\n"
-                "    seed: [1, 2]\n"
-                "  zip:\n"
-                "    seed: [3, 4]\n",
-                "s.yaml:5:5",
-                "sweep.zip.seed",
-                {"swept twice, in grid and zip (also at s.yaml:3:5)"}},
-        Refusal{"AKindOtherThanGridOrZip",
-                "sweep:\n"
-                "  grdi:\n"
-                "    seed: [1, 2]\n",
-                "s.yaml:2:3",
-                "sweep.grdi",
-                {"unknown key (expected grid or zip)"}},
-        Refusal{"AnAxisThatIsNotANonEmptyList",
-                "sweep:\n"
-                "  grid:\n"
-                "    seed: []\n",
-                "s.yaml:3:5",
-                "sweep.grid.seed",
-                {"expected a non-empty list of values"}},
-        Refusal{"AValueThatIsAList",
-                "sweep:\n"
-                "  grid:\n"
-                "    seed: [1, [2, 3]]\n",
-                "s.yaml:3:",
-                "sweep.grid.seed",
-                {"each value must be a single value"}},
-        Refusal{"AnAxisWrittenTwice",
-                "sweep:\n"
-                "  grid:\n"
-                "    seed: [1, 2]\n"
-                "    seed: [3]\n",
-                "s.yaml:4:5",
-                "sweep.grid.seed",
-                {"duplicate key (also at s.yaml:3:5)"}},
-        Refusal{"ASweepOfNothing", "sweep: {}\n", "s.yaml:1:8", "sweep", {"sweeps nothing"}}),
-    [](const ::testing::TestParamInfo<Refusal>& info) { return std::string(info.param.name); });
+        RefusalCase{"ZippedListsOfDifferentLengths",
+                    "sweep:\n"
+                    "  zip:\n"
+                    "    seed: [1, 2, 3]\n"
+                    "    cpg.tau: [1.0, 1.5]\n",
+                    "s.yaml:4:5",
+                    "sweep.zip.cpg.tau",
+                    {"zipped lists must have one length: 2 values here, 3 in seed"}},
+        RefusalCase{"AKeySweptInGridAndZip",
+                    "sweep:\n"
+                    "  grid:\n"
+                    "    seed: [1, 2]\n"
+                    "  zip:\n"
+                    "    seed: [3, 4]\n",
+                    "s.yaml:5:5",
+                    "sweep.zip.seed",
+                    {"swept twice, in grid and zip (also at s.yaml:3:5)"}},
+        RefusalCase{"AKindOtherThanGridOrZip",
+                    "sweep:\n"
+                    "  grdi:\n"
+                    "    seed: [1, 2]\n",
+                    "s.yaml:2:3",
+                    "sweep.grdi",
+                    {"unknown key (expected grid or zip)"}},
+        RefusalCase{"AnAxisThatIsNotANonEmptyList",
+                    "sweep:\n"
+                    "  grid:\n"
+                    "    seed: []\n",
+                    "s.yaml:3:5",
+                    "sweep.grid.seed",
+                    {"expected a non-empty list of values"}},
+        RefusalCase{"AValueThatIsAList",
+                    "sweep:\n"
+                    "  grid:\n"
+                    "    seed: [1, [2, 3]]\n",
+                    "s.yaml:3:",
+                    "sweep.grid.seed",
+                    {"each value must be a single value"}},
+        RefusalCase{"AnAxisWrittenTwice",
+                    "sweep:\n"
+                    "  grid:\n"
+                    "    seed: [1, 2]\n"
+                    "    seed: [3]\n",
+                    "s.yaml:4:5",
+                    "sweep.grid.seed",
+                    {"duplicate key (also at s.yaml:3:5)"}},
+        RefusalCase{"ASweepOfNothing", "sweep: {}\n", "s.yaml:1:8", "sweep", {"sweeps nothing"}}),
+    testing::refusal_case_name);
 
 }  // namespace
 }  // namespace evocpg::config
