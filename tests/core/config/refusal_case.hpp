@@ -20,6 +20,18 @@ struct RefusalCase {
   std::vector<std::string> says;
 };
 
+// The error `parse` throws for `yaml`; a test failure, and an empty error, when it accepts it.
+template <class Parse>
+ConfigError refusal_of(const Parse& parse, const std::string& yaml) {
+  try {
+    parse(yaml);
+  } catch (const ConfigError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "accepted:\n" << yaml;
+  return ConfigError({}, "", "");
+}
+
 inline void expect_refused_as(const ConfigError& e, const RefusalCase& expected) {
   EXPECT_EQ(describe(e.where()).rfind(expected.where, 0), 0u) << describe(e.where());
   EXPECT_EQ(e.key(), expected.key);

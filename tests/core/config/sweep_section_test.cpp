@@ -22,13 +22,7 @@ Sweep parsed(const std::string& yaml) {
 }
 
 ConfigError refusal(const std::string& yaml) {
-  try {
-    parsed(yaml);
-  } catch (const ConfigError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "accepted:\n" << yaml;
-  return ConfigError({}, "", "");
+  return testing::refusal_of(parsed, yaml);
 }
 
 TEST(SweepSection, ReadsGridAndZipAxesWithTheirValuesAsWritten) {
