@@ -6,7 +6,7 @@ endif()
 # tests here and the DDS benchmarks (benchmarks/).
 add_library(evocpg_dds_test_support STATIC dds_test_support.cpp)
 target_link_libraries(evocpg_dds_test_support
-  PUBLIC evocpg_dds evocpg_run nlohmann_json::nlohmann_json GTest::gtest
+  PUBLIC evocpg_dds evocpg_run evocpg_store_test_support nlohmann_json::nlohmann_json GTest::gtest
   PRIVATE evocpg_warnings evocpg_fp)
 target_compile_definitions(evocpg_dds_test_support PRIVATE
   EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}")

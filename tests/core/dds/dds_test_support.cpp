@@ -28,17 +28,6 @@ extern char** environ;
 
 namespace evocpg::testing {
 
-int use_loopback_domain() {
-  const std::string uri = "file://" + std::string(EVOCPG_SOURCE_DIR) + "/configs/dds/loopback.xml";
-  setenv("CYCLONEDDS_URI", uri.c_str(), 1);
-  std::random_device entropy;
-  return 1 + static_cast<int>(entropy() % 229);
-}
-
-std::filesystem::path evocpg_executable() {
-  return std::filesystem::path(EVOCPG_BINARY_DIR) / "experiments" / "evocpg";
-}
-
 std::filesystem::path crashing_worker_executable() {
   return std::filesystem::path(EVOCPG_BINARY_DIR) / "tests" / "core" / "dds" /
          "dds_crashing_worker";
@@ -131,13 +120,6 @@ pid_t pid_of_worker(const std::string& worker_id) {
   const auto last = worker_id.rfind('-');
   const auto before = worker_id.rfind('-', last - 1);
   return static_cast<pid_t>(std::stol(worker_id.substr(before + 1, last - before - 1)));
-}
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 bool wait_for_text(const std::filesystem::path& file, const std::string& text,

@@ -13,12 +13,11 @@
 #include "core/config/config.hpp"
 #include "core/dds/dds_event.hpp"
 #include "core/eval/evaluator.hpp"
+#include "tests/core/store/command.hpp"
 
 namespace evocpg::testing {
 
-// Points Cyclone at configs/dds/loopback.xml (inherited by every child process) and returns
-// a random domain id, so concurrent tests never hear each other.
-int use_loopback_domain();
+// use_loopback_domain(), evocpg_executable() and read_text() are tests/core/store/command.hpp's.
 
 // A test on its own loopback domain, with a log directory named after it that is kept when
 // the test fails.
@@ -32,7 +31,6 @@ class DdsTest : public ::testing::Test {
   std::filesystem::path logs_;
 };
 
-std::filesystem::path evocpg_executable();
 std::filesystem::path crashing_worker_executable();
 std::filesystem::path eavesdropper_executable();
 
@@ -76,7 +74,6 @@ pid_t pid_of_worker(const std::string& worker_id);
 // Waits until `file` contains `text` or `timeout` passes; true when it does.
 bool wait_for_text(const std::filesystem::path& file, const std::string& text,
                    std::chrono::milliseconds timeout);
-std::string read_text(const std::filesystem::path& file);
 
 config::Config paper_f1(const std::vector<std::string>& overrides = {});
 config::Config dejong2();

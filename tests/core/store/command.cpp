@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -105,8 +106,22 @@ std::string read_text(const std::filesystem::path& file) {
 int use_loopback_domain() {
   const std::string uri = "file://" + std::string(EVOCPG_SOURCE_DIR) + "/configs/dds/loopback.xml";
   setenv("CYCLONEDDS_URI", uri.c_str(), 1);
+  // Tests that run at once must not share a domain (a worker joins every pool it hears), on
+  // this machine whatever build tree they belong to: each holds an exclusive lock on its
+  // domain's file until its process ends, crashed or not, and a taken domain is skipped.
+  const std::filesystem::path locks = "/tmp/evocpg-test-dds-domains";
+  std::filesystem::create_directories(locks);
   std::random_device device;
-  return static_cast<int>(std::uniform_int_distribution<int>(1, 230)(device));
+  const int first = std::uniform_int_distribution<int>(1, 230)(device);
+  for (int offset = 0; offset < 230; ++offset) {
+    const int domain = 1 + (first - 1 + offset) % 230;
+    const std::string lock = (locks / std::to_string(domain)).string();
+    const int fd = open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd < 0) continue;
+    if (flock(fd, LOCK_EX | LOCK_NB) == 0) return domain;  // fd stays open: the lock is held
+    close(fd);
+  }
+  throw std::runtime_error("every DDS domain is taken by a test of this machine");
 }
 
 }  // namespace evocpg::testing

@@ -43,8 +43,9 @@ std::string read_text(const std::filesystem::path& file);
 // scratch directory, which concurrent tests never share.
 std::filesystem::path fresh_test_directory(const std::string& prefix);
 
-// Points Cyclone at configs/dds/loopback.xml for every child and returns a random domain,
-// so concurrent tests never hear each other.
+// Points Cyclone at configs/dds/loopback.xml for every child and returns a domain that no
+// other test process of this machine holds (held until this process ends), so tests that run
+// at once never hear each other.
 int use_loopback_domain();
 
 }  // namespace evocpg::testing
