@@ -99,16 +99,17 @@ void EvaluatorProvider::check(const config::Config& config) {
 
 std::unique_ptr<Evaluator> EvaluatorProvider::make(const config::Config& config,
                                                    const Problem& problem) const {
-  std::unique_ptr<Evaluator> evaluator = make_whole(config, problem);
-  if (problem.objective->parts() > 1 && evaluator_settings(config).split_parts) {
+  const EvaluatorSettings settings = evaluator_settings(config);
+  std::unique_ptr<Evaluator> evaluator = make_whole(config, settings, problem);
+  if (problem.objective->parts() > 1 && settings.split_parts) {
     return std::make_unique<PartEvaluator>(std::move(evaluator), *problem.objective);
   }
   return evaluator;
 }
 
 std::unique_ptr<Evaluator> EvaluatorProvider::make_whole(const config::Config& config,
+                                                         const EvaluatorSettings& settings,
                                                          const Problem& problem) const {
-  const EvaluatorSettings settings = evaluator_settings(config);
   if (settings.kind == "local") {
     // No shared threads when the first run's config asked for DDS.
     if (threads_) return std::make_unique<LocalEvaluator>(*problem.objective, threads_);

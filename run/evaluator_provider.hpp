@@ -8,6 +8,7 @@
 #include "core/eval/evaluation_threads.hpp"
 #include "core/eval/evaluator.hpp"
 #include "objectives/problem.hpp"
+#include "run/evaluator_settings.hpp"
 
 namespace evocpg {
 
@@ -40,7 +41,9 @@ class EvaluatorProvider {
 
  private:
   // One task a candidate; make() splits the candidates of an objective of several parts.
-  std::unique_ptr<Evaluator> make_whole(const config::Config& config, const Problem& problem) const;
+  std::unique_ptr<Evaluator> make_whole(const config::Config& config,
+                                        const EvaluatorSettings& settings,
+                                        const Problem& problem) const;
 
   int jobs_ = 0;
   int capacity_ = 1;
