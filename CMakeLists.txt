@@ -30,6 +30,8 @@ endif()
 # Where the Debian package installs (cmake/package.cmake); its libraries look there for the
 # robot model and configs when the program using them is not evocpg itself.
 set(EVOCPG_PACKAGE_PREFIX /usr)
+# evocpg's modules (opened with dlopen when first needed), below the build tree as installed.
+set(EVOCPG_MODULE_SUBDIR ${CMAKE_INSTALL_LIBDIR}/evocpg)
 
 # Headers are included by their path in the repository ("core/config/config.hpp"), from the
 # source tree when building and from include/evocpg when installed.

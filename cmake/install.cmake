@@ -63,6 +63,7 @@ configure_file(cmake/evocpg_find_mujoco.cmake ${PROJECT_BINARY_DIR}/evocpg_find_
                COPYONLY)
 
 install(TARGETS evocpg RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+install(TARGETS evocpg_pagmo LIBRARY DESTINATION ${EVOCPG_MODULE_SUBDIR} COMPONENT runtime)
 install(DIRECTORY configs DESTINATION ${CMAKE_INSTALL_DATADIR}/evocpg COMPONENT runtime)
 install(FILES sim/models/hsr_ix.urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/evocpg/sim/models
         COMPONENT runtime)

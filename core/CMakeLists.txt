@@ -14,13 +14,17 @@ target_include_directories(evocpg_eval PUBLIC ${EVOCPG_INCLUDE_ROOT})
 target_link_libraries(evocpg_eval PUBLIC Threads::Threads PRIVATE evocpg_warnings evocpg_fp)
 
 # Where the robot model, configs and scripts are, in a build tree and installed.
-add_library(evocpg_data data/data_directory.cpp)
+add_library(evocpg_data data/data_directory.cpp data/module_file.cpp data/program_location.cpp)
 target_include_directories(evocpg_data PUBLIC ${EVOCPG_INCLUDE_ROOT})
 target_link_libraries(evocpg_data PRIVATE evocpg_warnings)
 target_compile_definitions(evocpg_data PRIVATE
   EVOCPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EVOCPG_BINARY_DIR="${PROJECT_BINARY_DIR}"
   EVOCPG_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/evocpg"
-  EVOCPG_PACKAGE_DATA_DIR="${EVOCPG_PACKAGE_PREFIX}/${CMAKE_INSTALL_DATADIR}/evocpg")
+  EVOCPG_PACKAGE_DATA_DIR="${EVOCPG_PACKAGE_PREFIX}/${CMAKE_INSTALL_DATADIR}/evocpg"
+  EVOCPG_MODULE_SUBDIR="${EVOCPG_MODULE_SUBDIR}"
+  EVOCPG_BUILD_MODULE_DIR="${PROJECT_BINARY_DIR}/${EVOCPG_MODULE_SUBDIR}"
+  EVOCPG_INSTALLED_MODULE_DIR="${CMAKE_INSTALL_PREFIX}/${EVOCPG_MODULE_SUBDIR}"
+  EVOCPG_PACKAGE_MODULE_DIR="${EVOCPG_PACKAGE_PREFIX}/${EVOCPG_MODULE_SUBDIR}")
 
 add_library(evocpg_json json/json_number.cpp)
 target_link_libraries(evocpg_json PUBLIC evocpg_eval nlohmann_json::nlohmann_json
@@ -76,3 +80,7 @@ target_link_libraries(evocpg_store
 file(GLOB evocpg_readers CONFIGURE_DEPENDS config/*.cpp store/*.cpp)
 evocpg_fuzz_coverage(${evocpg_readers})
 add_subdirectory(dds)
+
+# The pagmo module (optimizers/) carries its own copy of these.
+set_target_properties(evocpg_eval evocpg_json evocpg_optimize evocpg_config
+                      PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,21 +1,6 @@
 #include "optimizers/pagmo_algorithms.hpp"
 
 #include <algorithm>
-#include <pagmo/algorithm.hpp>
-#include <pagmo/algorithms/bee_colony.hpp>
-#include <pagmo/algorithms/cmaes.hpp>
-#include <pagmo/algorithms/de.hpp>
-#include <pagmo/algorithms/de1220.hpp>
-#include <pagmo/algorithms/gaco.hpp>
-#include <pagmo/algorithms/pso_gen.hpp>
-#include <pagmo/algorithms/sade.hpp>
-#include <pagmo/algorithms/sga.hpp>
-#include <pagmo/algorithms/simulated_annealing.hpp>
-#include <pagmo/algorithms/xnes.hpp>
-#include <pagmo/bfe.hpp>
-#include <sstream>
-#include <stdexcept>
-#include <type_traits>
 
 #include "core/config/config_error.hpp"
 #include "core/config/key_declarations.hpp"
@@ -76,57 +61,6 @@ class Settings {
   std::vector<FieldSpec> keys_;
 };
 
-// Reads the settings of one algorithm from a config.
-class Reader {
- public:
-  Reader(const config::Config& config, std::string algorithm)
-      : config_(config), prefix_("pagmo." + std::move(algorithm) + ".") {}
-
-  double real(const std::string& name) const { return config_.real(prefix_ + name); }
-  unsigned count(const std::string& name) const {
-    return static_cast<unsigned>(config_.integer(prefix_ + name));
-  }
-  bool boolean(const std::string& name) const { return config_.boolean(prefix_ + name); }
-  std::string text(const std::string& name) const { return config_.text(prefix_ + name); }
-  // pagmo's -1 means "set from the problem's dimension"; any other value must lie in [0, 1].
-  double automatic_or_fraction(const std::string& name) const {
-    const double value = real(name);
-    if (value != -1.0 && !(value >= 0.0 && value <= 1.0))
-      refuse(name, "-1 (automatic) or a value in [0, 1]");
-    return value;
-  }
-  [[noreturn]] void refuse(const std::string& name, const std::string& what) const {
-    throw config::ConfigError(config_.where(prefix_ + name), prefix_ + name, "must be " + what);
-  }
-  const config::Config& config() const { return config_; }
-
- private:
-  const config::Config& config_;
-  std::string prefix_;
-};
-
-// pagmo checks its settings when the algorithm is made; what it refuses is named by the
-// config's pagmo.algorithm key, with pagmo's reason.
-template <class Make>
-pagmo::algorithm made(const config::Config& config, Make make) {
-  try {
-    return pagmo::algorithm(make());
-  } catch (const std::invalid_argument& e) {
-    throw config::ConfigError(config.where("pagmo.algorithm"), "pagmo.algorithm",
-                              std::string("pagmo refuses the settings: ") + e.what());
-  }
-}
-
-// An algorithm that evaluates through a batch evaluator: the default bfe, which calls the
-// problem's batch_fitness, so that a whole generation reaches our evaluator at once
-// (thread_bfe would ignore it).
-template <class Make>
-pagmo::algorithm made_batched(const config::Config& config, Make make) {
-  pagmo::algorithm algorithm = made(config, make);
-  algorithm.extract<std::invoke_result_t<Make>>()->set_bfe(pagmo::bfe{});
-  return algorithm;
-}
-
 PagmoAlgorithm cmaes() {
   using namespace config::declare;
   return {
@@ -151,16 +85,6 @@ PagmoAlgorithm cmaes() {
                        "that it learns from the points evaluated (pagmo's default is false).")
               .keys(),
       .min_population = [](const config::Config&) { return 5; },
-      .make =
-          [](const config::Config& config) {
-            const Reader s(config, "cmaes");
-            return made(config, [&] {
-              return pagmo::cmaes(1, s.automatic_or_fraction("cc"), s.automatic_or_fraction("cs"),
-                                  s.automatic_or_fraction("c1"), s.automatic_or_fraction("cmu"),
-                                  s.real("sigma0"), s.real("ftol"), s.real("xtol"), true,
-                                  s.boolean("force_bounds"));
-            });
-          },
   };
 }
 
@@ -186,16 +110,6 @@ PagmoAlgorithm xnes() {
                            "(pagmo's default is false).")
                   .keys(),
       .min_population = [](const config::Config&) { return 5; },
-      .make =
-          [](const config::Config& config) {
-            const Reader s(config, "xnes");
-            return made(config, [&] {
-              return pagmo::xnes(
-                  1, s.automatic_or_fraction("eta_mu"), s.automatic_or_fraction("eta_sigma"),
-                  s.automatic_or_fraction("eta_b"), s.automatic_or_fraction("sigma0"),
-                  s.real("ftol"), s.real("xtol"), true, s.boolean("force_bounds"));
-            });
-          },
   };
 }
 
@@ -213,37 +127,7 @@ PagmoAlgorithm sade() {
                   .tolerances()
                   .keys(),
       .min_population = [](const config::Config&) { return 7; },
-      .make =
-          [](const config::Config& config) {
-            const Reader s(config, "sade");
-            return made(config, [&] {
-              return pagmo::sade(1, s.count("variant"), s.count("variant_adptv"), s.real("ftol"),
-                                 s.real("xtol"), true);
-            });
-          },
   };
-}
-
-std::vector<unsigned> variants_of(const Reader& s, const std::string& name) {
-  std::vector<unsigned> variants;
-  std::stringstream list(s.text(name));
-  std::string item;
-  while (std::getline(list, item, ',')) {
-    std::size_t used = 0;
-    int variant = 0;
-    try {
-      variant = std::stoi(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || item.find_first_not_of(" 0123456789") != std::string::npos || variant < 1 ||
-        variant > 18) {
-      s.refuse(name, "a comma-separated list of variants in 1-18");
-    }
-    variants.push_back(static_cast<unsigned>(variant));
-  }
-  if (variants.empty()) s.refuse(name, "a comma-separated list of variants in 1-18");
-  return variants;
 }
 
 PagmoAlgorithm de1220() {
@@ -260,15 +144,6 @@ PagmoAlgorithm de1220() {
                   .tolerances()
                   .keys(),
       .min_population = [](const config::Config&) { return 7; },
-      .make =
-          [](const config::Config& config) {
-            const Reader s(config, "de1220");
-            const std::vector<unsigned> variants = variants_of(s, "allowed_variants");
-            return made(config, [&] {
-              return pagmo::de1220(1, variants, s.count("variant_adptv"), s.real("ftol"),
-                                   s.real("xtol"), true);
-            });
-          },
   };
 }
 
@@ -287,14 +162,6 @@ PagmoAlgorithm de() {
                   .tolerances()
                   .keys(),
       .min_population = [](const config::Config&) { return 5; },
-      .make =
-          [](const config::Config& config) {
-            const Reader s(config, "de");
-            return made(config, [&] {
-              return pagmo::de(1, s.real("F"), s.real("CR"), s.count("variant"), s.real("ftol"),
-                               s.real("xtol"));
-            });
-          },
   };
 }
 
@@ -321,15 +188,6 @@ PagmoAlgorithm pso_gen() {
       .integers = false,
       .keys = particle_swarm_settings("pso_gen").keys(),
       .min_population = [](const config::Config&) { return 2; },
-      .make =
-          [](const config::Config& config) {
-            const Reader s(config, "pso_gen");
-            return made_batched(config, [&] {
-              return pagmo::pso_gen(1, s.real("omega"), s.real("eta1"), s.real("eta2"),
-                                    s.real("max_vel"), s.count("variant"), s.count("neighb_type"),
-                                    s.count("neighb_param"), true);
-            });
-          },
   };
 }
 
@@ -359,15 +217,6 @@ PagmoAlgorithm gaco() {
       .min_population =
           [](const config::Config& config) {
             return static_cast<int>(config.integer("pagmo.gaco.ker"));
-          },
-      .make =
-          [](const config::Config& config) {
-            const Reader s(config, "gaco");
-            return made_batched(config, [&] {
-              return pagmo::gaco(1, s.count("ker"), s.real("q"), s.real("oracle"), s.real("acc"),
-                                 s.count("threshold"), s.count("n_gen_mark"), s.count("impstop"),
-                                 s.count("evalstop"), s.real("focus"), true);
-            });
           },
   };
 }
@@ -399,15 +248,6 @@ PagmoAlgorithm sga() {
           [](const config::Config& config) {
             return std::max(2, static_cast<int>(config.integer("pagmo.sga.param_s")));
           },
-      .make =
-          [](const config::Config& config) {
-            const Reader s(config, "sga");
-            return made(config, [&] {
-              return pagmo::sga(1, s.real("cr"), s.real("eta_c"), s.real("m"), s.real("param_m"),
-                                s.count("param_s"), s.text("crossover"), s.text("mutation"),
-                                s.text("selection"));
-            });
-          },
   };
 }
 
@@ -433,17 +273,6 @@ PagmoAlgorithm simulated_annealing() {
                         "Starting mutation range, as a fraction of each range.")
                   .keys(),
       .min_population = [](const config::Config&) { return 1; },
-      .make =
-          [](const config::Config& config) {
-            const Reader s(config, "simulated_annealing");
-            if (!(s.real("Tf") < s.real("Ts")))
-              s.refuse("Tf", "below pagmo.simulated_annealing.Ts");
-            return made(config, [&] {
-              return pagmo::simulated_annealing(s.real("Ts"), s.real("Tf"), s.count("n_T_adj"),
-                                                s.count("n_range_adj"), s.count("bin_size"),
-                                                s.real("start_range"));
-            });
-          },
   };
 }
 
@@ -464,12 +293,6 @@ PagmoAlgorithm bee_colony() {
                            "evolves, so a source is given up only within one.")
                   .keys(),
       .min_population = [](const config::Config&) { return 2; },
-      .make =
-          [](const config::Config& config) {
-            const Reader s(config, "bee_colony");
-            return made(config,
-                        [&] { return pagmo::bee_colony(s.count("gen"), s.count("limit")); });
-          },
   };
 }
 

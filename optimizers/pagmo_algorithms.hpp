@@ -8,15 +8,12 @@
 #include "core/config/config.hpp"
 #include "core/config/schema.hpp"
 
-namespace pagmo {
-class algorithm;
-}
-
 namespace evocpg {
 
 // One of pagmo2's single-objective algorithms as `pagmo.algorithm` offers it: its settings as
 // config keys `pagmo.<name>.*` with pagmo's defaults, and what it needs of the population and
-// the problem.
+// the problem. Nothing here needs pagmo itself: the algorithm is made from these settings in
+// the pagmo module (pagmo_algorithm_makers.hpp, pagmo_module.hpp).
 struct PagmoAlgorithm {
   std::string name;     // pagmo's own: cmaes, xnes, sade, ...
   std::string summary;  // one line for the documentation of pagmo.algorithm
@@ -31,16 +28,13 @@ struct PagmoAlgorithm {
   std::vector<config::FieldSpec> keys;
   // The least population it works on, from its settings (gaco: its kernel).
   std::function<int(const config::Config&)> min_population;
-  // With gen = 1 and its memory on where it has one (an evolve is one generation), seeded
-  // later. Throws config::ConfigError naming a setting that pagmo refuses.
-  std::function<pagmo::algorithm(const config::Config&)> make;
 };
 
 // The algorithms pagmo.algorithm offers, cmaes first (the default).
 const std::vector<PagmoAlgorithm>& pagmo_algorithms();
 const PagmoAlgorithm* find_pagmo_algorithm(const std::string& name);
 
-// The settings `make` reads, as JSON: what a saved state was made with.
+// The settings the algorithm is made from, as JSON: what a saved state was made with.
 nlohmann::json pagmo_algorithm_settings(const PagmoAlgorithm& algorithm,
                                         const config::Config& config);
 

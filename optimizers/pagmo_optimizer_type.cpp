@@ -1,12 +1,11 @@
 #include "optimizers/pagmo_optimizer_type.hpp"
 
-#include <pagmo/algorithm.hpp>
 #include <string>
 
 #include "core/config/config_error.hpp"
 #include "core/config/key_declarations.hpp"
 #include "optimizers/pagmo_algorithms.hpp"
-#include "optimizers/pagmo_optimizer.hpp"
+#include "optimizers/pagmo_module.hpp"
 
 namespace evocpg {
 
@@ -85,8 +84,7 @@ std::unique_ptr<Optimizer> make_pagmo(const config::Config& config, const Proble
   settings.integers = problem.binary();
   settings.minimize = problem.minimize;
   settings.seed = static_cast<std::uint64_t>(config.integer("seed"));
-  return std::make_unique<PagmoOptimizer>(problem.space, algorithm.make(config), settings,
-                                          problem.repair);
+  return pagmo_module().make_optimizer(config, settings, problem.space, problem.repair);
 }
 
 OptimizerPlan pagmo_plan(const config::Config& config) {

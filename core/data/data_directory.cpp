@@ -1,11 +1,12 @@
 #include "core/data/data_directory.hpp"
 
-#include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <system_error>
 #include <vector>
+
+#include "core/data/program_location.hpp"
 
 namespace evocpg {
 
@@ -18,20 +19,6 @@ bool holds_data(const std::filesystem::path& directory) {
   return std::filesystem::is_regular_file(directory / kModelInDataDirectory, ignored);
 }
 
-std::filesystem::path running_executable() {
-  std::error_code error;
-  std::filesystem::path executable = std::filesystem::read_symlink("/proc/self/exe", error);
-  return error ? std::filesystem::path() : executable;
-}
-
-bool lies_under(const std::filesystem::path& path, const std::filesystem::path& directory) {
-  std::error_code error;
-  const std::filesystem::path root = std::filesystem::weakly_canonical(directory, error);
-  if (error || root.empty()) return false;
-  const auto mismatch = std::mismatch(root.begin(), root.end(), path.begin(), path.end());
-  return mismatch.first == root.end();
-}
-
 }  // namespace
 
 std::filesystem::path data_directory() {
@@ -42,14 +29,15 @@ std::filesystem::path data_directory() {
     }
     return chosen;
   }
-  const std::filesystem::path executable = running_executable();
+  const std::filesystem::path executable = detail::running_executable();
   std::vector<std::filesystem::path> candidates;
   if (!executable.empty()) {
     // An installed program: <prefix>/bin/evocpg beside <prefix>/share/evocpg.
     candidates.push_back(executable.parent_path().parent_path() / "share/evocpg");
     // The build tree's programs (tests, benchmarks, a developer's evocpg) read the sources
     // they were built from, even where an installed evocpg exists too.
-    if (lies_under(executable, EVOCPG_BINARY_DIR)) candidates.emplace_back(EVOCPG_SOURCE_DIR);
+    if (detail::lies_under(executable, EVOCPG_BINARY_DIR))
+      candidates.emplace_back(EVOCPG_SOURCE_DIR);
   }
   // A user's program linking the installed libraries: the prefix evocpg was configured for,
   // then the Debian package's; last, the tree it was built from.

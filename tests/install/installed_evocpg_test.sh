@@ -64,24 +64,28 @@ case "$mode" in
     depended_names="$(sed 's/([^)]*)//g; s/|/,/g' <<<"$depends" | tr ',' '\n' | tr -d ' ')"
     dpkg-deb -x "$deb" "$work/root"
     prefix="$work/root/usr"
-    # Each shared library the program links (its own NEEDED entries; theirs are their packages'
-    # concern), by the package that ships it on this machine.
-    needed="$(objdump -p "$prefix/bin/evocpg" | awk '$1 == "NEEDED" {print $2}')"
-    while read -r library path; do
-      grep -qxF "$library" <<<"$needed" || continue
-      [[ -n "$path" && "$path" != "not" ]] || fail "$library is not found"
-      owner="$(dpkg -S "$(readlink -f "$path")" 2>/dev/null || dpkg -S "$path" 2>/dev/null)" ||
-        fail "$path belongs to no Debian package"
-      owner="${owner%%:*}"
-      # Depended on by name, or by a name it provides (as libspdlog1.10 provides -fmt9).
-      names="$owner $(dpkg-query -W -f='${Provides}' "$owner" | sed 's/([^)]*)//g; s/,/ /g')"
-      satisfied=false
-      for name in $names; do
-        if grep -qxF "$name" <<<"$depended_names"; then satisfied=true; fi
-      done
-      $satisfied ||
-        fail "$library comes from $owner, which the package does not depend on ($depends)"
-    done < <(ldd "$prefix/bin/evocpg" | awk '/=>/ {print $1, $3}')
+    # Each shared library the program and its pagmo module link (their own NEEDED entries;
+    # theirs are their packages' concern), by the package that ships it on this machine.
+    module="$(find "$prefix" -name evocpg_pagmo.so)"
+    [[ -n "$module" ]] || fail "the package holds no evocpg_pagmo.so"
+    for elf in "$prefix/bin/evocpg" "$module"; do
+      needed="$(objdump -p "$elf" | awk '$1 == "NEEDED" {print $2}')"
+      while read -r library path; do
+        grep -qxF "$library" <<<"$needed" || continue
+        [[ -n "$path" && "$path" != "not" ]] || fail "$library is not found"
+        owner="$(dpkg -S "$(readlink -f "$path")" 2>/dev/null || dpkg -S "$path" 2>/dev/null)" ||
+          fail "$path belongs to no Debian package"
+        owner="${owner%%:*}"
+        # Depended on by name, or by a name it provides (as libspdlog1.10 provides -fmt9).
+        names="$owner $(dpkg-query -W -f='${Provides}' "$owner" | sed 's/([^)]*)//g; s/,/ /g')"
+        satisfied=false
+        for name in $names; do
+          if grep -qxF "$name" <<<"$depended_names"; then satisfied=true; fi
+        done
+        $satisfied ||
+          fail "$library comes from $owner, which the package does not depend on ($depends)"
+      done < <(ldd "$elf" | awk '/=>/ {print $1, $3}')
+    done
     [[ "$("$prefix/bin/evocpg" --version)" == *"evocpg $version"* ]] ||
       fail "evocpg --version does not announce the package's version $version"
     ;;
@@ -111,6 +115,10 @@ grep -q '^  time_walked  *2$' "$work/eval.txt"
 grep -q 'finished after 3 generations, 24 evaluations' "$work/smoke.txt"
 grep -q '^best fitness $smoke_best ' "$work/smoke.txt"
 "\$evocpg" report "$work/smoke" --out "$work/smoke.html" >"$work/report.txt"
+# pagmo's algorithms, from the module installed beside the program.
+"\$evocpg" run "\$share/configs/benchmarks/dejong_f1.yaml" optimizer.kind=pagmo \
+  optimizer.evaluations=40 pagmo.population=10 --out "$work/pagmo" >"$work/pagmo.txt"
+grep -q 'finished after 4 generations, 40 evaluations' "$work/pagmo.txt"
 grep -q 'data:image/png;base64,' "$work/smoke.html"
 if [ -x "$work/sphere_objective/evocpg-sphere" ]; then
   "$work/sphere_objective/evocpg-sphere" run "$work/sphere.yaml" qea.generations=20 \

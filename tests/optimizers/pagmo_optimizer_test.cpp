@@ -19,6 +19,7 @@
 #include "objectives/dejong.hpp"
 #include "objectives/knapsack.hpp"
 #include "optimizers/optimizer_registry.hpp"
+#include "optimizers/pagmo_algorithm_makers.hpp"
 #include "optimizers/pagmo_algorithms.hpp"
 
 namespace evocpg::qea {
@@ -152,7 +153,7 @@ struct LoggedSphere {
 std::vector<std::vector<double>> pagmo_on_its_own(const std::string& name, int budget) {
   const config::Config config = pagmo_config(name, small_run(budget));
   std::vector<std::vector<double>> log;
-  pagmo::algorithm algorithm = find_pagmo_algorithm(name)->make(config);
+  pagmo::algorithm algorithm = make_pagmo_algorithm(config);
   algorithm.set_seed(PagmoOptimizer::algorithm_seed(3));
   const LoggedSphere logged{&log, static_cast<std::size_t>(budget)};
   pagmo::population population(pagmo::problem(logged), 10, PagmoOptimizer::population_seed(3));
