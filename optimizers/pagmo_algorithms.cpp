@@ -15,6 +15,7 @@
 #include <pagmo/bfe.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 
 #include "core/config/config_error.hpp"
@@ -88,11 +89,20 @@ class Reader {
   }
   bool boolean(const std::string& name) const { return config_.boolean(prefix_ + name); }
   std::string text(const std::string& name) const { return config_.text(prefix_ + name); }
-  // pagmo's -1 means "set from the problem's dimension"; any other value must lie in [0, 1].
+  // pagmo's -1 means "set from the problem's dimension"; any other value must lie in [0, 1]
+  // (cmaes.cpp's constructor).
   double automatic_or_fraction(const std::string& name) const {
     const double value = real(name);
     if (value != -1.0 && !(value >= 0.0 && value <= 1.0))
       refuse(name, "-1 (automatic) or a value in [0, 1]");
+    return value;
+  }
+  // As automatic_or_fraction, without 0: xnes.cpp's constructor refuses a rate or width of 0,
+  // with which its search would not move.
+  double automatic_or_positive_fraction(const std::string& name) const {
+    const double value = real(name);
+    if (value != -1.0 && !(value > 0.0 && value <= 1.0))
+      refuse(name, "-1 (automatic) or a value in (0, 1]");
     return value;
   }
   [[noreturn]] void refuse(const std::string& name, const std::string& what) const {
@@ -190,10 +200,11 @@ PagmoAlgorithm xnes() {
           [](const config::Config& config) {
             const Reader s(config, "xnes");
             return made(config, [&] {
-              return pagmo::xnes(
-                  1, s.automatic_or_fraction("eta_mu"), s.automatic_or_fraction("eta_sigma"),
-                  s.automatic_or_fraction("eta_b"), s.automatic_or_fraction("sigma0"),
-                  s.real("ftol"), s.real("xtol"), true, s.boolean("force_bounds"));
+              return pagmo::xnes(1, s.automatic_or_positive_fraction("eta_mu"),
+                                 s.automatic_or_positive_fraction("eta_sigma"),
+                                 s.automatic_or_positive_fraction("eta_b"),
+                                 s.automatic_or_positive_fraction("sigma0"), s.real("ftol"),
+                                 s.real("xtol"), true, s.boolean("force_bounds"));
             });
           },
   };
@@ -310,7 +321,27 @@ Settings particle_swarm_settings(const std::string& name) {
       .integer("neighb_type", 2, at_least(1), at_most(4),
                "Swarm topology: 1 gbest, 2 lbest, 3 von Neumann, 4 adaptive random.")
       .integer("neighb_param", 4, at_least(1), at_most(kMaxBatch),
-               "Neighbourhood size (lbest, adaptive random).");
+               "Neighbourhood size (lbest: 2 to 2 x population + 1, a ring of neighb_param / 2 "
+               "to each side; adaptive random: the most each particle informs).");
+}
+
+// pso_gen's lbest topology links each particle to the neighb_param / 2 particles on either
+// side of it in a ring of the swarm, and wraps an index around the ring by adding or taking
+// the swarm's size once: a radius beyond the population gives indices outside the swarm (a
+// crash, or a huge allocation), and a radius of 0 no neighbour at all, whose best pagmo then
+// reads from an empty list.
+void lbest_ring_fits(const config::Config& config, int population) {
+  const Reader s(config, "pso_gen");
+  if (s.count("neighb_type") != 2) return;
+  const unsigned most = 2 * static_cast<unsigned>(population) + 1;
+  const unsigned param = s.count("neighb_param");
+  if (param < 2 || param > most) {
+    s.refuse("neighb_param",
+             "in [2, " + std::to_string(most) +
+                 "] with neighb_type 2 (lbest) and a population of " + std::to_string(population) +
+                 ": the ring reaches neighb_param / 2 particles to each side, at least one and "
+                 "at most the population");
+  }
 }
 
 PagmoAlgorithm pso_gen() {
@@ -321,6 +352,7 @@ PagmoAlgorithm pso_gen() {
       .integers = false,
       .keys = particle_swarm_settings("pso_gen").keys(),
       .min_population = [](const config::Config&) { return 2; },
+      .check_population = lbest_ring_fits,
       .make =
           [](const config::Config& config) {
             const Reader s(config, "pso_gen");
@@ -372,6 +404,19 @@ PagmoAlgorithm gaco() {
   };
 }
 
+// What sga's param_m is depends on the mutation: polynomial's distribution index, in
+// [1, 100], or the width of gaussian and uniform mutation as a fraction of each range.
+void mutation_parameter_fits(const Reader& s) {
+  const std::string mutation = s.text("mutation");
+  const double param_m = s.real("param_m");
+  if (mutation == "polynomial" && !(param_m >= 1.0 && param_m <= 100.0))
+    s.refuse("param_m", "in [1, 100] with polynomial mutation (its distribution index)");
+  if (mutation != "polynomial" && !(param_m >= 0.0 && param_m <= 1.0)) {
+    s.refuse("param_m",
+             "in [0, 1] with " + mutation + " mutation (its width, as a fraction of each range)");
+  }
+}
+
 PagmoAlgorithm sga() {
   using namespace config::declare;
   return {
@@ -384,9 +429,9 @@ PagmoAlgorithm sga() {
               .real("cr", 0.9, at_least(0), at_most(1), "Crossover probability.")
               .real("eta_c", 1.0, at_least(1), at_most(100), "Distribution index of sbx crossover.")
               .real("m", 0.02, at_least(0), at_most(1), "Mutation probability.")
-              .real("param_m", 1.0, at_least(0), {},
-                    "Distribution index (polynomial, in [1, 100]) or width (gaussian, in [0, 1]) "
-                    "of mutation.")
+              .real("param_m", 1.0, at_least(0), at_most(100),
+                    "Distribution index (polynomial, in [1, 100]) or width (gaussian, uniform: "
+                    "in [0, 1]) of mutation.")
               .integer("param_s", 2, at_least(1), at_most(kMaxBatch),
                        "Tournament size, or the best kept by truncated selection.")
               .choice("crossover", "exponential", {"exponential", "binomial", "single", "sbx"},
@@ -399,9 +444,18 @@ PagmoAlgorithm sga() {
           [](const config::Config& config) {
             return std::max(2, static_cast<int>(config.integer("pagmo.sga.param_s")));
           },
+      .check_population =
+          [](const config::Config& config, int population) {
+            if (config.text("pagmo.sga.crossover") == "sbx" && population % 2 != 0) {
+              refuse_pagmo_population(
+                  config, population,
+                  "sga with crossover sbx needs an even population (sbx crosses pairs)");
+            }
+          },
       .make =
           [](const config::Config& config) {
             const Reader s(config, "sga");
+            mutation_parameter_fits(s);
             return made(config, [&] {
               return pagmo::sga(1, s.real("cr"), s.real("eta_c"), s.real("m"), s.real("param_m"),
                                 s.count("param_s"), s.text("crossover"), s.text("mutation"),
@@ -488,6 +542,16 @@ const PagmoAlgorithm* find_pagmo_algorithm(const std::string& name) {
     return algorithm.name == name;
   });
   return found == all.end() ? nullptr : &*found;
+}
+
+void refuse_pagmo_population(const config::Config& config, int population,
+                             const std::string& need) {
+  throw config::ConfigError(
+      config.where("pagmo.population"), "pagmo.population",
+      need + ", not " + std::to_string(population) +
+          (config.integer("pagmo.population") == 0 ? " (pagmo.population 0 takes qea.population x "
+                                                     "qea.observations)"
+                                                   : ""));
 }
 
 nlohmann::json pagmo_algorithm_settings(const PagmoAlgorithm& algorithm,

@@ -31,6 +31,12 @@ struct PagmoAlgorithm {
   std::vector<config::FieldSpec> keys;
   // The least population it works on, from its settings (gaco: its kernel).
   std::function<int(const config::Config&)> min_population;
+  // Refuses, as a config::ConfigError at the key to blame, what its settings cannot do with a
+  // population of this size beyond its least (sga's sbx crossover pairs the individuals;
+  // pso_gen's lbest ring wraps around the swarm once only). pagmo finds these only in the
+  // first evolve, or not at all.
+  std::function<void(const config::Config&, int population)> check_population =
+      [](const config::Config&, int) {};
   // With gen = 1 and its memory on where it has one (an evolve is one generation), seeded
   // later. Throws config::ConfigError naming a setting that pagmo refuses.
   std::function<pagmo::algorithm(const config::Config&)> make;
@@ -39,6 +45,10 @@ struct PagmoAlgorithm {
 // The algorithms pagmo.algorithm offers, cmaes first (the default).
 const std::vector<PagmoAlgorithm>& pagmo_algorithms();
 const PagmoAlgorithm* find_pagmo_algorithm(const std::string& name);
+
+// Refuses pagmo.population for what `need` says it needs, naming the population it found.
+[[noreturn]] void refuse_pagmo_population(const config::Config& config, int population,
+                                          const std::string& need);
 
 // The settings `make` reads, as JSON: what a saved state was made with.
 nlohmann::json pagmo_algorithm_settings(const PagmoAlgorithm& algorithm,

@@ -62,14 +62,11 @@ std::unique_ptr<Optimizer> make_pagmo(const config::Config& config, const Proble
   const int population = population_of(config);
   const int least = algorithm.min_population(config);
   if (population < least) {
-    throw config::ConfigError(
-        config.where("pagmo.population"), "pagmo.population",
-        algorithm.name + " needs a population of at least " + std::to_string(least) + ", not " +
-            std::to_string(population) +
-            (config.integer("pagmo.population") == 0
-                 ? " (pagmo.population 0 takes qea.population x qea.observations)"
-                 : ""));
+    refuse_pagmo_population(
+        config, population,
+        algorithm.name + " needs a population of at least " + std::to_string(least));
   }
+  algorithm.check_population(config, population);
   if (problem.binary() && !algorithm.integers) {
     throw config::ConfigError(config.where("pagmo.algorithm"), "pagmo.algorithm",
                               algorithm.name + " searches continuous parameters; objective " +

@@ -183,6 +183,25 @@ TEST_F(ConfigCommand, CheckRefusesPagmoSettingsThatCannotWorkNamingFileLineAndKe
       {dejong + "  algorithm: simulated_annealing\n  simulated_annealing:\n    Tf: 20\n",
        "bad.yaml:7:5: pagmo.simulated_annealing.Tf: must be below"},
       {dejong + "  algorithm: nsga2\n", "bad.yaml:5:3: pagmo.algorithm"},
+      // What pagmo's evolve would crash on, or refuse only in the middle of the run.
+      {dejong + "  algorithm: pso_gen\n  population: 10\n  pso_gen:\n    neighb_param: 22\n",
+       "bad.yaml:8:5: pagmo.pso_gen.neighb_param: must be in [2, 21] with neighb_type 2 (lbest) "
+       "and a population of 10"},
+      {dejong + "  algorithm: pso_gen\n  population: 100\n  pso_gen:\n    neighb_param: 300\n",
+       "bad.yaml:8:5: pagmo.pso_gen.neighb_param: must be in [2, 201]"},
+      {dejong + "  algorithm: pso_gen\n  pso_gen:\n    neighb_param: 1\n",
+       "bad.yaml:7:5: pagmo.pso_gen.neighb_param: must be in [2, "},
+      {dejong + "  algorithm: sga\n  population: 11\n  sga:\n    crossover: sbx\n",
+       "bad.yaml:6:3: pagmo.population: sga with crossover sbx needs an even population"},
+      // What pagmo's constructors refuse, at the setting's own line.
+      {dejong + "  algorithm: sga\n  sga:\n    mutation: gaussian\n    param_m: 5\n",
+       "bad.yaml:8:5: pagmo.sga.param_m: must be in [0, 1] with gaussian mutation"},
+      {dejong + "  algorithm: sga\n  sga:\n    param_m: 0.5\n",
+       "bad.yaml:7:5: pagmo.sga.param_m: must be in [1, 100] with polynomial mutation"},
+      {dejong + "  algorithm: xnes\n  xnes:\n    sigma0: 0\n",
+       "bad.yaml:7:5: pagmo.xnes.sigma0: must be -1 (automatic) or a value in (0, 1]"},
+      {dejong + "  algorithm: xnes\n  xnes:\n    eta_b: 0\n",
+       "bad.yaml:7:5: pagmo.xnes.eta_b: must be -1 (automatic) or a value in (0, 1]"},
       {"objective: knapsack\noptimizer:\n  kind: pagmo\npagmo:\n  algorithm: xnes\n",
        "bad.yaml:5:3: pagmo.algorithm: xnes searches continuous parameters; objective knapsack "
        "is binary"},
@@ -202,6 +221,15 @@ TEST_F(ConfigCommand, CheckRefusesPagmoSettingsThatCannotWorkNamingFileLineAndKe
   const fs::path fourteen =
       write("sade.yaml", dejong + "  algorithm: sade\nqea:\n  population: 7\n  observations: 2\n");
   EXPECT_EQ(evocpg({"config", "check", fourteen.string()}).first, 0);
+  // The limits themselves: a ring whose radius is the population, sbx on an even one.
+  const fs::path ring = write("ring.yaml", dejong +
+                                               "  algorithm: pso_gen\n  population: 10\n"
+                                               "  pso_gen:\n    neighb_param: 21\n");
+  EXPECT_EQ(evocpg({"config", "check", ring.string()}).first, 0);
+  const fs::path sbx = write("sbx.yaml", dejong +
+                                             "  algorithm: sga\n  population: 12\n"
+                                             "  sga:\n    crossover: sbx\n");
+  EXPECT_EQ(evocpg({"config", "check", sbx.string()}).first, 0);
 }
 
 TEST_F(ConfigCommand, CheckRefusesBadScenarioSettingsNamingFileLineAndKey) {
