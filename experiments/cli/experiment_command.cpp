@@ -1,5 +1,5 @@
-// `evocpg experiment compare`: QEA against NLopt, the hybrid and random search at equal
-// evaluation budgets (experiments/README.md, "QEA against baselines").
+// `evocpg experiment compare`: QEA against NLopt, pagmo2, the hybrid and random search at
+// equal evaluation budgets (experiments/README.md, "QEA against baselines").
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -18,8 +18,9 @@ void add_experiment(CLI::App& app, ExperimentArgs& args, PaperExperimentArgs& pa
   add_paper_experiments(*experiment, paper);
   CLI::App* command = experiment->add_subcommand(
       "compare",
-      "QEA against NLopt algorithms, QEA+LN_BOBYQA and random search at equal evaluation "
-      "budgets on f1, f2 (short Fig. 8 walks), De Jong F2 and the 100-item knapsack");
+      "QEA against NLopt's and pagmo2's algorithms, QEA+LN_BOBYQA and random search at equal "
+      "evaluation budgets on f1, f2 (short Fig. 8 walks), De Jong F2 and the 100-item "
+      "knapsack");
   command->add_option("--out", args.out, "Directory of the results (runs/, CSV, summary.md)")
       ->required();
   command->add_option("--seeds", args.seeds, "Seeds 1..N of every optimiser (default 10)")

@@ -96,6 +96,13 @@ TEST_F(Cli, EverySubcommandHasHelp) {
   EXPECT_EQ(evocpg("").exit_code, 2);  // a subcommand is required
 }
 
+TEST_F(Cli, CompareHelpNamesEveryFamilyOfContestants) {
+  const Outcome o = evocpg("experiment compare --help");
+  ASSERT_EQ(o.exit_code, 0);
+  for (const std::string family : {"NLopt", "pagmo2", "QEA+LN_BOBYQA", "random search"})
+    EXPECT_THAT(o.out, HasSubstr(family));
+}
+
 TEST_F(Cli, ConfigErrorsNameFileLineAndKeyAndExitWith2) {
   const fs::path unknown = write("unknown.yaml", "objective: f1\ncpg:\n  bta: 2\n");
   Outcome o = evocpg("eval " + unknown.string());
