@@ -47,6 +47,19 @@ pagmo::algorithm made_batched(const config::Config& config, Make make) {
   return algorithm;
 }
 
+// What sga's param_m is depends on the mutation: polynomial's distribution index, in
+// [1, 100], or the width of gaussian and uniform mutation as a fraction of each range.
+void mutation_parameter_fits(const PagmoSettingsReader& s) {
+  const std::string mutation = s.text("mutation");
+  const double param_m = s.real("param_m");
+  if (mutation == "polynomial" && !(param_m >= 1.0 && param_m <= 100.0))
+    s.refuse("param_m", "in [1, 100] with polynomial mutation (its distribution index)");
+  if (mutation != "polynomial" && !(param_m >= 0.0 && param_m <= 1.0)) {
+    s.refuse("param_m",
+             "in [0, 1] with " + mutation + " mutation (its width, as a fraction of each range)");
+  }
+}
+
 std::vector<unsigned> variants_of(const PagmoSettingsReader& s, const std::string& name) {
   std::vector<unsigned> variants;
   std::stringstream list(s.text(name));
@@ -89,10 +102,11 @@ const std::map<std::string, Make, std::less<>>& makers() {
        [](const config::Config& config) {
          const PagmoSettingsReader s(config, "xnes");
          return made(config, [&] {
-           return pagmo::xnes(1, s.automatic_or_fraction("eta_mu"),
-                              s.automatic_or_fraction("eta_sigma"),
-                              s.automatic_or_fraction("eta_b"), s.automatic_or_fraction("sigma0"),
-                              s.real("ftol"), s.real("xtol"), true, s.boolean("force_bounds"));
+           return pagmo::xnes(1, s.automatic_or_positive_fraction("eta_mu"),
+                              s.automatic_or_positive_fraction("eta_sigma"),
+                              s.automatic_or_positive_fraction("eta_b"),
+                              s.automatic_or_positive_fraction("sigma0"), s.real("ftol"),
+                              s.real("xtol"), true, s.boolean("force_bounds"));
          });
        }},
       {"sade",
@@ -141,6 +155,7 @@ const std::map<std::string, Make, std::less<>>& makers() {
       {"sga",
        [](const config::Config& config) {
          const PagmoSettingsReader s(config, "sga");
+         mutation_parameter_fits(s);
          return made(config, [&] {
            return pagmo::sga(1, s.real("cr"), s.real("eta_c"), s.real("m"), s.real("param_m"),
                              s.count("param_s"), s.text("crossover"), s.text("mutation"),

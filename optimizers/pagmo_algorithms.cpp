@@ -1,9 +1,11 @@
 #include "optimizers/pagmo_algorithms.hpp"
 
 #include <algorithm>
+#include <string>
 
 #include "core/config/config_error.hpp"
 #include "core/config/key_declarations.hpp"
+#include "optimizers/pagmo_settings_reader.hpp"
 
 namespace evocpg {
 
@@ -177,7 +179,27 @@ Settings particle_swarm_settings(const std::string& name) {
       .integer("neighb_type", 2, at_least(1), at_most(4),
                "Swarm topology: 1 gbest, 2 lbest, 3 von Neumann, 4 adaptive random.")
       .integer("neighb_param", 4, at_least(1), at_most(kMaxBatch),
-               "Neighbourhood size (lbest, adaptive random).");
+               "Neighbourhood size (lbest: 2 to 2 x population + 1, a ring of neighb_param / 2 "
+               "to each side; adaptive random: the most each particle informs).");
+}
+
+// pso_gen's lbest topology links each particle to the neighb_param / 2 particles on either
+// side of it in a ring of the swarm, and wraps an index around the ring by adding or taking
+// the swarm's size once: a radius beyond the population gives indices outside the swarm (a
+// crash, or a huge allocation), and a radius of 0 no neighbour at all, whose best pagmo then
+// reads from an empty list.
+void lbest_ring_fits(const config::Config& config, int population) {
+  const PagmoSettingsReader s(config, "pso_gen");
+  if (s.count("neighb_type") != 2) return;
+  const unsigned most = 2 * static_cast<unsigned>(population) + 1;
+  const unsigned param = s.count("neighb_param");
+  if (param < 2 || param > most) {
+    s.refuse("neighb_param",
+             "in [2, " + std::to_string(most) +
+                 "] with neighb_type 2 (lbest) and a population of " + std::to_string(population) +
+                 ": the ring reaches neighb_param / 2 particles to each side, at least one and "
+                 "at most the population");
+  }
 }
 
 PagmoAlgorithm pso_gen() {
@@ -188,6 +210,7 @@ PagmoAlgorithm pso_gen() {
       .integers = false,
       .keys = particle_swarm_settings("pso_gen").keys(),
       .min_population = [](const config::Config&) { return 2; },
+      .check_population = lbest_ring_fits,
   };
 }
 
@@ -233,9 +256,9 @@ PagmoAlgorithm sga() {
               .real("cr", 0.9, at_least(0), at_most(1), "Crossover probability.")
               .real("eta_c", 1.0, at_least(1), at_most(100), "Distribution index of sbx crossover.")
               .real("m", 0.02, at_least(0), at_most(1), "Mutation probability.")
-              .real("param_m", 1.0, at_least(0), {},
-                    "Distribution index (polynomial, in [1, 100]) or width (gaussian, in [0, 1]) "
-                    "of mutation.")
+              .real("param_m", 1.0, at_least(0), at_most(100),
+                    "Distribution index (polynomial, in [1, 100]) or width (gaussian, uniform: "
+                    "in [0, 1]) of mutation.")
               .integer("param_s", 2, at_least(1), at_most(kMaxBatch),
                        "Tournament size, or the best kept by truncated selection.")
               .choice("crossover", "exponential", {"exponential", "binomial", "single", "sbx"},
@@ -247,6 +270,14 @@ PagmoAlgorithm sga() {
       .min_population =
           [](const config::Config& config) {
             return std::max(2, static_cast<int>(config.integer("pagmo.sga.param_s")));
+          },
+      .check_population =
+          [](const config::Config& config, int population) {
+            if (config.text("pagmo.sga.crossover") == "sbx" && population % 2 != 0) {
+              refuse_pagmo_population(
+                  config, population,
+                  "sga with crossover sbx needs an even population (sbx crosses pairs)");
+            }
           },
   };
 }
@@ -311,6 +342,16 @@ const PagmoAlgorithm* find_pagmo_algorithm(const std::string& name) {
     return algorithm.name == name;
   });
   return found == all.end() ? nullptr : &*found;
+}
+
+void refuse_pagmo_population(const config::Config& config, int population,
+                             const std::string& need) {
+  throw config::ConfigError(
+      config.where("pagmo.population"), "pagmo.population",
+      need + ", not " + std::to_string(population) +
+          (config.integer("pagmo.population") == 0 ? " (pagmo.population 0 takes qea.population x "
+                                                     "qea.observations)"
+                                                   : ""));
 }
 
 nlohmann::json pagmo_algorithm_settings(const PagmoAlgorithm& algorithm,
