@@ -1,6 +1,7 @@
 #include "objectives/f2_objective.hpp"
 
 #include <algorithm>
+#include <array>
 #include <set>
 #include <string>
 
@@ -21,6 +22,16 @@ bool changes_cpg(const SpecSetter& set, const WalkSpec& spec) {
     if (probe.cpg != spec.cpg || probe.gait != spec.gait) return true;
   }
   return false;
+}
+
+// "disturbance.fsr_bias.left.front_left": a pad's bias under its side and its place on the
+// foot, in the order of sim::Side and sim::Pad.
+std::string fsr_bias_metric(sim::Side side, int pad) {
+  static constexpr std::array<const char*, 2> kSideNames = {"left", "right"};
+  static constexpr std::array<const char*, sim::kPadCount> kPadNames = {"front_left", "front_right",
+                                                                        "back_left", "back_right"};
+  return std::string("disturbance.fsr_bias.") + kSideNames[static_cast<std::size_t>(side)] + "." +
+         kPadNames[static_cast<std::size_t>(pad)];
 }
 
 }  // namespace
@@ -107,11 +118,26 @@ Evaluation F2Objective::evaluate_under(std::span<const double> values, const Sce
                 scenario.model.link_mass_scale[static_cast<std::size_t>(i)];
     }
     e.metrics["disturbance.mass_scale"] = scaled / total;
+    for (int i = 0; i < robot_->link_count(); ++i) {
+      e.metrics["disturbance.link_mass_scale." + robot_->link(i).name] =
+          scenario.model.link_mass_scale[static_cast<std::size_t>(i)];
+    }
   }
   e.metrics["disturbance.servo_gain_scale"] = scenario.servo_gain_scale;
   e.metrics["disturbance.effort_scale"] = scenario.model.effort_scale;
   e.metrics["disturbance.control_delay"] = scenario.control_delay;
   e.metrics["disturbance.fsr_noise"] = scenario.fsr.noise;
+  // A distribution without bias draws none: eight zeros a scenario would only crowd the record.
+  const bool biased =
+      std::any_of(scenario.fsr.bias.begin(), scenario.fsr.bias.end(), [](const auto& side) {
+        return std::any_of(side.begin(), side.end(), [](double bias) { return bias != 0.0; });
+      });
+  for (const sim::Side side : sim::kSides) {
+    for (int pad = 0; biased && pad < sim::kPadCount; ++pad) {
+      e.metrics[fsr_bias_metric(side, pad)] =
+          scenario.fsr.bias[static_cast<std::size_t>(side)][static_cast<std::size_t>(pad)];
+    }
+  }
   if (scenario.engine) {
     e.metrics["disturbance.mujoco"] = *scenario.engine == sim::Engine::mujoco ? 1.0 : 0.0;
   }

@@ -204,6 +204,27 @@ TEST(Scenarios, AWalkATaskGivesTheBitsOfTheWholeEvaluation) {
   }
 }
 
+// Every draw of a scenario is in its walk's metrics, not only a summary of it: each link's mass
+// factor and each FSR pad's bias, beside the noise.
+TEST(Scenarios, AWalksMetricsHoldEverythingItsScenarioDrew) {
+  const config::Config config = config_of(
+      "objective: f2\nwalk: {duration: 0.5}\nsim: {engine: mujoco}\n" + kEveryDisturbance);
+  const F2Objective objective(config);
+  const int links = objective.robot().link_count();
+  const Scenario scenario = draw_scenario(compile_scenarios(config), 0, 2, links);
+  const Evaluation e = objective.evaluate_under({}, scenario, Cancellation::never());
+  for (int i = 0; i < links; ++i) {
+    EXPECT_EQ(e.metrics.at("disturbance.link_mass_scale." + objective.robot().link(i).name),
+              scenario.model.link_mass_scale.at(static_cast<std::size_t>(i)));
+  }
+  EXPECT_EQ(e.metrics.at("disturbance.fsr_noise"), scenario.fsr.noise);
+  EXPECT_EQ(e.metrics.at("disturbance.fsr_bias.left.front_left"), scenario.fsr.bias[0][0]);
+  EXPECT_EQ(e.metrics.at("disturbance.fsr_bias.left.back_right"), scenario.fsr.bias[0][3]);
+  EXPECT_EQ(e.metrics.at("disturbance.fsr_bias.right.front_right"), scenario.fsr.bias[1][1]);
+  EXPECT_EQ(e.metrics.at("disturbance.fsr_bias.right.back_left"), scenario.fsr.bias[1][2]);
+  EXPECT_NE(scenario.fsr.bias[1][2], 0.0);
+}
+
 // Without scenarios f2 is one walk, as it always was.
 TEST(Scenarios, NoScenariosIsTheOneWalk) {
   const config::Config config = config_of(
