@@ -39,6 +39,7 @@ add_library(evocpg_cli STATIC
   paper/robust.cpp
   paper/robustness.cpp
   paper/table1.cpp
+  paper/walk_cache.cpp
   paper/walk_figures.cpp
   paper/walk_summary.cpp
 )

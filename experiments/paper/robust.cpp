@@ -10,13 +10,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <numbers>
 #include <set>
 
-#include "experiments/atomic_file.hpp"
 #include "experiments/paper/paper_experiment.hpp"
+#include "experiments/paper/walk_cache.hpp"
 #include "objectives/f2_objective.hpp"
 #include "run/csv_writer.hpp"
 
@@ -152,8 +151,9 @@ std::vector<Trial> edge_trials(int links) {
   return trials;
 }
 
-// Walks `controller` through `trials` in `engine`, kept in DIR/robust/walks/ so that an
-// interrupted experiment walks nothing twice.
+// Walks `controller` through `trials` in `engine`, kept in DIR/robust/walks/ under the key of
+// what the walks depend on: an interrupted experiment walks nothing twice, and a controller,
+// engine or set that changed since is walked again.
 std::vector<Outcome> walk_trials(Experiment& experiment, const Controller& controller,
                                  const std::string& engine, const std::string& set,
                                  const std::vector<Trial>& trials,
@@ -161,20 +161,6 @@ std::vector<Outcome> walk_trials(Experiment& experiment, const Controller& contr
   std::string stem = fmt::format("{}-{}-{}", controller.name, engine, set);
   std::replace(stem.begin(), stem.end(), ' ', '-');
   const std::filesystem::path cache = experiment.file("walks/" + stem + ".json");
-  std::vector<Outcome> outcomes(trials.size());
-  if (std::filesystem::exists(cache)) {
-    std::ifstream in(cache);
-    const nlohmann::json saved = nlohmann::json::parse(in);
-    if (saved.size() == trials.size()) {
-      for (std::size_t i = 0; i < trials.size(); ++i) {
-        const nlohmann::json& o = saved.at(i);
-        outcomes[i] = {o.at("fell").get<bool>(), o.at("time_walked").get<double>(),
-                       o.at("f2").get<double>(), o.at("distance_ratio").get<double>(),
-                       o.at("ds_fraction").get<double>()};
-      }
-      return outcomes;
-    }
-  }
   std::vector<std::string> overrides = controller.overrides;
   overrides.push_back("sim.engine=" + engine);
   overrides.insert(overrides.end(), walk_overrides.begin(), walk_overrides.end());
@@ -184,6 +170,19 @@ std::vector<Outcome> walk_trials(Experiment& experiment, const Controller& contr
   if (values.empty()) {
     for (const auto& parameter : config.parameters())
       values.push_back(config.real(parameter.spec.name));
+  }
+  std::vector<Scenario> scenarios;
+  for (const Trial& trial : trials) scenarios.push_back(trial.scenario);
+  const std::string key = walk_key(config, values, scenarios);
+  std::vector<Outcome> outcomes(trials.size());
+  if (const auto saved = read_cached_walks(cache, key, trials.size())) {
+    for (std::size_t i = 0; i < trials.size(); ++i) {
+      const nlohmann::json& o = saved->at(i);
+      outcomes[i] = {o.at("fell").get<bool>(), o.at("time_walked").get<double>(),
+                     o.at("f2").get<double>(), o.at("distance_ratio").get<double>(),
+                     o.at("ds_fraction").get<double>()};
+    }
+    return outcomes;
   }
   const F2Objective objective(config);
   experiment.parallel(trials.size(), [&](std::size_t i) {
@@ -197,8 +196,7 @@ std::vector<Outcome> walk_trials(Experiment& experiment, const Controller& contr
                      {"distance_ratio", o.distance_ratio},
                      {"ds_fraction", o.ds_fraction}});
   }
-  std::filesystem::create_directories(cache.parent_path());
-  write_file_atomically(cache, saved.dump() + "\n");
+  write_cached_walks(cache, key, saved);
   return outcomes;
 }
 
