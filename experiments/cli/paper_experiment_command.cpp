@@ -17,6 +17,10 @@ namespace {
 
 using ExperimentFunction = void (*)(paper::Experiment&);
 
+// robust trains 5 ways from every seed: 2 seeds are what its measured run (102 min on 2
+// cores, experiments/README.md) took.
+constexpr int kRobustSeeds = 2;
+
 struct NamedExperiment {
   const char* name;
   const char* description;
@@ -80,8 +84,9 @@ void add_paper_experiments(CLI::App& experiment, PaperExperimentArgs& args) {
                       "threads");
     command
         ->add_option("--seeds", args.seeds,
-                     "QEA seeds 1..N of Table I and Fig. 8; training seeds of robust (3 if "
-                     "not given)")
+                     fmt::format("QEA seeds 1..N of Table I and Fig. 8; training seeds of "
+                                 "robust ({} if not given)",
+                                 kRobustSeeds))
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
     command
@@ -109,9 +114,9 @@ void add_paper_experiments(CLI::App& experiment, PaperExperimentArgs& args) {
                         "the repository or <prefix>/share/evocpg)");
     command->callback([&args, name = name, command] {
       args.name = name;
-      // robust trains 5 ways from every seed: 3 of them fit its time; it runs in MuJoCo, and
-      // the Fig. 8 gains it compares with are tuned there too, unless --engine says otherwise.
-      if (name == "robust" && command->count("--seeds") == 0) args.seeds = 3;
+      // robust runs in MuJoCo, and the Fig. 8 gains it compares with are tuned there too,
+      // unless --engine says otherwise.
+      if (name == "robust" && command->count("--seeds") == 0) args.seeds = kRobustSeeds;
       if (name == "robust" && args.engine.empty()) args.engine = "mujoco";
     });
   }

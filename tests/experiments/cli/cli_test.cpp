@@ -87,11 +87,15 @@ TEST_F(Cli, EverySubcommandHasHelp) {
   for (const std::string sub :
        {"run", "eval", "trace", "show", "status", "resume", "export", "report", "sweep",
         "experiment compare", "experiment table1", "experiment fig6", "experiment fig7",
-        "experiment fig8", "experiment robustness", "experiment animation", "experiment all"}) {
+        "experiment fig8", "experiment robustness", "experiment animation", "experiment engines",
+        "experiment robust", "experiment all"}) {
     const Outcome o = evocpg(sub + " --help");
     EXPECT_EQ(o.exit_code, 0) << sub;
     EXPECT_THAT(o.out, HasSubstr("Usage")) << sub;
   }
+  // The default the measured robust experiment ran with (experiments/README.md).
+  EXPECT_THAT(evocpg("experiment robust --help").out,
+              HasSubstr("training seeds of robust (2 if not given)"));
   EXPECT_EQ(evocpg("--help").exit_code, 0);
   EXPECT_EQ(evocpg("").exit_code, 2);  // a subcommand is required
 }
