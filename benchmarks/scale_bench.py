@@ -8,9 +8,13 @@ For each generation size (candidates; each of --parts tasks) it prints the effic
 the first (the first one waits for the workers to join), where T_ideal is the sum of the
 generation's sleeps over the evaluation slots (workers x threads) and T_actual its wall time
 in the run store; beside it (`packed`) T_pack / T_actual, T_pack being the makespan of the
-generation packed in task order onto the slots at no cost: what the task lengths alone allow
-(a slot's prefetched second task can beat it a little), so the distance from 1 there is the
-evaluator's own cost. Then the master's CPU per task (all its threads, between its first and
+generation's tasks (with --parts, each part's sleep, candidate by candidate and part by part,
+the order the master hands them out) put in that order each onto the earliest free slot at
+no cost: greedy list scheduling, the best an evaluator that does not know the task lengths
+in advance can do (a slot's prefetched second task and the backup copies of stragglers can
+beat it a little), so the distance from 1 there is the evaluator's own cost; and (`bound`)
+T_ideal / T_pack, the efficiency in-order packing itself reaches: what the task lengths
+allow. Then the master's CPU per task (all its threads, between its first and
 its last reported generation: ask, tell and the store's commit included) and share of one
 core, the tasks/s it sustained, and the workers' memory (VmRSS, median and largest).
 
@@ -162,7 +166,8 @@ def worker_pids(cleanup, workers):
 
 def packed_makespan(durations, slots):
     """Task order onto the earliest free slot, with no overhead: the master dispatches in
-    batch order to whichever worker has a free slot."""
+    batch order to whichever worker has a free slot. `durations` are the tasks' own (a
+    candidate's parts are tasks of their own), in the order they are handed out."""
     free = [0.0] * slots
     for d in durations:
         i = min(range(slots), key=free.__getitem__)
@@ -170,7 +175,10 @@ def packed_makespan(durations, slots):
     return max(free)
 
 
-def read_store(evocpg, run_dir, scratch):
+def read_store(evocpg, run_dir, scratch, parts):
+    """Each generation's wall time, and its tasks' sleeps in the order the master hands them
+    out: candidate by candidate, and within a candidate of several parts part by part (each
+    recorded as its evaluation's metric part.<k>.sleep_s)."""
     out = Path(tempfile.mkdtemp(dir=scratch, prefix="export-"))
     run([evocpg, "export", str(run_dir), "--csv", str(out)])
     with open(out / "generations.csv") as f:
@@ -181,9 +189,16 @@ def read_store(evocpg, run_dir, scratch):
             if r["status"] != "ok":
                 raise RuntimeError(f"{run_dir}: evaluation {r['generation']}/{r['candidate']} "
                                    f"is {r['status']}: {r['reason']}")
-            sleeps.setdefault(int(r["generation"]), []).append(
-                (int(r["candidate"]), float(r["sleep_s"])))
-    return generations, {g: [s for _, s in sorted(v)] for g, v in sleeps.items()}
+            if parts == 1:
+                tasks = [float(r["sleep_s"])]
+            elif f"part.{parts - 1}.sleep_s" in r:
+                tasks = [float(r[f"part.{k}.sleep_s"]) for k in range(parts)]
+            else:
+                raise RuntimeError(f"{run_dir}: no part.<k>.sleep_s metrics; this evocpg does "
+                                   "not record the sleep of each part")
+            sleeps.setdefault(int(r["generation"]), []).append((int(r["candidate"]), tasks))
+    return generations, {g: [t for _, tasks in sorted(v) for t in tasks]
+                         for g, v in sleeps.items()}
 
 
 class Master:
@@ -302,14 +317,14 @@ def measure(args, cleanup, env, scratch, dds_config, master_ns, tasks, workers, 
     per_generation = []
     all_sleeps = []
     for store in stores:
-        walls, sleeps = read_store(args.evocpg, store, scratch)
+        walls, sleeps = read_store(args.evocpg, store, scratch, args.parts)
         for g in sorted(walls):
             all_sleeps.append(sum(sleeps[g]))
             if g == 0:
                 continue
             ideal = sum(sleeps[g]) / slots
             pack = packed_makespan(sleeps[g], slots)
-            per_generation.append((ideal / walls[g], pack / walls[g], walls[g]))
+            per_generation.append((ideal / walls[g], pack / walls[g], ideal / pack))
     marks = master.marks
     if len(marks) < 2:
         raise RuntimeError("the master reported fewer than 2 generations")
@@ -331,10 +346,12 @@ def measure(args, cleanup, env, scratch, dds_config, master_ns, tasks, workers, 
         result["efficiency"] = ideal / elapsed
         result["efficiency_min"] = result["efficiency"]
         result["packed"] = float("nan")
+        result["bound"] = float("nan")
     else:
         result["efficiency"] = statistics.median(e for e, _, _ in per_generation)
         result["efficiency_min"] = min(e for e, _, _ in per_generation)
         result["packed"] = statistics.median(p for _, p, _ in per_generation)
+        result["bound"] = statistics.median(b for _, _, b in per_generation)
     return result
 
 
@@ -399,13 +416,14 @@ def main():
               + (f"; sweep of {args.sweep_points} points, {args.concurrent or 1} at once"
                  if args.sweep_points else ""))
         print(f"{'tasks':>6} {'gens':>5} {'efficiency':>10} {'(min)':>6} {'packed':>7} "
+              f"{'bound':>6} "
               f"{'master us/task':>14} {'master CPU':>10} {'tasks/s':>8} "
               f"{'worker RSS MiB':>15}", flush=True)
         for tasks in sizes:
             r = measure(args, cleanup, env, scratch, str(xml), master_ns, tasks,
                         workers, slots)
             print(f"{r['tasks']:>6} {r['generations']:>5} {r['efficiency']:>10.3f} "
-                  f"{r['efficiency_min']:>6.3f} {r['packed']:>7.3f} "
+                  f"{r['efficiency_min']:>6.3f} {r['packed']:>7.3f} {r['bound']:>6.3f} "
                   f"{r['master_cpu_us_per_task']:>14.1f} {100 * r['master_cpu_share']:>9.1f}% "
                   f"{r['tasks_per_s']:>8.0f} {r['rss_median_mib']:>7.1f} ({r['rss_max_mib']:.1f})",
                   flush=True)

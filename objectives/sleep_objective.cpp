@@ -111,9 +111,13 @@ Evaluation SleepObjective::combine(std::span<const Evaluation> parts, int genera
   if (settings_.parts == 1) return Objective::combine(parts, generation);
   Evaluation combined = parts.front();
   combined.metrics["sleep_s"] = 0.0;
-  for (const Evaluation& part : parts) {
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const Evaluation& part = parts[k];
     if (part.status != EvalStatus::ok) return part;
     combined.metrics["sleep_s"] += part.metrics.at("sleep_s");
+    // Each task's own length, so that a benchmark can pack the tasks the master handed out
+    // rather than the candidates.
+    combined.metrics["part." + std::to_string(k) + ".sleep_s"] = part.metrics.at("sleep_s");
   }
   return combined;
 }

@@ -38,7 +38,8 @@ class SleepObjective final : public Objective {
                       const Cancellation& cancellation) const override;
   double failure_fitness() const override;
 
-  // With settings.parts > 1, each part sleeps its own duration; sleep_s of the whole is the sum.
+  // With settings.parts > 1, each part sleeps its own duration; sleep_s of the whole is the sum,
+  // part.<k>.sleep_s part k's.
   int parts() const override { return settings_.parts; }
   Evaluation evaluate_part(std::span<const double> values, std::uint64_t seed, int generation,
                            int part, const Cancellation& cancellation) const override;

@@ -73,6 +73,31 @@ TEST(SleepObjective, FitnessIsTheSphereOfTheValuesAndSleepsTheDrawnDuration) {
   EXPECT_GE(elapsed, drawn);
 }
 
+// A candidate of several parts records each part's sleep as well as their sum: the lengths of
+// the tasks the master handed out.
+TEST(SleepObjective, AnEvaluationOfPartsRecordsEachPartsSleep) {
+  const SleepSettings settings{1.0, 5.0, SleepSpread::kUniform, 3, 3};
+  const SleepObjective objective(settings);
+  const std::vector<double> values{1.0, -2.0, 0.5};
+  const std::uint64_t seed = derive_seed(9, 4, 2);
+  std::vector<Evaluation> parts;
+  for (int part = 0; part < 3; ++part) {
+    parts.push_back(objective.evaluate_part(values, seed, 0, part, Cancellation::never()));
+  }
+  const Evaluation whole = objective.combine(parts, 0);
+  double sum = 0.0;
+  for (int part = 0; part < 3; ++part) {
+    const double drawn =
+        std::chrono::duration<double>(
+            sleep_duration(settings, derive_seed(seed, static_cast<std::uint64_t>(part), 0)))
+            .count();
+    EXPECT_EQ(whole.metrics.at("part." + std::to_string(part) + ".sleep_s"), drawn) << part;
+    sum += parts[static_cast<std::size_t>(part)].metrics.at("sleep_s");
+  }
+  EXPECT_EQ(whole.metrics.at("sleep_s"), sum);
+  EXPECT_EQ(whole.fitness, 5.25);
+}
+
 TEST(SleepObjective, CancellationEndsTheSleepWithinOnePoll) {
   const SleepObjective objective({60000.0, 60000.0, SleepSpread::kUniform, 3});
   Cancellation cancellation;
