@@ -3,11 +3,13 @@
 #include "experiments/cli/command_line.hpp"
 
 #include <fmt/format.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "core/config/config_error.hpp"
 #ifdef EVOCPG_WITH_DDS
@@ -110,6 +112,10 @@ int run_command_line(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  // Diagnostics on stderr, as the progress lines are: stdout is the command's answer, which
+  // `--json` makes one JSON document a warning must not precede.
+  spdlog::set_default_logger(std::make_shared<spdlog::logger>(
+      "", std::make_shared<spdlog::sinks::stderr_color_sink_mt>()));
   spdlog::set_pattern("%^%l%$: %v");
 #ifdef EVOCPG_WITH_DDS
   // Cyclone's warnings in the same lines as ours, for as long as any command can use DDS.

@@ -145,6 +145,17 @@ TEST_F(Cli, EvalPrintsTheF1MetricsAsJson) {
   EXPECT_GT(j["metrics"]["ds_fraction"].get<double>(), 0.2);
 }
 
+// stdout is the answer alone, so that a script can parse it; warnings go with the other
+// diagnostics to stderr.
+TEST_F(Cli, EvalJsonIsTheWholeStdoutAndItsWarningsGoToStderr) {
+  const fs::path config = write("f1.yaml", "objective: f1\nsim:\n  contact_stiffness: 30000\n");
+  const Outcome o = evocpg("eval " + config.string() + " --json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_TRUE(nlohmann::json::accept(o.out)) << o.out;
+  EXPECT_THAT(o.err, HasSubstr("warning: " + config.string() +
+                               ":3:3: sim.contact_stiffness: changes nothing: "));
+}
+
 // The speed-ups of the physics and of f1 are options whose old values give the old numbers
 // bit for bit: these are what the build before them printed for the same commands.
 TEST_F(Cli, TheSettingsBeforeTheSpeedUpsGiveTheirNumbersBitForBit) {
