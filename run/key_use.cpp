@@ -47,6 +47,13 @@ std::string trace_ignores(const std::string& path, const config::Config& config)
   return "objective " + objective + " has no CPG to trace";
 }
 
+// By its value, not its source: a stored config holds every key, each from the stored YAML,
+// and a key left out at its default reads back the same.
+bool sets_other_than_default(const config::Config& config, const config::FieldSpec& field) {
+  return config.where(field.path).source != "default" &&
+         config.value(field.path) != field.default_value;
+}
+
 }  // namespace
 
 std::string why_nothing_reads(const std::string& path, const config::Config& config) {
@@ -84,7 +91,7 @@ std::vector<std::string> unread_sections(const config::Config& config) {
     if (field.path.find('.') == std::string::npos) continue;  // a top-level key
     const std::string section = section_of(field.path);
     if (read.emplace(section, false).second) order.push_back(section);
-    read[section] = read[section] || config.where(field.path).source != "default" ||
+    read[section] = read[section] || sets_other_than_default(config, field) ||
                     why_nothing_reads(field.path, config).empty();
   }
   for (const config::OptimizedParameter& parameter : config.parameters()) {

@@ -25,9 +25,10 @@ std::string why_nothing_reads(const std::string& path, const config::Config& con
 std::vector<IdleKey> idle_keys(const config::Config& config);
 
 // The sections of the config's schema (their first part: dejong, mujoco, pagmo, ...) of which
-// nothing the config runs reads a key and in which it sets or optimises none: the dejong
-// section of a walk, mujoco of one in Bullet. What `evocpg config show` leaves out unless
-// asked for everything; a config read back without them is the same config.
+// nothing the config runs reads a key and in which it sets none to other than its default
+// and optimises none: the dejong section of a walk, mujoco of one in Bullet, whether the
+// config is a file's or a run directory's (which stores every key). What `evocpg config show`
+// leaves out unless asked for everything; a config read back without them is the same config.
 std::vector<std::string> unread_sections(const config::Config& config);
 
 // What a command that reads a config from its file does with these: refuses a `parameters:`

@@ -278,6 +278,31 @@ TEST_F(ConfigCommand, ShowLeavesOutTheSectionsNothingTheConfigRunsReads) {
   EXPECT_THAT(set, HasSubstr("\nmujoco:"));
 }
 
+// A stored config holds every key, each from the stored YAML: what it leaves out is still what
+// the config file it was run from leaves out.
+TEST_F(ConfigCommand, ShowOfARunDirectoryLeavesOutTheSectionsItsConfigFileDoes) {
+  const std::string f1 = (fs::path(EVOCPG_SOURCE_DIR) / "configs/paper/f1.yaml").string();
+  const fs::path run = dir_ / "run";
+  const auto [run_status, run_log] =
+      evocpg({"run", f1, "qea.generations=1", "--out", run.string()});
+  ASSERT_EQ(run_status, 0) << run_log;
+  const auto footer = [](const std::string& shown) {
+    const auto at = shown.find("# Not shown");
+    return at == std::string::npos ? std::string("(no footer)") : shown.substr(at);
+  };
+  const auto [file_status, of_file] = evocpg({"config", "show", f1});
+  ASSERT_EQ(file_status, 0) << of_file;
+  const auto [status, of_run] = evocpg({"config", "show", run.string()});
+  ASSERT_EQ(status, 0) << of_run;
+  EXPECT_THAT(footer(of_file), HasSubstr("dejong"));
+  EXPECT_EQ(footer(of_run), footer(of_file)) << of_run;
+  const std::string shown = "\n" + of_run;
+  for (const std::string unread : {"\ndejong:", "\nknapsack:", "\nmujoco:", "\npagmo:"}) {
+    EXPECT_THAT(shown, Not(HasSubstr(unread)));
+  }
+  EXPECT_THAT(shown, HasSubstr("\ncpg:"));
+}
+
 TEST_F(ConfigCommand, ShowIncludesTheSweep) {
   const fs::path sweep = fs::path(EVOCPG_SOURCE_DIR) / "configs/sweeps/uz.yaml";
   const auto [status, shown] = evocpg({"config", "show", sweep.string()});
