@@ -15,6 +15,7 @@ std::string message(const Location& where, const std::string& key, const std::st
 ConfigError::ConfigError(Location where, std::string key, const std::string& problem)
     : std::runtime_error(message(where, key, problem)),
       where_(std::move(where)),
-      key_(std::move(key)) {}
+      key_(std::move(key)),
+      problem_(problem) {}
 
 }  // namespace evocpg::config

@@ -15,10 +15,13 @@ class ConfigError : public std::runtime_error {
 
   const Location& where() const { return where_; }
   const std::string& key() const { return key_; }
+  // What is wrong, without the place and the key.
+  const std::string& problem() const { return problem_; }
 
  private:
   Location where_;
   std::string key_;
+  std::string problem_;
 };
 
 }  // namespace evocpg::config

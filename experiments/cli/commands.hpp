@@ -173,6 +173,11 @@ void add_config_arguments(CLI::App& command, ConfigArgs& args);
 // --generation/--candidate options that choose one of its evaluations.
 void add_config_or_run_arguments(CLI::App& command, ConfigArgs& args, CandidateArgs& candidate);
 
+// The config file and its overrides, for the commands that optimise it (run, config check).
+// An override refused whose value is a list in Hydra's grammar (seed=1,2,3) says how to sweep
+// it instead.
+config::Config load_config_file(const ConfigArgs& args);
+
 // What a command given a config file or a run directory works on: the config (a run's with
 // the chosen evaluation's values in place of its own) and, for a run, that evaluation.
 struct NamedConfig {

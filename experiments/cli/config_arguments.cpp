@@ -1,3 +1,9 @@
+#include <fmt/format.h>
+
+#include <optional>
+
+#include "core/config/command_line_sweep.hpp"
+#include "core/config/config_error.hpp"
 #include "core/store/store_schema.hpp"
 #include "experiments/cli/commands.hpp"
 #include "run/evocpg_schema.hpp"
@@ -30,6 +36,37 @@ void add_config_or_run_arguments(CLI::App& command, ConfigArgs& args, CandidateA
                   "Of a run directory: this candidate (its index in the generation) of "
                   "--generation")
       ->needs(generation);
+}
+
+namespace {
+
+// The command-line override of `key` whose value Hydra's grammar makes a list, if any.
+std::optional<std::string> swept_override(const std::vector<std::string>& overrides,
+                                          const std::string& key) {
+  for (const std::string& assignment : overrides) {
+    if (assignment.compare(0, key.size() + 1, key + "=") != 0) continue;
+    try {
+      if (!config::split_command_line_sweep({assignment}).axes.empty()) return assignment;
+    } catch (const config::ConfigError&) {
+      // An empty value between commas: no sweep either, and the refusal stays as it is.
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+config::Config load_config_file(const ConfigArgs& args) {
+  try {
+    return config::Config::load(args.config, args.overrides, evocpg_schema());
+  } catch (const config::ConfigError& e) {
+    if (e.where().source != "command line") throw;
+    const std::optional<std::string> swept = swept_override(args.overrides, e.key());
+    if (!swept) throw;
+    throw config::ConfigError(e.where(), e.key(),
+                              fmt::format("{} (to sweep it, use evocpg sweep {} {} --out DIR)",
+                                          e.problem(), args.config, *swept));
+  }
 }
 
 NamedConfig load_named_config(const ConfigArgs& args, const CandidateArgs& candidate) {

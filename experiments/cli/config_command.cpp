@@ -88,7 +88,7 @@ int config_command(const ConfigCommandArgs& args) {
     }
     return 0;
   }
-  const config::Config config = config::Config::load(args.config, args.overrides, schema);
+  const config::Config config = load_config_file(args);
   const std::vector<config::SweepPoint> points = config::expand_sweep(config);
   for (const config::SweepPoint& point : points) check_usable(point.config, args.purpose);
   check_keys_in_use(points.front().config);

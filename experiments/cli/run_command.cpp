@@ -43,8 +43,7 @@ void add_run(CLI::App& app, RunArgs& args) {
 }
 
 int run_command(const RunArgs& args) {
-  const config::Config config =
-      config::Config::load(args.config, args.overrides, evocpg::evocpg_schema());
+  const config::Config config = load_config_file(args);
   if (!config.sweep().empty()) {
     throw UsageError(args.config + " has a sweep: section; run it with evocpg sweep " +
                      args.config + " --out DIR");

@@ -16,6 +16,7 @@
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 namespace fs = std::filesystem;
 
 struct Outcome {
@@ -129,6 +130,25 @@ TEST_F(Cli, ConfigErrorsNameFileLineAndKeyAndExitWith2) {
   o = evocpg("eval " + paper_f1() + " cpg.tua=2");
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_THAT(o.err, HasSubstr("command line: cpg.tua: unknown key (did you mean 'cpg.tau'?)"));
+}
+
+// `key=a,b,c` is a sweep's grammar: a run (or its check) given one says which command sweeps.
+TEST_F(Cli, AnOverrideListOfARunSaysHowToSweepIt) {
+  const std::string hint = " (to sweep it, use evocpg sweep " + paper_f1();
+  Outcome o = evocpg("run " + paper_f1() + " seed=1,2,3 --out " + (dir_ / "r").string());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("command line: seed: wrong type: expected an integer, got "
+                               "\"1,2,3\"" +
+                               hint + " seed=1,2,3 --out DIR)"));
+  EXPECT_FALSE(fs::exists(dir_ / "r"));
+  o = evocpg("config check " + paper_f1() + " objective=f1,f2");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr(hint + " objective=f1,f2 --out DIR)"));
+  // A comma inside brackets is the value's own: no sweep to suggest.
+  o = evocpg("run " + paper_f1() + " cpg.tau=[1,2] --out " + (dir_ / "r").string());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("command line: cpg.tau: wrong type"));
+  EXPECT_THAT(o.err, Not(HasSubstr("to sweep it")));
 }
 
 TEST_F(Cli, EvalPrintsTheF1MetricsAsJson) {
