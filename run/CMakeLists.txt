@@ -17,6 +17,7 @@ add_library(evocpg_run
   stop_signal.cpp
   stored_candidate.cpp
   sweep.cpp
+  sweep_point_links.cpp
   walk_trace_files.cpp
 )
 target_link_libraries(evocpg_run

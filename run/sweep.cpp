@@ -17,6 +17,7 @@
 #include "run/key_use.hpp"
 #include "run/run_execution.hpp"
 #include "run/stop_signal.hpp"
+#include "run/sweep_point_links.hpp"
 #include "run/usage_error.hpp"
 
 namespace evocpg {
@@ -96,7 +97,10 @@ SweepTable run_sweep(const config::Config& base, const std::string& label,
   int smallest_batch = 0;
   for (auto& run : runs) {
     run.summary.status = "pending";
-    if (store::holds_run(out / run.name)) run.summary = store::RunReader(out / run.name).summary();
+    if (store::holds_run(out / run.name)) {
+      run.summary = store::RunReader(out / run.name).summary();
+      link_sweep_point(out, run.name, run.point.assignments);  // a sweep's of before the links
+    }
     if (run.summary.status == "finished") continue;
     pending.push_back(&run);
     const int batch = planned_batch_size(run.point.config);
@@ -115,6 +119,7 @@ SweepTable run_sweep(const config::Config& base, const std::string& label,
         const std::filesystem::path directory = out / run.name;
         const auto store = store::holds_run(directory) ? store::SqliteRunStore::open(directory)
                                                        : store::SqliteRunStore::create(directory);
+        link_sweep_point(out, run.name, run.point.assignments);
         const SharedRun shared{sweep_point_name(run.point.assignments), halt, &pool};
         const store::RunSummary summary =
             execute_run(run.point.config, label, directory, *store, evaluators, &shared);

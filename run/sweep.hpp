@@ -19,10 +19,11 @@ struct SweepTable {
 
 // A point as its swept values name it wherever it is shown: "cpg.tau=0.8 seed=1". Its
 // directory keeps the config hash, which a resume and the points that differ in nothing
-// that changes a result share.
+// that changes a result share; a link beside it carries the values (run/sweep_point_links).
 std::string sweep_point_name(const std::vector<std::pair<std::string, std::string>>& values);
 
 // Runs every point of `base`'s sweep: section as one optimisation into `out`/<config hash>,
+// linked to from `out`/<its swept values> once the directory is there (link_sweep_point),
 // skipping finished runs and resuming interrupted ones, up to `concurrent` at once on one
 // shared pool (local threads, `jobs` as evocpg run --jobs takes it, or DDS workers); with
 // `concurrent` 0, enough at once that their batches cover the pool. A point's store is the

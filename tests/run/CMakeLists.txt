@@ -1,7 +1,8 @@
 # tests of run/ that need no run of evocpg: the ETA, the generation loop with a scripted
-# optimiser, and the evaluators the provider makes
+# optimiser, the evaluators the provider makes and the links naming a sweep's points
 evocpg_add_test(run_unit_tests SOURCES eta_test.cpp generation_loop_test.cpp
                                         evaluator_provider_test.cpp evaluator_settings_test.cpp
+                                        sweep_point_links_test.cpp
                 LIBS evocpg_run)
 if(TARGET evocpg_dds)
   # The provider's refusals of DDS differ in a build without it.

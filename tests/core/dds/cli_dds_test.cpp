@@ -113,7 +113,8 @@ TEST(DdsSweep, ConcurrentPointsEqualTheLocalSweepBitForBit) {
   EXPECT_EQ(begun, 3) << log;
   int points = 0;
   for (const auto& entry : fs::directory_iterator(dir / "local")) {
-    if (!entry.is_directory()) continue;
+    // A point's directory, not the link that names it by its swept values.
+    if (entry.is_symlink() || !entry.is_directory()) continue;
     const std::string name = entry.path().filename().string();
     EXPECT_EQ(run_history(dir / "dds" / name), run_history(entry.path())) << name;
     ++points;

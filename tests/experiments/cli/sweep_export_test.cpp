@@ -2,6 +2,7 @@
 // every point's generations as the point's own export has them, after its swept values.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -111,6 +112,51 @@ TEST_F(SweepExport, APointWithoutARunIsPendingAndHasNoGenerations) {
                                                  "0", "0", ""}));
   EXPECT_TRUE(rows_of(read_csv_rows(csv / "generations.csv"), removed).empty());
   EXPECT_FALSE(rows_of(read_csv_rows(csv / "generations.csv"), points[1][0]).empty());
+}
+
+// `ls DIR` names each point by its swept values: a link beside its directory, which nothing
+// that lists the sweep's points takes for one more point, and which a sweep started again
+// leaves as it was (or makes, for a point whose link is gone).
+TEST_F(SweepExport, EachPointIsLinkedToByItsSweptValues) {
+  const Rows listed = read_csv_rows(sweep_ / "summary.csv");
+  ASSERT_EQ(listed.size(), 5u);
+  std::vector<ino_t> inodes;
+  for (std::size_t p = 1; p < listed.size(); ++p) {
+    const fs::path link = sweep_ / ("seed=" + listed[p][1] + ",qea.population=" + listed[p][2]);
+    ASSERT_TRUE(fs::is_symlink(link)) << link;
+    EXPECT_EQ(fs::read_symlink(link), listed[p][0]);
+    EXPECT_TRUE(fs::equivalent(link, sweep_ / listed[p][0]));
+    struct stat status {};
+    ASSERT_EQ(::lstat(link.c_str(), &status), 0);
+    inodes.push_back(status.st_ino);
+  }
+  const nlohmann::json shown = evocpg_json({"show", sweep_.string(), "--json"}, dir_);
+  EXPECT_EQ(shown.at("points").size(), 4u);
+  const nlohmann::json status = evocpg_json({"status", sweep_.string(), "--json"}, dir_);
+  EXPECT_EQ(status.at("points").size(), 4u);
+  EXPECT_EQ(status.at("state"), "finished");
+  const fs::path csv = dir_ / "csv";
+  ASSERT_EQ(evocpg({"export", sweep_.string(), "--csv", csv.string()}), 0) << read_text(log());
+  EXPECT_EQ(read_csv_rows(csv / "points.csv").size(), 5u);
+  // A point through its link is the run itself.
+  const fs::path first = sweep_ / ("seed=" + listed[1][1] + ",qea.population=" + listed[1][2]);
+  ASSERT_EQ(evocpg({"check", first.string()}), 0) << read_text(log());
+  EXPECT_EQ(evocpg_json({"show", first.string(), "--json"}, dir_),
+            evocpg_json({"show", (sweep_ / listed[1][0]).string(), "--json"}, dir_));
+
+  const fs::path last = sweep_ / ("seed=" + listed[4][1] + ",qea.population=" + listed[4][2]);
+  fs::remove(last);
+  const fs::path yaml = dir_ / "sweep.yaml";
+  ASSERT_EQ(evocpg({"sweep", yaml.string(), "--out", sweep_.string()}), 0) << read_text(log());
+  EXPECT_EQ(read_csv_rows(sweep_ / "summary.csv"), listed);
+  for (std::size_t p = 1; p + 1 < listed.size(); ++p) {
+    const fs::path link = sweep_ / ("seed=" + listed[p][1] + ",qea.population=" + listed[p][2]);
+    struct stat again {};
+    ASSERT_EQ(::lstat(link.c_str(), &again), 0);
+    EXPECT_EQ(again.st_ino, inodes[p - 1]) << link;
+  }
+  ASSERT_TRUE(fs::is_symlink(last));
+  EXPECT_EQ(fs::read_symlink(last), listed[4][0]);
 }
 
 }  // namespace
