@@ -16,6 +16,7 @@
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 namespace fs = std::filesystem;
 
 struct Outcome {
@@ -142,6 +143,25 @@ TEST_F(Cli, ConfigErrorsNameFileLineAndKeyAndExitWith2) {
   EXPECT_THAT(o.err, HasSubstr("command line: cpg.tua: unknown key (did you mean 'cpg.tau'?)"));
 }
 
+// `key=a,b,c` is a sweep's grammar: a run (or its check) given one says which command sweeps.
+TEST_F(Cli, AnOverrideListOfARunSaysHowToSweepIt) {
+  const std::string hint = " (to sweep it, use evocpg sweep " + paper_f1();
+  Outcome o = evocpg("run " + paper_f1() + " seed=1,2,3 --out " + (dir_ / "r").string());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("command line: seed: wrong type: expected an integer, got "
+                               "\"1,2,3\"" +
+                               hint + " seed=1,2,3 --out DIR)"));
+  EXPECT_FALSE(fs::exists(dir_ / "r"));
+  o = evocpg("config check " + paper_f1() + " objective=f1,f2");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr(hint + " objective=f1,f2 --out DIR)"));
+  // A comma inside brackets is the value's own: no sweep to suggest.
+  o = evocpg("run " + paper_f1() + " cpg.tau=[1,2] --out " + (dir_ / "r").string());
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("command line: cpg.tau: wrong type"));
+  EXPECT_THAT(o.err, Not(HasSubstr("to sweep it")));
+}
+
 TEST_F(Cli, EvalPrintsTheF1MetricsAsJson) {
   const Outcome o = evocpg("eval " + paper_f1() + " gait.uz=0.4 --json");
   ASSERT_EQ(o.exit_code, 0) << o.err;
@@ -154,6 +174,17 @@ TEST_F(Cli, EvalPrintsTheF1MetricsAsJson) {
     EXPECT_TRUE(j.at("metrics").contains(metric)) << metric;
   }
   EXPECT_GT(j["metrics"]["ds_fraction"].get<double>(), 0.2);
+}
+
+// stdout is the answer alone, so that a script can parse it; warnings go with the other
+// diagnostics to stderr.
+TEST_F(Cli, EvalJsonIsTheWholeStdoutAndItsWarningsGoToStderr) {
+  const fs::path config = write("f1.yaml", "objective: f1\nsim:\n  contact_stiffness: 30000\n");
+  const Outcome o = evocpg("eval " + config.string() + " --json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_TRUE(nlohmann::json::accept(o.out)) << o.out;
+  EXPECT_THAT(o.err, HasSubstr("warning: " + config.string() +
+                               ":3:3: sim.contact_stiffness: changes nothing: "));
 }
 
 // The speed-ups of the physics and of f1 are options whose old values give the old numbers
