@@ -3,7 +3,7 @@
 evocpg_add_test(run_unit_tests SOURCES eta_test.cpp generation_loop_test.cpp
                                         evaluator_provider_test.cpp evaluator_settings_test.cpp
                                         sweep_point_links_test.cpp
-                LIBS evocpg_run)
+                LIBS evocpg_run evocpg_store_test_support)
 if(TARGET evocpg_dds)
   # The provider's refusals of DDS differ in a build without it.
   target_compile_definitions(run_unit_tests PRIVATE EVOCPG_TEST_WITH_DDS)

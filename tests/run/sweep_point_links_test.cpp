@@ -8,6 +8,8 @@
 #include <fstream>
 #include <string>
 
+#include "tests/core/store/command.hpp"
+
 namespace evocpg {
 namespace {
 
@@ -31,10 +33,7 @@ TEST(SweepPointLinkName, NoneWhenLongerThanAFileName) {
 class SweepPointLink : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("evocpg-sweep-links-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
+    dir_ = testing::fresh_test_directory("evocpg-sweep-links");
     fs::create_directories(dir_ / "0123456789abcdef");
     fs::create_directories(dir_ / "fedcba9876543210");
   }

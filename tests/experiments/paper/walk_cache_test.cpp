@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "run/evocpg_schema.hpp"
+#include "tests/core/store/command.hpp"
 
 namespace evocpg::paper {
 namespace {
@@ -54,12 +55,7 @@ TEST(WalkCache, TheKeyChangesWithWhatTheWalksDependOnAndNothingElse) {
 
 class WalkCacheFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("evocpg-walk-cache-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-  }
+  void SetUp() override { dir_ = testing::fresh_test_directory("evocpg-walk-cache"); }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;
 };
@@ -79,7 +75,6 @@ TEST_F(WalkCacheFile, OutcomesAreReadBackOnlyUnderTheirKeyAndCount) {
 
 // The walks of an experiment run before they carried a key say nothing of what they are of.
 TEST_F(WalkCacheFile, AFileWithoutAKeyIsWalkedAgain) {
-  fs::create_directories(dir_);
   const fs::path file = dir_ / "fig8-gains-mujoco-heldout.json";
   std::ofstream(file) << R"([{"fell": false, "f2": 12.5}, {"fell": true, "f2": 900.0}])" << '\n';
   EXPECT_FALSE(read_cached_walks(file, "a", 2));
