@@ -114,14 +114,11 @@ Evaluation F2Objective::evaluate_under(std::span<const double> values, const Sce
     for (const sim::Link& link : robot_->links()) total += link.inertial.mass;
     double scaled = 0.0;
     for (int i = 0; i < robot_->link_count(); ++i) {
-      scaled += robot_->link(i).inertial.mass *
-                scenario.model.link_mass_scale[static_cast<std::size_t>(i)];
+      const double scale = scenario.model.link_mass_scale[static_cast<std::size_t>(i)];
+      scaled += robot_->link(i).inertial.mass * scale;
+      e.metrics["disturbance.link_mass_scale." + robot_->link(i).name] = scale;
     }
     e.metrics["disturbance.mass_scale"] = scaled / total;
-    for (int i = 0; i < robot_->link_count(); ++i) {
-      e.metrics["disturbance.link_mass_scale." + robot_->link(i).name] =
-          scenario.model.link_mass_scale[static_cast<std::size_t>(i)];
-    }
   }
   e.metrics["disturbance.servo_gain_scale"] = scenario.servo_gain_scale;
   e.metrics["disturbance.effort_scale"] = scenario.model.effort_scale;

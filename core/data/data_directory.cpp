@@ -44,13 +44,9 @@ std::filesystem::path data_directory() {
   candidates.emplace_back(EVOCPG_INSTALLED_DATA_DIR);
   candidates.emplace_back(EVOCPG_PACKAGE_DATA_DIR);
   candidates.emplace_back(EVOCPG_SOURCE_DIR);
-  std::string looked_at;
-  for (const std::filesystem::path& candidate : candidates) {
-    if (holds_data(candidate)) return candidate;
-    looked_at += (looked_at.empty() ? "" : ", ") + candidate.string();
-  }
-  throw std::runtime_error("evocpg's data directory (with " + kModelInDataDirectory.string() +
-                           ") is in none of " + looked_at + "; set EVOCPG_DATA_DIR");
+  return detail::first_directory_holding(
+      candidates, kModelInDataDirectory,
+      "evocpg's data directory (with " + kModelInDataDirectory.string() + ")", "EVOCPG_DATA_DIR");
 }
 
 std::filesystem::path builtin_robot_model() {

@@ -1,8 +1,6 @@
 #include "core/data/module_file.hpp"
 
 #include <cstdlib>
-#include <stdexcept>
-#include <system_error>
 #include <vector>
 
 #include "core/data/program_location.hpp"
@@ -24,14 +22,9 @@ std::filesystem::path module_file(const std::string& file) {
     directories.emplace_back(EVOCPG_INSTALLED_MODULE_DIR);
     directories.emplace_back(EVOCPG_PACKAGE_MODULE_DIR);
   }
-  std::string looked_at;
-  for (const std::filesystem::path& directory : directories) {
-    std::error_code ignored;
-    if (std::filesystem::is_regular_file(directory / file, ignored)) return directory / file;
-    looked_at += (looked_at.empty() ? "" : ", ") + directory.string();
-  }
-  throw std::runtime_error("evocpg's module " + file + " is in none of " + looked_at +
-                           "; set EVOCPG_MODULE_DIR");
+  return detail::first_directory_holding(directories, file, "evocpg's module " + file,
+                                         "EVOCPG_MODULE_DIR") /
+         file;
 }
 
 }  // namespace evocpg

@@ -1,6 +1,7 @@
 #include "core/data/program_location.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <system_error>
 
 namespace evocpg::detail {
@@ -17,6 +18,19 @@ bool lies_under(const std::filesystem::path& path, const std::filesystem::path& 
   if (error || root.empty()) return false;
   const auto mismatch = std::mismatch(root.begin(), root.end(), path.begin(), path.end());
   return mismatch.first == root.end();
+}
+
+std::filesystem::path first_directory_holding(const std::vector<std::filesystem::path>& directories,
+                                              const std::filesystem::path& file,
+                                              const std::string& what,
+                                              const std::string& variable) {
+  std::string looked_at;
+  for (const std::filesystem::path& directory : directories) {
+    std::error_code ignored;
+    if (std::filesystem::is_regular_file(directory / file, ignored)) return directory;
+    looked_at += (looked_at.empty() ? "" : ", ") + directory.string();
+  }
+  throw std::runtime_error(what + " is in none of " + looked_at + "; set " + variable);
 }
 
 }  // namespace evocpg::detail
