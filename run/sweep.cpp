@@ -117,9 +117,11 @@ SweepTable run_sweep(const config::Config& base, const std::string& label,
       [&](std::size_t i, const Cancellation& halt) {
         SweepRun& run = *pending[i];
         const std::filesystem::path directory = out / run.name;
-        const auto store = store::holds_run(directory) ? store::SqliteRunStore::open(directory)
-                                                       : store::SqliteRunStore::create(directory);
-        link_sweep_point(out, run.name, run.point.assignments);
+        const bool fresh = !store::holds_run(directory);
+        const auto store = fresh ? store::SqliteRunStore::create(directory)
+                                 : store::SqliteRunStore::open(directory);
+        // A point that had a store was linked above.
+        if (fresh) link_sweep_point(out, run.name, run.point.assignments);
         const SharedRun shared{sweep_point_name(run.point.assignments), halt, &pool};
         const store::RunSummary summary =
             execute_run(run.point.config, label, directory, *store, evaluators, &shared);
