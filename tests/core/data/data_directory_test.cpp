@@ -4,25 +4,17 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
+#include "tests/core/data/scoped_environment_variable.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-
-// Sets EVOCPG_DATA_DIR for one test.
-class ChosenDataDirectory {
- public:
-  explicit ChosenDataDirectory(const fs::path& directory) {
-    setenv("EVOCPG_DATA_DIR", directory.c_str(), 1);
-  }
-  ~ChosenDataDirectory() { unsetenv("EVOCPG_DATA_DIR"); }
-};
 
 TEST(DataDirectory, AProgramOfTheBuildTreeReadsItsSources) {
   EXPECT_EQ(fs::weakly_canonical(evocpg::data_directory()),
@@ -37,7 +29,7 @@ TEST(DataDirectory, EnvironmentChoosesAnother) {
   fs::create_directories(chosen / "sim/models");
   std::ofstream(chosen / "sim/models/hsr_ix.urdf") << "<robot/>";
   {
-    const ChosenDataDirectory use(chosen);
+    const evocpg::testing::ScopedEnvironmentVariable use("EVOCPG_DATA_DIR", chosen);
     EXPECT_EQ(evocpg::data_directory(), chosen);
     EXPECT_EQ(evocpg::builtin_robot_model(), chosen / "sim/models/hsr_ix.urdf");
   }
@@ -47,7 +39,7 @@ TEST(DataDirectory, EnvironmentChoosesAnother) {
 TEST(DataDirectory, AChosenDirectoryWithoutTheModelIsRefusedByName) {
   const fs::path empty = fs::temp_directory_path() / "evocpg-data-directory-empty";
   fs::create_directories(empty);
-  const ChosenDataDirectory use(empty);
+  const evocpg::testing::ScopedEnvironmentVariable use("EVOCPG_DATA_DIR", empty);
   try {
     (void)evocpg::data_directory();
     FAIL() << "an empty EVOCPG_DATA_DIR was accepted";

@@ -5,24 +5,17 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
+#include "tests/core/data/scoped_environment_variable.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-
-class ChosenModuleDirectory {
- public:
-  explicit ChosenModuleDirectory(const fs::path& directory) {
-    setenv("EVOCPG_MODULE_DIR", directory.c_str(), 1);
-  }
-  ~ChosenModuleDirectory() { unsetenv("EVOCPG_MODULE_DIR"); }
-};
 
 TEST(ModuleFile, AProgramOfTheBuildTreeFindsTheModulesBuiltThere) {
   const fs::path pagmo = evocpg::module_file("evocpg_pagmo.so");
@@ -36,7 +29,7 @@ TEST(ModuleFile, EnvironmentChoosesAnotherAndAMissingModuleIsNamedWithWhereItWas
   fs::create_directories(chosen);
   std::ofstream(chosen / "evocpg_pagmo.so") << "";
   {
-    const ChosenModuleDirectory use(chosen);
+    const evocpg::testing::ScopedEnvironmentVariable use("EVOCPG_MODULE_DIR", chosen);
     EXPECT_EQ(evocpg::module_file("evocpg_pagmo.so"), chosen / "evocpg_pagmo.so");
     try {
       (void)evocpg::module_file("evocpg_other.so");
